@@ -1,0 +1,57 @@
+"""vdlab: the vehicle dynamics lab sessions, in Python.
+
+Where things live
+    solver       ode45, MATLAB's solver (Dormand-Prince 5(4), same defaults)
+    pendulum     Session 1: pendulum_eom, pendulum_xy, pendulum_energy
+    quarter_car  Session 2: quarter_1mass_eom, quarter_2mass_eom, equilibria
+    roads        Session 2: sine_road, step_road
+    tyre         Session 3: slip_ratio, magic_formula, tyre_forces_eom,
+                 accelerate (Task 3.1), brake_to_stop (Task 3.2)
+"""
+
+from vdlab.pendulum import pendulum_energy, pendulum_eom, pendulum_xy
+from vdlab.quarter_car import (
+    body_acceleration,
+    quarter_1mass_eom,
+    quarter_2mass_eom,
+    static_equilibrium_1mass,
+    static_equilibrium_2mass,
+    suspension_travel_1mass,
+    suspension_travel_2mass,
+)
+from vdlab.roads import sine_road, step_road
+from vdlab.solver import ODEResult, event, ode45
+from vdlab.tyre import (
+    accelerate,
+    brake_to_stop,
+    handout_stop,
+    magic_formula,
+    slip_ratio,
+    tyre_forces_eom,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "ODEResult",
+    "accelerate",
+    "body_acceleration",
+    "brake_to_stop",
+    "event",
+    "handout_stop",
+    "magic_formula",
+    "ode45",
+    "pendulum_energy",
+    "pendulum_eom",
+    "pendulum_xy",
+    "quarter_1mass_eom",
+    "quarter_2mass_eom",
+    "sine_road",
+    "slip_ratio",
+    "static_equilibrium_1mass",
+    "static_equilibrium_2mass",
+    "step_road",
+    "suspension_travel_1mass",
+    "suspension_travel_2mass",
+    "tyre_forces_eom",
+]

@@ -1,0 +1,75 @@
+"""Argument checks shared by every public function.
+
+Each check raises a ValueError (or TypeError) that names the parameter, repeats
+the value it was given and says what is allowed, so a student sees *their*
+mistake rather than a traceback from deep inside numpy or scipy.
+
+The checks are written with plain comparisons: ``not (0 < value < inf)`` is
+false for NaN, inf and non-positive numbers alike, and costs well under a
+microsecond, which matters inside an equation of motion called thousands of
+times per solve.
+"""
+
+from __future__ import annotations
+
+import math
+from numbers import Real
+
+import numpy as np
+
+_INF = math.inf
+
+
+def number(name: str, value: object) -> float:
+    kind = type(value)
+    if kind is float or kind is int:  # the common case, checked first for speed
+        return float(value)
+    if isinstance(value, Real) and not isinstance(value, bool):
+        return float(value)
+    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "fiu":
+        return float(value)
+    raise TypeError(f"{name} must be a real number, got {value!r} ({kind.__name__})")
+
+
+def finite(name: str, value: object) -> float:
+    """Return ``value`` as a float; reject NaN and inf."""
+    v = number(name, value)
+    if not (-_INF < v < _INF):
+        raise ValueError(f"{name} must be a finite number, got {value!r}")
+    return v
+
+
+def positive(name: str, value: object, unit: str = "") -> float:
+    """Return ``value`` as a float; it must be finite and > 0."""
+    v = number(name, value)
+    if not (0.0 < v < _INF):
+        where = f" in {unit}" if unit else ""
+        raise ValueError(f"{name} must be a positive finite number{where}, got {value!r}")
+    return v
+
+
+def nonnegative(name: str, value: object, unit: str = "") -> float:
+    """Return ``value`` as a float; it must be finite and >= 0."""
+    v = number(name, value)
+    if not (0.0 <= v < _INF):
+        where = f" in {unit}" if unit else ""
+        raise ValueError(f"{name} must be a finite number >= 0{where}, got {value!r}")
+    return v
+
+
+def state(name: str, z: object, n: int, labels: str) -> np.ndarray:
+    """Return ``z`` as a float array of shape (n,); ``labels`` names its entries."""
+    try:
+        arr = np.asarray(z, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(
+            f"{name} must be a list or array of {n} numbers [{labels}], got {z!r}"
+        ) from None
+    if arr.shape != (n,):
+        raise ValueError(
+            f"{name} must hold {n} numbers [{labels}] in a flat list or 1-D array, "
+            f"got shape {arr.shape}: {z!r}"
+        )
+    if not np.isfinite(arr).all():
+        raise ValueError(f"{name} must contain only finite numbers [{labels}], got {z!r}")
+    return arr

@@ -1,0 +1,70 @@
+"""Session 1: the pendulum with viscous damping.
+
+A point mass m [kg] on a massless rod of length L [m], angle theta [rad] from
+the downward vertical, friction moment -b * thetadot [N*m]:
+
+    m L^2 thetaddot = -m g L sin(theta) - b thetadot
+
+State z = [theta, thetadot] (rad, rad/s).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from vdlab import _validate
+
+__all__ = ["pendulum_energy", "pendulum_eom", "pendulum_xy"]
+
+
+def pendulum_eom(t: float, z, g: float, L: float, b: float, m: float) -> np.ndarray:
+    """Derivative of the pendulum state, the handout's Eq. 1.5.
+
+        z1dot = z2
+        z2dot = -(g/L) sin(z1) - b/(m L^2) z2
+
+    t [s] (unused: the pendulum does not depend on time), z = [theta, thetadot]
+    [rad, rad/s], g [m/s^2], L [m], b [N*m*s/rad], m [kg].
+    Returns [thetadot, thetaddot] in [rad/s, rad/s^2].
+    """
+    z1, z2 = _validate.state("z", z, 2, "theta, thetadot")
+    _validate.nonnegative("g", g, "m/s^2")
+    _validate.positive("L", L, "m")
+    _validate.nonnegative("b", b, "N*m*s/rad")
+    _validate.positive("m", m, "kg")
+    z1dot = z2
+    z2dot = -(g / L) * math.sin(z1) - (b / (m * L**2)) * z2
+    return np.array([z1dot, z2dot])
+
+
+def pendulum_xy(theta, L: float) -> tuple[np.ndarray, np.ndarray]:
+    """Position of the mass [m]: x = L sin(theta), y = -L cos(theta) (pivot at the origin)."""
+    _validate.positive("L", L, "m")
+    theta = np.asarray(theta, dtype=float)
+    if not np.isfinite(theta).all():
+        raise ValueError("theta must contain only finite angles in radians")
+    return L * np.sin(theta), -L * np.cos(theta)
+
+
+def pendulum_energy(theta, theta_dot, g: float, L: float, m: float) -> np.ndarray:
+    """Total mechanical energy [J], zero with the mass at rest at the bottom.
+
+        E = 1/2 m L^2 thetadot^2 + m g L (1 - cos theta)
+
+    Friction can only remove it: dE/dt = -b thetadot^2 <= 0.
+    """
+    _validate.nonnegative("g", g, "m/s^2")
+    _validate.positive("L", L, "m")
+    _validate.positive("m", m, "kg")
+    theta = np.asarray(theta, dtype=float)
+    theta_dot = np.asarray(theta_dot, dtype=float)
+    if theta.shape != theta_dot.shape:
+        raise ValueError(
+            f"theta and theta_dot must have the same shape, got {theta.shape} and "
+            f"{theta_dot.shape}"
+        )
+    if not (np.isfinite(theta).all() and np.isfinite(theta_dot).all()):
+        raise ValueError("theta and theta_dot must contain only finite numbers")
+    return 0.5 * m * L**2 * theta_dot**2 + m * g * L * (1 - np.cos(theta))

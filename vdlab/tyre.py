@@ -1,0 +1,328 @@
+"""Session 3: longitudinal tyre force, acceleration and braking.
+
+A wheel carrying a quarter of the car: mass m [kg], wheel inertia J [kg*m^2],
+rolling radius R [m], drive (+) or brake (-) torque T [N*m]. State
+z = [x, Vx, omega] (distance [m], speed [m/s], wheel speed [rad/s]):
+
+    xdot = Vx,    m Vxdot = fx,    J omegadot = T - R fx
+
+with the longitudinal tyre force from Pacejka's Magic Formula
+
+    fx = -D sin(C atan(B sx))
+
+and sx the slip ratio (positive when the wheel turns slower than it rolls:
+braking; negative when it spins faster: driving).
+
+Two facts worth knowing (both follow from the equations):
+
+* m R Vxdot + J omegadot = T whatever the tyre does, so the "momentum"
+  m R Vx + J omega changes at exactly the rate T. Braking from Vx0 with a
+  rolling wheel (omega0 = Vx0 / R), car and wheel come to rest together at
+  t_stop = Vx0 (m R + J / R) / |T|.
+* With B = 0.18 and slip as a ratio (|sx| <= 1 while the wheel turns the right
+  way), the tyre never gets near the Magic Formula's peak: |fx| stays below
+  D sin(C atan(B)) ~ 792 N. Torques needing more than that (|T| / R > 792 N)
+  spin the wheel up without limit (Task 3.1) or drive it backwards (Task 3.2).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from vdlab import _validate
+from vdlab.solver import ODEResult, event, ode45
+
+__all__ = [
+    "AccelerationResult",
+    "BrakingResult",
+    "accelerate",
+    "brake_to_stop",
+    "handout_stop",
+    "magic_formula",
+    "slip_ratio",
+    "tyre_forces_eom",
+]
+
+# The handout's Session 3 parameters.
+HANDOUT = {"m": 300.0, "J": 1.0, "R": 0.3, "B": 0.18, "C": 1.5, "D": 3000.0}
+
+# Tight tolerances for accurate=True: far below anything a plot can show.
+ACCURATE = {"rtol": 1e-10, "atol": 1e-12}
+
+
+def _slip_scalar(Vx: float, omega: float, R: float) -> float:
+    wR = omega * R
+    if Vx == wR:  # rolling freely, including standing still
+        return 0.0
+    if (Vx > 0 and omega < 0) or (Vx < 0 and omega > 0):  # wheel turns the wrong way
+        return (Vx - wR) / abs(Vx)
+    return (Vx - wR) / max(abs(Vx), abs(wR))
+
+
+def slip_ratio(Vx, omega, R: float):
+    """Longitudinal slip ratio sx [-], exactly as the handout's if/elseif chain.
+
+        sx = 0                              if Vx == omega R (also both zero)
+        sx = (Vx - omega R) / |Vx|          if Vx and omega have opposite signs
+        sx = (Vx - omega R) / max(|Vx|, |omega R|)   otherwise
+
+    The last line is the handout's two same-sign branches in one: divide by
+    whichever of the car speed and the wheel's rim speed is larger, so
+    -1 <= sx <= 1 there. With opposite signs sx is unbounded and blows up as
+    Vx -> 0.
+
+    Vx [m/s] and omega [rad/s] may be numbers or arrays (broadcast together).
+    """
+    _validate.positive("R", R, "m")
+    if isinstance(Vx, float | int) and isinstance(omega, float | int):
+        if not (math.isfinite(Vx) and math.isfinite(omega)):
+            raise ValueError(f"Vx and omega must be finite, got Vx={Vx!r}, omega={omega!r}")
+        return _slip_scalar(float(Vx), float(omega), float(R))
+    Vx_a = np.asarray(Vx, dtype=float)
+    omega_a = np.asarray(omega, dtype=float)
+    if not (np.isfinite(Vx_a).all() and np.isfinite(omega_a).all()):
+        raise ValueError("Vx and omega must contain only finite numbers")
+    try:
+        Vx_a, omega_a = np.broadcast_arrays(Vx_a, omega_a)
+    except ValueError:
+        raise ValueError(
+            f"Vx and omega must have matching shapes, got {Vx_a.shape} and {omega_a.shape}"
+        ) from None
+    wR = omega_a * R
+    num = Vx_a - wR
+    opposite = np.sign(Vx_a) * np.sign(omega_a) < 0
+    denom = np.where(opposite, np.abs(Vx_a), np.maximum(np.abs(Vx_a), np.abs(wR)))
+    sx = np.divide(num, denom, out=np.zeros_like(num), where=num != 0)
+    return sx if sx.ndim else float(sx)
+
+
+def magic_formula(sx, B: float, C: float, D: float):
+    """Longitudinal tyre force fx = -D sin(C atan(B sx)) [N].
+
+    B stiffness factor [-], C shape factor [-], D peak force [N]. The sign is
+    the handout's: positive slip (braking) gives a negative, retarding force.
+    """
+    _validate.positive("B", B)
+    _validate.positive("C", C)
+    _validate.nonnegative("D", D, "N")
+    if isinstance(sx, float | int):
+        return -D * math.sin(C * math.atan(B * sx))
+    sx = np.asarray(sx, dtype=float)
+    if not np.isfinite(sx).all():
+        raise ValueError("sx must contain only finite slip ratios")
+    return -D * np.sin(C * np.arctan(B * sx))
+
+
+def tyre_forces_eom(
+    t: float, z, m: float, J: float, R: float, B: float, C: float, D: float, T: float
+) -> np.ndarray:
+    """Derivative of the wheel-and-car state, the handout's Eq. 3.9.
+
+        xdot = Vx,   Vxdot = fx / m,   omegadot = T / J - (R / J) fx
+
+    t [s], z = [x, Vx, omega] [m, m/s, rad/s], m [kg], J [kg*m^2], R [m],
+    B, C [-], D [N], T [N*m] (+ drive, - brake).
+    """
+    _x, Vx, omega = _validate.state("z", z, 3, "x, Vx, omega")
+    _validate.positive("m", m, "kg")
+    _validate.positive("J", J, "kg*m^2")
+    _validate.finite("T", T)
+    sx = slip_ratio(float(Vx), float(omega), R)  # also checks R
+    fx = magic_formula(sx, B, C, D)  # also checks B, C, D
+    return np.array([Vx, fx / m, T / J - (R / J) * fx])
+
+
+@dataclass(frozen=True)
+class BrakingResult:
+    """The answer of Task 3.2 and the trajectory up to the stop.
+
+    t_stop [s], x_stop [m]: when and where the car stops (Vx = 0).
+    omega_stop [rad/s]: the wheel speed at that moment.
+    t, Z: the solution up to and including the stop; Z[:, 1] is Vx.
+    solution: the ode45 result it came from. method: how the stop was reached.
+    """
+
+    t_stop: float
+    x_stop: float
+    omega_stop: float
+    t: np.ndarray
+    Z: np.ndarray
+    solution: ODEResult
+    method: str
+
+    def __iter__(self):
+        yield self.t
+        yield self.Z
+
+
+@dataclass(frozen=True)
+class AccelerationResult:
+    """The answer of Task 3.1: where the car is and how fast, at t_end.
+
+    x_end [m], Vx_end [m/s], omega_end [rad/s] at t_end [s]; t, Z the trajectory.
+    """
+
+    t_end: float
+    x_end: float
+    Vx_end: float
+    omega_end: float
+    t: np.ndarray
+    Z: np.ndarray
+    solution: ODEResult
+
+    def __iter__(self):
+        yield self.t
+        yield self.Z
+
+
+def _tyre_params(m, J, R, B, C, D) -> None:
+    _validate.positive("m", m, "kg")
+    _validate.positive("J", J, "kg*m^2")
+    _validate.positive("R", R, "m")
+    _validate.positive("B", B)
+    _validate.positive("C", C)
+    _validate.nonnegative("D", D, "N")
+
+
+def _solver_options(accurate: bool, options: dict) -> dict:
+    allowed = {"rtol", "atol", "max_step", "first_step", "refine"}
+    unknown = set(options) - allowed
+    if unknown:
+        raise TypeError(
+            f"unknown solver option(s) {sorted(unknown)}; allowed: {sorted(allowed)}"
+        )
+    return {**(ACCURATE if accurate else {}), **options}
+
+
+def brake_to_stop(
+    T: float = -300.0,
+    V0: float = 100 / 3.6,
+    m: float = 300.0,
+    J: float = 1.0,
+    R: float = 0.3,
+    B: float = 0.18,
+    C: float = 1.5,
+    D: float = 3000.0,
+    *,
+    accurate: bool = False,
+    **solver_options,
+) -> BrakingResult:
+    """Task 3.2: brake from V0 [m/s] with a constant torque T < 0 [N*m] until Vx = 0.
+
+    The wheel starts rolling (omega0 = V0 / R). The stop is located by a
+    terminal event on Vx = 0, so ``t_stop`` is accurate to the solver's
+    tolerance rather than to the spacing of output points. ``accurate=True``
+    uses rtol = 1e-10, atol = 1e-12; any ode45 option (rtol, atol, max_step, ...)
+    can also be given directly.
+
+    Near the stop the wheel turns backwards and the slip ratio grows like 1/Vx,
+    which makes the equations stiff. If the explicit solver's step size
+    collapses there, the remaining stretch is finished with LSODA, a solver that
+    switches to an implicit (stiff) method by itself, so the call never aborts.
+    """
+    T = _validate.finite("T", T)
+    if not T < 0:
+        raise ValueError(
+            f"T must be a brake torque < 0 N*m, got T = {T!r}. (The handout's text says "
+            "T = 300 N*m for braking, but its code uses -300: with +300 the car never stops.)"
+        )
+    V0 = _validate.positive("V0", V0, "m/s")
+    _tyre_params(m, J, R, B, C, D)
+    options = _solver_options(accurate, solver_options)
+
+    def rhs(t, z):
+        return tyre_forces_eom(t, z, m, J, R, B, C, D, T)
+
+    stopped = event(lambda t, z: z[1], terminal=True, direction=-1)
+    # m R Vx + J omega falls at exactly |T| per second, so the stop cannot come
+    # later than when it reaches zero; twice that plus a second is a safe horizon.
+    horizon = 2 * V0 * (m * R + J / R) / abs(T) + 1.0
+    z0 = [0.0, V0, V0 / R]
+    sol = ode45(rhs, [0.0, horizon], z0, events=stopped, **options)
+    method = "ode45 (Dormand-Prince) with a terminal event on Vx = 0"
+    t, Z = sol.t, sol.Z
+    if sol.status == -1:  # step size collapsed near the stop: finish with a stiff solver
+        rest = solve_ivp(
+            rhs, [t[-1], horizon], Z[-1], method="LSODA", events=stopped,
+            rtol=options.get("rtol", 1e-3), atol=options.get("atol", 1e-6),
+        )
+        if rest.status != 1:
+            raise RuntimeError(f"brake_to_stop could not reach the stop: {rest.message}")
+        t = np.concatenate([t, rest.t[1:]])
+        Z = np.concatenate([Z, rest.y.T[1:]])
+        method += ", finished with LSODA after the step size collapsed"
+    elif sol.status != 1:
+        raise RuntimeError(
+            f"the car did not stop within {horizon:.3g} s (T = {T} N*m, V0 = {V0} m/s)"
+        )
+    return BrakingResult(
+        t_stop=float(t[-1]), x_stop=float(Z[-1, 0]), omega_stop=float(Z[-1, 2]),
+        t=t, Z=Z, solution=sol, method=method,
+    )
+
+
+def accelerate(
+    T: float = 500.0,
+    t_end: float = 10.0,
+    V0: float = 0.0,
+    m: float = 300.0,
+    J: float = 1.0,
+    R: float = 0.3,
+    B: float = 0.18,
+    C: float = 1.5,
+    D: float = 3000.0,
+    *,
+    accurate: bool = False,
+    **solver_options,
+) -> AccelerationResult:
+    """Task 3.1: drive with a constant torque T [N*m] from speed V0 [m/s] for t_end [s].
+
+    The wheel starts rolling (omega0 = V0 / R); from standstill that is 0.
+    Returns x, Vx and omega at t_end and the whole trajectory.
+    """
+    T = _validate.finite("T", T)
+    t_end = _validate.positive("t_end", t_end, "s")
+    V0 = _validate.nonnegative("V0", V0, "m/s")
+    _tyre_params(m, J, R, B, C, D)
+    options = _solver_options(accurate, solver_options)
+    sol = ode45(
+        lambda t, z: tyre_forces_eom(t, z, m, J, R, B, C, D, T),
+        [0.0, t_end], [0.0, V0, V0 / R], **options,
+    )
+    if sol.status != 0:
+        raise RuntimeError(f"the solve did not reach t_end = {t_end} s: {sol.message}")
+    x_end, Vx_end, omega_end = sol.Z[-1]
+    return AccelerationResult(
+        t_end=float(sol.t[-1]), x_end=float(x_end), Vx_end=float(Vx_end),
+        omega_end=float(omega_end), t=sol.t, Z=sol.Z, solution=sol,
+    )
+
+
+def handout_stop(t, x, Vx) -> tuple[float, float]:
+    """The handout's stop detection, for comparison: (t_stop, x_stop).
+
+    The first sample with Vx == 0 if there is one; otherwise the midpoint of the
+    two samples around the first Vx < 0. Its error is up to half an output step,
+    where an event finds the crossing to the solver's tolerance.
+    """
+    t = np.asarray(t, dtype=float)
+    x = np.asarray(x, dtype=float)
+    Vx = np.asarray(Vx, dtype=float)
+    if not (t.ndim == 1 and t.shape == x.shape == Vx.shape and t.size >= 2):
+        raise ValueError(
+            f"t, x and Vx must be 1-D arrays of one length >= 2, got {t.shape}, "
+            f"{x.shape}, {Vx.shape}"
+        )
+    exact = np.flatnonzero(Vx == 0)
+    if exact.size:
+        k = exact[0]
+        return float(t[k]), float(x[k])
+    negative = np.flatnonzero(Vx < 0)
+    if negative.size == 0 or negative[0] == 0:
+        raise ValueError("Vx never crosses from positive to negative: the car does not stop")
+    k = negative[0]
+    return float((t[k - 1] + t[k]) / 2), float((x[k - 1] + x[k]) / 2)
