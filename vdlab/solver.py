@@ -99,26 +99,70 @@ def event(
     return wrapped
 
 
-# Powers of the interior refine fractions, contracted with Dormand-Prince's
-# dense-output matrix once: each step then needs a single small matrix product
-# to produce its refine points, instead of building an interpolant object.
-_REFINE_CACHE: dict[int, np.ndarray] = {}
+_WEIGHTS: dict[int, np.ndarray] = {}
 
 
-def _refine_matrix(refine: int) -> np.ndarray:
-    if refine not in _REFINE_CACHE:
-        sigma = np.arange(1, refine) / refine
-        powers = np.vstack([sigma**k for k in range(1, RK45.P.shape[1] + 1)])
-        _REFINE_CACHE[refine] = RK45.P @ powers
-    return _REFINE_CACHE[refine]
+def _refine_weights(refine: int) -> np.ndarray:
+    """Interpolation weights (stages x refine-1) for points at k/refine of a step."""
+    if refine not in _WEIGHTS:
+        fractions = np.arange(1, refine) / refine
+        _WEIGHTS[refine] = RK45.P @ np.stack(
+            [fractions**p for p in range(1, RK45.P.shape[1] + 1)]
+        )
+    return _WEIGHTS[refine]
 
 
-def _interpolate(solver: RK45, times: np.ndarray) -> np.ndarray:
-    """States at ``times`` inside the step just taken, shape (len(times), n)."""
-    h = solver.t - solver.t_old
-    sigma = (times - solver.t_old) / h
-    powers = np.vstack([sigma**k for k in range(1, RK45.P.shape[1] + 1)])
-    return (solver.y_old[:, None] + h * (solver.K.T @ (RK45.P @ powers))).T
+def _dense_values(t_old, h, y_old, K, times) -> np.ndarray:
+    """Dormand-Prince's 4th-order interpolant, evaluated for many steps at once.
+
+    Row i of the result is the state at times[i], which lies in the step that
+    started at t_old[i] with length h[i], start state y_old[i] and stages K[i].
+    """
+    sigma = (times - t_old) / h
+    powers = np.stack([sigma**p for p in range(1, RK45.P.shape[1] + 1)], axis=1)
+    Q = np.einsum("ikn,kp->inp", K, RK45.P)
+    return y_old + h[:, None] * np.einsum("inp,ip->in", Q, powers)
+
+
+def _segment_output(t_begin, z_begin, ends, ys, step_K, fractions, requested, direction,
+                    t_limit=None) -> tuple[np.ndarray, np.ndarray]:
+    """Output times and states for one segment of accepted steps.
+
+    ``requested`` is None for a two-element tspan (step ends plus refine
+    points), else the array of requested times. ``t_limit`` cuts the output at a
+    terminal event.
+    """
+    starts = np.concatenate([[t_begin], ends[:-1]])
+    y_starts = np.concatenate([z_begin[None, :], ys[:-1]])
+    h = ends - starts
+    limit = ends[-1] if t_limit is None else t_limit
+    if requested is not None:
+        inside = (direction * (requested - starts[0]) > 0) & (direction * (requested - limit) <= 0)
+        times = requested[inside]
+        if t_limit is not None:
+            times = times[times != t_limit]  # the event point is appended by the caller
+        if times.size == 0:
+            return times, np.empty((0, ys.shape[1]))
+        step = np.searchsorted(direction * ends, direction * times, side="left")
+        step = np.minimum(step, ends.size - 1)
+        K = np.array([step_K[i] for i in step])
+        return times, _dense_values(starts[step], h[step], y_starts[step], K, times)
+    if fractions.size == 0:
+        times, states = ends, ys
+    else:
+        # The refine points sit at the same fractions of every step, so the
+        # interpolation weights are one fixed (stages x points) matrix and all
+        # steps are interpolated with a single batched matrix product.
+        weights = _refine_weights(fractions.size + 1)
+        K = np.array(step_K).transpose(0, 2, 1)  # (steps, n, stages)
+        inner_z = y_starts[:, None, :] + h[:, None, None] * (K @ weights).transpose(0, 2, 1)
+        inner_t = starts[:, None] + h[:, None] * fractions[None, :]
+        times = np.concatenate([inner_t, ends[:, None]], axis=1).ravel()
+        states = np.concatenate([inner_z, ys[:, None, :]], axis=1).reshape(-1, ys.shape[1])
+    if t_limit is not None:
+        keep = direction * (times - t_limit) < 0
+        times, states = times[keep], states[keep]
+    return times, states
 
 
 def _check_tspan(tspan: object) -> np.ndarray:
@@ -182,6 +226,8 @@ def _check_derivative(fun: Derivative, t0: float, z0: np.ndarray) -> None:
 
 
 def _check_tolerance(name: str, value: object, n: int) -> float | np.ndarray:
+    if type(value) is float and 0 <= value < np.inf:  # the usual case, checked quickly
+        return value
     arr = np.asarray(value, dtype=float) if not isinstance(value, str) else None
     if arr is None or arr.ndim > 1 or (arr.ndim == 1 and arr.size != n):
         raise ValueError(f"{name} must be a number or a list of {n} numbers, got {value!r}")
@@ -193,7 +239,11 @@ def _check_tolerance(name: str, value: object, n: int) -> float | np.ndarray:
 def _check_events(events: object) -> list[Callable]:
     if events is None:
         return []
-    funs = [events] if callable(events) else list(events)  # type: ignore[call-overload]
+    if callable(events):
+        return [events]
+    if isinstance(events, str) or not hasattr(events, "__iter__"):
+        raise TypeError(f"events must be a function ev(t, z) or a list of them, got {events!r}")
+    funs = list(events)
     for k, ev in enumerate(funs):
         if not callable(ev):
             raise TypeError(f"events[{k}] must be a function ev(t, z), got {ev!r}")
@@ -202,6 +252,8 @@ def _check_events(events: object) -> list[Callable]:
 
 def _segments(ts: np.ndarray, breakpoints: object) -> list[tuple[float, float]]:
     t0, tf = float(ts[0]), float(ts[-1])
+    if breakpoints is None or (isinstance(breakpoints, tuple | list) and not breakpoints):
+        return [(t0, tf)]
     try:
         bps = np.atleast_1d(np.asarray(breakpoints, dtype=float)).ravel()
     except (TypeError, ValueError):
@@ -275,28 +327,36 @@ def ode45(
 
     _check_derivative(fun, float(ts[0]), z_start)
 
-    dense_request = ts.size > 2
-    refine_matrix = _refine_matrix(refine) if refine > 1 and not dense_request else None
     direction = 1.0 if ts[-1] > ts[0] else -1.0
+    requested = ts if ts.size > 2 else None
+    fractions = np.arange(1, refine) / refine  # where the refine points sit in a step
 
-    t_out: list = [np.array([ts[0]])]
-    z_out: list = [z_start[None, :]]
-    next_request = 1  # index into ts of the next requested output time
+    t_out: list[np.ndarray] = [ts[:1]]
+    z_out: list[np.ndarray] = [z_start[None, :]]
     t_events: list[list[float]] = [[] for _ in event_funs]
     z_events: list[list[np.ndarray]] = [[] for _ in event_funs]
     g_old = [float(ev(float(ts[0]), z_start)) for ev in event_funs]
     nfev, nsteps, status, message = 1, 0, 0, "The solver reached the end of tspan."
 
+    keep_stages = refine > 1 or requested is not None or bool(event_funs)
     z = z_start
+    last = len(segments) - 1
     for k, (seg_start, seg_end) in enumerate(segments):
-        # After a breakpoint, start one floating-point number past it so that
-        # fun sees the new side of the jump (e.g. y = 0.15 m, not 0, just after
-        # a step defined with `t <= 2`).
+        # Around a breakpoint b, integrate up to one floating-point number short
+        # of b and restart one number past it: fun is then never evaluated at b
+        # itself, so it sees the correct side of the jump whether the jump is
+        # written `t <= b` or `t < b`. (The state moves by ~1e-16 * |dz/dt|
+        # across the gap: nothing measurable.)
         t_begin = seg_start if k == 0 else float(np.nextafter(seg_start, direction * np.inf))
-        solver = RK45(
-            fun, t_begin, z, seg_end, max_step=max_step, rtol=rtol_v, atol=atol_v,
-            first_step=first_step, vectorized=False,
-        )
+        t_bound = seg_end if k == last else float(np.nextafter(seg_end, -direction * np.inf))
+        h0 = None if (first_step is None or k > 0) else min(first_step, abs(t_bound - t_begin))
+        solver = RK45(fun, t_begin, z, t_bound, max_step=max_step, rtol=rtol_v, atol=atol_v,
+                      first_step=h0, vectorized=False)
+        # Per step, keep only what interpolation needs; the output is built for
+        # the whole segment at once afterwards, which keeps the loop as lean as
+        # a bare solve_ivp loop.
+        step_t, step_y, step_K = [], [], []
+        t_stop = z_stop = None
         while solver.status == "running":
             reason = solver.step()
             if solver.status == "failed":
@@ -304,44 +364,32 @@ def ode45(
                 message = _diagnose_failure(fun, solver, reason)
                 warnings.warn(message, RuntimeWarning, stacklevel=2)
                 break
-            nsteps += 1
-            t_old, t_new = solver.t_old, solver.t
-            t_stop, z_stop = None, None
+            step_t.append(solver.t)
+            step_y.append(solver.y)  # a new array each step, safe to keep
+            if keep_stages:
+                step_K.append(solver.K.copy())  # K is overwritten in place
             if event_funs:
                 t_stop, z_stop = _handle_events(event_funs, g_old, solver, t_events, z_events)
-            t_end = t_new if t_stop is None else t_stop
-
-            # This step's output: the requested times that fall inside it, or
-            # (two-element tspan) its refine points and its end.
-            if dense_request:
-                stop = next_request
-                while stop < ts.size and direction * (ts[stop] - t_end) <= 0:
-                    stop += 1
-                if stop > next_request:
-                    wanted = ts[next_request:stop]
-                    t_out.append(wanted)
-                    z_out.append(_interpolate(solver, wanted))
-                    next_request = stop
-            else:
-                if refine_matrix is not None:
-                    h = t_new - t_old
-                    inner_t = t_old + h * (np.arange(1, refine) / refine)
-                    inner_z = (solver.y_old[:, None] + h * (solver.K.T @ refine_matrix)).T
-                    keep = direction * (inner_t - t_end) < 0
-                    t_out.append(inner_t[keep])
-                    z_out.append(inner_z[keep])
-                if t_stop is None:
-                    t_out.append(np.array([t_new]))
-                    z_out.append(solver.y[None, :])
-            if t_stop is not None:
-                # As in MATLAB, the output ends with the event point itself.
-                if t_out[-1][-1] != t_stop:
-                    t_out.append(np.array([t_stop]))
-                    z_out.append(z_stop[None, :])
-                status = 1
-                message = f"A terminal event occurred at t = {t_stop:.6g} s."
-                break
+                if t_stop is not None:
+                    status = 1
+                    message = f"A terminal event occurred at t = {t_stop:.6g} s."
+                    break
         nfev += solver.nfev
+        nsteps += len(step_t)
+        if step_t:
+            ends = np.array(step_t)
+            if k < last and status == 0:
+                ends[-1] = seg_end  # label the segment's end with the breakpoint itself
+            seg_t, seg_z = _segment_output(
+                t_begin, z, ends, np.array(step_y), step_K, fractions, requested, direction,
+                t_limit=t_stop,
+            )
+            t_out.append(seg_t)
+            z_out.append(seg_z)
+        if t_stop is not None:
+            # As in MATLAB, the output ends with the event point itself.
+            t_out.append(np.array([t_stop]))
+            z_out.append(z_stop[None, :])
         if status != 0:
             break
         z = solver.y
@@ -410,5 +458,6 @@ def _diagnose_failure(fun: Derivative, solver: RK45, reason: str | None) -> str:
     return (
         f"ode45 stopped at t = {t:.6g} s: the step size needed to meet rtol/atol fell "
         f"below what floating point can resolve ({reason}). The equations are probably "
-        "stiff or discontinuous there; add a breakpoint or an event, or loosen rtol."
+        "stiff or discontinuous there, or the solution grows without bound "
+        f"(largest |z| = {np.max(np.abs(z)):.3g}); add a breakpoint or an event, or loosen rtol."
     )

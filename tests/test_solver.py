@@ -1,0 +1,543 @@
+"""Tests for ``vdlab.ode45``, the MATLAB-style Dormand-Prince 5(4) solver.
+
+Reference values come only from analytic solutions or from SciPy's DOP853
+(a different, 8th-order method) run at rtol = atol = 1e-12.
+"""
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from vdlab import event, ode45, pendulum_eom
+
+# Session 1's damped pendulum: g = 9.81 m/s^2, L = 3 m, b = 1 N*m*s, m = 1 kg, 30 degrees.
+PEND_ARGS = (9.81, 3.0, 1.0, 1.0)
+PEND_Z0 = [np.pi / 6, 0.0]
+PEND_TSPAN = [0.0, 10.0]
+TIGHT = {"rtol": 1e-8, "atol": 1e-10}
+
+
+def pendulum(t, z):
+    return pendulum_eom(t, z, *PEND_ARGS)
+
+
+def decay(t, z):
+    """dz/dt = -z: z(t) = z(0) exp(-t)."""
+    return -z
+
+
+def oscillator(t, z):
+    """Harmonic oscillator z1' = z2, z2' = -z1: from [1, 0], z = [cos t, -sin t]."""
+    return np.array([z[1], -z[0]])
+
+
+def ramp_after_two(t, z):
+    """Derivative that jumps from 0 to 1 after t = 2: z(t) = max(0, t - 2)."""
+    return [0.0 if t <= 2 else 1.0]
+
+
+def oscillator_exact(t):
+    return np.column_stack([np.cos(t), -np.sin(t)])
+
+
+@pytest.fixture(scope="module")
+def pendulum_ref():
+    """Dense DOP853 solution of the pendulum at rtol = atol = 1e-12; call it as ref(t) -> (N, 2)."""
+    sol = solve_ivp(
+        pendulum, PEND_TSPAN, PEND_Z0, method="DOP853", rtol=1e-12, atol=1e-12, dense_output=True
+    )
+    assert sol.success
+    return lambda t: sol.sol(np.asarray(t)).T
+
+
+def max_error(result, ref):
+    return np.abs(result.Z - ref(result.t)).max()
+
+
+# ---------------------------------------------------------------- 1. the result
+
+
+def test_result_unpacks_to_t_and_Z_with_one_row_per_time():
+    """`t, Z = ode45(...)` gives an increasing time vector from t0 to tf and Z[0] = z0."""
+    result = ode45(pendulum, PEND_TSPAN, PEND_Z0)
+    t, Z = result
+    assert t is result.t and Z is result.Z
+    assert Z.shape == (len(t), 2)
+    assert t[0] == PEND_TSPAN[0] and t[-1] == PEND_TSPAN[1]
+    assert np.all(np.diff(t) > 0)
+    assert np.array_equal(Z[0], PEND_Z0)
+
+
+def test_result_reports_counts_status_and_empty_event_lists():
+    """A plain solve ends with status 0 (success), positive counts and no events."""
+    result = ode45(pendulum, PEND_TSPAN, PEND_Z0)
+    assert isinstance(result.nfev, int) and result.nfev > 0
+    assert isinstance(result.nsteps, int) and result.nsteps > 0
+    # Dormand-Prince needs 6 new evaluations per accepted step (7 stages, first-same-as-last).
+    assert result.nfev >= 6 * result.nsteps
+    assert result.status == 0
+    assert result.success is True
+    assert isinstance(result.message, str) and result.message
+    assert result.t_events == [] and result.z_events == []
+
+
+def test_nfev_counts_every_call_to_fun():
+    """nfev is the number of times the right-hand side was actually evaluated."""
+    calls = []
+
+    def counted(t, z):
+        calls.append(t)
+        return pendulum(t, z)
+
+    result = ode45(counted, PEND_TSPAN, PEND_Z0)
+    assert result.nfev == len(calls)
+
+
+# ------------------------------------------------ 2. two-element tspan: Refine = 4
+
+
+def test_two_element_tspan_outputs_four_points_per_step():
+    """Each step contributes 3 interior points plus its end (MATLAB's Refine = 4)."""
+    result = ode45(pendulum, PEND_TSPAN, PEND_Z0)
+    assert len(result.t) - 1 == 4 * result.nsteps
+
+
+def test_refine_points_are_equally_spaced_inside_each_step():
+    """The 4 intervals of every step have the same length (quarters of the step)."""
+    t = ode45(pendulum, PEND_TSPAN, PEND_Z0).t
+    gaps = np.diff(t).reshape(-1, 4)
+    assert np.allclose(gaps, gaps[:, :1], rtol=1e-9, atol=0)
+    # The steps really vary in size, so the check above is not trivially true.
+    assert gaps[:, 0].max() > 1.5 * gaps[:, 0].min()
+
+
+def test_refine_one_outputs_only_the_step_ends():
+    """refine=1 returns one point per step, and the same steps as refine=4."""
+    coarse = ode45(pendulum, PEND_TSPAN, PEND_Z0, refine=1)
+    fine = ode45(pendulum, PEND_TSPAN, PEND_Z0)
+    assert len(coarse.t) - 1 == coarse.nsteps
+    assert np.array_equal(coarse.t, fine.t[::4])
+    assert np.allclose(coarse.Z, fine.Z[::4], rtol=0, atol=1e-14)
+
+
+def test_refine_points_match_reference_at_default_tolerance(pendulum_ref):
+    """Interpolated and step-end points are all within 1e-2 rad of the exact pendulum."""
+    result = ode45(pendulum, PEND_TSPAN, PEND_Z0)
+    assert max_error(result, pendulum_ref) < 1e-2
+
+
+def test_refine_points_are_as_accurate_as_step_ends(pendulum_ref):
+    """The interpolant adds no error of its own: tighter tolerances shrink it everywhere."""
+    result = ode45(pendulum, PEND_TSPAN, PEND_Z0, **TIGHT)
+    err = np.abs(result.Z - pendulum_ref(result.t)).max(axis=1)
+    at_ends, inside = err[::4], np.delete(err, np.s_[::4])
+    assert inside.max() < 1e-6
+    assert inside.max() < 2 * at_ends.max()
+
+
+# ---------------------------------------------------------- 3. requested times
+
+
+def test_long_tspan_gives_output_exactly_at_requested_times(pendulum_ref):
+    """tspan = linspace(0, 10, 401) returns exactly those times, with accurate values."""
+    tspan = np.linspace(0, 10, 401)
+    result = ode45(pendulum, tspan, PEND_Z0)
+    assert np.array_equal(result.t, tspan)
+    assert result.Z.shape == (401, 2)
+    assert max_error(result, pendulum_ref) < 1e-2
+    tight = ode45(pendulum, tspan, PEND_Z0, **TIGHT)
+    assert np.array_equal(tight.t, tspan)
+    assert max_error(tight, pendulum_ref) < 1e-6
+
+
+# --------------------------------------------------- 4. MATLAB's default options
+
+
+def test_default_tolerances_are_matlab_rtol_1e3_atol_1e6():
+    """Leaving rtol/atol/max_step out is the same as rtol=1e-3, atol=1e-6, max_step=span/10."""
+    default = ode45(pendulum, PEND_TSPAN, PEND_Z0)
+    explicit = ode45(pendulum, PEND_TSPAN, PEND_Z0, rtol=1e-3, atol=1e-6, max_step=1.0)
+    assert np.array_equal(default.t, explicit.t)
+    assert np.array_equal(default.Z, explicit.Z)
+
+
+def test_pendulum_default_within_1e2_and_tight_within_1e6(pendulum_ref):
+    """Default tolerances give ~1e-2 rad accuracy; rtol=1e-8, atol=1e-10 gives 1e-6."""
+    default = ode45(pendulum, PEND_TSPAN, PEND_Z0)
+    tight = ode45(pendulum, PEND_TSPAN, PEND_Z0, **TIGHT)
+    assert max_error(default, pendulum_ref) < 1e-2
+    assert max_error(tight, pendulum_ref) < 1e-6
+    assert max_error(tight, pendulum_ref) < 1e-3 * max_error(default, pendulum_ref)
+
+
+def test_default_max_step_is_a_tenth_of_the_span():
+    """For dz/dt = 1 the error estimate is zero, so only max_step (span/10) limits the steps."""
+    result = ode45(lambda t, z: [1.0], [0.0, 10.0], [0.0], refine=1)
+    steps = np.diff(result.t)
+    assert steps.max() <= 1.0 * (1 + 1e-12)
+    assert np.allclose(result.Z[:, 0], result.t, rtol=0, atol=1e-12)  # z = t exactly
+
+
+def test_max_step_inf_allows_longer_steps():
+    """With max_step=inf the error-free problem takes steps longer than span/10."""
+    result = ode45(lambda t, z: [1.0], [0.0, 10.0], [0.0], refine=1, max_step=np.inf)
+    assert np.diff(result.t).max() > 1.0
+    assert np.allclose(result.Z[:, 0], result.t, rtol=0, atol=1e-12)
+
+
+def test_explicit_max_step_is_respected():
+    """max_step=0.25 caps every step at 0.25 s."""
+    result = ode45(lambda t, z: [1.0], [0.0, 10.0], [0.0], refine=1, max_step=0.25)
+    assert np.diff(result.t).max() <= 0.25 * (1 + 1e-12)
+
+
+# ------------------------------------------------- 5. problems with exact answers
+
+
+def test_exponential_decay_matches_exp():
+    """dz/dt = -z from z(0) = 1 gives exp(-t), to within the requested tolerance."""
+    default = ode45(decay, [0.0, 5.0], [1.0])
+    assert np.allclose(default.Z[:, 0], np.exp(-default.t), rtol=1e-3, atol=1e-6)
+    tight = ode45(decay, [0.0, 5.0], [1.0], rtol=1e-6, atol=1e-9)
+    assert np.abs(tight.Z[:, 0] - np.exp(-tight.t)).max() < 5e-6
+
+
+def test_harmonic_oscillator_matches_cos_and_sin():
+    """z1' = z2, z2' = -z1 from [1, 0] traces [cos t, -sin t]."""
+    result = ode45(oscillator, [0.0, 10.0], [1.0, 0.0], rtol=1e-6, atol=1e-9)
+    assert np.abs(result.Z - oscillator_exact(result.t)).max() < 1e-5
+    default = ode45(oscillator, [0.0, 10.0], [1.0, 0.0])
+    assert np.abs(default.Z - oscillator_exact(default.t)).max() < 1e-2
+
+
+def test_backward_integration_two_element_tspan():
+    """Integrating dz/dt = -z from t = 1 back to 0 recovers z(0) = 1 (z = exp(-t))."""
+    result = ode45(decay, [1.0, 0.0], [np.exp(-1.0)])
+    assert result.t[0] == 1.0 and result.t[-1] == 0.0
+    assert np.all(np.diff(result.t) < 0)
+    assert len(result.t) - 1 == 4 * result.nsteps
+    # a global error of a few 1e-4 is what rtol=1e-3 gives on [0, 10] s (as without breakpoints)
+    assert np.max(np.abs(result.Z[:, 0] - np.exp(-result.t))) < 1e-3
+
+
+def test_backward_integration_requested_times():
+    """A decreasing tspan vector is returned as given, with the oscillator's exact values."""
+    tspan = np.linspace(2 * np.pi, 0.0, 41)
+    result = ode45(oscillator, tspan, [1.0, 0.0], rtol=1e-8, atol=1e-10)
+    assert np.array_equal(result.t, tspan)
+    assert np.abs(result.Z - oscillator_exact(tspan)).max() < 1e-6
+
+
+# ------------------------------------------------------------- 6. breakpoints
+
+
+def test_breakpoint_makes_jump_in_derivative_exact():
+    """With breakpoints=[2] the ramp max(0, t - 2) is reproduced to rounding, t = 2 included."""
+    result = ode45(ramp_after_two, [0.0, 5.0], [0.0], breakpoints=[2.0])
+    assert 2.0 in result.t
+    assert np.all(np.diff(result.t) > 0)
+    assert result.t[-1] == 5.0
+    assert np.abs(result.Z[:, 0] - np.maximum(0.0, result.t - 2.0)).max() < 1e-10
+
+
+def test_breakpoints_outside_span_are_ignored():
+    """Breakpoints before t0, after tf or on the ends change nothing."""
+    plain = ode45(pendulum, PEND_TSPAN, PEND_Z0)
+    ignored = ode45(pendulum, PEND_TSPAN, PEND_Z0, breakpoints=[-1.0, 0.0, 10.0, 12.0])
+    assert np.array_equal(plain.t, ignored.t)
+    assert np.array_equal(plain.Z, ignored.Z)
+
+
+def test_requested_time_at_breakpoint_gets_left_side_value():
+    """A tspan vector containing t = 2 gets one row there, z(2) = 0 (the value before the jump)."""
+    tspan = np.linspace(0.0, 5.0, 11)  # contains 2.0 exactly
+    result = ode45(ramp_after_two, tspan, [0.0], breakpoints=[2.0])
+    assert np.array_equal(result.t, tspan)
+    assert abs(result.Z[tspan == 2.0, 0][0]) < 1e-12
+    assert np.abs(result.Z[:, 0] - np.maximum(0.0, tspan - 2.0)).max() < 1e-10
+
+
+def ramp_after_two_strict(t, z):
+    """Same ramp, but the jump written with `t < 2`, so fun(2) already gives the new side."""
+    return [0.0 if t < 2 else 1.0]
+
+
+@pytest.mark.parametrize(
+    ("fun", "tspan", "z0"),
+    [(ramp_after_two_strict, [0.0, 5.0], 0.0), (ramp_after_two, [5.0, 0.0], 3.0)],
+    ids=["forward-t<2", "backward-t<=2"],
+)
+def test_breakpoint_exact_whichever_side_owns_the_jump(fun, tspan, z0):
+    """The ramp max(0, t - 2) is exact with breakpoints=[2] whatever fun returns at t = 2."""
+    result = ode45(fun, tspan, [z0], breakpoints=[2.0])
+    assert 2.0 in result.t
+    assert np.abs(result.Z[:, 0] - np.maximum(0.0, result.t - 2.0)).max() < 1e-10
+
+
+def test_breakpoint_backward_with_matching_convention():
+    """Backward from t = 5 (z = 3), with fun(2) on the approaching side (`t < 2`), is exact."""
+    result = ode45(ramp_after_two_strict, [5.0, 0.0], [3.0], breakpoints=[2.0])
+    assert 2.0 in result.t
+    assert np.all(np.diff(result.t) < 0)
+    assert np.abs(result.Z[:, 0] - np.maximum(0.0, result.t - 2.0)).max() < 1e-10
+
+
+# ------------------------------------------------------------------ 7. events
+
+
+def cos_zero(direction=0, terminal=False):
+    """Event z1 = cos t = 0, at t = pi/2 + k pi."""
+    return event(lambda t, z: z[0], terminal=terminal, direction=direction)
+
+
+def test_terminal_event_stops_at_first_zero_of_cos():
+    """A terminal event on z1 = cos t going down stops at t = pi/2, state [0, -1]."""
+    result = ode45(oscillator, [0.0, 10.0], [1.0, 0.0], events=cos_zero(-1, True), **TIGHT)
+    assert result.status == 1 and result.success
+    assert len(result.t_events) == 1 and result.t_events[0].shape == (1,)
+    assert abs(result.t_events[0][0] - np.pi / 2) < 1e-6
+    assert np.allclose(result.z_events[0], [[0.0, -1.0]], rtol=0, atol=1e-6)
+    assert result.t[-1] == result.t_events[0][0]
+    assert np.array_equal(result.Z[-1], result.z_events[0][0])
+    assert np.all(np.diff(result.t) > 0)
+    assert result.Z.shape == (len(result.t), 2)
+
+
+@pytest.mark.parametrize(
+    ("direction", "k_values"),
+    [(0, [0, 1, 2]), (-1, [0, 2]), (1, [1])],
+    ids=["either-way", "downward", "upward"],
+)
+def test_nonterminal_event_records_zeros_filtered_by_direction(direction, k_values):
+    """cos t crosses zero at pi/2 + k pi in [0, 10]; down for even k, up for odd k."""
+    result = ode45(oscillator, [0.0, 10.0], [1.0, 0.0], events=cos_zero(direction), **TIGHT)
+    expected = np.pi / 2 + np.pi * np.array(k_values)
+    assert result.status == 0 and result.t[-1] == 10.0
+    assert result.t_events[0].shape == expected.shape
+    assert np.abs(result.t_events[0] - expected).max() < 1e-6
+    assert result.z_events[0].shape == (len(expected), 2)
+    assert np.abs(result.z_events[0] - oscillator_exact(expected)).max() < 1e-6
+
+
+def test_terminal_event_with_requested_times():
+    """With a tspan vector, output is the requested times before pi/2, then the event point."""
+    tspan = np.linspace(0.0, 10.0, 101)
+    result = ode45(oscillator, tspan, [1.0, 0.0], events=cos_zero(-1, True), **TIGHT)
+    before = tspan[tspan < np.pi / 2]
+    assert result.status == 1
+    assert np.array_equal(result.t[:-1], before)
+    assert result.t[-1] == result.t_events[0][0]
+    assert abs(result.t[-1] - np.pi / 2) < 1e-6
+    assert np.array_equal(result.Z[-1], result.z_events[0][0])
+    assert np.abs(result.Z - oscillator_exact(result.t)).max() < 1e-6
+
+
+def test_several_events_in_a_list():
+    """cos t = 0 is logged at pi/2; -sin t rising through 0 (at t = pi) ends the solve."""
+    events = [cos_zero(0), event(lambda t, z: z[1], terminal=True, direction=1)]
+    # refine=1 keeps clear of the refine/terminal-event IndexError tested below.
+    result = ode45(oscillator, [0.0, 10.0], [1.0, 0.0], events=events, refine=1, **TIGHT)
+    assert result.status == 1
+    assert len(result.t_events) == 2 and len(result.z_events) == 2
+    assert np.abs(result.t_events[0] - [np.pi / 2]).max() < 1e-6
+    assert np.abs(result.t_events[1] - [np.pi]).max() < 1e-6
+    assert abs(result.t[-1] - np.pi) < 1e-6
+    assert np.allclose(result.Z[-1], [-1.0, 0.0], rtol=0, atol=1e-6)
+
+
+def test_terminal_event_early_in_a_step():
+    """dz/dt = 1 (z = t) stopped by the event z = c ends at t = c, wherever c falls in a step."""
+
+    def one(t, z):
+        return [1.0]
+
+    ends = ode45(one, [0.0, 10.0], [0.0], refine=1).t  # the steps do not depend on events
+    c = ends[5] + 0.1 * (ends[6] - ends[5])  # inside the first quarter of a step
+    result = ode45(one, [0.0, 10.0], [0.0], events=event(lambda t, z: z[0] - c, terminal=True))
+    assert result.status == 1
+    assert abs(result.t[-1] - c) < 1e-12 and abs(result.Z[-1, 0] - c) < 1e-12
+
+
+def test_terminal_event_late_in_a_step():
+    """Same ramp with c in the last part of a step: ends at t = c, z = c, increasing times."""
+
+    def one(t, z):
+        return [1.0]
+
+    ends = ode45(one, [0.0, 10.0], [0.0], refine=1).t
+    c = ends[5] + 0.6 * (ends[6] - ends[5])
+    result = ode45(one, [0.0, 10.0], [0.0], events=event(lambda t, z: z[0] - c, terminal=True))
+    assert result.status == 1
+    assert abs(result.t[-1] - c) < 1e-12 and abs(result.Z[-1, 0] - c) < 1e-12
+    assert np.all(np.diff(result.t) > 0)
+
+
+def test_scipy_style_event_function_is_accepted():
+    """A plain function with .terminal and .direction attributes works like vdlab.event."""
+
+    def hits_zero(t, z):
+        return z[0]
+
+    hits_zero.terminal = True
+    hits_zero.direction = -1
+    result = ode45(oscillator, [0.0, 10.0], [1.0, 0.0], events=hits_zero, **TIGHT)
+    assert result.status == 1
+    assert abs(result.t[-1] - np.pi / 2) < 1e-6
+
+
+def test_event_on_pendulum_matches_reference(pendulum_ref):
+    """The pendulum's first return through theta = 0 (downward) matches DOP853's event time."""
+    down = event(lambda t, z: z[0], terminal=True, direction=-1)
+    result = ode45(pendulum, PEND_TSPAN, PEND_Z0, events=down, **TIGHT)
+
+    def theta(t, z):
+        return z[0]
+
+    theta.terminal, theta.direction = True, -1
+    ref = solve_ivp(
+        pendulum, PEND_TSPAN, PEND_Z0, method="DOP853", rtol=1e-12, atol=1e-12, events=theta
+    )
+    assert result.status == 1
+    assert abs(result.t_events[0][0] - ref.t_events[0][0]) < 1e-6
+
+
+def test_event_rejects_non_callable():
+    """vdlab.event needs a function."""
+    with pytest.raises(TypeError, match="fun"):
+        event(3.0)
+
+
+# ------------------------------------------------------------- 8. bad input
+
+
+@pytest.mark.parametrize(
+    "tspan",
+    [[0.0], [0.0, np.nan], [0.0, 2.0, 1.0], [0.0, 1.0, 1.0, 2.0], [1.0, 1.0], "abc"],
+    ids=["one-element", "nan", "non-monotonic", "repeated", "zero-length", "string"],
+)
+def test_bad_tspan_is_rejected_naming_tspan(tspan):
+    """tspan needs two or more finite, strictly monotonic times."""
+    with pytest.raises((ValueError, TypeError), match="tspan"):
+        ode45(decay, tspan, [1.0])
+
+
+@pytest.mark.parametrize(
+    "z0",
+    [[], [np.nan, 0.0], [np.inf, 0.0], [[1.0, 2.0], [3.0, 4.0]], ["a", "b"]],
+    ids=["empty", "nan", "inf", "matrix", "strings"],
+)
+def test_bad_z0_is_rejected_naming_z0(z0):
+    """z0 must be a non-empty flat list of finite numbers."""
+    with pytest.raises((ValueError, TypeError), match="z0"):
+        ode45(oscillator, [0.0, 1.0], z0)
+
+
+def test_non_callable_fun_is_rejected():
+    """fun must be a function."""
+    with pytest.raises(TypeError, match="fun"):
+        ode45([1.0, 2.0], [0.0, 1.0], [1.0, 0.0])
+
+
+@pytest.mark.parametrize(
+    ("returned", "pattern"),
+    [
+        ([1.0, 2.0, 3.0], "length|shape"),
+        (None, "return"),
+        ([np.nan, 0.0], "non-finite"),
+        ([np.inf, 0.0], "non-finite"),
+    ],
+    ids=["wrong-length", "none", "nan", "inf"],
+)
+def test_bad_derivative_is_reported_in_plain_words(returned, pattern):
+    """A derivative of the wrong length, None, NaN or inf is caught at t0 with a clear message."""
+    with pytest.raises((ValueError, TypeError), match=pattern):
+        ode45(lambda t, z: returned, [0.0, 1.0], [1.0, 0.0])
+
+
+@pytest.mark.parametrize(
+    ("options", "name"),
+    [
+        ({"rtol": 0.0}, "rtol"),
+        ({"rtol": -1e-3}, "rtol"),
+        ({"atol": -1e-6}, "atol"),
+        ({"atol": [1e-6, 1e-6, 1e-6]}, "atol"),
+        ({"max_step": 0.0}, "max_step"),
+        ({"max_step": -1.0}, "max_step"),
+        ({"max_step": np.nan}, "max_step"),
+        ({"first_step": 0.0}, "first_step"),
+        ({"refine": 0}, "refine"),
+        ({"refine": 2.5}, "refine"),
+        ({"events": [event(lambda t, z: z[0]), 3]}, "events"),
+        ({"breakpoints": [np.nan]}, "breakpoints"),
+    ],
+    ids=[
+        "rtol-zero",
+        "rtol-negative",
+        "atol-negative",
+        "atol-wrong-length",
+        "max_step-zero",
+        "max_step-negative",
+        "max_step-nan",
+        "first_step-zero",
+        "refine-zero",
+        "refine-fraction",
+        "events-non-callable",
+        "breakpoints-nan",
+    ],
+)
+def test_bad_option_is_rejected_naming_it(options, name):
+    """Each option is checked before solving and the error names the option."""
+    with pytest.raises((ValueError, TypeError), match=name):
+        ode45(oscillator, [0.0, 1.0], [1.0, 0.0], **options)
+
+
+def test_non_callable_single_event_is_rejected_naming_events():
+    """events must be a function or a list of functions; a number is reported as such."""
+    with pytest.raises(TypeError, match="events"):
+        ode45(oscillator, [0.0, 1.0], [1.0, 0.0], events=5)
+
+
+def test_solution_blowing_up_stops_with_status_minus_one_and_warning():
+    """dz/dt = z**2 from z(0) = 1 is 1/(1 - t), infinite at t = 1: the solve stops just before.
+
+    The accepted state is always finite (SciPy rejects steps with non-finite
+    derivatives), so _diagnose_failure takes its step-size-collapse branch:
+    status -1, success False and a RuntimeWarning, not a ValueError.
+    """
+    with pytest.warns(RuntimeWarning, match="stopped at t ="):
+        result = ode45(lambda t, z: z**2, [0.0, 2.0], [1.0])
+    assert result.status == -1 and not result.success
+    assert "stopped" in result.message
+    assert 0.99 < result.t[-1] < 1.0
+    assert np.isfinite(result.Z).all()
+    early = result.t < 0.9
+    assert np.allclose(result.Z[early, 0], 1.0 / (1.0 - result.t[early]), rtol=1e-2)
+
+
+def test_matlab_column_z0_is_flattened():
+    """A MATLAB-style column [[1], [0]] is taken as the flat state [1, 0]."""
+    result = ode45(oscillator, [0.0, 2.0], [[1.0], [0.0]], rtol=1e-8, atol=1e-10)
+    assert result.Z.shape == (len(result.t), 2)
+    assert np.array_equal(result.Z[0], [1.0, 0.0])
+    assert np.abs(result.Z - oscillator_exact(result.t)).max() < 1e-6
+
+
+# --------------------------------------------------------- 9. list derivatives
+
+
+def test_fun_returning_a_list_is_accepted():
+    """A right-hand side written as `return [z[1], -z[0]]` gives the same oscillator."""
+    as_list = ode45(lambda t, z: [z[1], -z[0]], [0.0, 10.0], [1.0, 0.0], **TIGHT)
+    assert np.abs(as_list.Z - oscillator_exact(as_list.t)).max() < 1e-6
+    as_array = ode45(oscillator, [0.0, 10.0], [1.0, 0.0], **TIGHT)
+    assert np.array_equal(as_list.t, as_array.t)
+
+
+# ------------------------------------------------------------- found in review
+
+
+def test_first_step_longer_than_a_breakpoint_segment():
+    """first_step=1 s on [0, 10] s with a breakpoint at 0.5 s still solves dz/dt = -z."""
+    result = ode45(decay, [0.0, 10.0], [1.0], first_step=1.0, breakpoints=[0.5])
+    # rtol=1e-3 allows a global error of a few 1e-4 on [0, 10] s, breakpoint or not
+    assert np.max(np.abs(result.Z[:, 0] - np.exp(-result.t))) < 1e-3
