@@ -1,13 +1,16 @@
 # Two commands for a fresh Linux/macOS machine with Python 3:
-#   make lab    open JupyterLab on the notebooks (creates .venv on first use)
+#   make lab    open JupyterLab on the student notebooks (creates .venv on first use)
 #   make test   run the whole test suite in the same environment
 
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
+# nbval: every notebook, solution and student versions, in this environment's kernel;
+# a per-cell timeout, and `timeout` bounds the whole run.
+NBVAL  := --nbval-lax --nbval-current-env --nbval-cell-timeout=300
 
-.PHONY: lab test lint bench clean
+.PHONY: lab lab-solutions test lint bench student notebooks clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -16,17 +19,28 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 lab: $(STAMP)
-	$(PY) -m jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks
+	$(PY) -m jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks/student
+
+lab-solutions: $(STAMP)
+	$(PY) -m jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks/solutions
 
 test: $(STAMP)
 	$(PY) -m ruff check .
-	$(PY) -m pytest
+	MPLBACKEND=Agg timeout 1800 $(PY) -m pytest $(NBVAL) tests notebooks/solutions notebooks/student
 
 lint: $(STAMP)
 	$(PY) -m ruff check .
 
 bench: $(STAMP)
 	$(PY) benchmarks/solve.py
+
+# Regenerate the student notebooks from the solution notebooks.
+student: $(STAMP)
+	$(PY) -m vdlab.student
+
+# Re-run the solution notebooks, store their NBVAL_CHECK_OUTPUT outputs, then regenerate.
+notebooks: $(STAMP)
+	$(PY) -m vdlab.student --execute
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis

@@ -7,10 +7,16 @@ Where things live
     roads        Session 2: sine_road, step_road
     tyre         Session 3: slip_ratio, magic_formula, tyre_forces_eom,
                  accelerate (Task 3.1), brake_to_stop (Task 3.2)
+    plots        diagrams of the three models
+    animate      pendulum_animation (Session 1, Task 3)
+    exercises    check(name, function): the notebooks' exercise checkers
+    student      python -m vdlab.student: student notebooks from the solutions
 """
 
+from vdlab import plots
 from vdlab.pendulum import pendulum_energy, pendulum_eom, pendulum_xy
 from vdlab.quarter_car import (
+    ImpulseDroppedWarning,
     body_acceleration,
     quarter_1mass_eom,
     quarter_2mass_eom,
@@ -33,6 +39,7 @@ from vdlab.tyre import (
 __version__ = "0.1.0"
 
 __all__ = [
+    "ImpulseDroppedWarning",
     "ODEResult",
     "accelerate",
     "body_acceleration",
@@ -44,6 +51,7 @@ __all__ = [
     "pendulum_energy",
     "pendulum_eom",
     "pendulum_xy",
+    "plots",
     "quarter_1mass_eom",
     "quarter_2mass_eom",
     "sine_road",

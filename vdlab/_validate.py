@@ -73,3 +73,25 @@ def state(name: str, z: object, n: int, labels: str) -> np.ndarray:
     if not np.isfinite(arr).all():
         raise ValueError(f"{name} must contain only finite numbers [{labels}], got {z!r}")
     return arr
+
+
+def _show(value: object) -> str:
+    text = repr(value)
+    return text if len(text) <= 200 else text[:200] + " ..."
+
+
+def array(name: str, value: object, what: str = "numbers") -> np.ndarray:
+    """Return ``value`` as a float array; reject strings, bools, NaN and inf by name."""
+    if isinstance(value, str | bool) or (
+        isinstance(value, np.ndarray) and value.dtype.kind not in "fiu"
+    ):
+        raise TypeError(f"{name} must be a number or an array of {what}, got {_show(value)}")
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(
+            f"{name} must be a number or an array of {what}, got {_show(value)}"
+        ) from None
+    if not np.isfinite(arr).all():
+        raise ValueError(f"{name} must contain only finite {what}, got {_show(value)}")
+    return arr

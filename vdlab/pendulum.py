@@ -30,6 +30,7 @@ def pendulum_eom(t: float, z, g: float, L: float, b: float, m: float) -> np.ndar
     Returns [thetadot, thetaddot] in [rad/s, rad/s^2].
     """
     z1, z2 = _validate.state("z", z, 2, "theta, thetadot")
+    _validate.finite("t", t)
     _validate.nonnegative("g", g, "m/s^2")
     _validate.positive("L", L, "m")
     _validate.nonnegative("b", b, "N*m*s/rad")
@@ -42,9 +43,7 @@ def pendulum_eom(t: float, z, g: float, L: float, b: float, m: float) -> np.ndar
 def pendulum_xy(theta, L: float) -> tuple[np.ndarray, np.ndarray]:
     """Position of the mass [m]: x = L sin(theta), y = -L cos(theta) (pivot at the origin)."""
     _validate.positive("L", L, "m")
-    theta = np.asarray(theta, dtype=float)
-    if not np.isfinite(theta).all():
-        raise ValueError("theta must contain only finite angles in radians")
+    theta = _validate.array("theta", theta, "angles in radians")
     return L * np.sin(theta), -L * np.cos(theta)
 
 
@@ -58,13 +57,11 @@ def pendulum_energy(theta, theta_dot, g: float, L: float, m: float) -> np.ndarra
     _validate.nonnegative("g", g, "m/s^2")
     _validate.positive("L", L, "m")
     _validate.positive("m", m, "kg")
-    theta = np.asarray(theta, dtype=float)
-    theta_dot = np.asarray(theta_dot, dtype=float)
+    theta = _validate.array("theta", theta, "angles in radians")
+    theta_dot = _validate.array("theta_dot", theta_dot, "angular velocities in rad/s")
     if theta.shape != theta_dot.shape:
         raise ValueError(
             f"theta and theta_dot must have the same shape, got {theta.shape} and "
             f"{theta_dot.shape}"
         )
-    if not (np.isfinite(theta).all() and np.isfinite(theta_dot).all()):
-        raise ValueError("theta and theta_dot must contain only finite numbers")
     return 0.5 * m * L**2 * theta_dot**2 + m * g * L * (1 - np.cos(theta))

@@ -159,8 +159,8 @@ def static_equilibrium_2mass(
 
 
 def _trajectory(t, Z, n: int) -> tuple[np.ndarray, np.ndarray]:
-    t = np.asarray(t, dtype=float)
-    Z = np.asarray(Z, dtype=float)
+    t = _validate.array("t", t, "times in seconds")
+    Z = _validate.array("Z", Z)
     if t.ndim != 1 or Z.shape != (t.size, n):
         raise ValueError(
             f"Z must have one row per time and {n} columns, shape ({t.size}, {n}); "
@@ -176,8 +176,10 @@ def body_acceleration(t, Z, eom: Callable) -> np.ndarray:
     ``lambda t, z: quarter_2mass_eom(t, z, g, mu, ms, K, kt, c)``. It includes
     gravity, so the body at rest reads 0 and a free fall reads -g.
     """
-    t = np.asarray(t, dtype=float)
-    Z = np.asarray(Z, dtype=float)
+    if not callable(eom):
+        raise TypeError(f"eom must be a function eom(t, z), got {eom!r}")
+    t = _validate.array("t", t, "times in seconds")
+    Z = _validate.array("Z", Z)
     if t.ndim != 1 or Z.ndim != 2 or Z.shape[0] != t.size:
         raise ValueError(
             f"Z must have one row per time; got t of shape {t.shape} and Z of shape {Z.shape}"
@@ -194,7 +196,7 @@ def suspension_travel_1mass(t, Z, road: Road = _SINE) -> np.ndarray:
 
 def suspension_travel_2mass(Z) -> np.ndarray:
     """Suspension deflection xs - xu [m] of the two-mass model (negative = compressed)."""
-    Z = np.asarray(Z, dtype=float)
+    Z = _validate.array("Z", Z)
     if Z.ndim != 2 or Z.shape[1] != 4:
         raise ValueError(f"Z must have 4 columns [xs, xsdot, xu, xudot], got shape {Z.shape}")
     return Z[:, 0] - Z[:, 2]

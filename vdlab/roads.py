@@ -63,9 +63,9 @@ class SineRoad:
     def __call__(self, t: float | np.ndarray) -> tuple:
         a, w = self.amplitude, self.omega
         if _is_scalar(t):
-            t = float(t)
+            t = _validate.finite("t", t)
             return a * math.sin(w * t), a * w * math.cos(w * t)
-        t = np.asarray(t, dtype=float)
+        t = _validate.array("t", t, "times in seconds")
         return a * np.sin(w * t), a * w * np.cos(w * t)
 
 
@@ -102,14 +102,14 @@ class StepRoad:
     def __call__(self, t: float | np.ndarray) -> tuple:
         h, t0, tau = self.height, self.t_step, self.rise_time
         if _is_scalar(t):
-            t = float(t)
+            t = _validate.finite("t", t)
             if t <= t0:
                 return 0.0, 0.0
             if tau == 0 or t >= t0 + tau:
                 return h, 0.0
             phase = math.pi * (t - t0) / tau
             return 0.5 * h * (1 - math.cos(phase)), 0.5 * h * math.pi / tau * math.sin(phase)
-        t = np.asarray(t, dtype=float)
+        t = _validate.array("t", t, "times in seconds")
         if tau == 0:
             return np.where(t <= t0, 0.0, h), np.zeros_like(t)
         phase = np.clip(math.pi * (t - t0) / tau, 0.0, math.pi)

@@ -17,8 +17,10 @@ Two facts worth knowing (both follow from the equations):
 
 * m R Vxdot + J omegadot = T whatever the tyre does, so the "momentum"
   m R Vx + J omega changes at exactly the rate T. Braking from Vx0 with a
-  rolling wheel (omega0 = Vx0 / R), car and wheel come to rest together at
-  t_stop = Vx0 (m R + J / R) / |T|.
+  rolling wheel (omega0 = Vx0 / R), and a brake the tyre can balance (with the
+  handout's tyre, |T| below roughly 700 N*m), car and wheel come to rest
+  together at t_stop = Vx0 (m R + J / R) / |T|. A harder brake keeps the wheel
+  spinning backwards when the car stops, which then stops later than that.
 * With B = 0.18 and slip as a ratio (|sx| <= 1 while the wheel turns the right
   way), the tyre never gets near the Magic Formula's peak: |fx| stays below
   D sin(C atan(B)) ~ 792 N. Torques needing more than that (|T| / R > 792 N)
@@ -63,6 +65,10 @@ def _slip_scalar(Vx: float, omega: float, R: float) -> float:
     return (Vx - wR) / max(abs(Vx), abs(wR))
 
 
+def _is_number(value: object) -> bool:
+    return isinstance(value, float | int) and not isinstance(value, bool)
+
+
 def slip_ratio(Vx, omega, R: float):
     """Longitudinal slip ratio sx [-], exactly as the handout's if/elseif chain.
 
@@ -78,14 +84,10 @@ def slip_ratio(Vx, omega, R: float):
     Vx [m/s] and omega [rad/s] may be numbers or arrays (broadcast together).
     """
     _validate.positive("R", R, "m")
-    if isinstance(Vx, float | int) and isinstance(omega, float | int):
-        if not (math.isfinite(Vx) and math.isfinite(omega)):
-            raise ValueError(f"Vx and omega must be finite, got Vx={Vx!r}, omega={omega!r}")
-        return _slip_scalar(float(Vx), float(omega), float(R))
-    Vx_a = np.asarray(Vx, dtype=float)
-    omega_a = np.asarray(omega, dtype=float)
-    if not (np.isfinite(Vx_a).all() and np.isfinite(omega_a).all()):
-        raise ValueError("Vx and omega must contain only finite numbers")
+    if _is_number(Vx) and _is_number(omega):
+        return _slip_scalar(_validate.finite("Vx", Vx), _validate.finite("omega", omega), R)
+    Vx_a = _validate.array("Vx", Vx, "speeds in m/s")
+    omega_a = _validate.array("omega", omega, "wheel speeds in rad/s")
     try:
         Vx_a, omega_a = np.broadcast_arrays(Vx_a, omega_a)
     except ValueError:
@@ -109,11 +111,9 @@ def magic_formula(sx, B: float, C: float, D: float):
     _validate.positive("B", B)
     _validate.positive("C", C)
     _validate.nonnegative("D", D, "N")
-    if isinstance(sx, float | int):
-        return -D * math.sin(C * math.atan(B * sx))
-    sx = np.asarray(sx, dtype=float)
-    if not np.isfinite(sx).all():
-        raise ValueError("sx must contain only finite slip ratios")
+    if _is_number(sx):
+        return -D * math.sin(C * math.atan(B * _validate.finite("sx", sx)))
+    sx = _validate.array("sx", sx, "slip ratios")
     return -D * np.sin(C * np.arctan(B * sx))
 
 
@@ -128,6 +128,7 @@ def tyre_forces_eom(
     B, C [-], D [N], T [N*m] (+ drive, - brake).
     """
     _x, Vx, omega = _validate.state("z", z, 3, "x, Vx, omega")
+    _validate.finite("t", t)
     _validate.positive("m", m, "kg")
     _validate.positive("J", J, "kg*m^2")
     _validate.finite("T", T)
@@ -143,7 +144,8 @@ class BrakingResult:
     t_stop [s], x_stop [m]: when and where the car stops (Vx = 0).
     omega_stop [rad/s]: the wheel speed at that moment.
     t, Z: the solution up to and including the stop; Z[:, 1] is Vx.
-    solution: the ode45 result it came from. method: how the stop was reached.
+    solution: the last ode45 result (the one that found the stop; a hard brake
+    may need more than one window). method: how the stop was reached.
     """
 
     t_stop: float
@@ -189,6 +191,8 @@ def _tyre_params(m, J, R, B, C, D) -> None:
 
 
 def _solver_options(accurate: bool, options: dict) -> dict:
+    if not isinstance(accurate, bool):
+        raise TypeError(f"accurate must be True or False, got {accurate!r}")
     allowed = {"rtol", "atol", "max_step", "first_step", "refine"}
     unknown = set(options) - allowed
     if unknown:
@@ -238,27 +242,36 @@ def brake_to_stop(
         return tyre_forces_eom(t, z, m, J, R, B, C, D, T)
 
     stopped = event(lambda t, z: z[1], terminal=True, direction=-1)
-    # m R Vx + J omega falls at exactly |T| per second, so the stop cannot come
-    # later than when it reaches zero; twice that plus a second is a safe horizon.
-    horizon = 2 * V0 * (m * R + J / R) / abs(T) + 1.0
-    z0 = [0.0, V0, V0 / R]
-    sol = ode45(rhs, [0.0, horizon], z0, events=stopped, **options)
+    # While the tyre can balance the brake, m R Vx + J omega reaches zero exactly
+    # when the car stops, at P0 / |T|. Harder brakes spin the wheel backwards
+    # and the car stops later, so the window is extended until the stop is found.
+    window = V0 * (m * R + J / R) / abs(T) + 1.0
+    t_parts, Z_parts = [np.array([0.0])], [np.array([[0.0, V0, V0 / R]])]
     method = "ode45 (Dormand-Prince) with a terminal event on Vx = 0"
-    t, Z = sol.t, sol.Z
-    if sol.status == -1:  # step size collapsed near the stop: finish with a stiff solver
-        rest = solve_ivp(
-            rhs, [t[-1], horizon], Z[-1], method="LSODA", events=stopped,
-            rtol=options.get("rtol", 1e-3), atol=options.get("atol", 1e-6),
-        )
-        if rest.status != 1:
-            raise RuntimeError(f"brake_to_stop could not reach the stop: {rest.message}")
-        t = np.concatenate([t, rest.t[1:]])
-        Z = np.concatenate([Z, rest.y.T[1:]])
-        method += ", finished with LSODA after the step size collapsed"
-    elif sol.status != 1:
+    for _ in range(30):
+        t_start, z_start = float(t_parts[-1][-1]), Z_parts[-1][-1]
+        sol = ode45(rhs, [t_start, t_start + window], z_start, events=stopped, **options)
+        t_parts.append(sol.t[1:])
+        Z_parts.append(sol.Z[1:])
+        if sol.status == -1:  # step size collapsed near the stop: finish with a stiff solver
+            rest = solve_ivp(
+                rhs, [sol.t[-1], sol.t[-1] + window], sol.Z[-1], method="LSODA",
+                events=stopped, rtol=options.get("rtol", 1e-3), atol=options.get("atol", 1e-6),
+            )
+            t_parts.append(rest.t[1:])
+            Z_parts.append(rest.y.T[1:])
+            method += ", finished with LSODA after the step size collapsed"
+            if rest.status == 1:
+                break
+        elif sol.status == 1:
+            break
+        window *= 2
+    else:
         raise RuntimeError(
-            f"the car did not stop within {horizon:.3g} s (T = {T} N*m, V0 = {V0} m/s)"
+            f"the car did not stop within {t_parts[-1][-1]:.3g} s (T = {T} N*m, V0 = {V0} m/s)"
         )
+    t = np.concatenate(t_parts)
+    Z = np.concatenate(Z_parts)
     return BrakingResult(
         t_stop=float(t[-1]), x_stop=float(Z[-1, 0]), omega_stop=float(Z[-1, 2]),
         t=t, Z=Z, solution=sol, method=method,
@@ -309,9 +322,9 @@ def handout_stop(t, x, Vx) -> tuple[float, float]:
     two samples around the first Vx < 0. Its error is up to half an output step,
     where an event finds the crossing to the solver's tolerance.
     """
-    t = np.asarray(t, dtype=float)
-    x = np.asarray(x, dtype=float)
-    Vx = np.asarray(Vx, dtype=float)
+    t = _validate.array("t", t, "times in seconds")
+    x = _validate.array("x", x, "distances in m")
+    Vx = _validate.array("Vx", Vx, "speeds in m/s")
     if not (t.ndim == 1 and t.shape == x.shape == Vx.shape and t.size >= 2):
         raise ValueError(
             f"t, x and Vx must be 1-D arrays of one length >= 2, got {t.shape}, "
