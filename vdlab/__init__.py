@@ -8,12 +8,13 @@ Where things live
     tyre         Session 3: slip_ratio, magic_formula, tyre_forces_eom,
                  accelerate (Task 3.1), brake_to_stop (Task 3.2)
     plots        diagrams of the three models
-    animate      pendulum_animation (Session 1, Task 3)
+    explore      live slider explorers: explore.pendulum(), .quarter_car(), .tyre()
+    animate      animations that play anywhere: pendulum, quarter car, wheel
     exercises    check(name, function): the notebooks' exercise checkers
     student      python -m vdlab.student: student notebooks from the solutions
 """
 
-from vdlab import plots
+from vdlab import animate, exercises, explore, plots
 from vdlab.pendulum import pendulum_energy, pendulum_eom, pendulum_xy
 from vdlab.quarter_car import (
     ImpulseDroppedWarning,
@@ -41,6 +42,9 @@ __version__ = "0.1.0"
 __all__ = [
     "ImpulseDroppedWarning",
     "ODEResult",
+    "animate",
+    "exercises",
+    "explore",
     "accelerate",
     "body_acceleration",
     "brake_to_stop",

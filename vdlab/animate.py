@@ -1,75 +1,262 @@
-"""Animations of the solutions.
+"""Animations that play anywhere: in JupyterLab and in an exported HTML page.
 
-Each animation is split in two, so it is easy to read and to change:
-``build`` draws the artists once (rod, mass, trail) and ``update`` only moves
-them to frame k. The result is an HTML player (play/pause, a time slider) that
-works in JupyterLab and in a static HTML export with no kernel.
+Each animation is a small SVG drawing plus a few lines of JavaScript that move
+its parts from precomputed positions, with a play/pause button and a time
+slider, in real time. Nothing runs in the kernel while it plays, so it also
+works in a static HTML export (nbconvert) with no kernel; 10 s at 25 frames per
+second is built in milliseconds and adds a few tens of kB to the notebook.
+
+Each animation is written in two halves, as in a matplotlib animation:
+"build the artists" (the SVG elements, drawn at frame 0) and "update the
+artists" (the ``draw(k)`` JavaScript that moves them to frame k).
+
+    pendulum_animation(theta, dot_theta, t, x, y)   # Session 1, the handout's call
+    quarter_car_animation(t, Z, road)               # Session 2, 1 or 2 masses
+    wheel_animation(t, Z, R)                        # Session 3, braking or driving
 """
 
 from __future__ import annotations
 
+import json
+import uuid
+
 import numpy as np
 from IPython.display import HTML
-from matplotlib.animation import FuncAnimation
 
-__all__ = ["pendulum_animation"]
+from vdlab import _validate
+
+__all__ = ["pendulum_animation", "quarter_car_animation", "wheel_animation"]
+
+# The player: play/pause, a scrubber, a time readout and a real-time clock.
+_PLAYER_JS = """
+(function () {
+  const P = "%(id)s", N = %(n)d, FPS = %(fps)s, D = %(data)s;
+  const el = (name) => document.getElementById(P + "-" + name);
+  const fmt = (v, d) => (Math.abs(v) < 0.5 * Math.pow(10, -d) ? 0 : v).toFixed(d);
+  function draw(k) {
+%(draw)s
+    el("time").textContent = "t = " + fmt(D.t[k], 2) + " s";
+    el("scrub").value = k;
+  }
+  let playing = false, start = 0, k0 = 0, raf = null;
+  function stop() {
+    playing = false; cancelAnimationFrame(raf); el("play").textContent = "\u25B6 play";
+  }
+  function tick(now) {
+    const k = k0 + Math.floor((now - start) / 1000 * FPS);
+    if (k >= N) { draw(N - 1); stop(); return; }
+    draw(k); raf = requestAnimationFrame(tick);
+  }
+  el("play").onclick = function () {
+    if (playing) { stop(); return; }
+    k0 = (+el("scrub").value >= N - 1) ? 0 : +el("scrub").value;
+    start = performance.now(); playing = true;
+    el("play").textContent = "\u275A\u275A pause"; raf = requestAnimationFrame(tick);
+  };
+  el("scrub").oninput = function () { if (playing) stop(); draw(+el("scrub").value); };
+  draw(0);
+})();
+"""
 
 
-def _resample(t: np.ndarray, fps: float, *series: np.ndarray) -> tuple[np.ndarray, ...]:
-    """Evenly spaced frames in time, so the playback runs at real speed."""
-    frames = np.arange(t[0], t[-1] + 1e-12, 1.0 / fps)
-    return (frames, *(np.interp(frames, t, s) for s in series))
+def _frames(t: np.ndarray, fps: float) -> np.ndarray:
+    """Evenly spaced frame times, so playback runs at real speed."""
+    return np.arange(t[0], t[-1] + 0.5 / fps, 1.0 / fps)
 
 
-def pendulum_animation(
-    theta, dot_theta, t, x, y, *, fps: float = 20, dpi: int = 60
-) -> HTML:
-    """Animate the pendulum, with the handout's arguments.
+def _html(svg: str, draw_js: str, data: dict, fps: float, width: int) -> HTML:
+    pid = "vd" + uuid.uuid4().hex[:10]
+    rounded = {k: np.round(np.asarray(v, dtype=float), 3).tolist() for k, v in data.items()}
+    script = _PLAYER_JS % {"id": pid, "n": len(rounded["t"]), "fps": repr(float(fps)),
+                           "data": json.dumps(rounded, separators=(",", ":")), "draw": draw_js}
+    controls = (
+        f'<div style="font:13px sans-serif;display:flex;gap:8px;align-items:center">'
+        f'<button id="{pid}-play" style="width:90px">&#9654; play</button>'
+        f'<input id="{pid}-scrub" type="range" min="0" max="{len(rounded["t"]) - 1}" value="0" '
+        f'style="width:{width - 190}px"><span id="{pid}-time">t = 0.00 s</span></div>'
+    )
+    body = svg.replace("PID", pid)
+    return HTML(f'<div id="{pid}">{body}{controls}<script>{script.replace("PID", pid)}</script>'
+                "</div>")
 
-    Call it as in the handout: ``pendulum_animation(theta, dot_theta, t, x, y)``.
 
-    theta [rad], dot_theta [rad/s], t [s], x and y [m] (the mass's position, as
-    computed in Task 2). Plays in real time at ``fps`` frames per second.
+def _check_fps(fps: float) -> float:
+    fps = _validate.positive("fps", fps, "frames per second")
+    if fps > 60:
+        raise ValueError(f"fps must be at most 60 frames per second, got {fps!r}")
+    return fps
+
+
+def _series(t, names_values: dict) -> tuple[np.ndarray, dict]:
+    t = _validate.array("t", t, "times in seconds")
+    if t.ndim != 1 or t.size < 2 or not (np.diff(t) > 0).all():
+        raise ValueError(f"t must be an increasing 1-D array of times, got shape {t.shape}")
+    out = {}
+    for name, value in names_values.items():
+        arr = _validate.array(name, value)
+        if arr.shape[:1] != t.shape:
+            raise ValueError(
+                f"{name} must have one entry per time ({t.size}), got shape {arr.shape}"
+            )
+        out[name] = arr
+    return t, out
+
+
+# ----------------------------------------------------------------------------- pendulum
+def pendulum_animation(theta, dot_theta, t, x, y, *, fps: float = 25) -> HTML:
+    """Animate the pendulum, with the handout's arguments and order.
+
+    ``pendulum_animation(theta, dot_theta, t, x, y)``: theta [rad], dot_theta
+    [rad/s], t [s], and the mass's position x, y [m] (pivot at the origin).
     """
-    import matplotlib.pyplot as plt
+    fps = _check_fps(fps)
+    t, s = _series(t, {"theta": theta, "dot_theta": dot_theta, "x": x, "y": y})
+    frames = _frames(t, fps)
+    L = float(np.max(np.hypot(s["x"], s["y"]))) or 1.0
+    scale = 140.0 / L  # pixels per metre; the pivot sits at (170, 30)
+    px = 170 + scale * np.interp(frames, t, s["x"])
+    py = 30 - scale * np.interp(frames, t, s["y"])
+    data = {"t": frames, "px": px, "py": py,
+            "th": np.degrees(np.interp(frames, t, s["theta"])),
+            "om": np.degrees(np.interp(frames, t, s["dot_theta"]))}
 
-    t = np.asarray(t, dtype=float)
-    x = np.asarray(x, dtype=float)
-    y = np.asarray(y, dtype=float)
-    theta = np.asarray(theta, dtype=float)
-    dot_theta = np.asarray(dot_theta, dtype=float)
-    if not (t.ndim == 1 and t.shape == x.shape == y.shape == theta.shape == dot_theta.shape):
-        raise ValueError(
-            "theta, dot_theta, t, x and y must be 1-D arrays of the same length, got shapes "
-            f"{theta.shape}, {dot_theta.shape}, {t.shape}, {x.shape}, {y.shape}"
-        )
-    if not (0 < fps <= 60):
-        raise ValueError(f"fps must be between 0 and 60 frames per second, got {fps!r}")
-    frames, xf, yf, thf = _resample(t, fps, x, y, theta)
-    L = float(np.max(np.hypot(x, y)))
+    # Build the artists (drawn at frame 0).
+    svg = f"""<svg width="340" height="200" viewBox="0 0 340 200" style="background:#fff">
+  <line x1="120" y1="30" x2="220" y2="30" stroke="#333" stroke-width="5"/>
+  <line x1="170" y1="30" x2="170" y2="185" stroke="#bbb" stroke-dasharray="4 4"/>
+  <polyline id="PID-trail" fill="none" stroke="#1f77b4" stroke-opacity="0.4" points=""/>
+  <line id="PID-rod" x1="170" y1="30" x2="{px[0]:.1f}" y2="{py[0]:.1f}" stroke="#222"
+        stroke-width="2"/>
+  <circle id="PID-bob" cx="{px[0]:.1f}" cy="{py[0]:.1f}" r="10" fill="#d62728"/>
+  <text id="PID-label" x="8" y="190" font-size="12" font-family="sans-serif"></text>
+</svg>"""
+    # Update the artists for frame k.
+    draw = """
+    el("rod").setAttribute("x2", D.px[k]); el("rod").setAttribute("y2", D.py[k]);
+    el("bob").setAttribute("cx", D.px[k]); el("bob").setAttribute("cy", D.py[k]);
+    const pts = [];
+    for (let j = Math.max(0, k - 2 * FPS); j <= k; j++) pts.push(D.px[j] + "," + D.py[j]);
+    el("trail").setAttribute("points", pts.join(" "));
+    el("label").textContent = "\u03B8 = " + fmt(D.th[k], 1) + "\u00B0   d\u03B8/dt = "
+      + fmt(D.om[k], 0) + "\u00B0/s";"""
+    return _html(svg, draw, data, fps, 340)
 
-    # Build the artists once.
-    fig, ax = plt.subplots(figsize=(3.2, 3.2), dpi=dpi)
-    ax.set_xlim(-1.1 * L, 1.1 * L)
-    ax.set_ylim(-1.1 * L, 0.3 * L)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    ax.plot([-0.2 * L, 0.2 * L], [0, 0], color="k", lw=3)
-    (trail,) = ax.plot([], [], color="C0", lw=0.8, alpha=0.5)
-    (rod,) = ax.plot([], [], color="k", lw=2)
-    (mass,) = ax.plot([], [], "o", color="C3", ms=12)
-    label = ax.text(0.02, 0.95, "", transform=ax.transAxes, va="top")
 
-    # Update only the data of those artists for frame k.
-    def update(k: int):
-        rod.set_data([0, xf[k]], [0, yf[k]])
-        mass.set_data([xf[k]], [yf[k]])
-        trail.set_data(xf[max(0, k - 2 * int(fps)): k + 1], yf[max(0, k - 2 * int(fps)): k + 1])
-        label.set_text(f"t = {frames[k]:4.1f} s   θ = {np.degrees(thf[k]):6.1f}°")
-        return rod, mass, trail, label
+# ----------------------------------------------------------------------------- quarter car
+def _zigzag_js(name: str, x: float, top: str, bottom: str, width: float = 16) -> str:
+    """JavaScript that redraws a spring between two moving heights."""
+    return f"""
+    {{ const a = {top}, b = {bottom}, n = 10, pts = [[{x}, a]];
+      for (let i = 1; i < n; i++) pts.push([{x} + (i % 2 ? -{width / 2} : {width / 2}),
+                                            a + (b - a) * (i - 0.5) / (n - 1)]);
+      pts.push([{x}, b]);
+      el("{name}").setAttribute("points", pts.map(p => p.join(",")).join(" ")); }}"""
 
-    anim = FuncAnimation(fig, update, frames=len(frames), interval=1000 / fps, blit=True)
-    html = HTML(anim.to_jshtml(default_mode="once"))
-    plt.close(fig)
-    return html
+
+def quarter_car_animation(t, Z, road, *, fps: float = 25, exaggerate: float = 1.0) -> HTML:
+    """Animate the quarter car riding over its road.
+
+    ``t`` [s] and ``Z`` from ode45: 2 columns [x, xdot] (one mass) or 4
+    [xs, xsdot, xu, xudot] (two masses). ``road(t) -> (y, ydot)``, as given to
+    the EOM. The road scrolls past at a steady speed while the body, the wheel
+    and the springs move; ``exaggerate`` magnifies the vertical motion.
+    """
+    fps = _check_fps(fps)
+    exaggerate = _validate.positive("exaggerate", exaggerate)
+    if not callable(road):
+        raise TypeError(f"road must be a function road(t) -> (y, ydot), got {road!r}")
+    t, s = _series(t, {"Z": Z})
+    Z = s["Z"]
+    if Z.ndim != 2 or Z.shape[1] not in (2, 4):
+        raise ValueError(f"Z must have 2 or 4 columns (one or two masses), got shape {Z.shape}")
+    two = Z.shape[1] == 4
+    frames = _frames(t, fps)
+    k_px = 300.0 * exaggerate  # pixels per metre, vertically
+    body = 110 - k_px * np.interp(frames, t, Z[:, 0])
+    wheel = 175 - k_px * np.interp(frames, t, Z[:, 2]) if two else None
+    # The road as a long profile that scrolls left at `speed` pixels per second.
+    speed = 80.0
+    fine = np.linspace(t[0] - 2.5, t[-1] + 2.5, int((t[-1] - t[0] + 5) * 40) + 1)
+    road_y = 225 - k_px * np.asarray(road(fine)[0], dtype=float)
+    road_path = " ".join(f"{speed * (ti - t[0]):.1f},{yi:.1f}" for ti, yi in zip(fine, road_y,
+                                                                               strict=True))
+    data = {"t": frames, "body": body, "shift": 170 - speed * (frames - t[0]),
+            "ground": 225 - k_px * np.asarray(road(frames)[0], dtype=float)}
+    if two:
+        data["wheel"] = wheel
+    lower = 'D.wheel[k] - 15' if two else 'D.ground[k]'
+
+    # Build the artists.
+    wheel_svg = """<rect id="PID-wheel" x="150" y="0" width="40" height="30" rx="6"
+        fill="#ff7f0e" stroke="#333"/>
+  <polyline id="PID-tyre" fill="none" stroke="#333" stroke-width="2" points=""/>""" if two else ""
+    svg = f"""<svg width="340" height="260" viewBox="0 0 340 260" style="background:#fff">
+  <g id="PID-road"><polyline fill="none" stroke="#555" stroke-width="3"
+        points="{road_path}"/></g>
+  <polyline id="PID-spring" fill="none" stroke="#333" stroke-width="2" points=""/>
+  <line id="PID-rod" x1="200" x2="200" stroke="#333" stroke-width="2"/>
+  <rect id="PID-pot" x="192" width="16" height="26" fill="none" stroke="#333" stroke-width="2"/>
+  {wheel_svg}
+  <rect id="PID-body" x="120" y="{body[0] - 40:.1f}" width="100" height="40" rx="4"
+        fill="#1f77b4" stroke="#333"/>
+  <text x="8" y="18" font-size="12" font-family="sans-serif">vertical motion x{exaggerate:g}</text>
+</svg>"""
+    # Update the artists.
+    draw = f"""
+    el("road").setAttribute("transform", "translate(" + D.shift[k] + ",0)");
+    el("body").setAttribute("y", D.body[k] - 40);
+    const low = {lower};
+    {_zigzag_js("spring", 145, "D.body[k]", "low")}
+    el("rod").setAttribute("y1", D.body[k]); el("rod").setAttribute("y2", (D.body[k] + low) / 2);
+    el("pot").setAttribute("y", (D.body[k] + low) / 2 - 6);"""
+    if two:
+        draw += f"""
+    el("wheel").setAttribute("y", D.wheel[k] - 15);
+    {_zigzag_js("tyre", 170, "D.wheel[k] + 15", "D.ground[k]", 10)}"""
+    return _html(svg, draw, data, fps, 340)
+
+
+# ----------------------------------------------------------------------------- wheel
+def wheel_animation(t, Z, R: float, *, fps: float = 25) -> HTML:
+    """Animate the wheel of Session 3: rotation against translation.
+
+    ``t`` [s], ``Z`` = [x, Vx, omega] from ode45, R [m]. The camera follows the
+    wheel, so the ground marks show the car's speed and the spokes the wheel's:
+    when they turn together the tyre rolls; a wheel turning slower (or
+    backwards) than the ground passes by is slipping.
+    """
+    fps = _check_fps(fps)
+    R = _validate.positive("R", R, "m")
+    t, s = _series(t, {"Z": Z})
+    Z = s["Z"]
+    if Z.ndim != 2 or Z.shape[1] != 3:
+        raise ValueError(f"Z must have 3 columns [x, Vx, omega], got shape {Z.shape}")
+    frames = _frames(t, fps)
+    # Wheel angle: the integral of omega (trapezoidal rule), in degrees clockwise.
+    angle = np.concatenate([[0.0], np.cumsum(0.5 * (Z[1:, 2] + Z[:-1, 2]) * np.diff(t))])
+    r_px = 70.0
+    data = {"t": frames, "ang": np.degrees(np.interp(frames, t, angle)) % 360,
+            "shift": -(np.interp(frames, t, Z[:, 0]) / R * r_px) % 30,
+            "vx": np.interp(frames, t, Z[:, 1]), "wr": R * np.interp(frames, t, Z[:, 2])}
+    marks = "".join(f'<line x1="{x}" y1="172" x2="{x - 12}" y2="186" stroke="#555"/>'
+                    for x in range(-60, 420, 30))
+    spokes = "".join(
+        f'<line x1="0" y1="0" x2="{r_px * np.cos(a):.1f}" y2="{r_px * np.sin(a):.1f}" '
+        f'stroke="{"#d62728" if i == 0 else "#333"}" stroke-width="{4 if i == 0 else 2}"/>'
+        for i, a in enumerate(np.linspace(0, 2 * np.pi, 6, endpoint=False)))
+
+    # Build the artists.
+    svg = f"""<svg width="340" height="200" viewBox="0 0 340 200" style="background:#fff">
+  <line x1="0" y1="170" x2="340" y2="170" stroke="#333" stroke-width="2"/>
+  <g id="PID-ground">{marks}</g>
+  <g transform="translate(170,{170 - r_px})"><circle r="{r_px}" fill="#ddd" stroke="#333"
+        stroke-width="3"/><g id="PID-spokes">{spokes}</g></g>
+  <text id="PID-label" x="8" y="18" font-size="12" font-family="sans-serif"></text>
+</svg>"""
+    # Update the artists: spokes turn with the wheel, ground marks slide with the car.
+    draw = """
+    el("spokes").setAttribute("transform", "rotate(" + D.ang[k] + ")");
+    el("ground").setAttribute("transform", "translate(" + D.shift[k] + ",0)");
+    el("label").textContent = "Vx = " + fmt(D.vx[k], 2) + " m/s   \u03C9R = "
+      + fmt(D.wr[k], 2) + " m/s";"""
+    return _html(svg, draw, data, fps, 340)

@@ -1,0 +1,199 @@
+"""Make the student notebooks from the solution notebooks (one source, two versions).
+
+The solution notebooks in ``notebooks/solutions/`` are the source. Solutions
+are marked the way nbgrader marks them, so instructors who use nbgrader can
+take the notebooks as they are:
+
+* in code cells, the lines between ``### BEGIN SOLUTION`` and
+  ``### END SOLUTION`` are the answer;
+* a markdown cell whose metadata has ``nbgrader.solution = true`` is a written
+  answer.
+
+The student version replaces each code answer by a placeholder that still
+runs: every ``name = <expression>`` line becomes ``name = ...  # YOUR CODE HERE``
+(``...`` is Python's Ellipsis, a valid value, so the notebook keeps running and
+the checker can say "not done yet"); written answers become "YOUR ANSWER HERE".
+
+Outputs: committed notebooks keep only the outputs of cells marked
+``# NBVAL_CHECK_OUTPUT`` (nbval compares those); everything else is cleared.
+
+Usage::
+
+    python -m vdlab.student            # write notebooks/student/ from notebooks/solutions/
+    python -m vdlab.student --check    # exit 1 if notebooks/student/ is out of date
+    python -m vdlab.student --execute  # first run the solutions and store check outputs
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import re
+import sys
+from pathlib import Path
+
+import nbformat
+
+BEGIN = "### BEGIN SOLUTION"
+END = "### END SOLUTION"
+CHECK = "# NBVAL_CHECK_OUTPUT"
+CODE_PLACEHOLDER = "...  # YOUR CODE HERE"
+ANSWER_PLACEHOLDER = "*YOUR ANSWER HERE* — write your answer in this cell."
+
+_ASSIGNMENT = re.compile(r"^(\s*)([A-Za-z_][A-Za-z_0-9]*)\s*=(?!=)")
+
+
+def strip_code(source: str) -> str:
+    """Replace every BEGIN/END SOLUTION region of a code cell with runnable placeholders."""
+    out: list[str] = []
+    region: list[str] | None = None
+    indent = ""
+    for line in source.splitlines():
+        stripped = line.strip()
+        if stripped == BEGIN:
+            if region is not None:
+                raise ValueError(f"nested {BEGIN!r} in cell:\n{source}")
+            region, indent = [], line[: len(line) - len(line.lstrip())]
+            continue
+        if stripped == END:
+            if region is None:
+                raise ValueError(f"{END!r} without {BEGIN!r} in cell:\n{source}")
+            out.extend(_placeholders(region, indent))
+            region = None
+            continue
+        (out if region is None else region).append(line)
+    if region is not None:
+        raise ValueError(f"{BEGIN!r} without {END!r} in cell:\n{source}")
+    return "\n".join(out)
+
+
+def _placeholders(region: list[str], indent: str) -> list[str]:
+    """One ``name = ...`` line per variable the solution assigns, in order of appearance.
+
+    Names assigned only inside an if/else of the solution also get a
+    placeholder, at the region's own indentation, so the code after the blank
+    (``return sx``) still finds them.
+    """
+    names: list[str] = []
+    for line in region:
+        match = _ASSIGNMENT.match(line)
+        if match and match.group(1).startswith(indent) and match.group(2) not in names:
+            names.append(match.group(2))
+    if not names:
+        return [f"{indent}{CODE_PLACEHOLDER}"]
+    return [f"{indent}{name} = {CODE_PLACEHOLDER}" for name in names]
+
+
+def is_written_answer(cell) -> bool:
+    return cell.cell_type == "markdown" and cell.metadata.get("nbgrader", {}).get("solution")
+
+
+def keeps_output(cell) -> bool:
+    return cell.cell_type == "code" and CHECK in cell.source
+
+
+def clean_outputs(nb):
+    """Clear every output except those of NBVAL_CHECK_OUTPUT cells.
+
+    Check cells keep a stable execution count (1, 2, 3, ...): nbval refuses a
+    cell that has outputs but no count ("unrun reference cell").
+    """
+    nb = copy.deepcopy(nb)
+    count = 0
+    for cell in nb.cells:
+        if cell.cell_type != "code":
+            continue
+        cell.metadata.pop("execution", None)
+        if keeps_output(cell) and cell.outputs:
+            count += 1
+            cell.execution_count = count
+            for output in cell.outputs:
+                if "execution_count" in output:
+                    output["execution_count"] = count
+        else:
+            cell.outputs = []
+            cell.execution_count = None
+    return nb
+
+
+def student_notebook(nb):
+    """The student version of a solution notebook."""
+    nb = clean_outputs(nb)
+    for cell in nb.cells:
+        if cell.cell_type == "code" and BEGIN in cell.source:
+            cell.source = strip_code(cell.source)
+        elif is_written_answer(cell):
+            cell.source = ANSWER_PLACEHOLDER
+    return nb
+
+
+def solution_lines(nb) -> list[str]:
+    """Every non-blank line of every solution region and written answer (for tests)."""
+    found: list[str] = []
+    for cell in nb.cells:
+        if is_written_answer(cell):
+            found.extend(line.strip() for line in cell.source.splitlines() if line.strip())
+        elif cell.cell_type == "code" and BEGIN in cell.source:
+            inside = False
+            for line in cell.source.splitlines():
+                if line.strip() == BEGIN:
+                    inside = True
+                elif line.strip() == END:
+                    inside = False
+                elif inside and line.strip():
+                    found.append(line.strip())
+    return found
+
+
+def execute(path: Path, timeout: int = 600) -> None:
+    """Run a solution notebook and store it with only its check outputs."""
+    from nbclient import NotebookClient
+
+    nb = nbformat.read(path, as_version=4)
+    NotebookClient(nb, timeout=timeout, kernel_name="python3",
+                   resources={"metadata": {"path": str(path.parent)}}).execute()
+    nbformat.write(clean_outputs(nb), path)
+
+
+def _render(nb) -> str:
+    return nbformat.writes(nb) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m vdlab.student", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--solutions", type=Path, default=Path("notebooks/solutions"))
+    parser.add_argument("--student", type=Path, default=Path("notebooks/student"))
+    parser.add_argument("--check", action="store_true", help="only report stale files")
+    parser.add_argument("--execute", action="store_true",
+                        help="run the solution notebooks first and store their check outputs")
+    args = parser.parse_args(argv)
+
+    sources = sorted(args.solutions.glob("*.ipynb"))
+    if not sources:
+        print(f"no notebooks in {args.solutions}", file=sys.stderr)
+        return 2
+    stale = []
+    for src in sources:
+        if args.execute:
+            print(f"executing {src}")
+            execute(src)
+        wanted = _render(student_notebook(nbformat.read(src, as_version=4)))
+        target = args.student / src.name
+        current = target.read_text(encoding="utf-8") if target.exists() else None
+        if current == wanted:
+            continue
+        stale.append(target)
+        if not args.check:
+            target.parent.mkdir(parents=True, exist_ok=True)
+            target.write_text(wanted, encoding="utf-8")
+            print(f"wrote {target}")
+    if args.check and stale:
+        for target in stale:
+            print(f"out of date: {target} (run `make student`)", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
