@@ -224,3 +224,39 @@ def test_a_students_eom_is_explored_and_a_broken_one_shows_a_message():
 
     bad = explore.pendulum(eom=broken)
     assert bad.explorer.error is not None and "k" in bad.explorer.message.get_text()
+
+
+def test_parameter_study_overlays_one_curve_per_value_with_a_legend():
+    """L = 0.5, 2, 3: three curves per panel; each ends where its own solve ends."""
+    fig = explore.parameter_study("pendulum", L=[0.5, 2, 3])
+    ax = fig.axes[0]
+    assert [line.get_label() for line in ax.lines] == ["L = 0.5 m", "L = 2 m", "L = 3 m"]
+    assert ax.get_legend() is not None
+    # First zero crossing of the linearised damped oscillator released from rest:
+    # theta ~ e^(-zeta wn t) (cos wd t + zeta wn / wd sin wd t), zero at
+    # wd t = pi - atan(wd / (zeta wn))
+    first_zero, expected = [], []
+    for line, L in zip(ax.lines, (0.5, 2, 3), strict=True):
+        t, theta = line.get_data()
+        first_zero.append(t[np.flatnonzero(theta < 0)[0]])
+        wn, zeta = np.sqrt(9.81 / L), 1.0 / (2 * 1.0 * L**2 * np.sqrt(9.81 / L))
+        wd = wn * np.sqrt(1 - zeta**2)
+        expected.append((np.pi - np.arctan2(wd, zeta * wn)) / wd)
+    # 30 deg is not quite small (period +1.7 %) and the output grid is 0.02 s
+    np.testing.assert_allclose(first_zero, expected, rtol=0.05)
+
+
+@pytest.mark.parametrize(("model", "kwargs"), [
+    ("quarter_car", {"c": [1400, 2800]}),
+    ("tyre", {"T": [-200, 300]}),
+])
+def test_parameter_study_other_models(model, kwargs):
+    fig = explore.parameter_study(model, **kwargs)
+    assert len(fig.axes[0].lines) == 2
+
+
+def test_parameter_study_needs_exactly_one_list():
+    with pytest.raises(ValueError, match="exactly one parameter"):
+        explore.parameter_study("pendulum", L=1.0)
+    with pytest.raises(TypeError, match="no parameter"):
+        explore.parameter_study("pendulum", k=[1, 2])

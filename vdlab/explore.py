@@ -41,7 +41,7 @@ from vdlab import roads as _roads
 from vdlab import tyre as _tyre
 from vdlab.solver import event
 
-__all__ = ["pendulum", "quarter_car", "tyre"]
+__all__ = ["parameter_study", "pendulum", "quarter_car", "tyre"]
 
 GHOST = {"color": "0.6", "alpha": 0.5, "lw": 1.0}
 
@@ -579,3 +579,98 @@ def tyre(eom: Callable | None = None, *, T: float = -300.0, V0: float = 100 / 3.
     explorer = _Explorer(fig, sliders, solve, show,
                          [l_vx, l_wr, l_fx, l_sx, l_curve, l_range, l_point], [])
     return _widget(explorer, "Tyre explorer — Session 3", answers=answers)
+
+
+# ----------------------------------------------------------------------------- parameter studies
+_STUDY_DEFAULTS = {
+    "pendulum": {"L": 3.0, "b": 1.0, "m": 1.0, "theta0": 30.0, "g": 9.81},
+    "quarter_car": {"masses": 2, "road": "step", "K": 22000.0, "c": 2800.0, "ms": 400.0,
+                    "mu": 40.0, "kt": 190000.0, "amplitude": 0.15, "g": 9.81},
+    "tyre": {"T": -300.0, "V0": 100.0, "B": 0.18, "C": 1.5, "D": 3000.0, "m": 300.0,
+             "J": 1.0, "R": 0.3},
+}
+_UNITS = {"L": "m", "b": "N·m·s/rad", "m": "kg", "theta0": "°", "g": "m/s²", "K": "N/m",
+          "c": "N·s/m", "ms": "kg", "mu": "kg", "kt": "N/m", "amplitude": "m", "T": "N·m",
+          "V0": "km/h", "B": "", "C": "", "D": "N", "J": "kg·m²", "R": "m", "masses": "",
+          "road": ""}
+
+
+def _study_curves(model: str, p: dict, t_end: float) -> list[tuple[np.ndarray, np.ndarray, str]]:
+    """(t, value, panel label) curves of one parameter set, solved with ode45."""
+    from vdlab.solver import ode45
+
+    times = np.linspace(0.0, t_end, 501)
+    if model == "pendulum":
+        t, Z = ode45(lambda t, z: _pendulum.pendulum_eom(t, z, p["g"], p["L"], p["b"], p["m"]),
+                     times, [math.radians(p["theta0"]), 0.0])
+        return [(t, np.degrees(Z[:, 0]), "θ (deg)"), (t, np.degrees(Z[:, 1]), "dθ/dt (deg/s)")]
+    if model == "quarter_car":
+        road = _road(p["road"], p["amplitude"])
+        if p["masses"] == 2:
+            def rhs(t, z):
+                return _quarter_car.quarter_2mass_eom(t, z, p["g"], p["mu"], p["ms"], p["K"],
+                                                      p["kt"], p["c"], road=road)
+            z0 = [0.0] * 4
+        else:
+            def rhs(t, z):
+                return _quarter_car.quarter_1mass_eom(t, z, p["g"], p["ms"], p["K"], p["c"],
+                                                      road=road)
+            z0 = [0.0, 0.0]
+        import warnings
+
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", _quarter_car.ImpulseDroppedWarning)
+            t, Z = ode45(rhs, times, z0, breakpoints=road.breakpoints)
+            acc = _quarter_car.body_acceleration(t, Z, rhs)
+        return [(t, Z[:, 0], "body x (m)"), (t, acc, "body accel. (m/s²)")]
+    if model == "tyre":
+        V0 = p["V0"] / 3.6
+        if p["T"] < 0:
+            run = _tyre.brake_to_stop(T=p["T"], V0=V0, m=p["m"], J=p["J"], R=p["R"], B=p["B"],
+                                      C=p["C"], D=p["D"])
+        else:
+            run = _tyre.accelerate(T=p["T"], t_end=t_end, V0=V0, m=p["m"], J=p["J"], R=p["R"],
+                                   B=p["B"], C=p["C"], D=p["D"])
+        return [(run.t, run.Z[:, 1], "Vx (m/s)"), (run.t, run.Z[:, 2] * p["R"], "ωR (m/s)")]
+    raise ValueError(f"model must be one of {sorted(_STUDY_DEFAULTS)}, got {model!r}")
+
+
+def parameter_study(model: str, t_end: float = 10.0, **parameters):
+    """Overlay the responses for a list of values of one parameter, with a legend.
+
+    >>> parameter_study("pendulum", L=[0.5, 2, 3])           # Session 1, Task 4
+    >>> parameter_study("pendulum", L=1, b=[1, 5, 10])
+    >>> parameter_study("quarter_car", c=[1400, 2800, 5600])
+    >>> parameter_study("tyre", T=[-200, -300, -600])
+
+    Exactly one parameter is given as a list; the others default to the handout's
+    values. Returns the matplotlib figure (two panels).
+    """
+    import matplotlib.pyplot as plt
+
+    if model not in _STUDY_DEFAULTS:
+        raise ValueError(f"model must be one of {sorted(_STUDY_DEFAULTS)}, got {model!r}")
+    defaults = _STUDY_DEFAULTS[model]
+    unknown = set(parameters) - set(defaults)
+    if unknown:
+        raise TypeError(f"{model} has no parameter(s) {sorted(unknown)}; it has {sorted(defaults)}")
+    varied = [k for k, v in parameters.items() if isinstance(v, list | tuple | np.ndarray)]
+    if len(varied) != 1:
+        raise ValueError("give exactly one parameter as a list of values, e.g. L=[0.5, 2]; "
+                         f"got {varied or 'none'}")
+    name = varied[0]
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.2))
+    for k, value in enumerate(parameters[name]):
+        p = {**defaults, **parameters, name: value}
+        for ax, (t, y, label) in zip(axes, _study_curves(model, p, t_end), strict=True):
+            ax.plot(t, y, color=f"C{k}", label=f"{name} = {value:g} {_UNITS[name]}".rstrip())
+            ax.set_ylabel(label)
+    fixed = ", ".join(f"{k} = {v:g}" for k, v in parameters.items() if k != name
+                      and not isinstance(v, str))
+    for ax in axes:
+        ax.set_xlabel("t (s)")
+        ax.grid(True)
+    axes[0].legend(fontsize=8)
+    fig.suptitle(f"{model.replace('_', ' ')}: effect of {name}" + (f" ({fixed})" if fixed else ""))
+    fig.tight_layout()
+    return fig
