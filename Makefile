@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed
 # a per-cell timeout, and `timeout` bounds the whole run.
 NBVAL  := --nbval-lax --nbval-current-env --nbval-cell-timeout=300
 
-.PHONY: lab lab-solutions test lint bench student notebooks clean
+.PHONY: lab lab-solutions present test lint bench student notebooks clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -24,9 +24,15 @@ lab: $(STAMP)
 lab-solutions: $(STAMP)
 	$(PY) -m jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks/solutions
 
+# Lecture mode: the explorers with Voila (outputs and widgets, no code) on 127.0.0.1.
+# `make present LARGE=1` enlarges figures and text for a projector.
+present: $(STAMP)
+	VDLAB_SCALE=$(if $(LARGE),1.6,1) $(PY) -m voila notebooks/lecture/explorers.ipynb \
+	    --Voila.ip=127.0.0.1 --port=8866 --no-browser --strip_sources=True
+
 test: $(STAMP)
 	$(PY) -m ruff check .
-	MPLBACKEND=Agg timeout 1800 $(PY) -m pytest $(NBVAL) tests notebooks/solutions notebooks/student
+	MPLBACKEND=Agg timeout 1800 $(PY) -m pytest $(NBVAL) tests notebooks/solutions notebooks/student notebooks/lecture
 
 lint: $(STAMP)
 	$(PY) -m ruff check .

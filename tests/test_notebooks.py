@@ -21,6 +21,7 @@ ROOT = Path(__file__).resolve().parents[1]
 SOLUTIONS = sorted((ROOT / "notebooks" / "solutions").glob("*.ipynb"))
 STUDENT_DIR = ROOT / "notebooks" / "student"
 NAMES = [p.name for p in SOLUTIONS]
+LECTURE = sorted((ROOT / "notebooks" / "lecture").glob("*.ipynb"))
 
 
 def _read(path: Path):
@@ -74,6 +75,14 @@ def test_every_handout_blank_is_an_exercise():
         assert blank in text
 
 
+@pytest.mark.parametrize("path", LECTURE, ids=str)
+def test_lecture_notebook_has_no_outputs(path):
+    """The Voila lecture notebook is committed clean: Voila runs it fresh for every visitor."""
+    for cell in _read(path).cells:
+        if cell.cell_type == "code":
+            assert cell.outputs == [] and cell.execution_count is None
+
+
 @pytest.mark.parametrize("path", SOLUTIONS + [STUDENT_DIR / n for n in NAMES], ids=str)
 def test_outputs_only_where_nbval_checks_them(path):
     """Check cells carry their expected output; every other cell carries none."""
@@ -93,7 +102,7 @@ def test_outputs_only_where_nbval_checks_them(path):
     assert checks >= 2
 
 
-@pytest.mark.parametrize("path", SOLUTIONS + [STUDENT_DIR / n for n in NAMES], ids=str)
+@pytest.mark.parametrize("path", SOLUTIONS + [STUDENT_DIR / n for n in NAMES] + LECTURE, ids=str)
 def test_starts_with_an_explicit_matplotlib_line(path):
     first_code = next(c for c in _read(path).cells if c.cell_type == "code")
     assert first_code.source.startswith("%matplotlib ")

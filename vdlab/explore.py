@@ -8,7 +8,8 @@ One line in a notebook cell::
 
 Each returns its top-level widget; the sliders are in ``.children``. Each also
 takes a student's equation-of-motion function (``eom=...``) to explore instead
-of vdlab's reference.
+of vdlab's reference, and ``scale=1.5`` makes figure and text larger for a
+projector.
 
 Why it stays fast (>= 20 updates per second while dragging)
     * The figure is built once (an ipympl canvas) and only the curves' data
@@ -118,6 +119,18 @@ def _live_canvas(fig: Figure, prepare, moving) -> _BlitCanvas:
     canvas.resizable = False
     canvas.layout.width = f"{fig.get_figwidth() * fig.dpi:.0f}px"
     return canvas
+
+
+def _figure(height: float, scale: float) -> Figure:
+    """A 9.6-inch-wide figure; ``scale`` > 1 enlarges everything for a projector."""
+    scale = _validate_scale(scale)
+    return Figure(figsize=(9.6, height), dpi=72 * scale)
+
+
+def _validate_scale(scale: float) -> float:
+    if not (isinstance(scale, int | float) and 0.5 <= scale <= 3):
+        raise ValueError(f"scale must be a number from 0.5 to 3 (1 = normal size), got {scale!r}")
+    return float(scale)
 
 
 def _slider(label: str, value: float, lo: float, hi: float, step: float, fmt: str = ".2f"):
@@ -297,6 +310,13 @@ def _widget(explorer: _Explorer, title: str, extra: list | None = None, answers=
                              explorer.set_autoscale)
     controls = [*explorer.sliders.values(), *(extra or [])]
     box = _assemble(title, controls + [buttons], explorer.canvas, answers)
+    scale = explorer.fig.dpi / 72
+    if scale != 1:  # projector mode: larger text for the controls too
+        box.add_class("vdlab-large")
+        box.children = (widgets.HTML(
+            f"<style>.vdlab-large .widget-label, .vdlab-large .widget-readout, "
+            f".vdlab-large button, .vdlab-large .widget-html-content "
+            f"{{font-size: {100 * scale:.0f}% !important}}</style>"), *box.children)
     box.explorer = explorer  # for tests and for the curious: box.explorer.result
     explorer.canvas.draw()  # the first frame, also kept for static HTML export
     return box
@@ -304,7 +324,8 @@ def _widget(explorer: _Explorer, title: str, extra: list | None = None, answers=
 
 # ----------------------------------------------------------------------------- pendulum
 def pendulum(eom: Callable | None = None, *, L: float = 3.0, b: float = 1.0, m: float = 1.0,
-             theta0: float = 30.0, g: float = 9.81, t_end: float = 10.0) -> widgets.VBox:
+             theta0: float = 30.0, g: float = 9.81, t_end: float = 10.0,
+             scale: float = 1.0) -> widgets.VBox:
     """Explore the damped pendulum (Session 1): theta(t), thetadot(t) and the path.
 
     ``eom``: a function with the handout's signature ``eom(t, z, g, L, b, m)``;
@@ -320,7 +341,7 @@ def pendulum(eom: Callable | None = None, *, L: float = 3.0, b: float = 1.0, m: 
     }
     times = np.linspace(0.0, t_end, 501)
 
-    fig = Figure(figsize=(9.6, 2.9), dpi=72)
+    fig = _figure(2.9, scale)
     ax_th, ax_om, ax_xy = fig.subplots(1, 3, gridspec_kw={"width_ratios": [1.25, 1.25, 1]})
     fig.subplots_adjust(left=0.07, right=0.99, bottom=0.17, top=0.9, wspace=0.35)
     (l_th,) = ax_th.plot([], [], color="C0")
@@ -391,7 +412,7 @@ def _road(kind: str, amplitude: float):
 def quarter_car(eom: Callable | None = None, *, masses: int = 2, road: str = "step",
                 K: float = 22000.0, c: float = 2800.0, ms: float = 400.0, mu: float = 40.0,
                 kt: float = 190000.0, amplitude: float = 0.15, g: float = 9.81,
-                t_end: float = 10.0) -> widgets.VBox:
+                t_end: float = 10.0, scale: float = 1.0) -> widgets.VBox:
     """Explore the quarter car (Session 2): displacements, body acceleration, travel.
 
     ``masses``: 1 (body on the road, mass ms) or 2 (body ms and wheel mu).
@@ -418,7 +439,7 @@ def quarter_car(eom: Callable | None = None, *, masses: int = 2, road: str = "st
                                    layout=widgets.Layout(width="220px"))
     times = np.linspace(0.0, t_end, 801)
 
-    fig = Figure(figsize=(9.6, 3.0), dpi=72)
+    fig = _figure(3.0, scale)
     ax_x, ax_a, ax_s = fig.subplots(1, 3)
     fig.subplots_adjust(left=0.07, right=0.99, bottom=0.17, top=0.9, wspace=0.38)
     (l_xs,) = ax_x.plot([], [], color="C0", label="body")
@@ -492,7 +513,7 @@ def quarter_car(eom: Callable | None = None, *, masses: int = 2, road: str = "st
 # ----------------------------------------------------------------------------- tyre
 def tyre(eom: Callable | None = None, *, T: float = -300.0, V0: float = 100 / 3.6,
          B: float = 0.18, C: float = 1.5, D: float = 3000.0, m: float = 300.0, J: float = 1.0,
-         R: float = 0.3, t_end: float = 10.0) -> widgets.VBox:
+         R: float = 0.3, t_end: float = 10.0, scale: float = 1.0) -> widgets.VBox:
     """Explore the wheel (Session 3): x, Vx and omega R, slip and fx, the Magic Formula.
 
     T < 0 brakes (from V0, until the car stops: t_stop and x_stop shown live);
@@ -509,7 +530,7 @@ def tyre(eom: Callable | None = None, *, T: float = -300.0, V0: float = 100 / 3.
     }
     answers = widgets.HTML()
 
-    fig = Figure(figsize=(9.6, 3.0), dpi=72)
+    fig = _figure(3.0, scale)
     ax_v, ax_s, ax_mf = fig.subplots(1, 3)
     fig.subplots_adjust(left=0.07, right=0.99, bottom=0.17, top=0.9, wspace=0.38)
     (l_vx,) = ax_v.plot([], [], color="C0", label="Vx")
