@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed
 # a per-cell timeout, and `timeout` bounds the whole run.
 NBVAL  := --nbval-lax --nbval-current-env --nbval-cell-timeout=300
 
-.PHONY: lab lab-solutions present test lint bench student notebooks clean
+.PHONY: lab lab-solutions present html test lint bench student notebooks clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -29,6 +29,13 @@ lab-solutions: $(STAMP)
 present: $(STAMP)
 	VDLAB_SCALE=$(if $(LARGE),1.6,1) $(PY) -m voila notebooks/lecture/explorers.ipynb \
 	    --Voila.ip=127.0.0.1 --port=8866 --no-browser --strip_sources=True
+
+# Static pages for instructors to post: the executed solution notebooks as HTML, in
+# build/html/. Animations play there (no kernel needed); each explorer shows its
+# default state as a picture.
+html: $(STAMP)
+	$(PY) -m jupyter nbconvert --to html --execute --output-dir build/html \
+	    --ExecutePreprocessor.store_widget_state=False notebooks/solutions/*.ipynb
 
 test: $(STAMP)
 	$(PY) -m ruff check .

@@ -260,3 +260,16 @@ def test_parameter_study_needs_exactly_one_list():
         explore.parameter_study("pendulum", L=1.0)
     with pytest.raises(TypeError, match="no parameter"):
         explore.parameter_study("pendulum", k=[1, 2])
+
+
+def test_static_export_falls_back_to_a_picture_of_the_default_state():
+    """Without a widget manager (nbconvert HTML) the explorer shows a PNG of its figure."""
+    import base64
+
+    box = explore.tyre()
+    canvas = box.explorer.fig.canvas
+    bundle = box._repr_mimebundle_()
+    png = base64.b64decode(bundle["image/png"])
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 5000
+    assert "application/vnd.jupyter.widget-view+json" in bundle  # the live widget first
+    assert box.explorer.fig.canvas is canvas  # printing did not steal the live canvas

@@ -183,14 +183,35 @@ class _State:
     full: bool = True
 
 
+class ExplorerBox(widgets.VBox):
+    """The explorer's top-level widget: a VBox that also offers a PNG of its figure.
+
+    JupyterLab and Voila show the live widget; a static HTML export (no widget
+    manager) falls back to the PNG, so a posted page shows the default state.
+    """
+
+    def _repr_mimebundle_(self, **kwargs):
+        bundle = super()._repr_mimebundle_(**kwargs)
+        explorer = getattr(self, "explorer", None)
+        if bundle is not None and explorer is not None:
+            import base64
+            import io
+
+            with io.BytesIO() as png:
+                # savefig borrows an Agg canvas for the print and gives the figure back
+                # to its live canvas; while saving, the animated curves are drawn too
+                explorer.fig.savefig(png, format="png")
+                bundle["image/png"] = base64.b64encode(png.getvalue()).decode("ascii")
+        return bundle
+
+
 def _assemble(title: str, controls: list, canvas, answers=None) -> widgets.VBox:
     rows = [widgets.HTML(f"<b>{title}</b>"), widgets.HBox(controls[:3])]
     rows += [widgets.HBox(controls[i:i + 3]) for i in range(3, len(controls), 3)]
     if answers is not None:
         rows.append(answers)
     rows.append(canvas)
-    box = widgets.VBox(rows)
-    return box
+    return ExplorerBox(rows)
 
 
 def _buttons(on_reset, on_pin, on_clear, on_autoscale):
