@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed
 # a per-cell timeout, and `timeout` bounds the whole run.
 NBVAL  := --nbval-lax --nbval-current-env --nbval-cell-timeout=300
 
-.PHONY: lab lab-solutions present html test lint bench student notebooks clean
+.PHONY: lab lab-solutions present html test lint bench bench-browser student notebooks clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -46,6 +46,11 @@ lint: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) benchmarks/solve.py
+	$(PY) benchmarks/explore.py
+	$(PY) benchmarks/animate.py
+
+bench-browser: $(STAMP)
+	$(PY) benchmarks/browser.py
 
 # Regenerate the student notebooks from the solution notebooks.
 student: $(STAMP)

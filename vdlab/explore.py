@@ -25,15 +25,18 @@ Why it stays fast (>= 20 updates per second while dragging)
 
 from __future__ import annotations
 
+import base64
+import io
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import ipywidgets as widgets
+import matplotlib
 import numpy as np
-from ipympl.backend_nbagg import Canvas, FigureManager
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from PIL import Image
 from scipy.integrate import solve_ivp
 
 from vdlab import pendulum as _pendulum
@@ -41,6 +44,20 @@ from vdlab import quarter_car as _quarter_car
 from vdlab import roads as _roads
 from vdlab import tyre as _tyre
 from vdlab.solver import event
+
+# Importing ipympl makes it pyplot's backend (its __init__ calls matplotlib.use), which
+# would silently override a notebook's `%matplotlib inline`. The explorers use ipympl's
+# Canvas directly and need no pyplot backend, so the backend in force is put back.
+# (The raw rcParams entry is read with dict access so an unresolved "auto" backend is
+# not resolved, and so not changed, by looking at it.)
+_backend_before = dict.__getitem__(matplotlib.rcParams, "backend")
+from ipympl.backend_nbagg import Canvas, FigureManager  # noqa: E402
+
+if dict.__getitem__(matplotlib.rcParams, "backend") != _backend_before:
+    if isinstance(_backend_before, str):
+        matplotlib.use(_backend_before)
+    else:  # "auto": let matplotlib choose later, as it would have
+        dict.__setitem__(matplotlib.rcParams, "backend", _backend_before)
 
 __all__ = ["parameter_study", "pendulum", "quarter_car", "tyre"]
 
@@ -107,7 +124,18 @@ class _BlitCanvas(Canvas):
         for artist in self._vd_moving():
             artist.draw(renderer)
         self._png_is_old = True
-        self.manager.refresh_all()
+        if self.syncing_data_url:
+            # No browser has set this canvas up yet (the first frame, drawn while the
+            # cell runs, or no browser at all). ipympl would then send the raw RGBA
+            # buffer as if it were a PNG and keep a data URL without its "data:" prefix,
+            # and the browser's image would break. Keep the frame as a proper data URL
+            # instead; the browser asks for a full frame once it is ready.
+            with io.BytesIO() as png:
+                Image.fromarray(np.asarray(renderer.buffer_rgba())).save(png, format="png")
+                self._data_url = "data:image/png;base64," + base64.b64encode(
+                    png.getvalue()).decode("ascii")
+        else:
+            self.manager.refresh_all()
 
 
 def _live_canvas(fig: Figure, prepare, moving) -> _BlitCanvas:
@@ -557,7 +585,7 @@ def tyre(eom: Callable | None = None, *, T: float = -300.0, V0: float = 100 / 3.
     (l_vx,) = ax_v.plot([], [], color="C0", label="Vx")
     (l_wr,) = ax_v.plot([], [], color="C1", ls="--", label="ωR")
     (l_fx,) = ax_s.plot([], [], color="C3", label="fx (kN)")
-    (l_sx,) = ax_s.plot([], [], color="C2", label="slip sx")
+    (l_sx,) = ax_s.plot([], [], color="C2", label="slip sx (clipped at ±3)")
     (l_curve,) = ax_mf.plot([], [], color="C0")
     (l_range,) = ax_mf.plot([], [], color="C0", lw=3, alpha=0.4)
     (l_point,) = ax_mf.plot([], [], "o", color="C3")
@@ -605,7 +633,8 @@ def tyre(eom: Callable | None = None, *, T: float = -300.0, V0: float = 100 / 3.
     def show(r: dict, autoscale: bool) -> bool:
         l_vx.set_data(r["t"], r["Vx"])
         l_wr.set_data(r["t"], r["wR"])
-        l_sx.set_data(r["t"], r["sx"])
+        # Near a stop the slip grows like 1/Vx: show it clipped to +-3 so fx stays readable.
+        l_sx.set_data(r["t"], np.clip(r["sx"], -3, 3))
         l_fx.set_data(r["t"], r["fx"])
         s_axis = np.linspace(*ax_mf.get_xlim(), 241)
         l_curve.set_data(s_axis, _tyre.magic_formula(s_axis, r["B"], r["C"], r["D"]) / 1000)
@@ -614,7 +643,7 @@ def tyre(eom: Callable | None = None, *, T: float = -300.0, V0: float = 100 / 3.
         l_point.set_data([np.clip(r["sx"][-1], *ax_mf.get_xlim())], [r["fx"][-1]])
         changed = _fit(ax_v, r["t"], np.concatenate([r["Vx"], np.clip(r["wR"], -200, 200)]),
                        autoscale)
-        both = np.concatenate([np.clip(r["sx"], -50, 50), r["fx"]])
+        both = np.concatenate([np.clip(r["sx"], -3, 3), r["fx"]])
         changed |= _fit(ax_s, r["t"], both, autoscale, symmetric=True)
         return changed
 

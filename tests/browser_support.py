@@ -1,0 +1,382 @@
+"""Drive a real JupyterLab in a real (headless) Chromium: shared by the browser tests
+(tests/test_browser.py) and the latency benchmark (benchmarks/browser.py).
+
+* ``JupyterLab``: a private JupyterLab server on a free port with a random token and
+  throw-away config/data/runtime/IPython directories, serving a directory you give it.
+  It is stopped by its own PID (never by name).
+* ``launch_chromium``: Debian's /usr/bin/chromium through Playwright (no downloaded
+  browser, no network chatter).
+* ``Notebook``: one notebook open in a page: run all cells through JupyterLab's own
+  ``notebook:run-all-cells`` command, wait for the kernel, read errors, screenshot.
+
+JupyterLab is started with ``--LabApp.expose_app_in_browser=True`` so the page has
+``window.jupyterapp`` (the JupyterLab application object: commands, shell, kernels).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import secrets
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.error
+import urllib.request
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+CHROMIUM = Path("/usr/bin/chromium")
+CHROMIUM_ARGS = [
+    "--headless=new",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
+
+# JupyterLab user settings for the private server: no news/update requests to the
+# internet, no extension manager (it asks PyPI), every cell attached to the DOM
+# (the default 'contentVisibility' windowing skips painting cells off screen).
+LAB_SETTINGS = {
+    "@jupyterlab/apputils-extension/notification": {"fetchNews": "false",
+                                                     "checkForUpdates": False},
+    "@jupyterlab/extensionmanager-extension/plugin": {"enabled": False},
+    "@jupyterlab/notebook-extension/tracker": {"windowingMode": "none"},
+}
+
+
+def browser_unavailable() -> str | None:
+    """Why the browser tests cannot run here, or None if they can."""
+    if not CHROMIUM.exists():
+        return f"{CHROMIUM} is missing (Debian: apt-get install chromium)"
+    try:
+        import playwright.sync_api  # noqa: F401
+    except ImportError as problem:
+        return f"Python playwright is missing ({problem}); pip install -e '.[test]'"
+    return None
+
+
+def free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class JupyterLab:
+    """A private JupyterLab server; use as a context manager or call start()/stop()."""
+
+    def __init__(self, notebook_dir: Path, workdir: Path | None = None):
+        self.notebook_dir = Path(notebook_dir)
+        self._own_workdir = workdir is None
+        self.workdir = Path(workdir or tempfile.mkdtemp(prefix="vdlab-lab-"))
+        self.workdir.mkdir(parents=True, exist_ok=True)
+        self.port = free_port()
+        self.token = secrets.token_hex(16)
+        self.base = f"http://127.0.0.1:{self.port}"
+        self.proc: subprocess.Popen | None = None
+        self.log_path = self.workdir / "jupyterlab.log"
+
+    # -- environment -------------------------------------------------------------
+    def _env(self) -> dict:
+        dirs = {name: self.workdir / name for name in ("config", "data", "runtime", "ipython")}
+        for d in dirs.values():
+            d.mkdir(parents=True, exist_ok=True)
+        settings = dirs["config"] / "lab" / "user-settings"
+        for plugin, values in LAB_SETTINGS.items():
+            path = settings / f"{plugin}.jupyterlab-settings"
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(json.dumps(values), encoding="utf-8")
+        env = dict(os.environ)
+        env.update(
+            JUPYTER_CONFIG_DIR=str(dirs["config"]),
+            # Only the user data dir moves: the venv's share/jupyter (labextensions of
+            # ipympl and jupyterlab_widgets, the python3 kernelspec) stays on the path.
+            JUPYTER_DATA_DIR=str(dirs["data"]),
+            JUPYTER_RUNTIME_DIR=str(dirs["runtime"]),
+            IPYTHONDIR=str(dirs["ipython"]),
+            PYDEVD_DISABLE_FILE_VALIDATION="1",
+        )
+        # The notebooks choose their backend themselves (%matplotlib inline, ipympl):
+        # `make test` exports MPLBACKEND=Agg for the unit tests, a student has none.
+        env.pop("MPLBACKEND", None)
+        return env
+
+    # -- lifecycle ---------------------------------------------------------------
+    def start(self, timeout: float = 90.0) -> JupyterLab:
+        cmd = [
+            sys.executable, "-m", "jupyter", "lab", "--no-browser", "--ip=127.0.0.1",
+            f"--port={self.port}", "--ServerApp.port_retries=0",
+            f"--IdentityProvider.token={self.token}", f"--notebook-dir={self.notebook_dir}",
+            "--LabApp.expose_app_in_browser=True",
+            # no PyPI look-ups from the extension manager (the machine may be offline)
+            "--LabApp.extension_manager=readonly",
+        ]
+        if hasattr(os, "geteuid") and os.geteuid() == 0:  # containers and CI run as root
+            cmd.append("--allow-root")
+        log = open(self.log_path, "wb")  # noqa: SIM115 (closed in stop)
+        self._log = log
+        self.proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT,
+                                     stdin=subprocess.DEVNULL, env=self._env(),
+                                     cwd=str(self.notebook_dir))
+        deadline = time.monotonic() + timeout
+        while True:
+            if self.proc.poll() is not None:
+                raise RuntimeError(f"JupyterLab exited with {self.proc.returncode}:\n"
+                                   + self.log_tail())
+            try:
+                self.api("GET", "/api/status", timeout=2)
+                break
+            except (OSError, urllib.error.URLError):
+                if time.monotonic() > deadline:
+                    self.stop()
+                    raise RuntimeError(f"JupyterLab did not answer /api/status within "
+                                       f"{timeout:.0f} s:\n" + self.log_tail()) from None
+                time.sleep(0.25)
+        return self
+
+    def stop(self, timeout: float = 15.0) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            with contextlib.suppress(Exception):
+                self.shutdown_kernels()
+            self.proc.terminate()  # SIGTERM: jupyter_server shuts down cleanly
+            try:
+                self.proc.wait(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(timeout=timeout)
+        if getattr(self, "_log", None):
+            self._log.close()
+            self._log = None
+        if self._own_workdir:
+            shutil.rmtree(self.workdir, ignore_errors=True)
+
+    def __enter__(self) -> JupyterLab:
+        return self.start()
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
+
+    # -- REST --------------------------------------------------------------------
+    def api(self, method: str, path: str, timeout: float = 10.0):
+        request = urllib.request.Request(self.base + path, method=method,
+                                         headers={"Authorization": f"token {self.token}"})
+        with urllib.request.urlopen(request, timeout=timeout) as response:
+            body = response.read()
+        return json.loads(body) if body else None
+
+    def shutdown_kernels(self) -> None:
+        """Shut down every kernel (and its session) through the REST API."""
+        for session in self.api("GET", "/api/sessions") or []:
+            with contextlib.suppress(urllib.error.URLError):
+                self.api("DELETE", f"/api/sessions/{session['id']}", timeout=20)
+        for kernel in self.api("GET", "/api/kernels") or []:
+            with contextlib.suppress(urllib.error.URLError):
+                self.api("DELETE", f"/api/kernels/{kernel['id']}", timeout=20)
+
+    def lab_url(self, path: str) -> str:
+        # ?reset: start from an empty workspace, so earlier tabs are not restored.
+        return f"{self.base}/lab/tree/{path}?reset&token={self.token}"
+
+    def log_tail(self, n: int = 40) -> str:
+        try:
+            lines = self.log_path.read_text(encoding="utf-8", errors="replace").splitlines()
+        except OSError:
+            return "(no log)"
+        return "\n".join(lines[-n:])
+
+
+def launch_chromium(playwright):
+    return playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS,
+                                      headless=True)
+
+
+def copy_notebooks(dest: Path) -> Path:
+    """A throw-away copy of notebooks/ (solutions and student), without checkpoints."""
+    target = Path(dest) / "notebooks"
+    shutil.copytree(ROOT / "notebooks", target,
+                    ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
+    return target
+
+
+def write_notebook(path: Path, sources: list[str]) -> Path:
+    """A minimal notebook with the given code cells (python3 kernel)."""
+    cells = [{"cell_type": "code", "execution_count": None, "id": f"cell{i}",
+              "metadata": {}, "outputs": [], "source": src} for i, src in enumerate(sources)]
+    nb = {"cells": cells, "nbformat": 4, "nbformat_minor": 5,
+          "metadata": {"kernelspec": {"display_name": "Python 3 (ipykernel)",
+                                      "language": "python", "name": "python3"},
+                       "language_info": {"name": "python"}}}
+    path.write_text(json.dumps(nb, indent=1), encoding="utf-8")
+    return path
+
+
+# ------------------------------------------------------------------------------ in the page
+# The current notebook panel and its kernel, from JupyterLab's own objects.
+_JS_PANEL = "() => { const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;" \
+            " return w && w.content && w.sessionContext ? w : null; }"
+
+_JS_READY = """() => {
+  const w = (PANEL)();
+  if (!w || !w.context.isReady || !w.sessionContext.isReady) return false;
+  const k = w.sessionContext.session && w.sessionContext.session.kernel;
+  return !!k && k.status === 'idle' && k.connectionStatus === 'connected';
+}""".replace("PANEL", _JS_PANEL)
+
+_JS_RUN_ALL = """async (ms) => {
+  const w = (PANEL)();
+  const timer = new Promise((_, reject) =>
+      setTimeout(() => reject(new Error('Run All Cells did not finish within ' + ms + ' ms')), ms));
+  return await Promise.race([
+      window.jupyterapp.commands.execute('notebook:run-all-cells'), timer]);
+}""".replace("PANEL", _JS_PANEL)
+
+# Settled: the kernel is idle and no cell is queued or running ("[*]").
+_JS_SETTLED = """() => {
+  const w = (PANEL)();
+  if (!w) return false;
+  const k = w.sessionContext.session && w.sessionContext.session.kernel;
+  if (!k || k.status !== 'idle') return false;
+  const prompts = [...w.node.querySelectorAll('.jp-CodeCell .jp-InputPrompt')];
+  return !prompts.some(p => p.textContent.includes('*'));
+}""".replace("PANEL", _JS_PANEL)
+
+# Every error, from the notebook model (output_type 'error') and from the DOM (rendered
+# tracebacks: JupyterLab 4 renders an error output as application/vnd.jupyter.stderr).
+_JS_ERRORS = """() => {
+  const w = (PANEL)();
+  const found = [];
+  if (!w) return ['no notebook panel'];
+  w.content.widgets.forEach((cell, i) => {
+    if (cell.model.type !== 'code') return;
+    const outs = cell.model.outputs;
+    for (let j = 0; j < outs.length; j++) {
+      const o = outs.get(j).toJSON();
+      if (o.output_type === 'error')
+        found.push(`cell ${i + 1}: ${o.ename}: ${o.evalue}`);
+    }
+  });
+  const sel = '.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"], ' +
+              '.jp-RenderedText[data-mime-type="application/vnd.jupyter.error"]';
+  for (const el of w.node.querySelectorAll(sel)) {
+    const text = el.innerText || '';
+    if (text.includes('Traceback') || el.dataset.mimeType === 'application/vnd.jupyter.error')
+      found.push('rendered: ' + text.trim().split('\\n').slice(-3).join(' | ').slice(0, 400));
+  }
+  return found;
+}""".replace("PANEL", _JS_PANEL)
+
+_JS_PROMPTS = """() => {
+  const w = (PANEL)();
+  if (!w) return [];
+  return w.content.widgets.filter(c => c.model.type === 'code')
+      .map(c => c.model.executionCount);
+}""".replace("PANEL", _JS_PANEL)
+
+# Hash of a canvas' pixels (FNV-1a over 32-bit words).
+JS_CANVAS_HASH = """(canvas) => {
+  const ctx = canvas.getContext('2d');
+  const data = new Uint32Array(ctx.getImageData(0, 0, canvas.width, canvas.height).data.buffer);
+  let h = 0x811c9dc5;
+  for (let i = 0; i < data.length; i++) { h ^= data[i]; h = Math.imul(h, 16777619); }
+  return h >>> 0;
+}"""
+
+
+def png_stats(png: bytes) -> tuple[int, float]:
+    """(number of distinct colours, fraction of pixels that are not near-white)."""
+    import io
+
+    from PIL import Image
+
+    img = Image.open(io.BytesIO(png)).convert("RGB")
+    colours = img.getcolors(maxcolors=1 << 16)
+    n_colours = len(colours) if colours is not None else 1 << 16
+    grey = img.convert("L")
+    histogram = grey.histogram()
+    dark = sum(histogram[:240])
+    return n_colours, dark / max(1, img.width * img.height)
+
+
+def same_pixels(png_a: bytes, png_b: bytes) -> bool:
+    """Whether two PNG screenshots show exactly the same pixels."""
+    import io
+
+    from PIL import Image, ImageChops
+
+    a = Image.open(io.BytesIO(png_a)).convert("RGB")
+    b = Image.open(io.BytesIO(png_b)).convert("RGB")
+    return a.size == b.size and ImageChops.difference(a, b).getbbox() is None
+
+
+class Notebook:
+    """One notebook open in JupyterLab in a Playwright page."""
+
+    def __init__(self, page, lab: JupyterLab, path: str):
+        self.page, self.lab, self.path = page, lab, path
+
+    def open(self, timeout_ms: int = 90_000) -> Notebook:
+        self.page.goto(self.lab.lab_url(self.path), wait_until="domcontentloaded",
+                       timeout=timeout_ms)
+        self.page.wait_for_function("() => !!window.jupyterapp", timeout=timeout_ms)
+        self.page.wait_for_function(_JS_READY, timeout=timeout_ms, polling=200)
+        return self
+
+    def run_all(self, timeout_ms: int = 300_000) -> bool:
+        """Run > Run All Cells (JupyterLab's command), wait until it has finished and the
+        kernel is idle. False if JupyterLab stopped at an error."""
+        ok = self.page.evaluate(_JS_RUN_ALL, timeout_ms)
+        self.page.wait_for_function(_JS_SETTLED, timeout=timeout_ms, polling=200)
+        return bool(ok)
+
+    def wait_settled(self, timeout_ms: int = 60_000) -> None:
+        self.page.wait_for_function(_JS_SETTLED, timeout=timeout_ms, polling=200)
+
+    def errors(self) -> list[str]:
+        return self.page.evaluate(_JS_ERRORS)
+
+    def execution_counts(self) -> list:
+        return self.page.evaluate(_JS_PROMPTS)
+
+    def visible_errors(self) -> str:
+        """Error text a person would see: error outputs and error dialogs/toasts."""
+        texts = list(self.errors())
+        for selector in (".jp-Dialog-content", ".jp-toast-message, .Toastify__toast-body"):
+            loc = self.page.locator(selector)
+            for i in range(min(loc.count(), 5)):
+                with contextlib.suppress(Exception):
+                    texts.append(loc.nth(i).inner_text(timeout=1000).strip()[:400])
+        return "\n".join(t for t in texts if t) or "(no error text visible)"
+
+    def screenshot_full(self, path: Path) -> Path:
+        """The whole notebook, not only the visible part: JupyterLab scrolls inside a
+        fixed-size page, so the viewport is made as tall as the notebook for the shot."""
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        size = self.page.viewport_size or {"width": 1400, "height": 900}
+        extra = self.page.evaluate("""() => {
+          const w = (PANEL)();
+          const s = w && w.node.querySelector('.jp-WindowedPanel-outer');
+          return s ? Math.max(0, s.scrollHeight - s.clientHeight) : 0;
+        }""".replace("PANEL", _JS_PANEL))
+        height = min(size["height"] + int(extra) + 40, 16000)
+        scroll_top = """() => { const w = (PANEL)();
+          const s = w && w.node.querySelector('.jp-WindowedPanel-outer');
+          if (s) s.scrollTop = 0; }""".replace("PANEL", _JS_PANEL)
+        try:
+            if height > size["height"]:
+                self.page.set_viewport_size({"width": size["width"], "height": height})
+                self.page.evaluate(scroll_top)
+                self.page.wait_for_timeout(400)
+            self.page.screenshot(path=str(path), timeout=30_000)
+        finally:
+            if height > size["height"]:
+                self.page.set_viewport_size(size)
+        return path

@@ -1,0 +1,319 @@
+"""The notebooks and the live explorers in a real browser: JupyterLab + headless Chromium.
+
+What nbval and test_explore.py cannot see: that the JavaScript half works. Each test
+opens a notebook in a private JupyterLab (a throw-away copy of notebooks/), runs it with
+JupyterLab's own "Run All Cells", and looks at the page: no error output, the widgets
+and the ipympl figures drawn, the animation players alive; then it drives an
+explorer's slider with the keyboard and checks that the figure's pixels change.
+
+Screenshots go to test-artifacts/browser/ (git-ignored), one per notebook and
+explorer, also when a test fails. Needs /usr/bin/chromium and Python playwright (no
+downloaded browser): without them the tests are skipped, or fail when CI=true.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import re
+import time
+from pathlib import Path
+
+import browser_support as bs
+import pytest
+
+ROOT = bs.ROOT
+ARTIFACTS = ROOT / "test-artifacts" / "browser"
+VERSIONS = ("solutions", "student")
+NOTEBOOKS = [f"{v}/{p.name}" for v in VERSIONS
+             for p in sorted((ROOT / "notebooks" / v).glob("*.ipynb"))]
+# One explorer per session, explored from the solution notebook of that session.
+EXPLORERS = {
+    "pendulum": "solutions/01_pendulum.ipynb",
+    "quarter_car": "solutions/02_quarter_car.ipynb",
+    "tyre": "solutions/03_tyre_braking.ipynb",
+}
+TITLES = {"pendulum": "Pendulum explorer", "quarter_car": "Quarter-car explorer",
+          "tyre": "Tyre explorer"}
+EXPLORE_CALL = re.compile(r"\bexplore\.(pendulum|quarter_car|tyre)\(")
+ANIMATION_CALL = re.compile(r"\b(pendulum|quarter_car|wheel)_animation\(")
+
+# The output area of an explorer: sliders and an ipympl figure.
+EXPLORER_OUTPUT = ".jp-OutputArea-output:has(.jupyter-matplotlib):has(.widget-slider)"
+
+OPEN_MS = 90_000        # open a notebook and start its kernel
+RUN_MS = 240_000        # Run All Cells of one notebook
+RENDER_MS = 10_000      # widgets and figures drawn after the run
+FRAME_S = 5.0           # a new explorer frame after a key press
+
+
+# ------------------------------------------------------------------------------ fixtures
+def _unavailable(reason: str):
+    if os.environ.get("CI") == "true":
+        pytest.fail(f"browser tests cannot run on CI: {reason}", pytrace=False)
+    pytest.skip(f"browser tests skipped: {reason}")
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory):
+    """A private JupyterLab on a temporary copy of notebooks/, stopped by its PID."""
+    reason = bs.browser_unavailable()
+    if reason:
+        _unavailable(reason)
+    tmp = tmp_path_factory.mktemp("browser")
+    notebook_dir = bs.copy_notebooks(tmp)
+    for name, path in EXPLORERS.items():
+        _explorer_notebook(notebook_dir, name, path)
+    bs.write_notebook(notebook_dir / "canary.ipynb",
+                      ["print('before the error')", "1 / 0", "print('never reached')"])
+    server = bs.JupyterLab(notebook_dir, tmp / "lab").start()
+    try:
+        yield server
+    finally:
+        server.stop()
+
+
+@pytest.fixture(scope="module")
+def browser(lab):
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as playwright:
+        chromium = bs.launch_chromium(playwright)
+        try:
+            yield chromium
+        finally:
+            chromium.close()
+
+
+@pytest.fixture
+def page(browser, lab):
+    """A fresh browser context per test; its kernels are shut down afterwards."""
+    context = browser.new_context(viewport={"width": 1400, "height": 900})
+    context.set_default_timeout(30_000)
+    page = context.new_page()
+    page.console_errors = []
+    page.on("console", lambda m: m.type == "error" and page.console_errors.append(m.text))
+    page.on("pageerror", lambda e: page.console_errors.append(f"page error: {e}"))
+    try:
+        yield page
+    finally:
+        context.close()
+        with contextlib.suppress(Exception):
+            lab.shutdown_kernels()
+
+
+def _explorer_notebook(notebook_dir: Path, name: str, session: str) -> str:
+    """The notebook to explore `name` in: the session's solution notebook if it calls
+    the explorer, else a small one with the session's first cell and the one call."""
+    nb = json.loads((notebook_dir / session).read_text(encoding="utf-8"))
+    code = ["".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code"]
+    if any(f"explore.{name}(" in src for src in code):
+        return session
+    path = notebook_dir / f"explore_{name}.ipynb"
+    bs.write_notebook(path, [code[0], f"vdlab.explore.{name}()"])
+    return path.name
+
+
+# ------------------------------------------------------------------------------ helpers
+def _shot_path(label: str) -> Path:
+    return ARTIFACTS / f"{label.replace('/', '-').removesuffix('.ipynb')}.png"
+
+
+@contextlib.contextmanager
+def _screenshot_on_failure(nb: bs.Notebook, label: str):
+    """On any failure: screenshot first, then fail with the error text on the page."""
+    try:
+        yield
+    except Exception as problem:
+        shot = _shot_path(label)
+        with contextlib.suppress(Exception):
+            nb.screenshot_full(shot)
+        visible = "(page unreadable)"
+        with contextlib.suppress(Exception):
+            visible = nb.visible_errors()
+        console = "\n".join(getattr(nb.page, "console_errors", [])[-8:]) or "(none)"
+        raise AssertionError(
+            f"{label}: {type(problem).__name__}: {problem}\n"
+            f"--- visible errors:\n{visible}\n--- browser console errors:\n{console}\n"
+            f"--- screenshot: {shot}"
+        ) from problem
+
+
+def _code_sources(lab: bs.JupyterLab, path: str) -> list[str]:
+    nb = json.loads((lab.notebook_dir / path).read_text(encoding="utf-8"))
+    return ["".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code"]
+
+
+def _open_and_run(nb: bs.Notebook) -> None:
+    """Open the notebook, Run All Cells; no error output, every code cell counted."""
+    nb.open(timeout_ms=OPEN_MS)
+    nb.run_all(timeout_ms=RUN_MS)
+    errors = nb.errors()
+    assert not errors, "error output after Run All Cells:\n" + "\n".join(errors)
+    counts = nb.execution_counts()
+    missing = [i + 1 for i, n in enumerate(counts) if n is None]
+    assert not missing, f"code cells {missing} of {len(counts)} never ran (no execution count)"
+
+
+# Figures (ipympl canvases) drawn: every one has a size and an image on it.
+_JS_FIGURES_DRAWN = """() => {
+  const figs = [...document.querySelectorAll(
+      '.jp-NotebookPanel:not(.lm-mod-hidden) .jupyter-matplotlib-canvas-div canvas:first-child')];
+  return figs.length > 0 && figs.every(c => c.width > 0 && c.height > 0);
+}"""
+
+
+def _check_explorers_rendered(page, n_explorers: int) -> None:
+    """Sliders and figures of `n_explorers` explorers are on the page and drawn."""
+    outputs = page.locator(EXPLORER_OUTPUT)
+    outputs.first.wait_for(state="attached", timeout=RENDER_MS)
+    assert outputs.count() >= n_explorers, \
+        f"{n_explorers} explorer calls but {outputs.count()} explorers on the page"
+    try:
+        page.wait_for_function(_JS_FIGURES_DRAWN, timeout=RENDER_MS, polling=200)
+    except Exception:
+        sizes = page.evaluate("() => [...document.querySelectorAll("
+                              "'.jupyter-matplotlib-canvas-div canvas')].map(c => c.width + "
+                              "'x' + c.height)")
+        raise AssertionError(f"ipympl figure never drawn (canvas sizes {sizes})") from None
+    for i in range(outputs.count()):
+        out = outputs.nth(i)
+        sliders = out.locator(".widget-slider")
+        assert sliders.count() >= 5, f"explorer {i + 1}: {sliders.count()} sliders"
+        for j in range(sliders.count()):
+            box = sliders.nth(j).bounding_box()
+            assert box and box["width"] > 50 and box["height"] > 10, \
+                f"explorer {i + 1}, slider {j + 1} not laid out: {box}"
+            assert sliders.nth(j).locator(".noUi-handle").count() == 1
+        canvas = out.locator(".jupyter-matplotlib-canvas-div canvas").first
+        canvas.scroll_into_view_if_needed()
+        colours, ink = bs.png_stats(canvas.screenshot())
+        assert colours > 20 and ink > 0.02, \
+            f"explorer {i + 1}: figure looks blank ({colours} colours, {ink:.1%} ink)"
+
+
+_JS_PLAYERS = """() => [...document.querySelectorAll('input[type=range][id$="-scrub"]')].map(s => {
+  const id = s.id.slice(0, -'-scrub'.length);
+  const time = document.getElementById(id + '-time');
+  const before = time.textContent;
+  s.value = Math.floor(+s.max / 2);
+  s.dispatchEvent(new Event('input'));
+  const after = time.textContent;
+  s.value = 0; s.dispatchEvent(new Event('input'));
+  return {id, frames: +s.max + 1, before, after,
+          svg: !!document.getElementById(id).querySelector('svg')};
+})"""
+
+
+def _check_players(page, n_calls: int) -> None:
+    """vdlab.animate players: present, and their script answers the time slider."""
+    players = page.evaluate(_JS_PLAYERS)
+    assert len(players) >= n_calls, f"{n_calls} animation calls but {len(players)} players"
+    for p in players:
+        assert p["svg"] and p["frames"] > 10, f"player {p['id']} incomplete: {p}"
+        assert p["after"] != p["before"], f"player {p['id']} script did not run: {p}"
+
+
+def _number(readout: str) -> float:
+    """A slider readout as a number (d3-format writes a Unicode minus sign)."""
+    return float(readout.strip().replace("\u2212", "-"))
+
+
+def _wait_changed(read, before, timeout_s: float, what: str):
+    deadline = time.monotonic() + timeout_s
+    while True:
+        now = read()
+        if now != before:
+            return now
+        if time.monotonic() > deadline:
+            raise AssertionError(f"{what} did not change within {timeout_s:.0f} s")
+        time.sleep(0.1)
+
+
+# ------------------------------------------------------------------------------ tests
+WIDGET_PLUGINS = ["@jupyter-widgets/jupyterlab-manager:plugin", "matplotlib-jupyter:main"]
+
+
+def test_lab_loads_the_widget_extensions(page, lab):
+    """With private JUPYTER_DATA_DIR etc., the venv's ipywidgets and ipympl labextensions
+    (sys.prefix/share/jupyter/labextensions) are still found and activated."""
+    page.goto(f"{lab.base}/lab?reset&token={lab.token}", timeout=OPEN_MS)
+    page.wait_for_function("() => window.jupyterapp && window.jupyterapp.started !== undefined",
+                           timeout=OPEN_MS)
+    page.evaluate("async () => { await window.jupyterapp.started; "
+                  "await window.jupyterapp.restored; }")
+    state = page.evaluate("(ids) => ids.map(id => [id, window.jupyterapp.hasPlugin(id), "
+                          "window.jupyterapp.isPluginActivated(id)])", WIDGET_PLUGINS)
+    missing = [s for s in state if not (s[1] and s[2])]
+    assert not missing, f"labextensions not loaded/activated ([id, has, active]): {missing}"
+
+
+def test_error_outputs_are_detected(page, lab):
+    """The error check is not vacuous: a cell that raises is found, by model and DOM."""
+    nb = bs.Notebook(page, lab, "canary.ipynb").open(timeout_ms=OPEN_MS)
+    with _screenshot_on_failure(nb, "canary"):
+        assert nb.run_all(timeout_ms=RUN_MS) is False  # JupyterLab stops at the error
+        errors = nb.errors()
+        assert any("ZeroDivisionError" in e for e in errors if e.startswith("cell 2")), errors
+        assert any(e.startswith("rendered:") and "ZeroDivisionError" in e for e in errors), \
+            errors
+        assert nb.execution_counts()[2] is None
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS)
+def test_notebook_runs_clean_in_jupyterlab(page, lab, path):
+    """Run All Cells: no error, every cell counted, explorers, figures, players drawn."""
+    sources = _code_sources(lab, path)
+    n_explorers = sum(len(EXPLORE_CALL.findall(s)) for s in sources)
+    n_players = sum(len(ANIMATION_CALL.findall(s)) for s in sources)
+    nb = bs.Notebook(page, lab, path)
+    with _screenshot_on_failure(nb, path):
+        _open_and_run(nb)
+        if n_explorers:
+            _check_explorers_rendered(page, n_explorers)
+        elif page.locator(".jupyter-matplotlib").count():
+            page.wait_for_function(_JS_FIGURES_DRAWN, timeout=RENDER_MS, polling=200)
+        if n_players:
+            _check_players(page, n_players)
+        nb.screenshot_full(_shot_path(path))
+
+
+@pytest.mark.parametrize("name", list(EXPLORERS))
+def test_explorer_slider_redraws_the_figure(page, lab, name):
+    """Click a slider handle, press ArrowRight 3 times: readout and figure pixels change."""
+    path = _explorer_notebook(lab.notebook_dir, name, EXPLORERS[name])
+    label = f"explorer-{name}"
+    nb = bs.Notebook(page, lab, path)
+    with _screenshot_on_failure(nb, label):
+        _open_and_run(nb)
+        _check_explorers_rendered(page, 1)
+        box = page.locator(EXPLORER_OUTPUT).filter(has_text=TITLES[name]).first
+        slider = box.locator(".widget-slider").first
+        readout = slider.locator(".widget-readout")
+        canvas = box.locator(".jupyter-matplotlib-canvas-div canvas").first
+        box.scroll_into_view_if_needed()
+        # The first frame is on screen when two screenshots in a row agree.
+        shot = canvas.screenshot()
+        for _ in range(20):
+            time.sleep(0.15)
+            again = canvas.screenshot()
+            if bs.same_pixels(shot, again):
+                break
+            shot = again
+        value = readout.inner_text()
+
+        slider.locator(".noUi-handle").click()
+        for _ in range(3):
+            page.keyboard.press("ArrowRight")
+        new_value = _wait_changed(readout.inner_text, value, 3.0, f"readout of {name}'s slider")
+        assert _number(new_value) > _number(value), (value, new_value)
+        deadline = time.monotonic() + FRAME_S
+        while bs.same_pixels(shot, canvas.screenshot()):
+            if time.monotonic() > deadline:
+                raise AssertionError(f"slider moved {value} -> {new_value}, but the figure's "
+                                     f"pixels did not change within {FRAME_S:.0f} s")
+            time.sleep(0.1)
+        nb.wait_settled()
+        assert not nb.errors(), nb.errors()
+        box.screenshot(path=str(_shot_path(label)))

@@ -1,0 +1,107 @@
+"""Lecture mode in a real browser: `make present` (Voila) shows the explorers, no code.
+
+Starts Voila on notebooks/lecture/explorers.ipynb on 127.0.0.1 (as `make present`
+does), opens it in headless Chromium, and moves a slider with the keyboard: the
+readout and the figure's pixels must change. Voila is stopped by its PID.
+"""
+
+from __future__ import annotations
+
+import os
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import browser_support as bs
+import pytest
+
+ROOT = bs.ROOT
+ARTIFACTS = ROOT / "test-artifacts" / "browser"
+
+
+@pytest.fixture(scope="module")
+def voila_url():
+    reason = bs.browser_unavailable()
+    if reason:
+        if os.environ.get("CI") == "true":
+            pytest.fail(f"browser tests cannot run on CI: {reason}", pytrace=False)
+        pytest.skip(f"browser tests skipped: {reason}")
+    port = bs.free_port()
+    work = Path(tempfile.mkdtemp(prefix="vdlab-voila-"))
+    env = dict(os.environ, JUPYTER_CONFIG_DIR=str(work / "config"),
+               JUPYTER_DATA_DIR=str(work / "data"), JUPYTER_RUNTIME_DIR=str(work / "runtime"),
+               IPYTHONDIR=str(work / "ipython"))
+    env.pop("MPLBACKEND", None)
+    cmd = [sys.executable, "-m", "voila", str(ROOT / "notebooks" / "lecture" / "explorers.ipynb"),
+           "--Voila.ip=127.0.0.1", f"--port={port}", "--no-browser"]
+    log = open(work / "voila.log", "wb")  # noqa: SIM115 (closed below)
+    proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                            env=env, cwd=str(ROOT))
+    url = f"http://127.0.0.1:{port}/"
+    try:
+        deadline = time.monotonic() + 60
+        while True:
+            if proc.poll() is not None:
+                pytest.fail(f"Voila exited with {proc.returncode}: "
+                            + (work / "voila.log").read_text(errors="replace")[-2000:])
+            try:  # the port accepts connections (a GET of "/" would start a kernel)
+                with socket.create_connection(("127.0.0.1", port), timeout=2):
+                    break
+            except OSError:
+                if time.monotonic() > deadline:
+                    pytest.fail("Voila did not start within 60 s")
+                time.sleep(0.25)
+        yield url
+    finally:
+        proc.terminate()  # by PID, never by name
+        try:
+            proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait(timeout=15)
+        log.close()
+
+
+def test_lecture_mode_shows_explorers_and_a_slider_redraws(voila_url):
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as playwright:
+        browser = bs.launch_chromium(playwright)
+        try:
+            page = browser.new_page(viewport={"width": 1400, "height": 900})
+            page.goto(voila_url, timeout=120_000)
+            canvases = page.locator(".jupyter-matplotlib-canvas-div canvas")
+            page.wait_for_function(
+                "() => document.querySelectorAll('.jupyter-matplotlib-canvas-div canvas')"
+                ".length >= 3", timeout=120_000)
+            assert page.locator(".widget-slider").count() >= 15  # three explorers
+            # no code in lecture mode, only outputs and widgets
+            assert "vdlab.explore.pendulum(" not in page.inner_text("body")
+            canvas = canvases.first
+            canvas.scroll_into_view_if_needed()
+            deadline = time.monotonic() + 20  # the first frame arrives after the widgets
+            while bs.png_stats(canvas.screenshot())[1] < 0.01 and time.monotonic() < deadline:
+                time.sleep(0.2)
+            before = canvas.screenshot()
+            slider = page.locator(".widget-slider").first
+            readout = slider.locator(".widget-readout")
+            value = readout.inner_text()
+            slider.locator(".noUi-handle").click()
+            for _ in range(3):
+                page.keyboard.press("ArrowRight")
+            deadline = time.monotonic() + 10
+            while readout.inner_text() == value or bs.same_pixels(before, canvas.screenshot()):
+                if time.monotonic() > deadline:
+                    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+                    page.screenshot(path=str(ARTIFACTS / "voila-failed.png"), full_page=True)
+                    raise AssertionError(
+                        f"slider readout {value!r} -> {readout.inner_text()!r}; the figure "
+                        "did not change within 10 s")
+                time.sleep(0.1)
+            ARTIFACTS.mkdir(parents=True, exist_ok=True)
+            page.screenshot(path=str(ARTIFACTS / "voila-lecture.png"))
+        finally:
+            browser.close()
