@@ -6,6 +6,8 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
+# Jupyter refuses to run as root unless told; containers often are root.
+ROOT_OK := $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
 # nbval: every notebook, solution and student versions, in this environment's kernel;
 # a per-cell timeout, and `timeout` bounds the whole run.
 NBVAL  := --nbval-lax --nbval-current-env --nbval-cell-timeout=300
@@ -19,10 +21,10 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 lab: $(STAMP)
-	$(PY) -m jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks/student
+	$(PY) -m jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks/student $(ROOT_OK)
 
 lab-solutions: $(STAMP)
-	$(PY) -m jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks/solutions
+	$(PY) -m jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks/solutions $(ROOT_OK)
 
 # Lecture mode: the explorers with Voila (outputs and widgets, no code) on 127.0.0.1.
 # `make present LARGE=1` enlarges figures and text for a projector.
