@@ -581,7 +581,7 @@ def tyre(eom: Callable | None = None, *, T: float = -300.0, V0: float = 100 / 3.
 
     fig = _figure(3.0, scale)
     ax_v, ax_s, ax_mf = fig.subplots(1, 3)
-    fig.subplots_adjust(left=0.07, right=0.99, bottom=0.17, top=0.9, wspace=0.38)
+    fig.subplots_adjust(left=0.07, right=0.99, bottom=0.17, top=0.9, wspace=0.55)
     (l_vx,) = ax_v.plot([], [], color="C0", label="Vx")
     (l_wr,) = ax_v.plot([], [], color="C1", ls="--", label="ωR")
     (l_fx,) = ax_s.plot([], [], color="C3", label="fx (kN)")
@@ -597,6 +597,10 @@ def tyre(eom: Callable | None = None, *, T: float = -300.0, V0: float = 100 / 3.
         ax.set_xlabel("t (s)")
         ax.set_ylabel(ylabel)
         ax.grid(True)
+    ax_x = ax_v.twinx()  # distance on the right-hand axis of the speed panel
+    (l_x,) = ax_x.plot([], [], color="0.4", ls=":", label="x")
+    ax_x.set_ylim(0, 200)
+    ax_x.set_ylabel("x (m), dotted", fontsize=9, labelpad=2)
     ax_mf.set_xlim(-3, 3)
     ax_mf.set_ylim(-6.5, 6.5)
     ax_mf.set_xlabel("slip ratio sx (-)")
@@ -627,12 +631,13 @@ def tyre(eom: Callable | None = None, *, T: float = -300.0, V0: float = 100 / 3.
         sx = _tyre.slip_ratio(Z[:, 1], Z[:, 2], R)
         fx = _tyre.magic_formula(sx, v["B"], v["C"], v["D"])
         answers.value = text
-        return {"t": t, "Vx": Z[:, 1], "wR": Z[:, 2] * R, "sx": sx, "fx": fx / 1000,
+        return {"t": t, "x": Z[:, 0], "Vx": Z[:, 1], "wR": Z[:, 2] * R, "sx": sx, "fx": fx / 1000,
                 "B": v["B"], "C": v["C"], "D": v["D"]}
 
     def show(r: dict, autoscale: bool) -> bool:
         l_vx.set_data(r["t"], r["Vx"])
         l_wr.set_data(r["t"], r["wR"])
+        l_x.set_data(r["t"], r["x"])
         # Near a stop the slip grows like 1/Vx: show it clipped to +-3 so fx stays readable.
         l_sx.set_data(r["t"], np.clip(r["sx"], -3, 3))
         l_fx.set_data(r["t"], r["fx"])
@@ -645,10 +650,13 @@ def tyre(eom: Callable | None = None, *, T: float = -300.0, V0: float = 100 / 3.
                        autoscale)
         both = np.concatenate([np.clip(r["sx"], -3, 3), r["fx"]])
         changed |= _fit(ax_s, r["t"], both, autoscale, symmetric=True)
+        changed |= _fit(ax_x, r["t"], r["x"], autoscale)
+        if r["x"].min() >= 0 > ax_x.get_ylim()[0]:  # distance from the start: axis from 0
+            ax_x.set_ylim(0, ax_x.get_ylim()[1])
         return changed
 
     explorer = _Explorer(fig, sliders, solve, show,
-                         [l_vx, l_wr, l_fx, l_sx, l_curve, l_range, l_point], [])
+                         [l_vx, l_wr, l_fx, l_sx, l_curve, l_range, l_point, l_x], [])
     return _widget(explorer, "Tyre explorer — Session 3", answers=answers)
 
 
