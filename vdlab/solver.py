@@ -128,9 +128,10 @@ def _segment_output(t_begin, z_begin, ends, ys, step_K, fractions, requested, di
                     t_limit=None) -> tuple[np.ndarray, np.ndarray]:
     """Output times and states for one segment of accepted steps.
 
-    ``requested`` is None for a two-element tspan (step ends plus refine
-    points), else the array of requested times. ``t_limit`` cuts the output at a
-    terminal event.
+    ``ys`` (steps, n) are the states at the step ends ``ends``; ``step_K``
+    (steps, stages, n) the Runge-Kutta stages of each step. ``requested`` is None
+    for a two-element tspan (step ends plus refine points), else the array of
+    requested times. ``t_limit`` cuts the output at a terminal event.
     """
     starts = np.concatenate([[t_begin], ends[:-1]])
     y_starts = np.concatenate([z_begin[None, :], ys[:-1]])
@@ -145,8 +146,7 @@ def _segment_output(t_begin, z_begin, ends, ys, step_K, fractions, requested, di
             return times, np.empty((0, ys.shape[1]))
         step = np.searchsorted(direction * ends, direction * times, side="left")
         step = np.minimum(step, ends.size - 1)
-        K = np.array([step_K[i] for i in step])
-        return times, _dense_values(starts[step], h[step], y_starts[step], K, times)
+        return times, _dense_values(starts[step], h[step], y_starts[step], step_K[step], times)
     if fractions.size == 0:
         times, states = ends, ys
     else:
@@ -154,7 +154,7 @@ def _segment_output(t_begin, z_begin, ends, ys, step_K, fractions, requested, di
         # interpolation weights are one fixed (stages x points) matrix and all
         # steps are interpolated with a single batched matrix product.
         weights = _refine_weights(fractions.size + 1)
-        K = np.array(step_K).transpose(0, 2, 1)  # (steps, n, stages)
+        K = step_K.transpose(0, 2, 1)  # (steps, n, stages)
         inner_z = y_starts[:, None, :] + h[:, None, None] * (K @ weights).transpose(0, 2, 1)
         inner_t = starts[:, None] + h[:, None] * fractions[None, :]
         times = np.concatenate([inner_t, ends[:, None]], axis=1).ravel()
@@ -380,9 +380,12 @@ def ode45(
             ends = np.array(step_t)
             if k < last and status == 0:
                 ends[-1] = seg_end  # label the segment's end with the breakpoint itself
+            # np.concatenate + reshape stacks the per-step arrays several times faster
+            # than np.array(list_of_arrays), which inspects every element.
+            ys = np.concatenate(step_y).reshape(len(step_y), n)
+            stages = np.concatenate(step_K).reshape(len(step_K), -1, n) if step_K else None
             seg_t, seg_z = _segment_output(
-                t_begin, z, ends, np.array(step_y), step_K, fractions, requested, direction,
-                t_limit=t_stop,
+                t_begin, z, ends, ys, stages, fractions, requested, direction, t_limit=t_stop,
             )
             t_out.append(seg_t)
             z_out.append(seg_z)
