@@ -250,10 +250,18 @@ def _check_events(events: object) -> list[Callable]:
     return funs
 
 
-def _segments(ts: np.ndarray, breakpoints: object) -> list[tuple[float, float]]:
+def _segments(ts: np.ndarray, breakpoints: object) -> list[tuple[float, float, float, float]]:
+    """The pieces between breakpoints: (start, end, integrate_from, integrate_to) each.
+
+    Around a breakpoint b, integration stops one floating-point number short of
+    b and restarts one number past it: the right-hand side is then never
+    evaluated at b itself, so it sees the correct side of the jump whether the
+    jump is written `t <= b` or `t < b`. (The state moves by ~1e-16 * |dz/dt|
+    across the gap: nothing measurable.) Output times keep the labels start/end.
+    """
     t0, tf = float(ts[0]), float(ts[-1])
     if breakpoints is None or (isinstance(breakpoints, tuple | list) and not breakpoints):
-        return [(t0, tf)]
+        return [(t0, tf, t0, tf)]
     try:
         bps = np.atleast_1d(np.asarray(breakpoints, dtype=float)).ravel()
     except (TypeError, ValueError):
@@ -265,7 +273,13 @@ def _segments(ts: np.ndarray, breakpoints: object) -> list[tuple[float, float]]:
     if tf < t0:
         inside = inside[::-1]
     edges = [t0, *inside.tolist(), tf]
-    return list(zip(edges[:-1], edges[1:], strict=True))
+    forward = np.inf if tf > t0 else -np.inf
+    pieces = []
+    for k, (start, end) in enumerate(zip(edges[:-1], edges[1:], strict=True)):
+        begin = start if k == 0 else float(np.nextafter(start, forward))
+        stop = end if k == len(edges) - 2 else float(np.nextafter(end, -forward))
+        pieces.append((start, end, begin, stop))
+    return pieces
 
 
 def ode45(
@@ -341,14 +355,7 @@ def ode45(
     keep_stages = refine > 1 or requested is not None or bool(event_funs)
     z = z_start
     last = len(segments) - 1
-    for k, (seg_start, seg_end) in enumerate(segments):
-        # Around a breakpoint b, integrate up to one floating-point number short
-        # of b and restart one number past it: fun is then never evaluated at b
-        # itself, so it sees the correct side of the jump whether the jump is
-        # written `t <= b` or `t < b`. (The state moves by ~1e-16 * |dz/dt|
-        # across the gap: nothing measurable.)
-        t_begin = seg_start if k == 0 else float(np.nextafter(seg_start, direction * np.inf))
-        t_bound = seg_end if k == last else float(np.nextafter(seg_end, -direction * np.inf))
+    for k, (_seg_start, seg_end, t_begin, t_bound) in enumerate(segments):
         h0 = None if (first_step is None or k > 0) else min(first_step, abs(t_bound - t_begin))
         solver = RK45(fun, t_begin, z, t_bound, max_step=max_step, rtol=rtol_v, atol=atol_v,
                       first_step=h0, vectorized=False)
