@@ -26,8 +26,10 @@ Why it stays fast (>= 20 updates per second while dragging)
 from __future__ import annotations
 
 import base64
+import contextlib
 import io
 import math
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -43,7 +45,7 @@ from vdlab import pendulum as _pendulum
 from vdlab import quarter_car as _quarter_car
 from vdlab import roads as _roads
 from vdlab import tyre as _tyre
-from vdlab.solver import event
+from vdlab.solver import _segments, event
 
 # Importing ipympl makes it pyplot's backend (its __init__ calls matplotlib.use), which
 # would silently override a notebook's `%matplotlib inline`. The explorers use ipympl's
@@ -71,22 +73,23 @@ def _solve(f, times: np.ndarray, z0, breakpoints=(), events=None) -> tuple:
     itself, so a stiff corner of the slider box (a very stiff tyre, a huge
     damper) costs milliseconds instead of seconds. The tolerances are ode45's.
     """
-    edges = [times[0], *[b for b in breakpoints if times[0] < b < times[-1]], times[-1]]
     t_parts, z_parts = [], []
     z = np.asarray(z0, dtype=float)
-    for k, (a, b) in enumerate(zip(edges[:-1], edges[1:], strict=True)):
-        start = a if k == 0 else float(np.nextafter(a, np.inf))
-        lo = (times >= a) if k == 0 else (times > a)
-        wanted = times[lo & (times <= b)]
-        # b is always evaluated, to carry the state into the next segment.
-        t_eval = wanted if wanted.size and wanted[-1] == b else np.append(wanted, b)
-        sol = solve_ivp(f, [start, b], z, method="LSODA", t_eval=t_eval, events=events,
+    # The same pieces as ode45 (vdlab.solver): f is never evaluated at a breakpoint.
+    for k, (a, b, start, stop) in enumerate(_segments(times, breakpoints)):
+        wanted = times[((times >= a) if k == 0 else (times > a)) & (times <= b)]
+        # The end of the piece is always evaluated, to carry the state into the next one;
+        # a requested time on a breakpoint is taken one floating-point number short of it.
+        t_eval = np.clip(wanted, start, stop)
+        if not (t_eval.size and t_eval[-1] == stop):
+            t_eval = np.append(t_eval, stop)
+        sol = solve_ivp(f, [start, stop], z, method="LSODA", t_eval=t_eval, events=events,
                         rtol=1e-3, atol=1e-6)
         if sol.status < 0:
             raise RuntimeError(sol.message)
-        keep = np.isin(sol.t, wanted)
-        t_parts.append(sol.t[keep])
-        z_parts.append(sol.y.T[keep])
+        count = min(sol.t.size, wanted.size)  # all requested times, or those before an event
+        t_parts.append(wanted[:count])
+        z_parts.append(sol.y.T[:count])
         if sol.status == 1:  # a terminal event: end the output at the event point
             t_parts.append(sol.t_events[0][:1])
             z_parts.append(sol.y_events[0][:1])
@@ -458,6 +461,39 @@ def _road(kind: str, amplitude: float):
     raise ValueError(f"road must be one of {ROADS}, got {kind!r}")
 
 
+def _quarter_car_rhs(masses: int, g: float, v: dict, road, eom: Callable | None = None):
+    """(rhs(t, z), z0) of the one- or two-mass model for the parameters in ``v``.
+
+    With a student's ``eom`` (the handout's signature, its own road inside) the
+    road argument is not passed on.
+    """
+    if masses == 2:
+        if eom is None:
+            def rhs(t, z):
+                return _quarter_car.quarter_2mass_eom(t, z, g, v["mu"], v["ms"], v["K"], v["kt"],
+                                                      v["c"], road=road)
+        else:
+            def rhs(t, z):
+                return eom(t, z, g, v["mu"], v["ms"], v["K"], v["kt"], v["c"])
+        return rhs, [0.0, 0.0, 0.0, 0.0]
+    if eom is None:
+        def rhs(t, z):
+            return _quarter_car.quarter_1mass_eom(t, z, g, v["ms"], v["K"], v["c"], road=road)
+    else:
+        def rhs(t, z):
+            return eom(t, z, g, v["ms"], v["K"], v["c"])
+    return rhs, [0.0, 0.0]
+
+
+@contextlib.contextmanager
+def _impulse_warning_silenced():
+    # The ideal step's dropped impulse is explained in the notebook; here it would
+    # print a warning at every drag or every curve.
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", _quarter_car.ImpulseDroppedWarning)
+        yield
+
+
 def quarter_car(eom: Callable | None = None, *, masses: int = 2, road: str = "step",
                 K: float = 22000.0, c: float = 2800.0, ms: float = 400.0, mu: float = 40.0,
                 kt: float = 190000.0, amplitude: float = 0.15, g: float = 9.81,
@@ -509,30 +545,8 @@ def quarter_car(eom: Callable | None = None, *, masses: int = 2, road: str = "st
     def solve(v: dict) -> dict:
         n = model.value
         the_road = _road(road_choice.value, v["amplitude"])
-        if n == 2:
-            if eom is None:
-                def rhs(t, z):
-                    return _quarter_car.quarter_2mass_eom(t, z, g, v["mu"], v["ms"], v["K"],
-                                                          v["kt"], v["c"], road=the_road)
-            else:
-                def rhs(t, z):
-                    return eom(t, z, g, v["mu"], v["ms"], v["K"], v["kt"], v["c"])
-            z0 = [0.0, 0.0, 0.0, 0.0]
-        else:
-            if eom is None:
-                def rhs(t, z):
-                    return _quarter_car.quarter_1mass_eom(t, z, g, v["ms"], v["K"], v["c"],
-                                                          road=the_road)
-            else:
-                def rhs(t, z):
-                    return eom(t, z, g, v["ms"], v["K"], v["c"])
-            z0 = [0.0, 0.0]
-        import warnings
-
-        with warnings.catch_warnings():
-            # The ideal step's dropped impulse is explained in the notebook; here it
-            # would print a warning at every drag.
-            warnings.simplefilter("ignore", _quarter_car.ImpulseDroppedWarning)
+        rhs, z0 = _quarter_car_rhs(n, g, v, the_road, eom)
+        with _impulse_warning_silenced():
             t, Z, _ = _solve(rhs, times, z0, breakpoints=the_road.breakpoints)
             acc = _quarter_car.body_acceleration(t, Z, rhs)
         y = the_road(t)[0]
@@ -685,20 +699,8 @@ def _study_curves(model: str, p: dict, t_end: float) -> list[tuple[np.ndarray, n
         return [(t, np.degrees(Z[:, 0]), "θ (deg)"), (t, np.degrees(Z[:, 1]), "dθ/dt (deg/s)")]
     if model == "quarter_car":
         road = _road(p["road"], p["amplitude"])
-        if p["masses"] == 2:
-            def rhs(t, z):
-                return _quarter_car.quarter_2mass_eom(t, z, p["g"], p["mu"], p["ms"], p["K"],
-                                                      p["kt"], p["c"], road=road)
-            z0 = [0.0] * 4
-        else:
-            def rhs(t, z):
-                return _quarter_car.quarter_1mass_eom(t, z, p["g"], p["ms"], p["K"], p["c"],
-                                                      road=road)
-            z0 = [0.0, 0.0]
-        import warnings
-
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", _quarter_car.ImpulseDroppedWarning)
+        rhs, z0 = _quarter_car_rhs(p["masses"], p["g"], p, road)
+        with _impulse_warning_silenced():
             t, Z = ode45(rhs, times, z0, breakpoints=road.breakpoints)
             acc = _quarter_car.body_acceleration(t, Z, rhs)
         return [(t, Z[:, 0], "body x (m)"), (t, acc, "body accel. (m/s²)")]
