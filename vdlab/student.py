@@ -43,27 +43,38 @@ ANSWER_PLACEHOLDER = "*YOUR ANSWER HERE* — write your answer in this cell."
 _ASSIGNMENT = re.compile(r"^(\s*)([A-Za-z_][A-Za-z_0-9]*)\s*=(?!=)")
 
 
-def strip_code(source: str) -> str:
-    """Replace every BEGIN/END SOLUTION region of a code cell with runnable placeholders."""
-    out: list[str] = []
+def _split(source: str) -> list[tuple[str | None, list[str]]]:
+    """A code cell as pieces: (None, [line]) outside a solution, (indent, lines) for one.
+
+    Raises ValueError for unbalanced or nested BEGIN/END SOLUTION markers.
+    """
+    pieces: list[tuple[str | None, list[str]]] = []
     region: list[str] | None = None
-    indent = ""
     for line in source.splitlines():
         stripped = line.strip()
         if stripped == BEGIN:
             if region is not None:
                 raise ValueError(f"nested {BEGIN!r} in cell:\n{source}")
-            region, indent = [], line[: len(line) - len(line.lstrip())]
-            continue
-        if stripped == END:
+            region = []
+            pieces.append((line[: len(line) - len(line.lstrip())], region))
+        elif stripped == END:
             if region is None:
                 raise ValueError(f"{END!r} without {BEGIN!r} in cell:\n{source}")
-            out.extend(_placeholders(region, indent))
             region = None
-            continue
-        (out if region is None else region).append(line)
+        elif region is None:
+            pieces.append((None, [line]))
+        else:
+            region.append(line)
     if region is not None:
         raise ValueError(f"{BEGIN!r} without {END!r} in cell:\n{source}")
+    return pieces
+
+
+def strip_code(source: str) -> str:
+    """Replace every BEGIN/END SOLUTION region of a code cell with runnable placeholders."""
+    out: list[str] = []
+    for indent, lines in _split(source):
+        out.extend(lines if indent is None else _placeholders(lines, indent))
     return "\n".join(out)
 
 
@@ -134,14 +145,9 @@ def solution_lines(nb) -> list[str]:
         if is_written_answer(cell):
             found.extend(line.strip() for line in cell.source.splitlines() if line.strip())
         elif cell.cell_type == "code" and BEGIN in cell.source:
-            inside = False
-            for line in cell.source.splitlines():
-                if line.strip() == BEGIN:
-                    inside = True
-                elif line.strip() == END:
-                    inside = False
-                elif inside and line.strip():
-                    found.append(line.strip())
+            for indent, lines in _split(cell.source):
+                if indent is not None:
+                    found.extend(line.strip() for line in lines if line.strip())
     return found
 
 
