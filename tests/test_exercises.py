@@ -12,6 +12,7 @@ import time
 
 import numpy as np
 import pytest
+from handout_code import handout_slip
 
 import vdlab
 from vdlab import exercises
@@ -461,32 +462,8 @@ QUARTER2_WRONG = [
 # --------------------------------------------------------------------------------------
 
 
-def slip_handout_chain(Vx, omega, R):  # the handout's if/elseif chain, translated
-    if Vx > 0 and omega > 0 and abs(Vx) > abs(omega * R):
-        sx = (Vx - omega * R) / abs(Vx)
-    elif Vx > 0 and omega > 0 and abs(Vx) < abs(omega * R):
-        sx = (Vx - omega * R) / abs(omega * R)
-    elif Vx < 0 and omega < 0 and abs(Vx) > abs(omega * R):
-        sx = (Vx - omega * R) / abs(Vx)
-    elif Vx < 0 and omega < 0 and abs(Vx) < abs(omega * R):
-        sx = (Vx - omega * R) / abs(omega * R)
-    elif Vx > 0 and omega < 0:
-        sx = (Vx - omega * R) / abs(Vx)
-    elif Vx < 0 and omega > 0:
-        sx = (Vx - omega * R) / abs(Vx)
-    elif Vx == 0 and omega == 0:
-        sx = 0
-    elif Vx == omega * R:
-        sx = 0
-    elif Vx == 0 and omega > 0:
-        sx = (Vx - omega * R) / abs(omega * R)
-    elif Vx == 0 and omega < 0:
-        sx = (Vx - omega * R) / abs(omega * R)
-    elif Vx > 0 and omega == 0:
-        sx = (Vx - omega * R) / abs(Vx)
-    elif Vx < 0 and omega == 0:
-        sx = (Vx - omega * R) / abs(Vx)
-    return sx
+# A student who types in the handout's if/elseif chain exactly (tests/handout_code.py).
+slip_handout_chain = handout_slip
 
 
 def slip_ok_short(Vx, omega, R):

@@ -13,6 +13,7 @@ import sys
 
 import numpy as np
 import pytest
+from handout_code import handout_slip
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
@@ -32,35 +33,6 @@ V0_HANDOUT = 100 / 3.6
 
 
 # ----------------------------------------------------------------------------- references
-def handout_slip(Vx, omega, R):
-    """Literal transcription of the handout's tyre_forces_eom if/elseif chain (same order)."""
-    if Vx > 0 and omega > 0 and abs(Vx) > abs(omega * R):
-        sx = (Vx - omega * R) / abs(Vx)
-    elif Vx > 0 and omega > 0 and abs(Vx) < abs(omega * R):
-        sx = (Vx - omega * R) / abs(omega * R)
-    elif Vx < 0 and omega < 0 and abs(Vx) > abs(omega * R):
-        sx = (Vx - omega * R) / abs(Vx)
-    elif Vx < 0 and omega < 0 and abs(Vx) < abs(omega * R):
-        sx = (Vx - omega * R) / abs(omega * R)
-    elif Vx > 0 and omega < 0:
-        sx = (Vx - omega * R) / abs(Vx)
-    elif Vx < 0 and omega > 0:
-        sx = (Vx - omega * R) / abs(Vx)
-    elif Vx == 0 and omega == 0:
-        sx = 0
-    elif Vx == omega * R:
-        sx = 0
-    elif Vx == 0 and omega > 0:
-        sx = (Vx - omega * R) / abs(omega * R)
-    elif Vx == 0 and omega < 0:
-        sx = (Vx - omega * R) / abs(omega * R)
-    elif Vx > 0 and omega == 0:
-        sx = (Vx - omega * R) / abs(Vx)
-    elif Vx < 0 and omega == 0:
-        sx = (Vx - omega * R) / abs(Vx)
-    else:  # MATLAB would leave sx undefined here
-        raise AssertionError(f"no branch for Vx={Vx!r}, omega={omega!r}, R={R!r}")
-    return sx
 
 
 def reference_rhs(T):
