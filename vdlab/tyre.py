@@ -49,9 +49,6 @@ __all__ = [
     "tyre_forces_eom",
 ]
 
-# The handout's Session 3 parameters.
-HANDOUT = {"m": 300.0, "J": 1.0, "R": 0.3, "B": 0.18, "C": 1.5, "D": 3000.0}
-
 # Tight tolerances for accurate=True: far below anything a plot can show.
 ACCURATE = {"rtol": 1e-10, "atol": 1e-12}
 
