@@ -15,8 +15,30 @@ import math
 import numpy as np
 
 from vdlab import _validate
+from vdlab.parameters import Parameter, ParameterTable
 
-__all__ = ["pendulum_energy", "pendulum_eom", "pendulum_xy"]
+__all__ = ["PARAMETERS", "pendulum_energy", "pendulum_eom", "pendulum_xy"]
+
+# The handout's Task 2 values, in the order of pendulum_eom's arguments, then the run's.
+PARAMETERS = ParameterTable(
+    "Pendulum (Session 1)",
+    Parameter("g", 9.81, "m/s^2", "gravitational acceleration", minimum=0.0,
+              slider=(1.0, 25.0, 0.01)),
+    Parameter("L", 3.0, "m", "length of the rod", minimum=0.0, strict=True,
+              slider=(0.1, 5.0, 0.05)),
+    Parameter("b", 1.0, "N*m*s/rad", "viscous friction coefficient at the pivot", minimum=0.0,
+              slider=(0.0, 20.0, 0.1)),
+    Parameter("m", 1.0, "kg", "mass of the bob", minimum=0.0, strict=True,
+              slider=(0.1, 5.0, 0.1)),
+    Parameter("theta0", math.radians(30), "rad", "initial angle from the downward vertical",
+              minimum=-math.pi, maximum=math.pi, slider=(math.radians(-175), math.radians(175),
+                                                         math.radians(1)),
+              symbol=r"\theta_0", display="deg"),
+    Parameter("t_end", 10.0, "s", "length of the simulation", minimum=0.0, strict=True,
+              slider=(1.0, 30.0, 0.5), symbol=r"t_\mathrm{end}"),
+)
+
+_check = PARAMETERS.check
 
 
 def pendulum_eom(t: float, z, g: float, L: float, b: float, m: float) -> np.ndarray:
@@ -31,10 +53,7 @@ def pendulum_eom(t: float, z, g: float, L: float, b: float, m: float) -> np.ndar
     """
     z1, z2 = _validate.state("z", z, 2, "theta, thetadot")
     _validate.finite("t", t)
-    _validate.nonnegative("g", g, "m/s^2")
-    _validate.positive("L", L, "m")
-    _validate.nonnegative("b", b, "N*m*s/rad")
-    _validate.positive("m", m, "kg")
+    _check(g=g, L=L, b=b, m=m)
     z1dot = z2
     z2dot = -(g / L) * math.sin(z1) - (b / (m * L**2)) * z2
     return np.array([z1dot, z2dot])
@@ -42,7 +61,7 @@ def pendulum_eom(t: float, z, g: float, L: float, b: float, m: float) -> np.ndar
 
 def pendulum_xy(theta, L: float) -> tuple[np.ndarray, np.ndarray]:
     """Position of the mass [m]: x = L sin(theta), y = -L cos(theta) (pivot at the origin)."""
-    _validate.positive("L", L, "m")
+    _check(L=L)
     theta = _validate.array("theta", theta, "angles in radians")
     return L * np.sin(theta), -L * np.cos(theta)
 
@@ -54,9 +73,7 @@ def pendulum_energy(theta, theta_dot, g: float, L: float, m: float) -> np.ndarra
 
     Friction can only remove it: dE/dt = -b thetadot^2 <= 0.
     """
-    _validate.nonnegative("g", g, "m/s^2")
-    _validate.positive("L", L, "m")
-    _validate.positive("m", m, "kg")
+    _check(g=g, L=L, m=m)
     theta = _validate.array("theta", theta, "angles in radians")
     theta_dot = _validate.array("theta_dot", theta_dot, "angular velocities in rad/s")
     if theta.shape != theta_dot.shape:

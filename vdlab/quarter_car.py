@@ -26,9 +26,12 @@ from collections.abc import Callable
 import numpy as np
 
 from vdlab import _validate
+from vdlab.parameters import Parameter, ParameterTable
 from vdlab.roads import SineRoad, StepRoad, sine_road, step_road
 
 __all__ = [
+    "PARAMETERS_1MASS",
+    "PARAMETERS_2MASS",
     "ImpulseDroppedWarning",
     "body_acceleration",
     "quarter_1mass_eom",
@@ -40,6 +43,43 @@ __all__ = [
 ]
 
 Road = Callable[[float], tuple]
+
+_K = Parameter("K", 22000.0, "N/m", "suspension spring stiffness", minimum=0.0, strict=True,
+               slider=(2000.0, 80000.0, 500.0))
+_c = Parameter("c", 2800.0, "N*s/m", "suspension damping coefficient", minimum=0.0,
+               slider=(0.0, 10000.0, 50.0))
+_t_end = Parameter("t_end", 10.0, "s", "length of the simulation", minimum=0.0, strict=True,
+                   slider=(1.0, 30.0, 0.5), symbol=r"t_\mathrm{end}")
+
+# Task 2.1 (one mass), in the order of quarter_1mass_eom's arguments. Note g = 9.8 here.
+PARAMETERS_1MASS = ParameterTable(
+    "Quarter car, one mass (Session 2, Task 2.1)",
+    Parameter("g", 9.8, "m/s^2", "gravitational acceleration", minimum=0.0,
+              slider=(0.0, 25.0, 0.01)),
+    Parameter("m", 440.0, "kg", "body mass on the suspension", minimum=0.0, strict=True,
+              slider=(100.0, 1000.0, 10.0)),
+    _K,
+    _c,
+    _t_end,
+)
+
+# Task 2.2 (two masses), in the order of quarter_2mass_eom's arguments: mu before ms.
+PARAMETERS_2MASS = ParameterTable(
+    "Quarter car, two masses (Session 2, Task 2.2)",
+    Parameter("g", 9.81, "m/s^2", "gravitational acceleration", minimum=0.0,
+              slider=(0.0, 25.0, 0.01)),
+    Parameter("mu", 40.0, "kg", "unsprung mass: wheel, hub and brake", minimum=0.0, strict=True,
+              slider=(10.0, 150.0, 1.0), symbol="m_u"),
+    Parameter("ms", 400.0, "kg", "sprung mass: the body's share on this wheel", minimum=0.0,
+              strict=True, slider=(100.0, 1000.0, 10.0), symbol="m_s"),
+    _K,
+    Parameter("kt", 190000.0, "N/m", "tyre vertical stiffness", minimum=0.0, strict=True,
+              slider=(50000.0, 500000.0, 5000.0), symbol="k_t"),
+    _c,
+    _t_end,
+)
+_check1 = PARAMETERS_1MASS.check
+_check2 = PARAMETERS_2MASS.check
 
 _SINE = sine_road()
 _STEP = step_road()
@@ -67,10 +107,7 @@ def quarter_1mass_eom(
     Returns [xdot, xddot] in [m/s, m/s^2].
     """
     z1, z2 = _validate.state("z", z, 2, "x, xdot")
-    _validate.nonnegative("g", g, "m/s^2")
-    _validate.positive("m", m, "kg")
-    _validate.positive("K", K, "N/m")
-    _validate.nonnegative("c", c, "N*s/m")
+    _check1(g=g, m=m, K=K, c=c)
     t = _validate.finite("t", t)
     if road is not _SINE:
         _check_road(road)
@@ -116,12 +153,7 @@ def quarter_2mass_eom(
     Returns [xsdot, xsddot, xudot, xuddot].
     """
     z1, z2, z3, z4 = _validate.state("z", z, 4, "xs, xsdot, xu, xudot")
-    _validate.nonnegative("g", g, "m/s^2")
-    _validate.positive("mu", mu, "kg")
-    _validate.positive("ms", ms, "kg")
-    _validate.positive("K", K, "N/m")
-    _validate.positive("kt", kt, "N/m")
-    _validate.nonnegative("c", c, "N*s/m")
+    _check2(g=g, mu=mu, ms=ms, K=K, kt=kt, c=c)
     t = _validate.finite("t", t)
     if road is not _STEP:
         _check_road(road)
@@ -135,9 +167,7 @@ def quarter_2mass_eom(
 
 def static_equilibrium_1mass(g: float, m: float, K: float, y: float = 0.0) -> float:
     """Rest position of the one-mass body [m] on a road at height y: x = y - m g / K."""
-    _validate.nonnegative("g", g, "m/s^2")
-    _validate.positive("m", m, "kg")
-    _validate.positive("K", K, "N/m")
+    _check1(g=g, m=m, K=K)
     return _validate.finite("y", y) - m * g / K
 
 
@@ -149,11 +179,7 @@ def static_equilibrium_2mass(
     The tyre carries both masses, the suspension only the body:
         xu = y - (ms + mu) g / kt,     xs = xu - ms g / K
     """
-    _validate.nonnegative("g", g, "m/s^2")
-    _validate.positive("mu", mu, "kg")
-    _validate.positive("ms", ms, "kg")
-    _validate.positive("K", K, "N/m")
-    _validate.positive("kt", kt, "N/m")
+    _check2(g=g, mu=mu, ms=ms, K=K, kt=kt)
     xu = _validate.finite("y", y) - (ms + mu) * g / kt
     return xu - ms * g / K, xu
 

@@ -33,8 +33,24 @@ from dataclasses import dataclass
 import numpy as np
 
 from vdlab import _validate
+from vdlab.parameters import Parameter, ParameterTable
 
-__all__ = ["SineRoad", "StepRoad", "sine_road", "step_road"]
+__all__ = ["PARAMETERS", "SineRoad", "StepRoad", "sine_road", "step_road"]
+
+PARAMETERS = ParameterTable(
+    "Roads (Session 2)",
+    Parameter("amplitude", 0.1, "m", "sine road: amplitude of y = a sin(omega t)",
+              slider=(-0.3, 0.3, 0.01), symbol="a"),
+    Parameter("omega", math.pi, "rad/s", "sine road: angular frequency (pi rad/s = 0.5 Hz)",
+              minimum=0.0, strict=True, slider=(0.1, 40.0, 0.1), symbol=r"\omega"),
+    Parameter("height", 0.15, "m", "step road: height of the step", slider=(-0.3, 0.3, 0.01),
+              symbol="h"),
+    Parameter("t_step", 2.0, "s", "step road: when the step comes", slider=(0.0, 10.0, 0.1),
+              symbol=r"t_\mathrm{step}"),
+    Parameter("rise_time", 0.0, "s", "step road: 0 = ideal step, > 0 = half-cosine rise",
+              minimum=0.0, slider=(0.0, 0.2, 0.005), symbol=r"\tau"),
+)
+_ROAD = PARAMETERS.defaults()
 
 
 def _is_scalar(t: object) -> bool:
@@ -45,8 +61,8 @@ def _is_scalar(t: object) -> bool:
 class SineRoad:
     """y = amplitude sin(omega t) [m], ydot = amplitude omega cos(omega t) [m/s]."""
 
-    amplitude: float = 0.1
-    omega: float = math.pi
+    amplitude: float = _ROAD["amplitude"]
+    omega: float = _ROAD["omega"]
 
     def __post_init__(self) -> None:
         _validate.finite("amplitude", self.amplitude)
@@ -79,9 +95,9 @@ class StepRoad:
     t_step and t_step + rise_time, with the matching finite ydot.
     """
 
-    height: float = 0.15
-    t_step: float = 2.0
-    rise_time: float = 0.0
+    height: float = _ROAD["height"]
+    t_step: float = _ROAD["t_step"]
+    rise_time: float = _ROAD["rise_time"]
 
     def __post_init__(self) -> None:
         _validate.finite("height", self.height)
@@ -118,12 +134,15 @@ class StepRoad:
         return y, ydot
 
 
-def sine_road(amplitude: float = 0.1, omega: float = math.pi) -> SineRoad:
+def sine_road(amplitude: float = _ROAD["amplitude"], omega: float = _ROAD["omega"]) -> SineRoad:
     """The handout's Task 2.1 road, y = 0.1 sin(pi t) [m] by default."""
     return SineRoad(amplitude=amplitude, omega=omega)
 
 
-def step_road(height: float = 0.15, t_step: float = 2.0, rise_time: float = 0.0) -> StepRoad:
+def step_road(
+    height: float = _ROAD["height"], t_step: float = _ROAD["t_step"],
+    rise_time: float = _ROAD["rise_time"],
+) -> StepRoad:
     """The handout's Task 2.2 road: 0 m up to t = 2 s, then 0.15 m.
 
     Give ``rise_time`` > 0 [s] for a smoothed step whose ydot is finite; use it

@@ -36,9 +36,12 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from vdlab import _validate
+from vdlab.parameters import Parameter, ParameterTable
 from vdlab.solver import ODEResult, event, ode45
 
 __all__ = [
+    "BRAKING",
+    "DRIVING",
     "AccelerationResult",
     "BrakingResult",
     "accelerate",
@@ -48,6 +51,36 @@ __all__ = [
     "slip_ratio",
     "tyre_forces_eom",
 ]
+
+# Task 3.2 (braking), in the order of tyre_forces_eom's arguments, then the run's.
+BRAKING = ParameterTable(
+    "Wheel and quarter car, braking (Session 3, Task 3.2)",
+    Parameter("m", 300.0, "kg", "a quarter of the car's mass", minimum=0.0, strict=True,
+              slider=(50.0, 1000.0, 10.0)),
+    Parameter("J", 1.0, "kg*m^2", "wheel's moment of inertia", minimum=0.0, strict=True,
+              slider=(0.1, 5.0, 0.1)),
+    Parameter("R", 0.3, "m", "rolling radius", minimum=0.0, strict=True,
+              slider=(0.15, 0.5, 0.01)),
+    Parameter("B", 0.18, "-", "Magic Formula stiffness factor", minimum=0.0, strict=True,
+              slider=(0.01, 20.0, 0.01)),
+    # C < 2 keeps C atan(B sx) below pi, so the force never changes sign at large slip.
+    Parameter("C", 1.5, "-", "Magic Formula shape factor", minimum=0.0, strict=True,
+              slider=(0.5, 1.95, 0.01)),
+    Parameter("D", 3000.0, "N", "Magic Formula peak force", minimum=0.0,
+              slider=(0.0, 6000.0, 50.0)),
+    Parameter("T", -300.0, "N*m", "torque on the wheel: + drives, - brakes",
+              slider=(-1500.0, 1500.0, 10.0)),
+    Parameter("V0", 100 / 3.6, "m/s", "speed at the start", minimum=0.0,
+              slider=(0.0, 200 / 3.6, 1 / 3.6), symbol="V_0", display="km/h"),
+    Parameter("t_end", 10.0, "s", "length of the simulation (driving)", minimum=0.0, strict=True,
+              slider=(1.0, 30.0, 0.5), symbol=r"t_\mathrm{end}"),
+)
+# Task 3.1 (driving from rest): the same wheel and tyre.
+DRIVING = BRAKING.with_defaults(
+    "Wheel and quarter car, driving (Session 3, Task 3.1)", T=500.0, V0=0.0)
+_check = BRAKING.check
+_BRAKE = BRAKING.defaults()
+_DRIVE = DRIVING.defaults()
 
 # Tight tolerances for accurate=True: far below anything a plot can show.
 ACCURATE = {"rtol": 1e-10, "atol": 1e-12}
@@ -80,7 +113,7 @@ def slip_ratio(Vx, omega, R: float):
 
     Vx [m/s] and omega [rad/s] may be numbers or arrays (broadcast together).
     """
-    _validate.positive("R", R, "m")
+    _check(R=R)
     if _is_number(Vx) and _is_number(omega):
         return _slip_scalar(_validate.finite("Vx", Vx), _validate.finite("omega", omega), R)
     Vx_a = _validate.array("Vx", Vx, "speeds in m/s")
@@ -105,9 +138,7 @@ def magic_formula(sx, B: float, C: float, D: float):
     B stiffness factor [-], C shape factor [-], D peak force [N]. The sign is
     the handout's: positive slip (braking) gives a negative, retarding force.
     """
-    _validate.positive("B", B)
-    _validate.positive("C", C)
-    _validate.nonnegative("D", D, "N")
+    _check(B=B, C=C, D=D)
     if _is_number(sx):
         return -D * math.sin(C * math.atan(B * _validate.finite("sx", sx)))
     sx = _validate.array("sx", sx, "slip ratios")
@@ -126,9 +157,7 @@ def tyre_forces_eom(
     """
     _x, Vx, omega = _validate.state("z", z, 3, "x, Vx, omega")
     _validate.finite("t", t)
-    _validate.positive("m", m, "kg")
-    _validate.positive("J", J, "kg*m^2")
-    _validate.finite("T", T)
+    _check(m=m, J=J, T=T)
     sx = slip_ratio(float(Vx), float(omega), R)  # also checks R
     fx = magic_formula(sx, B, C, D)  # also checks B, C, D
     return np.array([Vx, fx / m, T / J - (R / J) * fx])
@@ -179,12 +208,7 @@ class AccelerationResult:
 
 
 def _tyre_params(m, J, R, B, C, D) -> None:
-    _validate.positive("m", m, "kg")
-    _validate.positive("J", J, "kg*m^2")
-    _validate.positive("R", R, "m")
-    _validate.positive("B", B)
-    _validate.positive("C", C)
-    _validate.nonnegative("D", D, "N")
+    _check(m=m, J=J, R=R, B=B, C=C, D=D)
 
 
 def _solver_options(accurate: bool, options: dict) -> dict:
@@ -200,14 +224,14 @@ def _solver_options(accurate: bool, options: dict) -> dict:
 
 
 def brake_to_stop(
-    T: float = -300.0,
-    V0: float = 100 / 3.6,
-    m: float = 300.0,
-    J: float = 1.0,
-    R: float = 0.3,
-    B: float = 0.18,
-    C: float = 1.5,
-    D: float = 3000.0,
+    T: float = _BRAKE["T"],
+    V0: float = _BRAKE["V0"],
+    m: float = _BRAKE["m"],
+    J: float = _BRAKE["J"],
+    R: float = _BRAKE["R"],
+    B: float = _BRAKE["B"],
+    C: float = _BRAKE["C"],
+    D: float = _BRAKE["D"],
     *,
     accurate: bool = False,
     **solver_options,
@@ -276,15 +300,15 @@ def brake_to_stop(
 
 
 def accelerate(
-    T: float = 500.0,
-    t_end: float = 10.0,
-    V0: float = 0.0,
-    m: float = 300.0,
-    J: float = 1.0,
-    R: float = 0.3,
-    B: float = 0.18,
-    C: float = 1.5,
-    D: float = 3000.0,
+    T: float = _DRIVE["T"],
+    t_end: float = _DRIVE["t_end"],
+    V0: float = _DRIVE["V0"],
+    m: float = _DRIVE["m"],
+    J: float = _DRIVE["J"],
+    R: float = _DRIVE["R"],
+    B: float = _DRIVE["B"],
+    C: float = _DRIVE["C"],
+    D: float = _DRIVE["D"],
     *,
     accurate: bool = False,
     **solver_options,

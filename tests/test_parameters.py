@@ -1,0 +1,84 @@
+"""The parameter tables: one home per model, read by the physics functions."""
+
+from __future__ import annotations
+
+import inspect
+import math
+
+import pytest
+
+from vdlab import parameters, pendulum, quarter_car, roads, tyre
+
+TABLES = [pendulum.PARAMETERS, quarter_car.PARAMETERS_1MASS, quarter_car.PARAMETERS_2MASS,
+          tyre.BRAKING, tyre.DRIVING, roads.PARAMETERS]
+
+
+def _all_parameters():
+    return [(table.title, p) for table in TABLES for p in table.values()]
+
+
+@pytest.mark.parametrize(("title", "p"), _all_parameters(), ids=lambda x: getattr(x, "name", x))
+def test_slider_inside_the_physical_range_and_default_accepted(title, p):
+    assert p.check(p.default) == p.default
+    if p.slider is not None:
+        low, high, _step = p.slider
+        assert p.check(low) == low and p.check(high) == high
+
+
+@pytest.mark.parametrize(("title", "p"), _all_parameters(), ids=lambda x: getattr(x, "name", x))
+def test_values_outside_the_range_are_named(title, p):
+    bad = [math.nan, math.inf]
+    if p.minimum > -math.inf:
+        bad.append(p.minimum - 1.0)
+        if p.strict:
+            bad.append(p.minimum)
+    for value in bad:
+        with pytest.raises(ValueError, match=rf"^{p.name} must be .*got {p.name} = "):
+            p.check(value)
+    with pytest.raises(TypeError, match=p.name):
+        p.check("1.0")
+
+
+@pytest.mark.parametrize(
+    ("function", "table"),
+    [(tyre.brake_to_stop, tyre.BRAKING), (tyre.accelerate, tyre.DRIVING),
+     (roads.sine_road, roads.PARAMETERS), (roads.step_road, roads.PARAMETERS)],
+)
+def test_function_defaults_are_the_table(function, table):
+    """The physics functions take their defaults from the table, so one edit changes both."""
+    for name, arg in inspect.signature(function).parameters.items():
+        if arg.default is not inspect.Parameter.empty and name in table:
+            assert arg.default == table[name].default, name
+
+
+def test_tables_follow_the_handout_argument_order():
+    """Each table lists the EOM's parameters in the handout's argument order."""
+    for eom, table in [(pendulum.pendulum_eom, pendulum.PARAMETERS),
+                       (quarter_car.quarter_1mass_eom, quarter_car.PARAMETERS_1MASS),
+                       (quarter_car.quarter_2mass_eom, quarter_car.PARAMETERS_2MASS),
+                       (tyre.tyre_forces_eom, tyre.BRAKING)]:
+        args = [a for a in inspect.signature(eom).parameters if a not in ("t", "z", "road")]
+        assert list(table)[: len(args)] == args
+
+
+def test_display_units_convert_both_ways():
+    p = tyre.BRAKING["V0"]
+    assert p.to_display(p.default) == pytest.approx(100.0)
+    assert p.from_display(100.0) == pytest.approx(p.default)
+    assert pendulum.PARAMETERS["theta0"].to_display(math.pi) == pytest.approx(180.0)
+    assert p.label() == "V0 (km/h)"
+
+
+def test_markdown_table_lists_every_parameter():
+    text = quarter_car.PARAMETERS_2MASS._repr_markdown_()
+    for name in quarter_car.PARAMETERS_2MASS:
+        assert quarter_car.PARAMETERS_2MASS[name].meaning in text
+
+
+def test_bad_tables_are_refused():
+    with pytest.raises(ValueError, match="outside its range"):
+        parameters.Parameter("m", -1.0, "kg", "mass", minimum=0.0)
+    with pytest.raises(ValueError, match="slider"):
+        parameters.Parameter("m", 1.0, "kg", "mass", minimum=0.0, slider=(-1.0, 2.0, 0.1))
+    with pytest.raises(KeyError, match="no parameter"):
+        pendulum.PARAMETERS["x"]
