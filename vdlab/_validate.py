@@ -95,3 +95,14 @@ def array(name: str, value: object, what: str = "numbers") -> np.ndarray:
     if not np.isfinite(arr).all():
         raise ValueError(f"{name} must contain only finite {what}, got {_show(value)}")
     return arr
+
+
+# One explanation of Python's aliasing, shown wherever student code writes into its input
+# state: by ode45, by the exercise checkers and by the explorers.
+ALIASING_MESSAGE = (
+    "Your function wrote into its input z. In MATLAB `zdot = z` makes a copy, but in "
+    "Python it is a second name for the same array, so `zdot[0] = ...` would change z "
+    "itself (and the solver's state with it). Start from a new array instead: "
+    "`zdot = np.zeros_like(z)`, or `zdot = z.copy()`, or build the result at the end "
+    "with `return np.array([z1dot, z2dot])`."
+)
