@@ -106,7 +106,11 @@ def draw_quarter_car(masses: int = 2) -> tuple[Figure, Axes]:
 
 
 def draw_wheel() -> tuple[Figure, Axes]:
-    """The braking wheel: speed Vx, wheel speed omega, torque T, tyre force fx."""
+    """The braking wheel: speed Vx, wheel speed omega, torque T, tyre force fx.
+
+    Every arrow points in its quantity's positive direction: Vx and fx forwards,
+    omega and T in the wheel's forward rolling sense.
+    """
     fig, ax = _new_axes((3.6, 3.0))
     ax.plot([-1.4, 1.4], [-1, -1], color="0.3", lw=2)
     ax.add_patch(Circle((0, 0), 1.0, fc="0.85", ec="k", lw=1.5))
@@ -120,9 +124,12 @@ def draw_wheel() -> tuple[Figure, Axes]:
                                  (0.55 * np.cos(arc[-1]), 0.55 * np.sin(arc[-1])),
                                  arrowstyle="-|>", mutation_scale=12, color="C0"))
     ax.text(-0.45, 0.55, r"$\omega,\ T$", color="C0", ha="right")
-    _arrow(ax, (0, -1.08), (-0.8, -1.08), "$f_x$", ha="right", va="center")
+    # fx is positive forwards (the direction of Vx): drawn in its positive direction, like
+    # Vx, at the contact patch. Braking makes fx negative, i.e. it then acts backwards.
+    _arrow(ax, (0, -1.1), (0.8, -1.1), "$f_x$", ha="left", va="center")
+    ax.text(0.4, -1.2, "(+ forwards)", color="C3", ha="center", va="top", fontsize=8)
     ax.text(0.0, 0.25, "$m,\\ J$", ha="center")
     ax.set_xlim(-1.6, 1.6)
-    ax.set_ylim(-1.3, 1.45)
+    ax.set_ylim(-1.45, 1.45)
     ax.set_title("Session 3: wheel and quarter vehicle")
     return fig, ax
