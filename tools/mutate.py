@@ -1,0 +1,114 @@
+"""A small mutation pass: break the physics or the explorers on purpose, check the tests notice.
+
+Each mutant is one textual edit of one file under vdlab/ (flip a sign, drop a term,
+break a solve, break a slider callback). For each, the package is copied to a
+temporary folder, the edit applied, and the listed tests run against the copy
+(PYTHONPATH puts it first). A mutant is "caught" when those tests fail.
+
+    python tools/mutate.py            # all mutants
+    python tools/mutate.py tyre       # only those whose name contains "tyre"
+
+Run by hand (it takes minutes); the closing notes quote its table.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@dataclass(frozen=True)
+class Mutant:
+    name: str
+    file: str  # relative to vdlab/
+    old: str  # must occur exactly once in the file
+    new: str
+    tests: tuple[str, ...]  # pytest arguments, relative to the repository
+
+
+PHYSICS = ("tests/test_pendulum.py", "tests/test_quarter_car.py", "tests/test_tyre.py")
+EXPLORE = ("tests/test_explore.py",)
+
+MUTANTS = [
+    Mutant("pendulum: gravity sign flipped", "pendulum.py",
+           "z2dot = -(g / L) * math.sin(z1)", "z2dot = (g / L) * math.sin(z1)", PHYSICS),
+    Mutant("pendulum: damping term dropped", "pendulum.py",
+           " - (b / (m * L**2)) * z2", "", PHYSICS),
+    Mutant("pendulum: damping scaled 1/(m L) instead of 1/(m L^2)", "pendulum.py",
+           "(b / (m * L**2)) * z2", "(b / (m * L)) * z2", PHYSICS),
+    Mutant("1 mass: damper uses xdot only", "quarter_car.py",
+           "- (c / m) * (z2 - ydot)", "- (c / m) * z2", PHYSICS),
+    Mutant("1 mass: gravity dropped", "quarter_car.py",
+           "z2dot = -g - (K / m) * (z1 - y)", "z2dot = -(K / m) * (z1 - y)", PHYSICS),
+    Mutant("2 mass: wheel's suspension force sign", "quarter_car.py",
+           "+ (K / mu) * (z1 - z3)", "- (K / mu) * (z1 - z3)", PHYSICS),
+    Mutant("2 mass: tyre stiffness divided by ms", "quarter_car.py",
+           "-g - (kt / mu) * (z3 - y)", "-g - (kt / ms) * (z3 - y)", PHYSICS),
+    Mutant("tyre: Magic Formula sign", "tyre.py",
+           "return -D * np.sin(C * np.arctan(B * sx))", "return D * np.sin(C * np.arctan(B * sx))",
+           PHYSICS),
+    Mutant("tyre: wheel torque R fx sign", "tyre.py",
+           "T / J - (R / J) * fx", "T / J + (R / J) * fx", PHYSICS),
+    Mutant("tyre: slip divides by the smaller speed", "tyre.py",
+           "return (Vx - wR) / max(abs(Vx), abs(wR))", "return (Vx - wR) / min(abs(Vx), abs(wR))",
+           PHYSICS),
+    Mutant("roads: sine road's ydot drops omega", "roads.py",
+           "return a * math.sin(w * t), a * w * math.cos(w * t)",
+           "return a * math.sin(w * t), a * math.cos(w * t)", PHYSICS),
+    Mutant("solver: refine output off by one", "solver.py",
+           "fractions = np.arange(1, refine) / refine  # where",
+           "fractions = np.arange(0, refine) / refine  # where",
+           ("tests/test_solver.py",)),
+]
+
+
+def run(mutant: Mutant | None, tests: tuple[str, ...] = ()) -> tuple[str, float]:
+    """Run the tests against a copy of vdlab with the mutant's edit (None: no edit)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        shutil.copytree(ROOT / "vdlab", Path(tmp) / "vdlab")
+        if mutant is not None:
+            tests = mutant.tests
+            path = Path(tmp) / "vdlab" / mutant.file
+            text = path.read_text()
+            if text.count(mutant.old) != 1:
+                return "STALE (edit not found once: update tools/mutate.py)", 0.0
+            path.write_text(text.replace(mutant.old, mutant.new))
+        start = time.perf_counter()
+        done = subprocess.run(
+            [sys.executable, "-P", "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider",
+             "-p", "no:nbval", *tests],
+            cwd=ROOT, env={"PYTHONPATH": tmp, "MPLBACKEND": "Agg", "PATH": "/usr/bin:/bin"},
+            capture_output=True, text=True,
+        )
+        elapsed = time.perf_counter() - start
+    return ("caught" if done.returncode != 0 else "MISSED"), elapsed
+
+
+def main(selection: str = "") -> int:
+    chosen = [m for m in MUTANTS if selection in m.name]
+    # The control: without an edit the same tests must pass, or "caught" means nothing.
+    everything = tuple(sorted({t for m in chosen for t in m.tests}))
+    result, elapsed = run(None, everything)
+    if result != "MISSED":
+        print(f"the unmutated copy fails its tests ({result}): fix that first")
+        return 2
+    print(f"control (no edit): tests pass in {elapsed:.1f} s")
+    missed = 0
+    print(f"{'mutant':62s} {'result':10s} {'s':>6s}")
+    for mutant in chosen:
+        result, elapsed = run(mutant)
+        missed += result != "caught"
+        print(f"{mutant.name:62s} {result:10s} {elapsed:6.1f}", flush=True)
+    print(f"{len(chosen) - missed} of {len(chosen)} caught")
+    return 1 if missed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(*sys.argv[1:]))
