@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import warnings
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -230,3 +231,77 @@ def suspension_travel_2mass(Z) -> np.ndarray:
 
 # Re-exported so `from vdlab.quarter_car import step_road` works next to the EOMs.
 __all__ += ["SineRoad", "StepRoad", "sine_road", "step_road"]
+
+
+# ---------------------------------------------------------------------------
+# Beyond the handout: state-space form, modes, frequency response, RMS measures
+# ---------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class StateSpace:
+    """The linear quarter car as matrices: zdot = A z + B u + d.
+
+    A (n, n) state matrix, B (n, 2) input matrix for the road input
+    u = [y, ydot] [m, m/s], d (n,) the constant gravity term. The same
+    equations as the EOM functions, written so linear algebra can use them
+    (eigenvalues, frequency response).
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    d: np.ndarray
+
+    def __iter__(self):
+        yield self.A
+        yield self.B
+        yield self.d
+
+
+def _frozen(*arrays: np.ndarray) -> tuple[np.ndarray, ...]:
+    for a in arrays:
+        a.setflags(write=False)  # a StateSpace is frozen: so are its matrices
+    return arrays
+
+
+def state_space_1mass(g: float, m: float, K: float, c: float) -> StateSpace:
+    """The one-mass model (Eq. 2.5) as zdot = A z + B u + d, z = [x, xdot], u = [y, ydot].
+
+        A = [[0, 1], [-K/m, -c/m]],   B = [[0, 0], [K/m, c/m]],   d = [0, -g]
+
+    g [m/s^2], m [kg], K [N/m], c [N*s/m], in quarter_1mass_eom's order.
+    """
+    g, m, K, c = _check1(g=g, m=m, K=K, c=c).values()
+    A = np.array([[0.0, 1.0], [-K / m, -c / m]])
+    B = np.array([[0.0, 0.0], [K / m, c / m]])
+    d = np.array([0.0, -g])
+    return StateSpace(*_frozen(A, B, d))
+
+
+def state_space_2mass(g: float, mu: float, ms: float, K: float, kt: float, c: float) -> StateSpace:
+    """The two-mass model (Eq. 2.12) as zdot = A z + B u + d.
+
+    z = [xs, xsdot, xu, xudot], u = [y, ydot] (ydot does not enter: the tyre
+    has no damping, so B's second column is zero):
+
+        A = [[0,      1,     0,            0    ],
+             [-K/ms, -c/ms,  K/ms,         c/ms ],
+             [0,      0,     0,            1    ],
+             [K/mu,   c/mu, -(K + kt)/mu, -c/mu]]
+        B = [[0, 0], [0, 0], [0, 0], [kt/mu, 0]],   d = [0, -g, 0, -g]
+
+    g [m/s^2], mu, ms [kg], K, kt [N/m], c [N*s/m], in quarter_2mass_eom's order.
+    """
+    g, mu, ms, K, kt, c = _check2(g=g, mu=mu, ms=ms, K=K, kt=kt, c=c).values()
+    A = np.array([
+        [0.0, 1.0, 0.0, 0.0],
+        [-K / ms, -c / ms, K / ms, c / ms],
+        [0.0, 0.0, 0.0, 1.0],
+        [K / mu, c / mu, -(K + kt) / mu, -c / mu],
+    ])
+    B = np.zeros((4, 2))
+    B[3, 0] = kt / mu
+    d = np.array([0.0, -g, 0.0, -g])
+    return StateSpace(*_frozen(A, B, d))
+
+
+__all__ += ["StateSpace", "state_space_1mass", "state_space_2mass"]
