@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from vdlab import event, ode45, pendulum_eom
+from vdlab import event, ode45, pendulum_eom, tyre_forces_eom
+from vdlab.solver import solve
 
 # Session 1's damped pendulum: g = 9.81 m/s^2, L = 3 m, b = 1 N*m*s, m = 1 kg, 30 degrees.
 PEND_ARGS = (9.81, 3.0, 1.0, 1.0)
@@ -541,3 +542,98 @@ def test_first_step_longer_than_a_breakpoint_segment():
     result = ode45(decay, [0.0, 10.0], [1.0], first_step=1.0, breakpoints=[0.5])
     # rtol=1e-3 allows a global error of a few 1e-4 on [0, 10] s, breakpoint or not
     assert np.max(np.abs(result.Z[:, 0] - np.exp(-result.t))) < 1e-3
+
+
+# ------------------------------------------- 10. solve: ode45 with a stiff fallback
+
+# Session 3's wheel with a tiny inertia J = 1e-4 kg*m^2: the wheel's slip dynamics
+# are ~1e5 times faster than the car's, so ode45's step is held at its stability limit.
+STIFF_TYRE = {"m": 300.0, "J": 1e-4, "R": 0.3, "B": 0.18, "C": 1.5, "D": 3000.0, "T": -300.0}
+STIFF_Z0 = [0.0, 100 / 3.6, 100 / 3.6 / 0.3]
+
+
+def stiff_tyre(t, z):
+    return tyre_forces_eom(t, z, **STIFF_TYRE)
+
+
+def van_der_pol(t, z, mu=1000.0):
+    return np.array([z[1], mu * (1 - z[0] ** 2) * z[1] - z[0]])
+
+
+def test_solve_is_ode45_on_a_non_stiff_problem():
+    """On the handout's pendulum solve() returns exactly what ode45 returns, and says so."""
+    a = solve(pendulum, PEND_TSPAN, PEND_Z0)
+    b = ode45(pendulum, PEND_TSPAN, PEND_Z0)
+    assert a.method == "ode45" == b.method
+    assert np.array_equal(a.t, b.t) and np.array_equal(a.Z, b.Z)
+    assert a.nfev == b.nfev and a.nsteps == b.nsteps
+
+
+def test_solve_switches_to_lsoda_on_a_stiff_tyre_and_matches_radau():
+    """J = 1e-4: solve() hands over to LSODA early; states agree with Radau at rtol = 1e-11."""
+    times = np.linspace(0.0, 8.0, 81)
+    ref = solve_ivp(stiff_tyre, [0.0, 8.0], STIFF_Z0, method="Radau", rtol=1e-11, atol=1e-10,
+                    t_eval=times)
+    assert ref.success
+    result = solve(stiff_tyre, times, STIFF_Z0, rtol=1e-8, atol=1e-8)
+    assert result.method.startswith("ode45, then LSODA")
+    assert "stiff" in result.message
+    assert np.array_equal(result.t, times)
+    scale = np.abs(ref.y.T).max(axis=0)
+    assert (np.abs(result.Z - ref.y.T).max(axis=0) / scale < 1e-8).all()
+    # ode45 alone would need ~1e5 steps here; the switch keeps it to a few hundred.
+    assert result.nsteps < 2000
+
+
+def test_solve_stiff_output_keeps_refine_four_points_per_step():
+    """After the switch a two-element tspan still gives 4 points per step, whichever solver."""
+    result = solve(stiff_tyre, [0.0, 8.0], STIFF_Z0)
+    assert "LSODA" in result.method
+    assert len(result.t) - 1 == 4 * result.nsteps
+    assert np.all(np.diff(result.t) > 0)
+
+
+def test_solve_van_der_pol_matches_radau():
+    """Van der Pol with mu = 1000 (the classic stiff test) against Radau at rtol = 1e-11."""
+    times = np.linspace(0.0, 1000.0, 101)
+    ref = solve_ivp(van_der_pol, [0.0, 1000.0], [2.0, 0.0], method="Radau", rtol=1e-11,
+                    atol=1e-11, t_eval=times)
+    result = solve(van_der_pol, times, [2.0, 0.0], rtol=1e-8, atol=1e-8)
+    assert "LSODA" in result.method
+    assert np.abs(result.Z[:, 0] - ref.y[0]).max() < 1e-4  # |z1| ~ 2
+
+
+def test_ode45_on_a_stiff_problem_fails_fast_and_names_solve():
+    """ode45 itself stays Dormand-Prince; on van der Pol it stops at once with advice."""
+    with pytest.raises(RuntimeError, match=r"max_steps = 50000.*vdlab\.solve"):
+        ode45(van_der_pol, [0.0, 3000.0], [2.0, 0.0])
+
+
+def test_solve_terminal_event_after_the_switch_ends_at_the_event():
+    """Braking with J = 1e-4: the stop Vx = 0 is found by LSODA; exact by the momentum invariant.
+
+    d/dt (m R Vx + J omega) = T, and car and wheel stop together, so
+    t_stop = (m R Vx0 + J omega0) / |T|.
+    """
+    p = STIFF_TYRE
+    stop = event(lambda t, z: z[1], terminal=True, direction=-1)
+    result = solve(stiff_tyre, [0.0, 12.0], STIFF_Z0, events=stop, rtol=1e-8, atol=1e-10)
+    t_exact = (p["m"] * p["R"] * STIFF_Z0[1] + p["J"] * STIFF_Z0[2]) / abs(p["T"])
+    assert result.status == 1 and "LSODA" in result.method
+    assert abs(result.t[-1] - t_exact) < 1e-6 * t_exact
+    assert result.t[-1] == result.t_events[0][0] == result.te[0]
+    assert np.array_equal(result.Z[-1], result.z_events[0][0])
+
+
+def test_solve_never_evaluates_a_breakpoint_after_the_switch():
+    """A breakpoint inside the stiff stretch is never passed to fun; output is labelled with it."""
+    seen = []
+
+    def recorded(t, z):
+        seen.append(t)
+        return stiff_tyre(t, z)
+
+    result = solve(recorded, [0.0, 4.0], STIFF_Z0, breakpoints=[2.0])
+    assert "LSODA" in result.method
+    assert 2.0 not in seen
+    assert 2.0 in result.t

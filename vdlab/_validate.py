@@ -75,9 +75,45 @@ def state(name: str, z: object, n: int, labels: str) -> np.ndarray:
     return arr
 
 
-def _show(value: object) -> str:
+def show(value: object) -> str:
+    """repr(value), cut to 200 characters for error messages."""
     text = repr(value)
     return text if len(text) <= 200 else text[:200] + " ..."
+
+
+def _has_bool(value: object) -> bool:
+    """True if a (nested) list or tuple holds a bool, which numpy would turn into 0 or 1."""
+    if isinstance(value, bool | np.bool_):
+        return True
+    if isinstance(value, list | tuple):
+        return any(_has_bool(item) for item in value)
+    return False
+
+
+def real_array(name: str, value: object, what: str = "numbers") -> np.ndarray:
+    """``value`` as a float array; strings, bools, complex numbers and objects are refused.
+
+    Unlike ``np.asarray(value, dtype=float)``, which reads "1.5" as 1.5, True as 1
+    and drops an imaginary part with only a warning, each of these raises a
+    TypeError naming the argument and showing its value. NaN and inf pass:
+    the caller decides whether they are allowed.
+    """
+    try:
+        arr = np.asarray(value)
+    except ValueError:  # a ragged list such as [1, [2, 3]]
+        raise TypeError(f"{name} must be a list or array of {what}, got {name} = {show(value)}"
+                        ) from None
+    kind = arr.dtype.kind
+    if kind == "c":
+        raise TypeError(
+            f"{name} must hold real {what}, got complex values: {name} = {show(value)} "
+            "(the imaginary part would be lost)"
+        )
+    if kind == "b" or (kind in "fiu" and not isinstance(value, np.ndarray) and _has_bool(value)):
+        raise TypeError(f"{name} must hold {what}, not True/False: got {name} = {show(value)}")
+    if kind not in "fiu":
+        raise TypeError(f"{name} must be a list or array of {what}, got {name} = {show(value)}")
+    return arr.astype(float, copy=False)
 
 
 def array(name: str, value: object, what: str = "numbers") -> np.ndarray:
@@ -85,15 +121,15 @@ def array(name: str, value: object, what: str = "numbers") -> np.ndarray:
     if isinstance(value, str | bool) or (
         isinstance(value, np.ndarray) and value.dtype.kind not in "fiu"
     ):
-        raise TypeError(f"{name} must be a number or an array of {what}, got {_show(value)}")
+        raise TypeError(f"{name} must be a number or an array of {what}, got {show(value)}")
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
         raise TypeError(
-            f"{name} must be a number or an array of {what}, got {_show(value)}"
+            f"{name} must be a number or an array of {what}, got {show(value)}"
         ) from None
     if not np.isfinite(arr).all():
-        raise ValueError(f"{name} must contain only finite {what}, got {_show(value)}")
+        raise ValueError(f"{name} must contain only finite {what}, got {show(value)}")
     return arr
 
 

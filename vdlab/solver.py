@@ -1,10 +1,12 @@
-"""``ode45``: MATLAB's ode45, in Python.
+"""Solving dz/dt = f(t, z): ``ode45`` (MATLAB's solver) and ``solve`` (ode45 for stiff ones too).
 
-MATLAB                                      vdlab
-------------------------------------------  ----------------------------------------
+MATLAB                                          vdlab
+----------------------------------------------  ---------------------------------------------
 ``[t, Z] = ode45(@(t,z) f(t,z,p), tspan, z0)``  ``t, Z = ode45(lambda t, z: f(t, z, p), tspan, z0)``
-``Z(:, 1)``                                 ``Z[:, 0]``  (Python counts from 0)
-``odeset('RelTol', 1e-6)``                  ``ode45(..., rtol=1e-6)``
+``Z(:, 1)``                                     ``Z[:, 0]``  (Python counts from 0)
+``opts = odeset('RelTol', 1e-6)``               ``opts = odeset('RelTol', 1e-6)``, or ``rtol=1e-6``
+``ode45(f, tspan, z0, opts)``                   ``ode45(f, tspan, z0, opts)``
+``[t, Z, te, ze, ie] = ode45(...)``             ``r = ode45(...)``; ``r.te``, ``r.ze``, ``r.ie``
 
 What is the same as MATLAB
     * the method: Dormand-Prince 5(4), the pair MATLAB's ode45 uses (SciPy's ``RK45``);
@@ -14,47 +16,84 @@ What is the same as MATLAB
       three extra points interpolated inside it (MATLAB's ``Refine = 4``); for a
       longer ``tspan`` the solution is given exactly at those times;
     * ``Z`` has one row per time and one column per state;
-    * a terminal event ends the output with the event point itself.
+    * a terminal event ends the output with the event point itself; an event
+      function may return MATLAB's ``(value, isterminal, direction)``.
 
 What differs
     * the first step size is chosen by SciPy's rule, so the number of points
       will not match MATLAB's exactly (the values agree within the tolerances);
     * ``breakpoints=[...]`` restarts the integration at known discontinuities
-      (MATLAB users split ``tspan`` by hand for this).
+      (MATLAB users split ``tspan`` by hand for this);
+    * your function receives a read-only ``z``: ``zdot = z; zdot[0] = ...`` is
+      an error here (in MATLAB it makes a copy; in Python it would overwrite
+      the solver's state), and the message says how to write it;
+    * a solve that would take more than ``max_steps`` steps stops at once with
+      an error saying what to change, instead of running for hours.
+
+``solve`` is ode45 plus a way out for stiff problems: when the cost says
+ode45's step size is held down by stability rather than accuracy, it finishes
+the rest of the interval with LSODA, an implicit solver (see :func:`solve`).
 """
 
 from __future__ import annotations
 
-import warnings
-from collections.abc import Callable, Iterator, Sequence
+import inspect
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import RK45
-from scipy.optimize import brentq
 
-from vdlab import _validate
+from vdlab import _integrate, _validate
+from vdlab._integrate import Event
 
-__all__ = ["ODEResult", "event", "ode45"]
+__all__ = ["ODEResult", "event", "ode45", "odeset", "solve", "split_at_breakpoints"]
 
 Derivative = Callable[[float, np.ndarray], Sequence[float] | np.ndarray]
+
+MAX_STEPS = 50_000  # default step budget: about 3 s of ode45 on this course's equations
+MAX_REFINE = 1000  # output points per step; more only costs memory
+
+# MATLAB's odeset names (any case) -> vdlab's keyword names.
+MATLAB_NAMES = {
+    "reltol": "rtol",
+    "abstol": "atol",
+    "maxstep": "max_step",
+    "initialstep": "first_step",
+    "refine": "refine",
+    "events": "events",
+}
+DEFAULTS = {
+    "rtol": 1e-3,
+    "atol": 1e-6,
+    "max_step": None,
+    "first_step": None,
+    "refine": 4,
+    "breakpoints": (),
+    "events": None,
+    "max_steps": MAX_STEPS,
+}
 
 
 @dataclass(frozen=True)
 class ODEResult:
-    """What ``ode45`` returns. Unpacks like MATLAB's output: ``t, Z = ode45(...)``.
+    """What ``ode45`` and ``solve`` return. Unpacks like MATLAB's output: ``t, Z = ode45(...)``.
 
     Attributes
     ----------
     t : (N,) array of output times [s].
     Z : (N, n) array; row i is the state at ``t[i]``.
-    t_events, z_events : one array per event function: the times at which it
-        fired and the states there (``z_events[k]`` has shape (count, n)).
+    t_events, z_events : one array per event: the times at which it fired and
+        the states there (``z_events[k]`` has shape (count, n)).
     nfev : number of evaluations of ``fun``.
     nsteps : number of accepted solver steps.
     status : 0 reached the end of ``tspan``, 1 stopped by a terminal event,
         -1 the step size collapsed (see ``message``).
     message : a sentence describing how the solve ended.
+    method : which solver(s) did the work, e.g. "ode45" or
+        "ode45, then LSODA from t = 0.2 s (stiff)".
+
+    MATLAB's ``te, ze, ie`` are the properties of the same names: every event
+    in time order, its state, and which event it was (counted from 0).
     """
 
     t: np.ndarray
@@ -65,10 +104,36 @@ class ODEResult:
     nsteps: int = 0
     status: int = 0
     message: str = ""
+    method: str = "ode45"
 
     @property
     def success(self) -> bool:
         return self.status >= 0
+
+    def _all_events(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        n = self.Z.shape[1]
+        if not self.t_events:
+            return np.empty(0), np.empty((0, n)), np.empty(0, dtype=int)
+        te = np.concatenate(self.t_events)
+        ze = np.concatenate(self.z_events).reshape(-1, n)
+        ie = np.concatenate([np.full(len(t), k) for k, t in enumerate(self.t_events)]).astype(int)
+        order = np.argsort(te if self.t[-1] >= self.t[0] else -te, kind="stable")
+        return te[order], ze[order], ie[order]
+
+    @property
+    def te(self) -> np.ndarray:
+        """Times of all events, in the order they happened (MATLAB's te)."""
+        return self._all_events()[0]
+
+    @property
+    def ze(self) -> np.ndarray:
+        """States at those events, one row each (MATLAB's ze)."""
+        return self._all_events()[1]
+
+    @property
+    def ie(self) -> np.ndarray:
+        """Which event fired, counted from 0 (MATLAB's ie counts from 1)."""
+        return self._all_events()[2]
 
     def __iter__(self) -> Iterator[np.ndarray]:
         # Lets ``t, Z = ode45(...)`` work like MATLAB's [t, Z] = ode45(...).
@@ -83,13 +148,17 @@ def event(
 
     ``terminal=True`` stops the integration there. ``direction`` restricts the
     crossing: +1 only from negative to positive, -1 only from positive to
-    negative, 0 either way. (MATLAB's events function returns these three as
-    ``value, isterminal, direction``.)
+    negative, 0 either way. (A MATLAB-style function returning
+    ``value, isterminal, direction`` works too, without this wrapper.)
 
     >>> stop = event(lambda t, z: z[1], terminal=True, direction=-1)  # Vx reaches 0
     """
     if not callable(fun):
         raise TypeError(f"fun must be callable, got {fun!r}")
+    if not isinstance(terminal, bool | np.bool_):
+        raise TypeError(f"terminal must be True or False, got terminal = {terminal!r}")
+    if _validate.number("direction", direction) not in (-1.0, 0.0, 1.0):
+        raise ValueError(f"direction must be -1, 0 or +1, got direction = {direction!r}")
 
     def wrapped(t: float, z: np.ndarray) -> float:
         return fun(t, z)
@@ -99,159 +168,251 @@ def event(
     return wrapped
 
 
-_WEIGHTS: dict[int, np.ndarray] = {}
+def odeset(*pairs: object, **options: object) -> dict:
+    """Solver options as a dict, like MATLAB's ``odeset``.
 
-
-def _refine_weights(refine: int) -> np.ndarray:
-    """Interpolation weights (stages x refine-1) for points at k/refine of a step."""
-    if refine not in _WEIGHTS:
-        fractions = np.arange(1, refine) / refine
-        _WEIGHTS[refine] = RK45.P @ np.stack(
-            [fractions**p for p in range(1, RK45.P.shape[1] + 1)]
+    Accepts MATLAB's name/value pairs, ``odeset('RelTol', 1e-6, 'AbsTol', 1e-8)``,
+    or keywords in either spelling, ``odeset(RelTol=1e-6)`` or ``odeset(rtol=1e-6)``.
+    Pass the result as the fourth argument: ``ode45(f, tspan, z0, opts)``.
+    """
+    if len(pairs) % 2:
+        raise TypeError(
+            f"odeset takes name/value pairs, like odeset('RelTol', 1e-6); got {len(pairs)} "
+            f"arguments: {pairs!r}"
         )
-    return _WEIGHTS[refine]
+    given = dict(options)
+    for name, value in zip(pairs[::2], pairs[1::2], strict=True):
+        if not isinstance(name, str):
+            raise TypeError(f"odeset: an option name must be a string like 'RelTol', got {name!r}")
+        given[name] = value
+    return _normalise_options(given, "odeset")
 
 
-def _dense_values(t_old, h, y_old, K, times) -> np.ndarray:
-    """Dormand-Prince's 4th-order interpolant, evaluated for many steps at once.
+def _option_name(name: str, caller: str) -> str:
+    if name in DEFAULTS:
+        return name
+    if name.lower() in MATLAB_NAMES:
+        return MATLAB_NAMES[name.lower()]
+    known = ", ".join(DEFAULTS)
+    matlab = ", ".join(("RelTol", "AbsTol", "MaxStep", "InitialStep", "Refine", "Events"))
+    raise TypeError(
+        f"{caller} got an unknown option {name!r}. The options are {known} "
+        f"(MATLAB's {matlab} are understood too)."
+    )
 
-    Row i of the result is the state at times[i], which lies in the step that
-    started at t_old[i] with length h[i], start state y_old[i] and stages K[i].
+
+def _normalise_options(given: Mapping[str, object], caller: str) -> dict:
+    out: dict = {}
+    for name, value in given.items():
+        key = _option_name(name, caller)
+        if key in out and out[key] is not value:
+            raise TypeError(f"{caller}: the option {key} is given twice (as {name!r} too)")
+        out[key] = value
+    return out
+
+
+def _merge_options(caller: str, options: object, keywords: dict, matlab: dict) -> dict:
+    """One dict of options: the defaults, then an odeset-style dict, then the keywords.
+
+    A keyword counts as given when it is not the default object itself; giving
+    one option twice (as a keyword and in the dict, or in two spellings) is an error.
     """
-    sigma = (times - t_old) / h
-    powers = np.stack([sigma**p for p in range(1, RK45.P.shape[1] + 1)], axis=1)
-    Q = np.einsum("ikn,kp->inp", K, RK45.P)
-    return y_old + h[:, None] * np.einsum("inp,ip->in", Q, powers)
+    merged = dict(DEFAULTS)
+    from_dict: dict = {}
+    if options is not None:
+        if not isinstance(options, Mapping):
+            raise TypeError(
+                f"{caller}'s fourth argument must be an options dict such as "
+                f"odeset('RelTol', 1e-6), got {_validate.show(options)}"
+            )
+        from_dict = _normalise_options(options, caller)
+    explicit = {key: value for key, value in keywords.items() if value is not DEFAULTS[key]}
+    for key, value in _normalise_options(matlab, caller).items():
+        if key in explicit:
+            raise TypeError(f"{caller}: the option {key} is given twice")
+        explicit[key] = value
+    for key in explicit.keys() & from_dict.keys():
+        raise TypeError(f"{caller}: the option {key} is given both in the options dict and "
+                        "as a keyword")
+    merged.update(from_dict)
+    merged.update(explicit)
+    return merged
 
 
-def _segment_output(t_begin, z_begin, ends, ys, step_K, fractions, requested, direction,
-                    t_limit=None) -> tuple[np.ndarray, np.ndarray]:
-    """Output times and states for one segment of accepted steps.
+# ---------------------------------------------------------------- argument checks
 
-    ``ys`` (steps, n) are the states at the step ends ``ends``; ``step_K``
-    (steps, stages, n) the Runge-Kutta stages of each step. ``requested`` is None
-    for a two-element tspan (step ends plus refine points), else the array of
-    requested times. ``t_limit`` cuts the output at a terminal event.
-    """
-    starts = np.concatenate([[t_begin], ends[:-1]])
-    y_starts = np.concatenate([z_begin[None, :], ys[:-1]])
-    h = ends - starts
-    limit = ends[-1] if t_limit is None else t_limit
-    if requested is not None:
-        inside = (direction * (requested - starts[0]) > 0) & (direction * (requested - limit) <= 0)
-        times = requested[inside]
-        if t_limit is not None:
-            times = times[times != t_limit]  # the event point is appended by the caller
-        if times.size == 0:
-            return times, np.empty((0, ys.shape[1]))
-        step = np.searchsorted(direction * ends, direction * times, side="left")
-        step = np.minimum(step, ends.size - 1)
-        return times, _dense_values(starts[step], h[step], y_starts[step], step_K[step], times)
-    if fractions.size == 0:
-        times, states = ends, ys
-    else:
-        # The refine points sit at the same fractions of every step, so the
-        # interpolation weights are one fixed (stages x points) matrix and all
-        # steps are interpolated with a single batched matrix product.
-        weights = _refine_weights(fractions.size + 1)
-        K = step_K.transpose(0, 2, 1)  # (steps, n, stages)
-        inner_z = y_starts[:, None, :] + h[:, None, None] * (K @ weights).transpose(0, 2, 1)
-        inner_t = starts[:, None] + h[:, None] * fractions[None, :]
-        times = np.concatenate([inner_t, ends[:, None]], axis=1).ravel()
-        states = np.concatenate([inner_z, ys[:, None, :]], axis=1).reshape(-1, ys.shape[1])
-    if t_limit is not None:
-        keep = direction * (times - t_limit) < 0
-        times, states = times[keep], states[keep]
-    return times, states
+
+def _check_signature(fun: object, name: str, example: str) -> None:
+    """``fun`` must be callable as fun(t, z): say so before anything runs."""
+    if not callable(fun):
+        raise TypeError(f"{name} must be a function {example}, got {_validate.show(fun)}")
+    try:
+        inspect.signature(fun).bind(0.0, None)
+    except TypeError:
+        raise TypeError(
+            f"{name} must take two arguments (t, z), like MATLAB's @(t, z) ...: it is called "
+            f"as {example}, but {name}{inspect.signature(fun)} cannot be called that way"
+        ) from None
+    except ValueError:  # some built-in functions have no signature to inspect
+        pass
 
 
 def _check_tspan(tspan: object) -> np.ndarray:
-    try:
-        ts = np.asarray(tspan, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(f"tspan must be a list of times in seconds, got {tspan!r}") from None
+    ts = _validate.real_array("tspan", tspan, "times in seconds")
+    if ts.ndim == 2 and 1 in ts.shape:  # a MATLAB column [0; 10] written as [[0], [10]]
+        ts = ts.ravel()
     if ts.ndim != 1 or ts.size < 2:
         raise ValueError(
-            f"tspan must hold at least two times, [t0, tf] or [t0, t1, ..., tf]; got {tspan!r}"
+            f"tspan must hold at least two times, [t0, tf] or [t0, t1, ..., tf]; "
+            f"got tspan = {_validate.show(tspan)}"
         )
     if not np.isfinite(ts).all():
-        raise ValueError(f"tspan must contain only finite times, got {tspan!r}")
+        raise ValueError(
+            f"tspan must contain only finite times, got tspan = {_validate.show(tspan)}"
+        )
     steps = np.diff(ts)
     if not ((steps > 0).all() or (steps < 0).all()):
         raise ValueError(
             "tspan must be strictly increasing (or strictly decreasing) with no repeated "
-            f"times, got {tspan!r}"
+            f"times, got tspan = {_validate.show(tspan)}"
         )
     return ts
 
 
 def _check_z0(z0: object) -> np.ndarray:
-    try:
-        z = np.atleast_1d(np.asarray(z0, dtype=float))
-    except (TypeError, ValueError):
-        raise TypeError(f"z0 must be a list or array of numbers, got {z0!r}") from None
+    z = np.atleast_1d(_validate.real_array("z0", z0, "initial states"))
     if z.ndim == 2 and 1 in z.shape:  # a MATLAB-style column [1; 2] written as [[1], [2]]
         z = z.ravel()
     if z.ndim != 1 or z.size == 0:
-        raise ValueError(f"z0 must be a flat list of initial states like [0.5, 0], got {z0!r}")
+        raise ValueError(
+            f"z0 must be a flat list of initial states like [0.5, 0], got z0 = {_validate.show(z0)}"
+        )
     if not np.isfinite(z).all():
-        raise ValueError(f"z0 must contain only finite numbers, got {z0!r}")
-    return z
-
-
-def _check_derivative(fun: Derivative, t0: float, z0: np.ndarray) -> None:
-    """Call ``fun`` once at the start so a mistake is reported in plain words."""
-    value = fun(t0, z0.copy())
-    if value is None:
-        raise TypeError(
-            "fun returned None at the initial time: does your function end with "
-            "`return zdot`?"
-        )
-    try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(
-            f"fun must return a list or array of {z0.size} numbers, got {value!r}"
-        ) from None
-    if arr.shape != z0.shape:
-        raise ValueError(
-            f"fun returned shape {arr.shape} at t = {t0:g}, but z0 has {z0.size} states: "
-            f"the derivative must have the same length as the state (got {value!r})"
-        )
-    if not np.isfinite(arr).all():
-        raise ValueError(
-            f"fun returned non-finite values {arr} at t = {t0:g}, z = {z0}: "
-            "look for a division by zero or a parameter that is NaN"
-        )
+        raise ValueError(f"z0 must contain only finite numbers, got z0 = {_validate.show(z0)}")
+    return np.array(z, dtype=float)  # a copy: the caller's z0 is never touched
 
 
 def _check_tolerance(name: str, value: object, n: int) -> float | np.ndarray:
-    if type(value) is float and 0 <= value < np.inf:  # the usual case, checked quickly
+    if type(value) is float and 0 < value < np.inf:  # the usual case, checked quickly
         return value
-    arr = np.asarray(value, dtype=float) if not isinstance(value, str) else None
-    if arr is None or arr.ndim > 1 or (arr.ndim == 1 and arr.size != n):
-        raise ValueError(f"{name} must be a number or a list of {n} numbers, got {value!r}")
-    if not (np.isfinite(arr).all() and (arr >= 0).all()):
-        raise ValueError(f"{name} must be finite and >= 0, got {value!r}")
+    arr = _validate.real_array(name, value, "tolerances")
+    if arr.ndim > 1 or (arr.ndim == 1 and arr.size != n):
+        raise ValueError(
+            f"{name} must be a number or a list of {n} numbers (one per state), "
+            f"got {name} = {_validate.show(value)}"
+        )
+    if not (np.isfinite(arr).all() and (arr > 0).all()):
+        raise ValueError(f"{name} must be finite and > 0, got {name} = {_validate.show(value)}")
     return arr if arr.ndim else float(arr)
 
 
-def _check_events(events: object) -> list[Callable]:
+def _check_options(o: dict, span: float, n: int) -> dict:
+    """Every option checked and converted; raises naming the option and its value."""
+    rtol = _check_tolerance("rtol", o["rtol"], n)
+    if np.any(np.asarray(rtol) < 100 * np.finfo(float).eps):
+        raise ValueError(f"rtol must be at least 2.2e-14 (100 eps), got rtol = {o['rtol']!r}")
+    atol = _check_tolerance("atol", o["atol"], n)
+    max_step = o["max_step"]
+    if max_step is None:
+        max_step = 0.1 * span
+    else:
+        # inf is allowed (no limit), NaN, 0 and negative numbers are not
+        if not (_validate.number("max_step", max_step) > 0):
+            raise ValueError(
+                f"max_step must be a step size > 0 in seconds, got max_step = {max_step!r}"
+            )
+        max_step = float(max_step)
+    first_step = o["first_step"]
+    if first_step is not None:
+        first_step = _validate.positive("first_step", first_step, "s")
+    refine = o["refine"]
+    if isinstance(refine, bool) or not isinstance(refine, int | np.integer) or refine < 1:
+        raise ValueError(f"refine must be a whole number >= 1, got refine = {refine!r}")
+    if refine > MAX_REFINE:
+        raise ValueError(
+            f"refine must be at most {MAX_REFINE} points per step, got refine = {refine!r}; "
+            "for a smooth curve give tspan as many times, e.g. np.linspace(0, 10, 2001)"
+        )
+    max_steps = o["max_steps"]
+    if isinstance(max_steps, bool) or not isinstance(max_steps, int | np.integer) or max_steps < 1:
+        raise ValueError(f"max_steps must be a whole number >= 1, got max_steps = {max_steps!r}")
+    if span / max_step > max_steps:
+        raise ValueError(
+            f"max_step = {max_step:g} s would need at least {span / max_step:.3g} steps to cover "
+            f"tspan ({span:g} s), more than max_steps = {max_steps}: use a larger max_step "
+            "(or leave it out: the default is a tenth of the span)"
+        )
+    return {"rtol": rtol, "atol": atol, "max_step": max_step, "first_step": first_step,
+            "refine": int(refine), "max_steps": int(max_steps)}
+
+
+def _event_scalar(name: str, out: object) -> float:
+    if out is None:
+        raise TypeError(f"{name} returned None: an event function must `return` a number")
+    if isinstance(out, bool | str) or np.ndim(out) != 0 or np.iscomplexobj(out):
+        raise TypeError(
+            f"{name} must return one real number (the value that crosses zero), or MATLAB's "
+            f"(value, isterminal, direction); got {_validate.show(out)}"
+        )
+    return float(out)
+
+
+def _check_events(events: object, t0: float, z0: np.ndarray) -> list[Event]:
+    """The events as a flat list; each is called once at t0 to check what it returns."""
     if events is None:
         return []
     if callable(events):
-        return [events]
-    if isinstance(events, str) or not hasattr(events, "__iter__"):
-        raise TypeError(f"events must be a function ev(t, z) or a list of them, got {events!r}")
-    funs = list(events)
+        funs = [events]
+    elif isinstance(events, str) or not hasattr(events, "__iter__"):
+        raise TypeError(
+            f"events must be a function ev(t, z) or a list of them, got {_validate.show(events)}"
+        )
+    else:
+        funs = list(events)
+    out: list[Event] = []
     for k, ev in enumerate(funs):
-        if not callable(ev):
-            raise TypeError(f"events[{k}] must be a function ev(t, z), got {ev!r}")
-    return funs
+        name = "events" if callable(events) else f"events[{k}]"
+        _check_signature(ev, name, f"{name}(t, z)")
+        first = ev(t0, _integrate.read_only(z0))
+        if isinstance(first, tuple) and len(first) == 3:  # MATLAB: value, isterminal, direction
+            out += _matlab_events(name, ev, first)
+            continue
+        _event_scalar(name, first)
+        terminal = bool(getattr(ev, "terminal", False))
+        direction = float(getattr(ev, "direction", 0.0))
+        out.append(Event(lambda t, z, ev=ev, name=name: _event_scalar(name, ev(t, z)),
+                          terminal, direction))
+    return out
 
 
-def _segments(ts: np.ndarray, breakpoints: object) -> list[tuple[float, float, float, float]]:
-    """The pieces between breakpoints: (start, end, integrate_from, integrate_to) each.
+def _matlab_events(name: str, ev: Callable, first: tuple) -> list[Event]:
+    values, isterminal, direction = (np.atleast_1d(_validate.real_array(f"{name}'s {part}", x))
+                                     for part, x in zip(("value", "isterminal", "direction"),
+                                                        first, strict=True))
+    m = values.size
+    if values.ndim != 1 or isterminal.size not in (1, m) or direction.size not in (1, m):
+        raise ValueError(
+            f"{name} returned (value, isterminal, direction) of sizes {values.size}, "
+            f"{isterminal.size}, {direction.size}: they must have the same length"
+        )
+    isterminal = np.broadcast_to(isterminal, m)
+    direction = np.broadcast_to(direction, m)
+    if not np.isin(direction, (-1, 0, 1)).all():
+        raise ValueError(f"{name}: direction must be -1, 0 or +1, got {direction.tolist()}")
+
+    def component(k: int) -> Callable:
+        return lambda t, z: float(np.atleast_1d(ev(t, z)[0])[k])
+
+    return [Event(component(k), bool(isterminal[k]), float(direction[k])) for k in range(m)]
+
+
+Piece = tuple[float, float, float, float]
+
+
+def split_at_breakpoints(ts: np.ndarray, breakpoints: object) -> list[Piece]:
+    """The pieces of ``ts[0]..ts[-1]`` between breakpoints.
+
+    Each piece is (start, end, integrate_from, integrate_to).
 
     Around a breakpoint b, integration stops one floating-point number short of
     b and restarts one number past it: the right-hand side is then never
@@ -262,12 +423,9 @@ def _segments(ts: np.ndarray, breakpoints: object) -> list[tuple[float, float, f
     t0, tf = float(ts[0]), float(ts[-1])
     if breakpoints is None or (isinstance(breakpoints, tuple | list) and not breakpoints):
         return [(t0, tf, t0, tf)]
-    try:
-        bps = np.atleast_1d(np.asarray(breakpoints, dtype=float)).ravel()
-    except (TypeError, ValueError):
-        raise TypeError(f"breakpoints must be a list of times, got {breakpoints!r}") from None
+    bps = _validate.real_array("breakpoints", breakpoints, "times in seconds").ravel()
     if not np.isfinite(bps).all():
-        raise ValueError(f"breakpoints must be finite times, got {breakpoints!r}")
+        raise ValueError(f"breakpoints must be finite times, got {_validate.show(breakpoints)}")
     lo, hi = min(t0, tf), max(t0, tf)
     inside = np.unique(bps[(bps > lo) & (bps < hi)])
     if tf < t0:
@@ -282,192 +440,114 @@ def _segments(ts: np.ndarray, breakpoints: object) -> list[tuple[float, float, f
     return pieces
 
 
+_segments = split_at_breakpoints  # the old private name, still imported by explore.py
+
+
+# ---------------------------------------------------------------- the public solvers
+
+
 def ode45(
     fun: Derivative,
     tspan: Sequence[float] | np.ndarray,
     z0: Sequence[float] | np.ndarray | float,
+    options: Mapping[str, object] | None = None,
     *,
-    rtol: float = 1e-3,
-    atol: float | Sequence[float] = 1e-6,
+    rtol: float | Sequence[float] = DEFAULTS["rtol"],
+    atol: float | Sequence[float] = DEFAULTS["atol"],
     max_step: float | None = None,
     first_step: float | None = None,
-    refine: int = 4,
-    breakpoints: Sequence[float] = (),
+    refine: int = DEFAULTS["refine"],
+    breakpoints: Sequence[float] = DEFAULTS["breakpoints"],
     events: Callable | Sequence[Callable] | None = None,
+    max_steps: int = DEFAULTS["max_steps"],
+    **matlab_options: object,
 ) -> ODEResult:
     """Solve ``dz/dt = fun(t, z)`` from ``z(tspan[0]) = z0``, like MATLAB's ode45.
 
     Parameters
     ----------
-    fun : the right-hand side, ``fun(t, z) -> dz/dt`` (a list or 1-D array).
+    fun : the right-hand side, ``fun(t, z) -> dz/dt`` (a list or array of
+        numbers; a column (n, 1) is fine). ``z`` is read-only: build a new array.
     tspan : ``[t0, tf]`` — output at every solver step, refined — or
-        ``[t0, t1, ..., tf]`` — output exactly at those times. [s]
-    z0 : initial state, one number per state.
+        ``[t0, t1, ..., tf]`` — output exactly at those times; decreasing
+        times integrate backwards. [s]
+    z0 : initial state, one number per state (never modified).
+    options : a dict of options, e.g. from :func:`odeset` (MATLAB's 4th argument).
     rtol, atol : relative and absolute error tolerances (MATLAB's RelTol, AbsTol).
     max_step : largest step allowed [s]; default a tenth of the span, as in MATLAB.
-    first_step : first step to try [s]; default chosen automatically.
-    refine : points per step for a two-element ``tspan`` (MATLAB's Refine), >= 1.
+    first_step : first step to try [s] (InitialStep); default chosen automatically.
+    refine : points per step for a two-element ``tspan`` (Refine), 1 to 1000.
     breakpoints : times where ``fun`` jumps (a step road at t = 2 s). The
         integration stops exactly there and starts again just after, so the step
         size control never has to stumble across the jump.
-    events : a function ``ev(t, z)`` or a list of them, made with
-        :func:`event` (or carrying SciPy-style ``terminal``/``direction``
-        attributes). The solver records where each one crosses zero.
+    events : a function ``ev(t, z)`` or a list of them (Events): made with
+        :func:`event`, carrying SciPy-style ``terminal``/``direction``
+        attributes, or returning MATLAB's ``(value, isterminal, direction)``.
+    max_steps : the step budget. A solve that needs more raises an error at
+        once rather than running for hours.
+
+    MATLAB's spellings ``RelTol``, ``AbsTol``, ``MaxStep``, ``InitialStep``,
+    ``Refine`` and ``Events`` are accepted as keywords too.
 
     Returns
     -------
     ODEResult, which unpacks as ``t, Z``; ``Z[:, 0]`` is the first state.
     """
-    if not callable(fun):
-        raise TypeError(f"fun must be a function fun(t, z), got {fun!r}")
+    opts = _merge_options("ode45", options, {
+        "rtol": rtol, "atol": atol, "max_step": max_step, "first_step": first_step,
+        "refine": refine, "breakpoints": breakpoints, "events": events, "max_steps": max_steps,
+    }, matlab_options)
+    return _checked_solve("ode45", fun, tspan, z0, opts, stiff_fallback=False)
+
+
+def solve(
+    fun: Derivative,
+    tspan: Sequence[float] | np.ndarray,
+    z0: Sequence[float] | np.ndarray | float,
+    options: Mapping[str, object] | None = None,
+    *,
+    rtol: float | Sequence[float] = DEFAULTS["rtol"],
+    atol: float | Sequence[float] = DEFAULTS["atol"],
+    max_step: float | None = None,
+    first_step: float | None = None,
+    refine: int = DEFAULTS["refine"],
+    breakpoints: Sequence[float] = DEFAULTS["breakpoints"],
+    events: Callable | Sequence[Callable] | None = None,
+    max_steps: int = DEFAULTS["max_steps"],
+    **matlab_options: object,
+) -> ODEResult:
+    """ode45, finished with a stiff solver when ode45 would be slow. Same arguments and output.
+
+    It starts exactly as :func:`ode45` (on a non-stiff problem the result is
+    identical). In each piece between breakpoints, once ode45 has taken
+    100 steps, every step is also tested for stiffness (Hairer's estimate of
+    |h lambda| at the stability limit 3.25, on 15 steps in a row), and if ode45
+    would still need at least 100 more steps, or if its step size collapses,
+    the rest of the piece is finished with LSODA (an implicit BDF method once
+    it sees stiffness). The output follows ode45's rules: the same output
+    times (refine points or the requested ``tspan``), breakpoints are never
+    evaluated, a terminal event ends the output at the event point.
+    ``result.method`` and ``result.message`` say whether and where it switched.
+    """
+    opts = _merge_options("solve", options, {
+        "rtol": rtol, "atol": atol, "max_step": max_step, "first_step": first_step,
+        "refine": refine, "breakpoints": breakpoints, "events": events, "max_steps": max_steps,
+    }, matlab_options)
+    return _checked_solve("solve", fun, tspan, z0, opts, stiff_fallback=True)
+
+
+
+
+def _checked_solve(caller: str, fun: object, tspan: object, z0: object, opts: dict,
+               stiff_fallback: bool) -> ODEResult:
+    """Check every argument, then hand the solve to the engine (vdlab._integrate)."""
+    _check_signature(fun, "fun", "fun(t, z)")
     ts = _check_tspan(tspan)
     z_start = _check_z0(z0)
-    n = z_start.size
-    rtol_v = _check_tolerance("rtol", rtol, n)
-    atol_v = _check_tolerance("atol", atol, n)
-    if np.any(np.asarray(rtol_v) <= 0):
-        raise ValueError(f"rtol must be > 0, got {rtol!r}")
-    span = abs(float(ts[-1] - ts[0]))
-    if max_step is None:
-        max_step = 0.1 * span
-    elif not (_validate.number("max_step", max_step) > 0):  # inf allowed, NaN not
-        raise ValueError(f"max_step must be a step size > 0 in seconds, got {max_step!r}")
-    if first_step is not None:
-        _validate.positive("first_step", first_step, "s")
-    if isinstance(refine, bool) or not isinstance(refine, int | np.integer) or refine < 1:
-        raise ValueError(f"refine must be a whole number >= 1, got {refine!r}")
-    event_funs = _check_events(events)
-    segments = _segments(ts, breakpoints)
-
-    _check_derivative(fun, float(ts[0]), z_start)
-
-    direction = 1.0 if ts[-1] > ts[0] else -1.0
-    requested = ts if ts.size > 2 else None
-    fractions = np.arange(1, refine) / refine  # where the refine points sit in a step
-
-    t_out: list[np.ndarray] = [ts[:1]]
-    z_out: list[np.ndarray] = [z_start[None, :]]
-    t_events: list[list[float]] = [[] for _ in event_funs]
-    z_events: list[list[np.ndarray]] = [[] for _ in event_funs]
-    g_old = [float(ev(float(ts[0]), z_start)) for ev in event_funs]
-    nfev, nsteps, status, message = 1, 0, 0, "The solver reached the end of tspan."
-
-    keep_stages = refine > 1 or requested is not None or bool(event_funs)
-    z = z_start
-    last = len(segments) - 1
-    for k, (_seg_start, seg_end, t_begin, t_bound) in enumerate(segments):
-        h0 = None if (first_step is None or k > 0) else min(first_step, abs(t_bound - t_begin))
-        solver = RK45(fun, t_begin, z, t_bound, max_step=max_step, rtol=rtol_v, atol=atol_v,
-                      first_step=h0, vectorized=False)
-        # Per step, keep only what interpolation needs; the output is built for
-        # the whole segment at once afterwards, which keeps the loop as lean as
-        # a bare solve_ivp loop.
-        step_t, step_y, step_K = [], [], []
-        t_stop = z_stop = None
-        while solver.status == "running":
-            reason = solver.step()
-            if solver.status == "failed":
-                status = -1
-                message = _diagnose_failure(fun, solver, reason)
-                warnings.warn(message, RuntimeWarning, stacklevel=2)
-                break
-            step_t.append(solver.t)
-            step_y.append(solver.y)  # a new array each step, safe to keep
-            if keep_stages:
-                step_K.append(solver.K.copy())  # K is overwritten in place
-            if event_funs:
-                t_stop, z_stop = _handle_events(event_funs, g_old, solver, t_events, z_events)
-                if t_stop is not None:
-                    status = 1
-                    message = f"A terminal event occurred at t = {t_stop:.6g} s."
-                    break
-        nfev += solver.nfev
-        nsteps += len(step_t)
-        if step_t:
-            ends = np.array(step_t)
-            if k < last and status == 0:
-                ends[-1] = seg_end  # label the segment's end with the breakpoint itself
-            # np.concatenate + reshape stacks the per-step arrays several times faster
-            # than np.array(list_of_arrays), which inspects every element.
-            ys = np.concatenate(step_y).reshape(len(step_y), n)
-            stages = np.concatenate(step_K).reshape(len(step_K), -1, n) if step_K else None
-            seg_t, seg_z = _segment_output(
-                t_begin, z, ends, ys, stages, fractions, requested, direction, t_limit=t_stop,
-            )
-            t_out.append(seg_t)
-            z_out.append(seg_z)
-        if t_stop is not None:
-            # As in MATLAB, the output ends with the event point itself.
-            t_out.append(np.array([t_stop]))
-            z_out.append(z_stop[None, :])
-        if status != 0:
-            break
-        z = solver.y
-
-    return ODEResult(
-        t=np.concatenate(t_out),
-        Z=np.concatenate(z_out, axis=0),
-        t_events=[np.asarray(te, dtype=float) for te in t_events],
-        z_events=[np.asarray(ze, dtype=float).reshape(-1, n) for ze in z_events],
-        nfev=int(nfev),
-        nsteps=nsteps,
-        status=status,
-        message=message,
-    )
-
-
-def _handle_events(
-    event_funs: list, g_old: list[float], solver: RK45, t_events: list, z_events: list
-) -> tuple[float | None, np.ndarray | None]:
-    """Record zero crossings inside the step just taken.
-
-    Returns the time and state of the first terminal event in the step, or
-    (None, None) if the integration should go on.
-    """
-    t_old, t_new = solver.t_old, solver.t
-    found: list[tuple[float, int]] = []
-    g_new = [float(ev(t_new, solver.y)) for ev in event_funs]
-    for k, ev in enumerate(event_funs):
-        a, b = g_old[k], g_new[k]
-        want = getattr(ev, "direction", 0)
-        up = a < 0 <= b
-        down = a > 0 >= b
-        if (up and want >= 0) or (down and want <= 0):
-            if b == 0:
-                t_root = t_new
-            else:
-                dense = solver.dense_output()
-                t_root = brentq(
-                    lambda t, ev=ev, dense=dense: float(ev(t, dense(t))),
-                    t_old, t_new, xtol=4 * np.finfo(float).eps * max(1.0, abs(t_new)),
-                )
-            found.append((t_root, k))
-    found.sort(key=lambda item: solver.direction * item[0])
-    g_old[:] = g_new
-    for t_root, k in found:
-        z_root = np.array(solver.y if t_root == t_new else solver.dense_output()(t_root))
-        t_events[k].append(t_root)
-        z_events[k].append(z_root)
-        if getattr(event_funs[k], "terminal", False):
-            return t_root, z_root  # later crossings in this step never happen
-    return None, None
-
-
-def _diagnose_failure(fun: Derivative, solver: RK45, reason: str | None) -> str:
-    """Turn SciPy's terse failure into a sentence that says what went wrong."""
-    t, z = solver.t, solver.y
-    try:
-        value = np.asarray(fun(t, z), dtype=float)
-    except Exception:  # the student's function itself broke: let its error show
-        raise
-    if not np.isfinite(value).all():
-        raise ValueError(
-            f"fun returned non-finite values {value} at t = {t:.6g} s, z = {z}: "
-            "the solution blew up or the equations divide by zero there"
-        )
-    return (
-        f"ode45 stopped at t = {t:.6g} s: the step size needed to meet rtol/atol fell "
-        f"below what floating point can resolve ({reason}). The equations are probably "
-        "stiff or discontinuous there, or the solution grows without bound "
-        f"(largest |z| = {np.max(np.abs(z)):.3g}); add a breakpoint or an event, or loosen rtol."
-    )
+    checked = _check_options(opts, abs(float(ts[-1] - ts[0])), z_start.size)
+    pieces = split_at_breakpoints(ts, opts["breakpoints"])
+    events = _check_events(opts["events"], float(ts[0]), z_start)
+    out = _integrate.run(caller, fun, ts, z_start, checked, events, pieces, stiff_fallback)
+    return ODEResult(t=out.t, Z=out.Z, t_events=out.t_events, z_events=out.z_events,
+                     nfev=out.nfev, nsteps=out.nsteps, status=out.status, message=out.message,
+                     method=out.method)
