@@ -36,10 +36,18 @@ import sys
 import threading
 import time
 
+# signal.signal converts the old handler to an enum, which costs 20 us a call: 8 times what
+# the C function itself costs. A solver may call a time-limited function thousands of times.
+try:
+    from _signal import signal as set_handler
+except ImportError:  # pragma: no cover (not CPython)
+    from signal import signal as set_handler
+
 __all__ = ["StudentCodeTimeout", "time_limit"]
 
 _LATE = 0.5  # [s] past the limit: the code was stuck in a call that Python cannot interrupt
 _REPEAT = 0.25  # [s] the signal repeats, in case the code swallowed the first exception
+_EARLY = 0.01  # [s] the timer may ring this much before time.perf_counter() says it is time
 _GRACE = 0.3  # [s] after the deadline, before the fallback's watchdog steps in
 
 
@@ -88,21 +96,22 @@ class _SignalLimit:
         self.start = time.perf_counter()
         self.deadline = self.start + self.seconds
         self.active = True
-        self.previous = signal.getsignal(signal.SIGALRM)
-        delay, self.outer_interval = signal.setitimer(signal.ITIMER_REAL, 0)  # read, pause
+        self.outer_deadline = math.inf  # until the outer timer is read, just below
+        self.previous = set_handler(signal.SIGALRM, self._on_alarm)
+        # arm the timer, and read the one it replaces (an outer limit's, usually none)
+        delay, self.outer_interval = signal.setitimer(signal.ITIMER_REAL, self.seconds, _REPEAT)
         self.outer_deadline = self.start + delay if delay > 0 else math.inf
-        signal.signal(signal.SIGALRM, self._on_alarm)
-        first = min(self.deadline, self.outer_deadline) - self.start
-        signal.setitimer(signal.ITIMER_REAL, max(first, 1e-6), _REPEAT)
+        if self.outer_deadline < self.deadline:  # the outer limit comes first
+            signal.setitimer(signal.ITIMER_REAL, delay, _REPEAT)
 
     def _on_alarm(self, signum, frame) -> None:
         if not self.active:  # the block has ended; the clean-up is about to run
             return
-        now = time.perf_counter()
+        now = time.perf_counter() + _EARLY
         if now >= self.outer_deadline and callable(self.previous):
             self.previous(signum, frame)  # an outer limit ran out first: its exception
         elif now >= self.deadline:
-            raise StudentCodeTimeout(self.what, self.seconds, now - self.start)
+            raise StudentCodeTimeout(self.what, self.seconds, time.perf_counter() - self.start)
 
     def __exit__(self, *exc) -> None:
         while True:  # our alarm may arrive just before `active = False`: then again
@@ -112,7 +121,8 @@ class _SignalLimit:
             except StudentCodeTimeout:
                 pass
         signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, self.previous)
+        # (None: a handler set from C, which Python cannot put back; the default is closest)
+        set_handler(signal.SIGALRM, signal.SIG_DFL if self.previous is None else self.previous)
         if self.outer_deadline < math.inf:  # resume the outer timer with the time it has left
             left = self.outer_deadline - time.perf_counter()
             signal.setitimer(signal.ITIMER_REAL, max(left, 1e-6), self.outer_interval)
