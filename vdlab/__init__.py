@@ -12,9 +12,16 @@ Where things live
     animate      animations that play anywhere: pendulum, quarter car, wheel
     exercises    check(name, function): the notebooks' exercise checkers
     student      python -m vdlab.student: student notebooks from the solutions
+
+``import vdlab`` loads only the physics (numpy, and SciPy when a solve first
+needs it). ``plots``, ``explore``, ``animate`` and ``exercises`` bring in
+matplotlib, ipywidgets, ipympl and IPython, so each is imported the first time
+it is used (``vdlab.explore.pendulum()`` or ``from vdlab import explore``): a
+script that only solves an ODE does not pay for the widget stack.
 """
 
-from vdlab import animate, exercises, explore, plots
+import importlib
+
 from vdlab.pendulum import pendulum_energy, pendulum_eom, pendulum_xy
 from vdlab.quarter_car import (
     ImpulseDroppedWarning,
@@ -38,6 +45,20 @@ from vdlab.tyre import (
 )
 
 __version__ = "0.1.0"
+
+# Submodules imported on first attribute access (PEP 562), see the docstring.
+_LAZY = ("animate", "exercises", "explore", "plots")
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        return importlib.import_module(f"vdlab.{name}")  # also binds vdlab.<name>
+    raise AttributeError(f"module 'vdlab' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __all__ = [
     "ImpulseDroppedWarning",

@@ -28,12 +28,17 @@ from __future__ import annotations
 import warnings
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.integrate import RK45
-from scipy.optimize import brentq
 
 from vdlab import _validate
+
+# SciPy is imported inside the functions that use it: `import scipy.integrate` takes
+# longer than the rest of `import vdlab` together, and a script that never solves
+# should not wait for it (the first ode45 call pays once; later imports are free).
+if TYPE_CHECKING:
+    from scipy.integrate import RK45
 
 __all__ = ["ODEResult", "event", "ode45"]
 
@@ -104,6 +109,8 @@ _WEIGHTS: dict[int, np.ndarray] = {}
 
 def _refine_weights(refine: int) -> np.ndarray:
     """Interpolation weights (stages x refine-1) for points at k/refine of a step."""
+    from scipy.integrate import RK45
+
     if refine not in _WEIGHTS:
         fractions = np.arange(1, refine) / refine
         _WEIGHTS[refine] = RK45.P @ np.stack(
@@ -118,6 +125,8 @@ def _dense_values(t_old, h, y_old, K, times) -> np.ndarray:
     Row i of the result is the state at times[i], which lies in the step that
     started at t_old[i] with length h[i], start state y_old[i] and stages K[i].
     """
+    from scipy.integrate import RK45
+
     sigma = (times - t_old) / h
     powers = np.stack([sigma**p for p in range(1, RK45.P.shape[1] + 1)], axis=1)
     Q = np.einsum("ikn,kp->inp", K, RK45.P)
@@ -318,6 +327,8 @@ def ode45(
     -------
     ODEResult, which unpacks as ``t, Z``; ``Z[:, 0]`` is the first state.
     """
+    from scipy.integrate import RK45
+
     if not callable(fun):
         raise TypeError(f"fun must be a function fun(t, z), got {fun!r}")
     ts = _check_tspan(tspan)
@@ -424,6 +435,8 @@ def _handle_events(
     Returns the time and state of the first terminal event in the step, or
     (None, None) if the integration should go on.
     """
+    from scipy.optimize import brentq
+
     t_old, t_new = solver.t_old, solver.t
     found: list[tuple[float, int]] = []
     g_new = [float(ev(t_new, solver.y)) for ev in event_funs]

@@ -33,7 +33,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from vdlab import _validate
 from vdlab.parameters import Parameter, ParameterTable
@@ -275,6 +274,8 @@ def brake_to_stop(
         t_parts.append(sol.t[1:])
         Z_parts.append(sol.Z[1:])
         if sol.status == -1:  # step size collapsed near the stop: finish with a stiff solver
+            from scipy.integrate import solve_ivp  # here, not at the top: see vdlab.solver
+
             rest = solve_ivp(
                 rhs, [sol.t[-1], sol.t[-1] + window], sol.Z[-1], method="LSODA",
                 events=stopped, rtol=options.get("rtol", 1e-3), atol=options.get("atol", 1e-6),
