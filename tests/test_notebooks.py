@@ -1,21 +1,23 @@
-"""The notebooks as code: one source, two versions, clean outputs, safe to re-run.
+"""The notebooks as code: one source, two versions, light clean outputs, safe to re-run.
 
 nbval (in `make test`) executes every notebook cell by cell and compares the
 outputs of `# NBVAL_CHECK_OUTPUT` cells. These tests check what nbval cannot:
 that the student versions are generated from the solutions and hold no
-solution text, that the check cells cannot silently become vacuous, and that
-"Run All" works twice in a row in one kernel with the key answers right.
+solution text, that the committed notebooks carry no widget state, no stale
+outputs and no answers for the student to read before working them out, that
+the check cells cannot silently become vacuous, and (with tests/conftest.py)
+that "Run All" works twice in a row in one kernel with the key answers right.
 """
 
 from __future__ import annotations
 
-import json
+import re
 from pathlib import Path
 
 import nbformat
 import pytest
 
-from vdlab import student
+from vdlab import pendulum, quarter_car, roads, student, tyre
 
 ROOT = Path(__file__).resolve().parents[1]
 SOLUTIONS = sorted((ROOT / "notebooks" / "solutions").glob("*.ipynb"))
@@ -83,15 +85,28 @@ def test_lecture_notebook_has_no_outputs(path):
             assert cell.outputs == [] and cell.execution_count is None
 
 
+@pytest.mark.parametrize("path", SOLUTIONS + [STUDENT_DIR / n for n in NAMES] + LECTURE, ids=str)
+def test_committed_notebook_is_light(path):
+    """No widget state (stale sliders and figures, and answers in them), and under 60 KB."""
+    assert "widgets" not in _read(path).metadata, f"{path.name} stores widget state: run " \
+        "`make notebooks` (or turn off Settings > Save Widget State Automatically)"
+    assert path.stat().st_size <= 60_000
+
+
 @pytest.mark.parametrize("path", SOLUTIONS + [STUDENT_DIR / n for n in NAMES], ids=str)
 def test_outputs_only_where_nbval_checks_them(path):
-    """Check cells carry their expected output; every other cell carries none."""
+    """Check cells carry their expected output; every other cell carries none.
+
+    In a student copy, check cells tagged `answer` carry none either: nbval runs them
+    there without comparing, and compares them in the solution notebook.
+    """
     nb = _read(path)
+    for_student = path.parent == STUDENT_DIR
     checks = 0
     for cell in nb.cells:
         if cell.cell_type != "code":
             continue
-        if student.CHECK in cell.source:
+        if student.keeps_output(cell, for_student):
             checks += 1
             assert cell.execution_count == checks  # nbval needs a count on stored outputs
             text = "".join(o.get("text", "") for o in cell.outputs)
@@ -99,7 +114,44 @@ def test_outputs_only_where_nbval_checks_them(path):
         else:
             assert cell.outputs == [], f"unexpected stored output in:\n{cell.source[:200]}"
             assert cell.execution_count is None
-    assert checks >= 2
+    assert checks >= (1 if for_student else 2)  # at least the handout's test call
+
+
+@pytest.mark.parametrize("path", SOLUTIONS, ids=str)
+def test_answer_tag_marks_check_cells_only(path):
+    for cell in _read(path).cells:
+        if student.is_answer(cell):
+            assert student.is_check(cell), f"`answer` tag on a cell nbval does not check:\n" \
+                                           f"{cell.source[:200]}"
+
+
+_NUMBER = re.compile(r"\d+(?:\.\d+)?")
+
+
+def _rounds_to(shown: str, secret: str) -> bool:
+    """Does the number `shown` give `secret` away, at the precision `secret` is written in?"""
+    return round(float(shown), len(secret.partition(".")[2])) == float(secret)
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_student_outputs_give_no_answers(name):
+    """No stored output of a student copy shows a number from the solutions' answers.
+
+    The numbers of the solution regions and written answers (8.64 s, 125.3 m, zeta = 1.6, ...)
+    are secrets, except those the student copy already shows in its own text (the handout's
+    values, a derivation in the notes). Tag a check cell `answer` to keep its output out of
+    the student copy.
+    """
+    sol, stu = _read(ROOT / "notebooks/solutions" / name), _read(STUDENT_DIR / name)
+    visible = _NUMBER.findall("\n".join(c.source for c in stu.cells))
+    secrets = {n for line in student.solution_lines(sol) for n in _NUMBER.findall(line)
+               if not any(_rounds_to(v, n) for v in visible)}
+    for cell in stu.cells:
+        if cell.cell_type == "code":
+            shown = _NUMBER.findall("".join(o.get("text", "") for o in cell.outputs))
+            given_away = sorted({n for n in secrets if any(_rounds_to(v, n) for v in shown)})
+            assert not given_away, f"the stored output of this cell gives away {given_away}:\n" \
+                                   f"{cell.source[:300]}"
 
 
 @pytest.mark.parametrize("path", SOLUTIONS + [STUDENT_DIR / n for n in NAMES] + LECTURE, ids=str)
@@ -125,56 +177,59 @@ def test_strip_code_rejects_unbalanced_markers():
         student.strip_code("### BEGIN SOLUTION\nx = 1\n")
 
 
-# Key answers, read from the kernel after running the whole notebook twice.
+# ----------------------------------------------------------------- Run All twice, key answers
+# tests/conftest.py runs each solution notebook's cells a second time in nbval's kernel (items
+# named "Cell n (Run All again)"), and after the last run of every solution and student
+# notebook prints these expressions from the kernel for check_key_answers.
+RERUN_SUFFIX = " (Run All again)"
 KEY_ANSWERS = {
-    "01_pendulum.ipynb": "json.dumps({'L': L, 'theta0': float(theta[0]), 'n': len(t)})",
-    "02_quarter_car.ipynb": "json.dumps({'xs_end': float(xs[-1]), 'xu_end': float(xu[-1])})",
-    "03_tyre_braking.ipynb": "json.dumps({'t_stop': result.t_stop, 'x_stop': result.x_stop,"
-                             " 'x10': run.x_end, 'V10': run.Vx_end})",
+    "01_pendulum.ipynb": "{'L': L, 'theta0': float(theta[0]), 'n': len(t)}",
+    "02_quarter_car.ipynb": "{'xs_end': float(xs[-1]), 'xu_end': float(xu[-1])}",
+    "03_tyre_braking.ipynb": "{'t_stop': result.t_stop, 'x_stop': result.x_stop}",
 }
 
 
-@pytest.fixture(scope="module")
-def run_twice():
-    """Execute each student notebook twice in one kernel; return the final answers."""
-    from nbclient import NotebookClient
-
-    results = {}
-    for name in NAMES:
-        nb = _read(STUDENT_DIR / name)
-        probe = nbformat.v4.new_code_cell("import json\nprint(" + KEY_ANSWERS[name] + ")")
-        nb.cells = nb.cells + nb.cells + [probe]
-        client = NotebookClient(nb, timeout=300, kernel_name="python3",
-                                resources={"metadata": {"path": str(STUDENT_DIR)}})
-        client.execute()
-        texts = [o.get("text", "") for c in nb.cells if c.cell_type == "code" for o in c.outputs]
-        results[name] = (json.loads(nb.cells[-1].outputs[0]["text"]), "\n".join(texts))
-    return results
-
-
-@pytest.mark.parametrize("name", NAMES)
-def test_run_all_twice_in_one_kernel(run_twice, name):
-    """Run All, then Run All again in the same kernel: no error, no figure-count warning."""
-    _answers, text = run_twice[name]
-    assert "More than 20 figures" not in text
-    assert "Traceback" not in text
-
-
-def test_key_answers_read_from_the_kernel(run_twice):
+def check_key_answers(name: str, answers: dict) -> None:
     """The notebooks' answers agree with independent facts, not with stored numbers."""
-    pend = run_twice["01_pendulum.ipynb"][0]
-    assert pend["L"] == 3.0 and pend["n"] > 20
-    assert pend["theta0"] == pytest.approx(3.141592653589793 / 6)
+    assert answers.pop("open_figures") <= 20, "figures pile up when the notebook is re-run"
+    assert name in KEY_ANSWERS, f"add the key answers of {name} to KEY_ANSWERS"
+    if name == "01_pendulum.ipynb":
+        handout = pendulum.PARAMETERS.defaults()
+        assert answers["L"] == handout["L"] and answers["n"] > 20
+        assert answers["theta0"] == pytest.approx(handout["theta0"])
+    elif name == "02_quarter_car.ipynb":
+        p, step = quarter_car.PARAMETERS_2MASS.defaults(), roads.PARAMETERS["height"].default
+        # At rest on top of the step (by hand): xu = h - (ms + mu) g / kt, xs = xu - ms g / K.
+        xu_rest = step - (p["ms"] + p["mu"]) * p["g"] / p["kt"]
+        assert answers["xu_end"] == pytest.approx(xu_rest, abs=2e-3)
+        assert answers["xs_end"] == pytest.approx(xu_rest - p["ms"] * p["g"] / p["K"], abs=5e-3)
+    elif name == "03_tyre_braking.ipynb":
+        p = tyre.BRAKING.defaults()
+        # d/dt (m R Vx + J omega) = T whatever the tyre does, and car and wheel stop together.
+        t_exact = p["V0"] * (p["m"] * p["R"] + p["J"] / p["R"]) / abs(p["T"])
+        assert answers["t_stop"] == pytest.approx(t_exact, rel=1e-6)
+        # The braking force starts at zero (no slip) and grows, so the speed falls along a
+        # concave curve: the distance lies between the constant-deceleration triangle and
+        # V0 * t_stop.
+        assert 0.5 * p["V0"] * t_exact < answers["x_stop"] < p["V0"] * t_exact
 
-    car = run_twice["02_quarter_car.ipynb"][0]
-    # At rest 0.15 m up: xu = 0.15 - (ms + mu) g / kt, xs = xu - ms g / K (by hand).
-    xu_rest = 0.15 - 440 * 9.81 / 190000
-    assert car["xu_end"] == pytest.approx(xu_rest, abs=2e-3)
-    assert car["xs_end"] == pytest.approx(xu_rest - 400 * 9.81 / 22000, abs=5e-3)
 
-    tyre = run_twice["03_tyre_braking.ipynb"][0]
-    t_exact = (100 / 3.6) * (300 * 0.3 + 1 / 0.3) / 300  # momentum invariant
-    assert tyre["t_stop"] == pytest.approx(t_exact, rel=1e-6)
-    # The braking force starts at zero (no slip) and grows, so the speed falls along a concave
-    # curve: the distance lies between the constant-deceleration triangle and V0 * t_stop.
-    assert 0.5 * (100 / 3.6) * t_exact < tyre["x_stop"] < (100 / 3.6) * t_exact
+def test_every_notebook_has_key_answers():
+    assert sorted(KEY_ANSWERS) == NAMES
+
+
+def test_notebooks_run_twice_and_report_key_answers(request):
+    """conftest.py's second run and probes are there whenever nbval collects the notebooks."""
+    collected = {item.nodeid for item in request.session.items}
+    notebooks = {nodeid.split("::")[0] for nodeid in collected if ".ipynb::" in nodeid}
+    if not notebooks:
+        pytest.skip("the notebooks are not collected: run `make test` (pytest --nbval-lax "
+                    "tests notebooks/...) to run them twice and check their key answers")
+    for name in NAMES:
+        for version in ("solutions", "student"):
+            path = f"notebooks/{version}/{name}"
+            if path in notebooks:
+                assert f"{path}::key answers" in collected
+                again = {n for n in collected if n.startswith(path) and n.endswith(RERUN_SUFFIX)}
+                n_code = sum(c.cell_type == "code" for c in _read(ROOT / path).cells)
+                assert len(again) == (n_code if version == "solutions" else 0)

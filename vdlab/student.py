@@ -15,7 +15,12 @@ runs: every ``name = <expression>`` line becomes ``name = ...  # YOUR CODE HERE`
 the checker can say "not done yet"); written answers become "YOUR ANSWER HERE".
 
 Outputs: committed notebooks keep only the outputs of cells marked
-``# NBVAL_CHECK_OUTPUT`` (nbval compares those); everything else is cleared.
+``# NBVAL_CHECK_OUTPUT`` (nbval compares those); everything else is cleared,
+and no widget state is stored (``metadata.widgets`` would be stale sliders
+and figures, hundreds of kB, holding the answers). A check cell whose output
+gives an answer away (Task 3.2's stopping distance, say) carries the cell tag
+``answer``: its student copy stores no output. nbval still runs that cell in
+the student notebook, and compares its output in the solution notebook.
 
 Usage::
 
@@ -37,6 +42,7 @@ import nbformat
 BEGIN = "### BEGIN SOLUTION"
 END = "### END SOLUTION"
 CHECK = "# NBVAL_CHECK_OUTPUT"
+ANSWER_TAG = "answer"
 CODE_PLACEHOLDER = "...  # YOUR CODE HERE"
 ANSWER_PLACEHOLDER = "*YOUR ANSWER HERE* — write your answer in this cell."
 
@@ -99,23 +105,34 @@ def is_written_answer(cell) -> bool:
     return cell.cell_type == "markdown" and cell.metadata.get("nbgrader", {}).get("solution")
 
 
-def keeps_output(cell) -> bool:
+def is_check(cell) -> bool:
     return cell.cell_type == "code" and CHECK in cell.source
 
 
-def clean_outputs(nb):
-    """Clear every output except those of NBVAL_CHECK_OUTPUT cells.
+def is_answer(cell) -> bool:
+    """A check cell whose output is an answer the student should find (tag ``answer``)."""
+    return ANSWER_TAG in cell.metadata.get("tags", [])
+
+
+def keeps_output(cell, for_student: bool = False) -> bool:
+    return is_check(cell) and not (for_student and is_answer(cell))
+
+
+def clean_outputs(nb, for_student: bool = False):
+    """Clear every output except those of NBVAL_CHECK_OUTPUT cells, and the widget state.
 
     Check cells keep a stable execution count (1, 2, 3, ...): nbval refuses a
-    cell that has outputs but no count ("unrun reference cell").
+    cell that has outputs but no count ("unrun reference cell"), and does not
+    compare a cell without one. ``for_student`` also clears the answer cells.
     """
     nb = copy.deepcopy(nb)
+    nb.metadata.pop("widgets", None)
     count = 0
     for cell in nb.cells:
         if cell.cell_type != "code":
             continue
         cell.metadata.pop("execution", None)
-        if keeps_output(cell) and cell.outputs:
+        if keeps_output(cell, for_student) and cell.outputs:
             count += 1
             cell.execution_count = count
             for output in cell.outputs:
@@ -129,7 +146,7 @@ def clean_outputs(nb):
 
 def student_notebook(nb):
     """The student version of a solution notebook."""
-    nb = clean_outputs(nb)
+    nb = clean_outputs(nb, for_student=True)
     for cell in nb.cells:
         if cell.cell_type == "code" and BEGIN in cell.source:
             cell.source = strip_code(cell.source)
@@ -156,7 +173,7 @@ def execute(path: Path, timeout: int = 600) -> None:
     from nbclient import NotebookClient
 
     nb = nbformat.read(path, as_version=4)
-    NotebookClient(nb, timeout=timeout, kernel_name="python3",
+    NotebookClient(nb, timeout=timeout, kernel_name="python3", store_widget_state=False,
                    resources={"metadata": {"path": str(path.parent)}}).execute()
     nbformat.write(clean_outputs(nb), path)
 

@@ -1,0 +1,109 @@
+"""Run All twice in one kernel, paid for once: a second pass on top of nbval's run.
+
+`make test` runs nbval on every notebook: it starts a kernel per notebook, runs
+the code cells in order, and compares the `# NBVAL_CHECK_OUTPUT` cells with
+their stored outputs. A student runs a notebook more than once, so
+test_notebooks.py also promises that "Run All" twice in one kernel works.
+Executing each notebook again for that would cost a second full run (kernel
+start, imports, every solve). Instead, right after nbval's last cell of a
+solution notebook, every code cell runs once more in the same kernel, as
+nbval cells (so the check cells are compared again on the second run).
+
+For solution and student notebooks alike:
+  * every cell's output, in either run, must not show a traceback (a checker
+    printing one, say) or matplotlib's "More than 20 figures" warning;
+  * after the last run, a probe reads the key answers from the kernel and
+    `test_notebooks.check_key_answers` compares them with independent facts.
+
+Only the solution notebooks get the second run: a student copy is, cell for
+cell, its solution notebook with each solution region replaced by `name = ...`
+placeholders (test_student_version_is_up_to_date), and its first run under
+nbval shows that those placeholders and vdlab's reference functions behind
+them give the same checked outputs and key answers.
+
+This works only when pytest is given the notebooks, as `make test` does
+(`pytest --nbval-lax tests notebooks/...`); test_notebooks.py fails if the
+items below are missing from such a run. It relies on nbval's IPyNbFile and
+IPyNbCell (tested with nbval 0.11).
+"""
+
+from __future__ import annotations
+
+import json
+from collections import defaultdict
+from pathlib import Path
+
+import nbformat
+import pytest
+from nbval.plugin import IPyNbCell, IPyNbFile
+from test_notebooks import KEY_ANSWERS, RERUN_SUFFIX, check_key_answers
+
+ROOT = Path(__file__).resolve().parents[1]
+SCREENED = {ROOT / "notebooks" / "solutions", ROOT / "notebooks" / "student"}
+RUN_TWICE = {ROOT / "notebooks" / "solutions"}
+FORBIDDEN = {"Traceback": "a traceback", "More than 20 figures": "too many open figures"}
+
+
+def _text(outputs) -> str:
+    return "".join(str(o.get("text", "")) + str(o.get("data", {}).get("text/plain", ""))
+                   for o in outputs)
+
+
+class ScreenedCell(IPyNbCell):
+    """nbval's cell, which also fails on a traceback or figure warning in its output."""
+
+    def runtest(self):
+        super().runtest()
+        text = _text(self.test_outputs)
+        for pattern, what in FORBIDDEN.items():
+            if pattern in text:
+                self.raise_cell_error(f"the output shows {what}", text)
+
+
+class KeyAnswers(IPyNbCell):
+    """Read the notebook's key answers from its kernel and judge them."""
+
+    def runtest(self):
+        super().runtest()
+        stdout = "".join(o.get("text", "") for o in self.test_outputs
+                         if o.get("name") == "stdout")
+        check_key_answers(self.parent.path.name, json.loads(stdout.splitlines()[-1]))
+
+    def repr_failure(self, excinfo):  # an assertion about the answers: show it as pytest does
+        if excinfo.errisinstance(AssertionError):
+            return pytest.Item.repr_failure(self, excinfo)
+        return super().repr_failure(excinfo)
+
+
+def _probe(name: str):
+    """A cell that prints the key answers (and the number of open figures) as JSON."""
+    source = ("import json\nimport matplotlib.pyplot as plt\n"
+              f"print(json.dumps({{**{KEY_ANSWERS.get(name, '{}')},"
+              " 'open_figures': len(plt.get_fignums())}))")
+    return nbformat.v4.new_code_cell(source)
+
+
+@pytest.hookimpl(tryfirst=True)  # before -k and --deselect, which then see the new items
+def pytest_collection_modifyitems(items):
+    new_items, done = [], set()
+    for item in items:
+        parent = item.parent
+        if not (isinstance(item, IPyNbCell) and isinstance(parent, IPyNbFile)
+                and parent.path.parent in SCREENED):
+            new_items.append(item)
+            continue
+        if parent in done:
+            continue  # all of this notebook's items were added with its first cell
+        done.add(parent)
+        cells = [i for i in items if i.parent is parent]
+        runs = [""] + ([RERUN_SUFFIX] if parent.path.parent in RUN_TWICE else [])
+        for suffix in runs:
+            new_items.extend(
+                ScreenedCell.from_parent(parent, name=cell.name + suffix, cell_num=cell.cell_num,
+                                         cell=cell.cell, options=cell.options)
+                for cell in cells
+            )
+        new_items.append(KeyAnswers.from_parent(parent, name="key answers", cell_num=len(cells),
+                                                cell=_probe(parent.path.name),
+                                                options=defaultdict(bool)))
+    items[:] = new_items
