@@ -9,7 +9,9 @@ STAMP  := $(VENV)/.installed
 # Jupyter refuses to run as root unless told; containers often are root.
 ROOT_OK := $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
 # nbval: every notebook, solution and student versions, in this environment's kernel;
-# a per-cell timeout, and `timeout` bounds the whole run.
+# a per-cell timeout, and `timeout` bounds the whole run. tests/conftest.py then runs each
+# solution notebook's cells a second time in the same kernel ("Run All" twice) and reads the
+# key answers from every notebook's kernel: keep `tests` on the same pytest command line.
 NBVAL  := --nbval-lax --nbval-current-env --nbval-cell-timeout=300
 
 .PHONY: lab lab-solutions present html test lint bench bench-browser student notebooks clean
@@ -58,7 +60,8 @@ bench-browser: $(STAMP)
 student: $(STAMP)
 	$(PY) -m vdlab.student
 
-# Re-run the solution notebooks, store their NBVAL_CHECK_OUTPUT outputs, then regenerate.
+# Re-run the solution notebooks, store their NBVAL_CHECK_OUTPUT outputs (no other output,
+# no widget state), then regenerate the student notebooks.
 notebooks: $(STAMP)
 	$(PY) -m vdlab.student --execute
 

@@ -160,6 +160,27 @@ def test_starts_with_an_explicit_matplotlib_line(path):
     assert first_code.source.startswith("%matplotlib ")
 
 
+def test_clean_outputs_keeps_check_outputs_only():
+    """Widget state and plain outputs go; a check cell keeps its output, except an answer
+    cell in the student copy."""
+    out = nbformat.v4.new_output("stream", name="stdout", text="42\n")
+    plain = nbformat.v4.new_code_cell("print(42)", outputs=[out], execution_count=1)
+    check = nbformat.v4.new_code_cell(f"{student.CHECK}\nprint(42)", outputs=[out],
+                                      execution_count=2)
+    answer = nbformat.v4.new_code_cell(f"{student.CHECK}\nprint(42)", outputs=[out],
+                                       execution_count=3,
+                                       metadata={"tags": [student.ANSWER_TAG]})
+    nb = nbformat.v4.new_notebook(cells=[plain, check, answer],
+                                  metadata={"widgets": {"state": "stale"}})
+    for for_student, kept in [(False, [False, True, True]), (True, [False, True, False])]:
+        cleaned = student.clean_outputs(nb, for_student=for_student)
+        assert "widgets" not in cleaned.metadata
+        assert [bool(c.outputs) for c in cleaned.cells] == kept
+        counts = [c.execution_count for c in cleaned.cells]
+        assert counts == [None, 1, 2 if kept[2] else None]
+    assert nb.metadata.widgets and plain.outputs  # the input notebook is left as it was
+
+
 def test_strip_code_keeps_a_runnable_placeholder():
     """Each assignment in a solution region becomes `name = ...`; the result compiles."""
     src = "def f(a):\n    b = 1\n    ### BEGIN SOLUTION\n    c = a * 2\n    d = c + 1\n" \
