@@ -9,7 +9,8 @@ operating system keeps of the files; one untimed warm-up run comes first so
 that every timed run sees the same warm file cache. The time is measured
 inside the child around the import statement alone (interpreter start-up is
 not vdlab's), and the median and the minimum are printed. The target for
-vdlab is 0.5 s on the course machine.
+vdlab is 0.5 s on the course machine. `import numpy` is timed the same way,
+as the floor: on a busy machine both grow together.
 
 Then one more child reports how many modules the import loaded and whether
 the widget stack (ipywidgets, ipympl, IPython, PIL, matplotlib.pyplot) or
@@ -65,11 +66,12 @@ def main() -> None:
     parser.add_argument("--module", default="vdlab")
     args = parser.parse_args()
 
-    timed = TIMED.format(module=args.module)
-    run(timed)  # warm-up: fills the file cache, not counted
-    times = [float(run(timed).stdout) for _ in range(args.repeat)]
-    print(f"import {args.module}: median {statistics.median(times):.3f} s, "
-          f"min {min(times):.3f} s over {args.repeat} fresh interpreters")
+    for module in dict.fromkeys([args.module, "numpy"]):  # numpy: the floor, for comparison
+        timed = TIMED.format(module=module)
+        run(timed)  # warm-up: fills the file cache, not counted
+        times = [float(run(timed).stdout) for _ in range(args.repeat)]
+        print(f"import {module}: median {statistics.median(times):.3f} s, "
+              f"min {min(times):.3f} s over {args.repeat} fresh interpreters")
 
     census = json.loads(run(CENSUS.format(module=args.module, heavy=HEAVY)).stdout)
     print(f"modules loaded by the import: {census['count']}")

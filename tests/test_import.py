@@ -15,9 +15,9 @@ from pathlib import Path
 import vdlab
 
 ROOT = Path(__file__).resolve().parents[1]
-LAZY = ["animate", "exercises", "explore", "plots"]
+LAZY = ["animate", "exercises", "explore", "plots", "solver", "tyre"]
 # The widget stack and plotting (over half a second to import, and a script that only
-# solves an ODE needs none of it); SciPy is imported by the first solve.
+# evaluates an equation needs none of it); SciPy comes with the solvers.
 HEAVY = ["ipywidgets", "ipympl", "IPython", "PIL", "matplotlib", "matplotlib.pyplot", "scipy"]
 
 
@@ -51,20 +51,24 @@ def test_lazy_submodules_load_on_first_use():
         "study = vdlab.explore.parameter_study\n"
         "from vdlab import animate, plots\n"
         "from vdlab.exercises import check\n"
+        "from vdlab import ode45\n"
         "report({'before': before, 'study': study.__module__, 'animate': animate.__name__,\n"
-        "        'plots': plots.__name__, 'check': check.__module__,\n"
+        "        'plots': plots.__name__, 'check': check.__module__, 'ode45': ode45.__module__,\n"
+        "        'brake_to_stop': vdlab.brake_to_stop.__module__,\n"
         "        'bound': [getattr(vdlab, n).__name__ for n in LAZY]})"
     )
     assert state == {"before": False, "study": "vdlab.explore", "animate": "vdlab.animate",
-                     "plots": "vdlab.plots", "check": "vdlab.exercises",
-                     "bound": [f"vdlab.{n}" for n in LAZY]}
+                     "plots": "vdlab.plots", "check": "vdlab.exercises", "ode45": "vdlab.solver",
+                     "brake_to_stop": "vdlab.tyre", "bound": [f"vdlab.{n}" for n in LAZY]}
 
 
 def test_lazy_submodules_are_listed():
-    for name in LAZY:
+    for name in ["animate", "exercises", "explore", "plots", "ode45", "brake_to_stop"]:
         assert name in vdlab.__all__
         assert name in dir(vdlab)
     assert set(vdlab.__all__) <= set(dir(vdlab))
+    for name in vdlab.__all__:
+        assert getattr(vdlab, name) is not None
 
 
 def test_unknown_attribute_is_an_attribute_error():
