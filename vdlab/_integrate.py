@@ -13,6 +13,7 @@ as lean as a bare ``solve_ivp`` loop.
 
 from __future__ import annotations
 
+import math
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -22,6 +23,7 @@ import numpy as np
 from scipy.integrate import LSODA, RK45
 from scipy.optimize import brentq
 
+from vdlab import _dopri
 from vdlab._validate import ALIASING_MESSAGE, show
 
 # Stiffness test (Hairer & Wanner, Solving ODEs II, section IV.2): at the end of
@@ -34,7 +36,6 @@ STIFF_RESET = 6  # ... unless this many steps in a row between them were not
 STIFF_AFTER = 100  # steps in a piece before the test runs: cheap solves stay pure ode45
 WORTH_SWITCHING = 100  # switch only if ode45 would still need this many steps
 PREDICT_AFTER = 1000  # steps in a piece before the step budget is extrapolated
-_Y1_MINUS_Y6 = RK45.B - np.append(RK45.A[5], 0.0)  # (y1 - y6) / h as a sum over the stages
 _F64 = np.dtype(float)
 
 
@@ -75,7 +76,6 @@ class _Run:
     t_events: list = field(default_factory=list)
     z_events: list = field(default_factory=list)
     g_old: list = field(default_factory=list)
-    nfev: int = 1  # the first call, which checks what fun returns
     nsteps: int = 0
     status: int = 0
     message: str = "The solver reached the end of tspan."
@@ -90,26 +90,34 @@ def read_only(z: np.ndarray) -> np.ndarray:
     return view
 
 
-def wrap_derivative(fun: Callable, n: int, caller: str) -> Callable:
-    """fun(t, z) as the solver calls it: a read-only z in, a float array of shape (n,) out."""
-    shape = (n,)
+def wrap_derivative(fun: Callable, n: int, caller: str) -> Callable[[float, list], list]:
+    """fun(t, z) as the stepper calls it: a list of floats in, a list of n floats out.
 
-    def rhs(t: float, y: np.ndarray) -> np.ndarray:
-        view = y.view()
-        view.flags.writeable = False
+    ``fun`` receives a new read-only array: a write into it raises with
+    ALIASING_MESSAGE instead of silently changing the solver's state. The
+    wrapper counts its calls in ``rhs.calls[0]``.
+    """
+    shape = (n,)
+    calls = [0]
+
+    def rhs(t: float, values: list) -> list:
+        calls[0] += 1
+        z = np.array(values)
+        z.setflags(write=False)
         try:
-            out = fun(t, view)
+            out = fun(t, z)
         except ValueError as exc:
             if "read-only" in str(exc):
                 raise ValueError(f"{ALIASING_MESSAGE} (at t = {t:.6g} s)").with_traceback(
                     exc.__traceback__) from None
-            if not np.isfinite(y).all():
-                raise _overflow(caller, t, y) from exc
+            if not all(-math.inf < v < math.inf for v in values):
+                raise _overflow(caller, t, z) from exc
             raise
         if type(out) is np.ndarray and out.dtype is _F64 and out.shape == shape:
-            return out  # the usual case, checked in a few hundred nanoseconds
-        return _as_derivative(out, t, y, n)
+            return out.tolist()  # the usual case, checked in a few hundred nanoseconds
+        return _as_derivative(out, t, n).tolist()
 
+    rhs.calls = calls  # type: ignore[attr-defined]
     return rhs
 
 
@@ -121,7 +129,7 @@ def _overflow(caller: str, t: float, y: np.ndarray) -> ValueError:
     )
 
 
-def _as_derivative(out: object, t: float, y: np.ndarray, n: int) -> np.ndarray:
+def _as_derivative(out: object, t: float, n: int) -> np.ndarray:
     """The slow path: lists, columns and every kind of wrong answer, explained."""
     where = f"at t = {t:.6g} s"
     if out is None:
@@ -148,14 +156,15 @@ def _as_derivative(out: object, t: float, y: np.ndarray, n: int) -> np.ndarray:
     return arr.astype(float)
 
 
-def check_first_call(rhs: Callable, t0: float, z0: np.ndarray) -> None:
-    """Call fun once at the start, so a mistake is reported in plain words."""
+def check_first_call(rhs: Callable, t0: float, z0: list) -> list:
+    """Call fun once at the start, so a mistake is reported in plain words; return f(t0, z0)."""
     value = rhs(t0, z0)
-    if not np.isfinite(value).all():
+    if not all(-math.inf < v < math.inf for v in value):
         raise ValueError(
             f"fun returned non-finite values {value} at t = {t0:.6g} s, z = {z0}: "
             "look for a division by zero or a parameter that is NaN"
         )
+    return value
 
 
 @lru_cache(maxsize=16)
@@ -243,15 +252,16 @@ def _dense_output(t_begin, ends, ys, denses, fractions, requested, direction, t_
                            at_times, at_fractions)
 
 
-def _handle_events(run: _Run, solver, dense) -> tuple[float | None, np.ndarray | None]:
+def _handle_events(run: _Run, t_old: float, t_new: float, y_new: list,
+                   dense: Callable[[], Callable], direction: float):
     """Record zero crossings inside the step just taken.
 
-    Returns the time and state of the first terminal event in the step, or
-    (None, None) if the integration should go on.
+    ``dense()`` gives the step's interpolant z(t). Returns the time and state
+    of the first terminal event in the step, or (None, None) to go on.
     """
-    t_old, t_new = solver.t_old, solver.t
-    y_new = read_only(solver.y)
-    g_new = [ev.value(t_new, y_new) for ev in run.events]
+    z_new = np.array(y_new)
+    z_new.flags.writeable = False
+    g_new = [ev.value(t_new, z_new) for ev in run.events]
     found: list[tuple[float, int]] = []
     for k, ev in enumerate(run.events):
         a, b = run.g_old[k], g_new[k]
@@ -261,16 +271,16 @@ def _handle_events(run: _Run, solver, dense) -> tuple[float | None, np.ndarray |
             if b == 0:
                 t_root = t_new
             else:
-                d = dense()
+                z = dense()
                 t_root = brentq(
-                    lambda t, ev=ev, d=d: ev.value(t, d(t)),
+                    lambda t, ev=ev, z=z: ev.value(t, read_only(z(t))),
                     t_old, t_new, xtol=4 * np.finfo(float).eps * max(1.0, abs(t_new)),
                 )
             found.append((t_root, k))
-    found.sort(key=lambda item: solver.direction * item[0])
+    found.sort(key=lambda item: direction * item[0])
     run.g_old[:] = g_new
     for t_root, k in found:
-        z_root = np.array(solver.y if t_root == t_new else dense()(t_root))
+        z_root = np.array(y_new) if t_root == t_new else dense()(t_root)
         run.t_events[k].append(t_root)
         run.z_events[k].append(z_root)
         if run.events[k].terminal:
@@ -278,165 +288,181 @@ def _handle_events(run: _Run, solver, dense) -> tuple[float | None, np.ndarray |
     return None, None
 
 
-def _count_step(run: _Run, solver, steps_here: int, t_begin: float) -> None:
+def _count_step(run: _Run, t: float, step_size: float, steps_here: int, t_begin: float) -> None:
     """The step budget: fail at once when the solve would take more than max_steps."""
     run.nsteps += 1
     budget = run.opts["max_steps"]
-    predicted = run.nsteps
     if run.nsteps <= budget and (steps_here < PREDICT_AFTER or steps_here % 100):
         return
-    remaining = abs(run.t_final - solver.t)
+    predicted = float(run.nsteps)
+    remaining = abs(run.t_final - t)
     if run.nsteps <= budget:
         # The more hopeful of two predictions: at the last step's size, or at
         # the average pace of this piece so far.
-        by_size = remaining / max(solver.step_size, 1e-300)
-        by_pace = steps_here * remaining / max(abs(solver.t - t_begin), 1e-300)
-        predicted = run.nsteps + min(by_size, by_pace)
+        by_size = remaining / max(step_size, 1e-300)
+        by_pace = steps_here * remaining / max(abs(t - t_begin), 1e-300)
+        predicted += min(by_size, by_pace)
         if predicted <= budget:
             return
     hint = (" If the equations are stiff (a very stiff spring, a tiny mass or inertia), "
             "vdlab.solve finishes them with a stiff solver.") if run.caller == "ode45" else ""
     raise RuntimeError(
-        f"{run.caller} stopped at t = {solver.t:.6g} s after {run.nsteps} steps: reaching "
+        f"{run.caller} stopped at t = {t:.6g} s after {run.nsteps} steps: reaching "
         f"t = {run.t_final:g} s would take about {predicted:.3g} steps at the present step size "
-        f"({solver.step_size:.3g} s), more than max_steps = {budget}. Shorten tspan, loosen "
+        f"({step_size:.3g} s), more than max_steps = {budget}. Shorten tspan, loosen "
         f"rtol/atol (now {show(run.opts['rtol'])}/{show(run.opts['atol'])}), or raise "
         f"max_steps.{hint}"
     )
 
 
-def _looks_stiff(K: np.ndarray) -> bool:
-    """|h lambda| >= 3.25 for the step just taken (h cancels out of the ratio)."""
-    num = K[6] - K[5]
-    den = _Y1_MINUS_Y6 @ K[:6]
-    return float(num @ num) >= STIFF_HLAMBDA**2 * float(den @ den) > 0
-
-
-def _diagnose_failure(rhs: Callable, solver: RK45 | LSODA, h_try: float, caller: str) -> str:
+def _diagnose_failure(rhs: Callable, t: float, y: list, h_try: float, direction: float,
+                      tolerances: tuple, caller: str) -> str:
     """Turn a collapsed step size into a sentence that says what went wrong.
 
     A non-finite derivative anywhere in a trial step makes the solver reject it
-    and shrink the step until it gives up, so the trial step is re-run with the
+    and shrink the step until it gives up, so one trial step is re-run with the
     step size that was first tried, to find and name the culprit.
     """
-    t, y = solver.t, solver.y
-    h = h_try * solver.direction
-    K = np.empty((RK45.n_stages + 1, y.size))
-    K[0] = rhs(t, y)
-    for s in range(RK45.n_stages + 1):
-        c = RK45.C[s] if s < RK45.n_stages else 1.0
-        coeffs = RK45.A[s, :s] if s < RK45.n_stages else RK45.B
-        z_trial = y + h * (K[:len(coeffs)].T @ coeffs) if s else y
-        value = rhs(t + c * h, z_trial)
-        if not np.isfinite(value).all():
+    def checked(tc: float, yc: list) -> list:
+        value = rhs(tc, yc)
+        if not all(-math.inf < v < math.inf for v in value):
             raise ValueError(
-                f"fun returned non-finite values {value} at t = {t + c * h:.6g} s, "
-                f"z = {z_trial}: the solution blew up or the equations divide by zero there"
+                f"fun returned non-finite values {value} at t = {tc:.6g} s, z = {yc}: "
+                "the solution blew up or the equations divide by zero there"
             )
-        if s < RK45.n_stages:
-            K[s] = value
+        return value
+
+    rtol, atol = tolerances
+    _dopri.step(checked, t, y, checked(t, y), h_try, t + direction * 2 * h_try, math.inf,
+                direction, rtol, atol)
     return (
         f"{caller} stopped at t = {t:.6g} s: the step size needed to meet rtol/atol fell "
         "below what floating point can resolve. The equations are probably stiff or "
         "discontinuous there, or the solution grows without bound "
-        f"(largest |z| = {np.max(np.abs(y)):.3g}); add a breakpoint or an event, or loosen rtol."
+        f"(largest |z| = {max(abs(v) for v in y):.3g}); add a breakpoint or an event, "
+        "or loosen rtol."
     )
 
 
-def _rk45_phase(run, rhs, piece, z, h0, stiff_fallback, requested, fractions):
-    """Step one piece with RK45. Returns (state at the end, solver, switch reason or None)."""
+def _per_state(value: float | np.ndarray, n: int) -> list:
+    return np.broadcast_to(value, (n,)).tolist()
+
+
+def _fail(run: _Run, rhs: Callable, t: float, y: list, h_try: float, direction: float) -> None:
+    n = len(y)
+    tolerances = (_per_state(run.opts["rtol"], n), _per_state(run.opts["atol"], n))
+    run.status = -1
+    run.message = _diagnose_failure(rhs, t, y, h_try, direction, tolerances, run.caller)
+    warnings.warn(run.message, RuntimeWarning, stacklevel=5)
+
+
+def _save(run: _Run, t_part: np.ndarray, z_part: np.ndarray) -> None:
+    run.t_out.append(t_part)
+    run.z_out.append(z_part)
+
+
+def _dopri_phase(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None,
+                 h0: float | None, stiff_fallback: bool, requested, fractions):
+    """Step one piece with Dormand-Prince (ode45).
+
+    Returns (t, y) where it stopped and the reason to switch to LSODA, or None.
+    """
     (_start, end, t_begin, t_bound), is_last = piece
     o = run.opts
+    n = len(y)
+    rtol, atol = _per_state(o["rtol"], n), _per_state(o["atol"], n)
+    max_step = o["max_step"]
     direction = 1.0 if t_bound >= t_begin else -1.0
-    solver = RK45(rhs, t_begin, z, t_bound, max_step=o["max_step"], rtol=o["rtol"],
-                  atol=o["atol"], first_step=h0)
-    keep_stages = bool(fractions.size) or requested is not None or bool(run.events)
-    step_t, step_y, step_K = [], [], []
+    if f is None:
+        f = rhs(t_begin, y)
+    if h0 is None:
+        h0 = _dopri.initial_step(rhs, t_begin, y, f, t_bound, max_step, direction, rtol, atol)
+    keep_stages = bool(fractions.size) or requested is not None
+    t, h_abs = t_begin, h0
+    y_begin = y
+    ends, states, stages = [], [], []
     t_stop = z_stop = switch = None
     stiff_steps = calm_steps = 0
-    while solver.status == "running":
-        h_try = solver.h_abs
-        solver.step()
-        if solver.status == "failed":
+    finished = t == t_bound
+    while not finished:
+        result = _dopri.step(rhs, t, y, f, h_abs, t_bound, max_step, direction, rtol, atol)
+        if result is None:  # the step size collapsed
             if stiff_fallback:
                 switch = "its step size collapsed"
             else:
-                run.status = -1
-                run.message = _diagnose_failure(rhs, solver, h_try, run.caller)
-                warnings.warn(run.message, RuntimeWarning, stacklevel=4)
+                _fail(run, rhs, t, y, min(h_abs, max_step), direction)
             break
-        step_t.append(solver.t)
-        step_y.append(solver.y)  # a new array each step, safe to keep
+        t_old, y_old = t, y
+        t, y, f, K, h_abs, _tried = result
+        ends.append(t)
+        states.append(y)
         if keep_stages:
-            step_K.append(solver.K.copy())  # K is overwritten in place
-        _count_step(run, solver, len(step_t), t_begin)
+            stages.append(K)
+        _count_step(run, t, abs(t - t_old), len(ends), t_begin)
         if run.events:
-            t_stop, z_stop = _handle_events(run, solver, solver.dense_output)
+            t_stop, z_stop = _handle_events(
+                run, t_old, t, y,
+                lambda t_old=t_old, t=t, y_old=y_old, K=K: _dopri.interpolant(t_old, t, y_old, K),
+                direction)
             if t_stop is not None:
                 break
-        if stiff_fallback and len(step_t) >= STIFF_AFTER:
-            if _looks_stiff(solver.K):
+        finished = direction * (t - t_bound) >= 0
+        if stiff_fallback and len(ends) >= STIFF_AFTER and not finished:
+            if _dopri.looks_stiff(K, STIFF_HLAMBDA):
                 stiff_steps, calm_steps = stiff_steps + 1, 0
             else:
                 calm_steps += 1
                 if calm_steps >= STIFF_RESET:
                     stiff_steps = 0
-            if (stiff_steps >= STIFF_RUN
-                    and abs(t_bound - solver.t) > WORTH_SWITCHING * solver.step_size):
+            if stiff_steps >= STIFF_RUN and abs(t_bound - t) > WORTH_SWITCHING * abs(t - t_old):
                 switch = "the problem is stiff (ode45's step size sat at its stability limit)"
                 break
-    run.nfev += solver.nfev
-    if step_t:
-        ends = np.array(step_t)
-        if solver.status == "finished" and not is_last:
-            ends[-1] = end  # label the piece's end with the breakpoint itself
-        ys = np.concatenate(step_y).reshape(len(step_y), z.size)
-        stages = np.concatenate(step_K).reshape(len(step_K), -1, z.size) if step_K else None
-        t_part, z_part = _rk45_output(t_begin, z, ends, ys, stages, fractions, requested,
-                                      direction, t_stop)
-        run.t_out.append(t_part)
-        run.z_out.append(z_part)
+    if ends:
+        t_ends = np.array(ends)
+        if finished and not is_last:
+            t_ends[-1] = end  # label the piece's end with the breakpoint itself
+        ys = np.array(states)
+        K_all = np.array(stages) if stages else None
+        _save(run, *_rk45_output(t_begin, np.array(y_begin), t_ends, ys, K_all, fractions,
+                                 requested, direction, t_stop))
     _end_at_event(run, t_stop, z_stop)
-    return solver.y, solver, switch
+    return t, y, switch
 
 
-def _lsoda_phase(run, rhs, piece, t_begin, z, requested, fractions):
-    """Step (the rest of) one piece with LSODA. Returns the state at the end."""
+def _lsoda_phase(run: _Run, rhs: Callable, piece: tuple, t_begin: float, y: list,
+                 requested, fractions) -> list:
+    """Step (the rest of) one piece with LSODA. Returns the state where it stopped."""
     (_start, end, _t_piece, t_bound), is_last = piece
     o = run.opts
     direction = 1.0 if t_bound >= t_begin else -1.0
-    solver = LSODA(rhs, t_begin, z, t_bound, max_step=o["max_step"], rtol=o["rtol"],
-                   atol=o["atol"])
-    step_t, step_y, denses = [], [], []
+    solver = LSODA(lambda t, z: np.array(rhs(float(t), z.tolist())), t_begin, np.array(y),
+                   t_bound, max_step=o["max_step"], rtol=o["rtol"], atol=o["atol"])
+    ends, states, denses = [], [], []
     t_stop = z_stop = None
     while solver.status == "running":
-        h_try = max(solver.step_size or 0.0, 1e-3 * abs(t_bound - solver.t))
+        t_old, y_old = solver.t, solver.y
         solver.step()
         if solver.status == "failed":
-            run.status = -1
-            run.message = _diagnose_failure(rhs, solver, h_try, run.caller)
-            warnings.warn(run.message, RuntimeWarning, stacklevel=4)
+            h_try = max(solver.step_size or 0.0, 1e-3 * abs(t_bound - t_old))
+            _fail(run, rhs, float(t_old), y_old.tolist(), h_try, direction)
             break
-        step_t.append(solver.t)
-        step_y.append(solver.y)
+        ends.append(solver.t)
+        states.append(solver.y)
         denses.append(solver.dense_output())
-        _count_step(run, solver, len(step_t), t_begin)
+        _count_step(run, solver.t, solver.step_size, len(ends), t_begin)
         if run.events:
-            t_stop, z_stop = _handle_events(run, solver, lambda: denses[-1])
+            t_stop, z_stop = _handle_events(run, solver.t_old, solver.t, solver.y.tolist(),
+                                            lambda: denses[-1], direction)
             if t_stop is not None:
                 break
-    run.nfev += solver.nfev
-    if step_t:
-        ends = np.array(step_t)
+    if ends:
+        t_ends = np.array(ends)
         if solver.status == "finished" and not is_last:
-            ends[-1] = end
-        ys = np.array(step_y)
-        t_part, z_part = _dense_output(t_begin, ends, ys, denses, fractions, requested,
-                                       direction, t_stop)
-        run.t_out.append(t_part)
-        run.z_out.append(z_part)
+            t_ends[-1] = end
+        _save(run, *_dense_output(t_begin, t_ends, np.array(states), denses, fractions,
+                                  requested, direction, t_stop))
     _end_at_event(run, t_stop, z_stop)
-    return solver.y
+    return solver.y.tolist()
 
 
 def _end_at_event(run: _Run, t_stop, z_stop) -> None:
@@ -453,28 +479,28 @@ def run(caller: str, fun: Callable, ts: np.ndarray, z0: np.ndarray, opts: dict,
     """Integrate over ``pieces`` (from split_at_breakpoints); all arguments already checked."""
     n = z0.size
     rhs = wrap_derivative(fun, n, caller)
-    check_first_call(rhs, float(ts[0]), z0)
+    t0 = float(ts[0])
+    f = check_first_call(rhs, t0, z0.tolist())
     r = _Run(caller, events, opts, float(ts[-1]), t_out=[ts[:1]], z_out=[z0[None, :]],
              t_events=[[] for _ in events], z_events=[[] for _ in events])
-    z0_view = read_only(z0)
-    r.g_old = [ev.value(float(ts[0]), z0_view) for ev in events]
+    r.g_old = [ev.value(t0, read_only(z0)) for ev in events]
     requested = ts if ts.size > 2 else None
     fractions = np.arange(1, opts["refine"]) / opts["refine"]  # refine points in a step
-    z = z0
+    y = z0.tolist()
     for k, (start, end, t_begin, t_bound) in enumerate(pieces):
         piece = ((start, end, t_begin, t_bound), k == len(pieces) - 1)
         if r.switched_at is None:
             first = opts["first_step"]
             h0 = None if (first is None or k > 0) else min(first, abs(t_bound - t_begin))
-            z, solver, switch = _rk45_phase(r, rhs, piece, z, h0, stiff_fallback, requested,
-                                            fractions)
+            t, y, switch = _dopri_phase(r, rhs, piece, y, f if k == 0 else None, h0,
+                                        stiff_fallback, requested, fractions)
             if switch is None:
                 if r.status != 0:
                     break
                 continue
-            r.switched_at, r.switch_reason = float(solver.t), switch
-            t_begin = float(solver.t)
-        z = _lsoda_phase(r, rhs, piece, t_begin, z, requested, fractions)
+            r.switched_at, r.switch_reason = t, switch
+            t_begin = t
+        y = _lsoda_phase(r, rhs, piece, t_begin, y, requested, fractions)
         if r.status != 0:
             break
 
@@ -489,7 +515,7 @@ def run(caller: str, fun: Callable, ts: np.ndarray, z0: np.ndarray, opts: dict,
         Z=np.concatenate(r.z_out, axis=0),
         t_events=[np.asarray(te, dtype=float) for te in r.t_events],
         z_events=[np.asarray(ze, dtype=float).reshape(-1, n) for ze in r.z_events],
-        nfev=int(r.nfev),
+        nfev=int(rhs.calls[0]),
         nsteps=r.nsteps,
         status=r.status,
         message=message,

@@ -22,7 +22,7 @@ _INF = math.inf
 
 def number(name: str, value: object) -> float:
     kind = type(value)
-    if kind is float or kind is int:  # the common case, checked first for speed
+    if kind is float or kind is int or kind is np.float64:  # the common cases, checked first
         return float(value)
     if isinstance(value, Real) and not isinstance(value, bool):
         return float(value)
@@ -33,6 +33,8 @@ def number(name: str, value: object) -> float:
 
 def finite(name: str, value: object) -> float:
     """Return ``value`` as a float; reject NaN and inf."""
+    if type(value) is float and -_INF < value < _INF:  # the common case, checked first
+        return value
     v = number(name, value)
     if not (-_INF < v < _INF):
         raise ValueError(f"{name} must be a finite number, got {value!r}")
@@ -57,22 +59,78 @@ def nonnegative(name: str, value: object, unit: str = "") -> float:
     return v
 
 
-def state(name: str, z: object, n: int, labels: str) -> np.ndarray:
-    """Return ``z`` as a float array of shape (n,); ``labels`` names its entries."""
+_F64 = np.dtype(float)
+
+
+def state(name: str, z: object, n: int, labels: str) -> list[float]:
+    """Return ``z`` as a list of n finite floats; ``labels`` names its entries.
+
+    The solvers hand over a float array of the right shape: that case costs a
+    few hundred nanoseconds. Anything else (lists, columns, strings, bools,
+    complex numbers) goes the slow way and gets a message naming ``name``.
+    """
+    if type(z) is np.ndarray and z.dtype is _F64 and z.shape == (n,):
+        values = z.tolist()
+    else:
+        arr = real_array(name, z, f"{n} numbers [{labels}]")
+        if arr.shape != (n,):
+            raise ValueError(
+                f"{name} must hold {n} numbers [{labels}] in a flat list or 1-D array, "
+                f"got shape {arr.shape}: {name} = {show(z)}"
+            )
+        values = arr.tolist()
+    for v in values:
+        if not -_INF < v < _INF:
+            raise ValueError(
+                f"{name} must contain only finite numbers [{labels}], got {name} = {show(z)}"
+            )
+    return values
+
+
+def not_finite(function: str, what: str, t: object, z: object, **parameters: object) -> ValueError:
+    """The error for an equation of motion whose result overflowed or divided by zero.
+
+    Floating point ends near 1e308, so a parameter such as L = 1e300 (L**2
+    overflows) or m = 1e-300 (b / m overflows) gives inf or NaN however
+    correct the equation is: the message names every parameter with its value.
+    """
+    values = ", ".join(f"{key} = {value!r}" for key, value in parameters.items())
+    return ValueError(
+        f"{function} could not compute {what} at t = {t!r} s, z = {show(z)}: with "
+        f"{values} the result is not a finite number (an overflow or a division by zero). "
+        "One of these parameters is too extreme for floating point: use values of "
+        "physical size (see the parameter table for the ranges)."
+    )
+
+
+def road_values(road: object, t: float) -> tuple[float, float]:
+    """Call ``road(t)`` and check it gave two finite numbers (y [m], ydot [m/s])."""
+    out = road(t)
+    if type(out) is tuple and len(out) == 2:
+        y, ydot = out
+        if type(y) is float and type(ydot) is float and -_INF < y < _INF and -_INF < ydot < _INF:
+            return out  # the usual case: a vdlab road
     try:
-        arr = np.asarray(z, dtype=float)
+        y, ydot = out
     except (TypeError, ValueError):
         raise TypeError(
-            f"{name} must be a list or array of {n} numbers [{labels}], got {z!r}"
+            f"road(t) must return two numbers (y, ydot) in m and m/s, got {show(out)} "
+            f"from road = {show(road)} at t = {t!r} s"
         ) from None
-    if arr.shape != (n,):
-        raise ValueError(
-            f"{name} must hold {n} numbers [{labels}] in a flat list or 1-D array, "
-            f"got shape {arr.shape}: {z!r}"
-        )
-    if not np.isfinite(arr).all():
-        raise ValueError(f"{name} must contain only finite numbers [{labels}], got {z!r}")
-    return arr
+    for label, value in (("y", y), ("ydot", ydot)):
+        try:
+            v = number(f"the road's {label}", value)
+        except TypeError:
+            raise TypeError(
+                f"road(t) must return two numbers (y, ydot), got {label} = {show(value)} "
+                f"from road = {show(road)} at t = {t!r} s"
+            ) from None
+        if not -_INF < v < _INF:
+            raise ValueError(
+                f"road(t) returned {label} = {value!r} at t = {t!r} s (road = {show(road)}): "
+                "a road must give finite heights and rates"
+            )
+    return float(y), float(ydot)
 
 
 def show(value: object) -> str:
@@ -106,7 +164,7 @@ def real_array(name: str, value: object, what: str = "numbers") -> np.ndarray:
     kind = arr.dtype.kind
     if kind == "c":
         raise TypeError(
-            f"{name} must hold real {what}, got complex values: {name} = {show(value)} "
+            f"{name} must hold {what} that are real, got complex values: {name} = {show(value)} "
             "(the imaginary part would be lost)"
         )
     if kind == "b" or (kind in "fiu" and not isinstance(value, np.ndarray) and _has_bool(value)):

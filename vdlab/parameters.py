@@ -21,8 +21,9 @@ lives here, in ``DISPLAY_UNITS``, and nowhere else.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator, Mapping
-from dataclasses import dataclass, replace
+import sys
+from collections.abc import Callable, Iterator, Mapping
+from dataclasses import dataclass, field, replace
 
 from vdlab import _validate
 
@@ -63,8 +64,16 @@ class Parameter:
     slider: tuple[float, float, float] | None = None
     symbol: str = ""
     display: str = ""
+    # The allowed floats as one closed interval [low, high] of finite numbers, so
+    # the common case is checked with a single chained comparison (NaN fails it).
+    _floats: tuple[float, float] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
+        biggest = sys.float_info.max
+        low = max(self.minimum, -biggest)
+        if self.strict:
+            low = math.nextafter(low, math.inf)
+        object.__setattr__(self, "_floats", (low, min(self.maximum, biggest)))
         if not self.minimum <= self.default <= self.maximum:
             raise ValueError(f"{self.name}: the default {self.default} is outside its range")
         if self.slider is not None:
@@ -90,6 +99,9 @@ class Parameter:
 
     def check(self, value: object) -> float:
         """Return ``value`` as a float, or raise naming this parameter and its range."""
+        low, high = self._floats
+        if type(value) is float and low <= value <= high:  # the usual case, checked first
+            return value
         v = _validate.number(self.name, value)
         low = self.minimum
         inside = (low < v if self.strict else low <= v) and v <= self.maximum
@@ -150,6 +162,25 @@ class ParameterTable(Mapping[str, Parameter]):
     def check(self, **values: object) -> dict[str, float]:
         """Check each given value against its parameter; return them as floats."""
         return {name: self[name].check(value) for name, value in values.items()}
+
+    def checker(self, *names: str) -> Callable[..., None]:
+        """A fast check of the named parameters, called positionally: ``check(g, L, b, m)``.
+
+        For code called thousands of times per solve (the equations of motion):
+        a plain float inside its range costs one type test and one chained
+        comparison; anything else goes through :meth:`Parameter.check`, which
+        accepts ints and numpy numbers and raises naming the parameter.
+        """
+        ranges = tuple((*self[name]._floats, self[name]) for name in names)
+
+        def check(*values: object) -> None:
+            if len(values) != len(ranges):
+                raise TypeError(f"expected the {len(ranges)} values of {names}, got {values!r}")
+            for value, (low, high, p) in zip(values, ranges):  # noqa: B905 (lengths checked)
+                if not (type(value) is float and low <= value <= high):
+                    p.check(value)
+
+        return check
 
     def with_defaults(self, title: str | None = None, **defaults: float) -> ParameterTable:
         """The same parameters with other defaults (e.g. braking vs driving torque)."""

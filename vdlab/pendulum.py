@@ -39,6 +39,7 @@ PARAMETERS = ParameterTable(
 )
 
 _check = PARAMETERS.check
+_check_eom = PARAMETERS.checker("g", "L", "b", "m")
 
 
 def pendulum_eom(t: float, z, g: float, L: float, b: float, m: float) -> np.ndarray:
@@ -53,9 +54,14 @@ def pendulum_eom(t: float, z, g: float, L: float, b: float, m: float) -> np.ndar
     """
     z1, z2 = _validate.state("z", z, 2, "theta, thetadot")
     _validate.finite("t", t)
-    _check(g=g, L=L, b=b, m=m)
-    z1dot = z2
-    z2dot = -(g / L) * math.sin(z1) - (b / (m * L**2)) * z2
+    _check_eom(g, L, b, m)
+    try:
+        z1dot = z2
+        z2dot = -(g / L) * math.sin(z1) - (b / (m * L**2)) * z2
+    except (OverflowError, ZeroDivisionError):  # L**2 beyond 1e308, or down to 0
+        z2dot = math.nan
+    if not -math.inf < z2dot < math.inf:
+        raise _validate.not_finite("pendulum_eom", "thetaddot", t, z, g=g, L=L, b=b, m=m)
     return np.array([z1dot, z2dot])
 
 

@@ -20,6 +20,7 @@ the body first drops and then settles.
 
 from __future__ import annotations
 
+import math
 import warnings
 from collections.abc import Callable
 
@@ -80,6 +81,8 @@ PARAMETERS_2MASS = ParameterTable(
 )
 _check1 = PARAMETERS_1MASS.check
 _check2 = PARAMETERS_2MASS.check
+_check1_eom = PARAMETERS_1MASS.checker("g", "m", "K", "c")
+_check2_eom = PARAMETERS_2MASS.checker("g", "mu", "ms", "K", "kt", "c")
 
 _SINE = sine_road()
 _STEP = step_road()
@@ -90,7 +93,7 @@ class ImpulseDroppedWarning(UserWarning):
 
 
 def _check_road(road: object) -> None:
-    if not callable(road):
+    if not callable(road):  # a function (or a SineRoad/StepRoad) of t
         raise TypeError(f"road must be a function road(t) -> (y, ydot), got {road!r}")
 
 
@@ -107,23 +110,24 @@ def quarter_1mass_eom(
     Returns [xdot, xddot] in [m/s, m/s^2].
     """
     z1, z2 = _validate.state("z", z, 2, "x, xdot")
-    _check1(g=g, m=m, K=K, c=c)
+    _check1_eom(g, m, K, c)
     t = _validate.finite("t", t)
-    if road is not _SINE:
-        _check_road(road)
-        if getattr(road, "has_impulse", False) and c != 0:
-            warnings.warn(
-                "This road is an ideal step: its ydot is an impulse that cannot be "
-                "returned as a number, so ydot = 0 is used and the damper's kick "
-                f"(a jump of c*height/m = {c * road.height / m:.3g} m/s in xdot) is lost. "
-                "This is what the handout's swapped code does. For the physical "
-                "answer use step_road(rise_time=0.01).",
-                ImpulseDroppedWarning,
-                stacklevel=2,
-            )
-    y, ydot = road(t)
+    _check_road(road)
+    if getattr(road, "has_impulse", False) and c != 0:
+        warnings.warn(
+            "This road is an ideal step: its ydot is an impulse that cannot be "
+            "returned as a number, so ydot = 0 is used and the damper's kick "
+            f"(a jump of c*height/m = {c * road.height / m:.3g} m/s in xdot) is lost. "
+            "This is what the handout's swapped code does. For the physical "
+            "answer use step_road(rise_time=0.01).",
+            ImpulseDroppedWarning,
+            stacklevel=2,
+        )
+    y, ydot = _validate.road_values(road, t)
     z1dot = z2
     z2dot = -g - (K / m) * (z1 - y) - (c / m) * (z2 - ydot)
+    if not -math.inf < z2dot < math.inf:  # float division never raises, it gives inf
+        raise _validate.not_finite("quarter_1mass_eom", "xddot", t, z, g=g, m=m, K=K, c=c)
     return np.array([z1dot, z2dot])
 
 
@@ -153,15 +157,17 @@ def quarter_2mass_eom(
     Returns [xsdot, xsddot, xudot, xuddot].
     """
     z1, z2, z3, z4 = _validate.state("z", z, 4, "xs, xsdot, xu, xudot")
-    _check2(g=g, mu=mu, ms=ms, K=K, kt=kt, c=c)
+    _check2_eom(g, mu, ms, K, kt, c)
     t = _validate.finite("t", t)
-    if road is not _STEP:
-        _check_road(road)
-    y, _ydot = road(t)
+    _check_road(road)
+    y, _ydot = _validate.road_values(road, t)
     z1dot = z2
     z2dot = -g - (K / ms) * (z1 - z3) - (c / ms) * (z2 - z4)
     z3dot = z4
     z4dot = -g - (kt / mu) * (z3 - y) + (K / mu) * (z1 - z3) + (c / mu) * (z2 - z4)
+    if not (-math.inf < z2dot < math.inf and -math.inf < z4dot < math.inf):
+        raise _validate.not_finite("quarter_2mass_eom", "xsddot and xuddot", t, z, g=g, mu=mu,
+                                   ms=ms, K=K, kt=kt, c=c)
     return np.array([z1dot, z2dot, z3dot, z4dot])
 
 

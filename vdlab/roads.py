@@ -78,6 +78,8 @@ class SineRoad:
 
     def __call__(self, t: float | np.ndarray) -> tuple:
         a, w = self.amplitude, self.omega
+        if type(t) is float and -math.inf < t < math.inf:  # a solver's call, checked quickly
+            return a * math.sin(w * t), a * w * math.cos(w * t)
         if _is_scalar(t):
             t = _validate.finite("t", t)
             return a * math.sin(w * t), a * w * math.cos(w * t)
@@ -117,7 +119,7 @@ class StepRoad:
 
     def __call__(self, t: float | np.ndarray) -> tuple:
         h, t0, tau = self.height, self.t_step, self.rise_time
-        if _is_scalar(t):
+        if type(t) is float or _is_scalar(t):
             t = _validate.finite("t", t)
             if t <= t0:
                 return 0.0, 0.0
