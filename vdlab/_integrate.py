@@ -107,9 +107,7 @@ def wrap_derivative(fun: Callable, n: int, caller: str) -> Callable[[float, list
         try:
             out = fun(t, z)
         except ValueError as exc:
-            if "read-only" in str(exc):
-                raise ValueError(f"{ALIASING_MESSAGE} (at t = {t:.6g} s)").with_traceback(
-                    exc.__traceback__) from None
+            _raise_if_aliasing(exc, t)
             if not all(-math.inf < v < math.inf for v in values):
                 raise _overflow(caller, t, z) from exc
             raise
@@ -119,6 +117,22 @@ def wrap_derivative(fun: Callable, n: int, caller: str) -> Callable[[float, list
 
     rhs.calls = calls  # type: ignore[attr-defined]
     return rhs
+
+
+def _raise_if_aliasing(exc: ValueError, t: float) -> None:
+    """numpy's "assignment destination is read-only", told as Python's aliasing rule."""
+    if "read-only" in str(exc):
+        raise ValueError(f"{ALIASING_MESSAGE} (at t = {t:.6g} s)").with_traceback(
+            exc.__traceback__) from None
+
+
+def call_student(fun: Callable, t: float, z: np.ndarray) -> object:
+    """fun(t, z) for student code other than the derivative (events): same aliasing message."""
+    try:
+        return fun(t, z)
+    except ValueError as exc:
+        _raise_if_aliasing(exc, t)
+        raise
 
 
 def _overflow(caller: str, t: float, y: np.ndarray) -> ValueError:
@@ -315,6 +329,20 @@ def _count_step(run: _Run, t: float, step_size: float, steps_here: int, t_begin:
     )
 
 
+def _finite_only(rhs: Callable) -> Callable[[float, list], list]:
+    """rhs that raises, naming t and z, as soon as fun returns NaN or inf."""
+    def checked(t: float, y: list) -> list:
+        value = rhs(t, y)
+        if not all(-math.inf < v < math.inf for v in value):
+            raise ValueError(
+                f"fun returned non-finite values {value} at t = {t:.6g} s, z = {y}: "
+                "the solution blew up or the equations divide by zero there"
+            )
+        return value
+
+    return checked
+
+
 def _diagnose_failure(rhs: Callable, t: float, y: list, h_try: float, direction: float,
                       tolerances: tuple, caller: str) -> str:
     """Turn a collapsed step size into a sentence that says what went wrong.
@@ -323,15 +351,7 @@ def _diagnose_failure(rhs: Callable, t: float, y: list, h_try: float, direction:
     and shrink the step until it gives up, so one trial step is re-run with the
     step size that was first tried, to find and name the culprit.
     """
-    def checked(tc: float, yc: list) -> list:
-        value = rhs(tc, yc)
-        if not all(-math.inf < v < math.inf for v in value):
-            raise ValueError(
-                f"fun returned non-finite values {value} at t = {tc:.6g} s, z = {yc}: "
-                "the solution blew up or the equations divide by zero there"
-            )
-        return value
-
+    checked = _finite_only(rhs)
     rtol, atol = tolerances
     _dopri.step(checked, t, y, checked(t, y), h_try, t + direction * 2 * h_try, math.inf,
                 direction, rtol, atol)
@@ -387,10 +407,13 @@ def _dopri_phase(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None
     while not finished:
         result = _dopri.step(rhs, t, y, f, h_abs, t_bound, max_step, direction, rtol, atol)
         if result is None:  # the step size collapsed
-            if stiff_fallback:
-                switch = "its step size collapsed"
-            else:
+            if not stiff_fallback:
                 _fail(run, rhs, t, y, min(h_abs, max_step), direction)
+                break
+            # a NaN raises here, naming t; otherwise the stiff solver takes over
+            _diagnose_failure(rhs, t, y, min(h_abs, max_step), direction, (rtol, atol),
+                              run.caller)
+            switch = "its step size collapsed"
             break
         t_old, y_old = t, y
         t, y, f, K, h_abs, _tried = result
@@ -435,7 +458,8 @@ def _lsoda_phase(run: _Run, rhs: Callable, piece: tuple, t_begin: float, y: list
     (_start, end, _t_piece, t_bound), is_last = piece
     o = run.opts
     direction = 1.0 if t_bound >= t_begin else -1.0
-    solver = LSODA(lambda t, z: np.array(rhs(float(t), z.tolist())), t_begin, np.array(y),
+    checked = _finite_only(rhs)  # LSODA has no step rejection to stop at a NaN
+    solver = LSODA(lambda t, z: np.array(checked(float(t), z.tolist())), t_begin, np.array(y),
                    t_bound, max_step=o["max_step"], rtol=o["rtol"], atol=o["atol"])
     ends, states, denses = [], [], []
     t_stop = z_stop = None

@@ -349,7 +349,7 @@ def _check_options(o: dict, span: float, n: int) -> dict:
 def _event_scalar(name: str, out: object) -> float:
     if out is None:
         raise TypeError(f"{name} returned None: an event function must `return` a number")
-    if isinstance(out, bool | str) or np.ndim(out) != 0 or np.iscomplexobj(out):
+    if isinstance(out, bool | np.bool_ | str) or np.ndim(out) != 0 or np.iscomplexobj(out):
         raise TypeError(
             f"{name} must return one real number (the value that crosses zero), or MATLAB's "
             f"(value, isterminal, direction); got {_validate.show(out)}"
@@ -373,15 +373,16 @@ def _check_events(events: object, t0: float, z0: np.ndarray) -> list[Event]:
     for k, ev in enumerate(funs):
         name = "events" if callable(events) else f"events[{k}]"
         _check_signature(ev, name, f"{name}(t, z)")
-        first = ev(t0, _integrate.read_only(z0))
+        first = _integrate.call_student(ev, t0, _integrate.read_only(z0))
         if isinstance(first, tuple) and len(first) == 3:  # MATLAB: value, isterminal, direction
             out += _matlab_events(name, ev, first)
             continue
         _event_scalar(name, first)
         terminal = bool(getattr(ev, "terminal", False))
         direction = float(getattr(ev, "direction", 0.0))
-        out.append(Event(lambda t, z, ev=ev, name=name: _event_scalar(name, ev(t, z)),
-                          terminal, direction))
+        out.append(Event(
+            lambda t, z, ev=ev, name=name: _event_scalar(name, _integrate.call_student(ev, t, z)),
+            terminal, direction))
     return out
 
 
@@ -401,7 +402,7 @@ def _matlab_events(name: str, ev: Callable, first: tuple) -> list[Event]:
         raise ValueError(f"{name}: direction must be -1, 0 or +1, got {direction.tolist()}")
 
     def component(k: int) -> Callable:
-        return lambda t, z: float(np.atleast_1d(ev(t, z)[0])[k])
+        return lambda t, z: float(np.atleast_1d(_integrate.call_student(ev, t, z)[0])[k])
 
     return [Event(component(k), bool(isterminal[k]), float(direction[k])) for k in range(m)]
 
