@@ -9,7 +9,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from vdlab import event, ode45, pendulum_eom, tyre_forces_eom
-from vdlab.solver import solve
+from vdlab.solver import odeset, solve
 
 # Session 1's damped pendulum: g = 9.81 m/s^2, L = 3 m, b = 1 N*m*s, m = 1 kg, 30 degrees.
 PEND_ARGS = (9.81, 3.0, 1.0, 1.0)
@@ -637,3 +637,143 @@ def test_solve_never_evaluates_a_breakpoint_after_the_switch():
     assert "LSODA" in result.method
     assert 2.0 not in seen
     assert 2.0 in result.t
+
+
+# ------------------------------------------------------- 11. MATLAB habits that work
+
+@pytest.mark.parametrize(
+    ("matlab", "python"),
+    [
+        ({"RelTol": 1e-6}, {"rtol": 1e-6}),
+        ({"AbsTol": 1e-9}, {"atol": 1e-9}),
+        ({"MaxStep": 0.25}, {"max_step": 0.25}),
+        ({"InitialStep": 1e-3}, {"first_step": 1e-3}),
+        ({"Refine": 1}, {"refine": 1}),
+        ({"Events": "cos_zero"}, {"events": "cos_zero"}),
+        ({"reltol": 1e-6, "ABSTOL": 1e-9}, {"rtol": 1e-6, "atol": 1e-9}),
+    ],
+    ids=["RelTol", "AbsTol", "MaxStep", "InitialStep", "Refine", "Events", "any-case"],
+)
+def test_matlab_option_spellings_mean_the_python_options(matlab, python):
+    """ode45(..., RelTol=1e-6) is ode45(..., rtol=1e-6), and so on for each odeset name."""
+    def resolve(options):
+        return {k: cos_zero(-1, True) if v == "cos_zero" else v for k, v in options.items()}
+
+    a = ode45(oscillator, [0.0, 10.0], [1.0, 0.0], **resolve(matlab))
+    b = ode45(oscillator, [0.0, 10.0], [1.0, 0.0], **resolve(python))
+    assert np.array_equal(a.t, b.t) and np.array_equal(a.Z, b.Z)
+    assert not np.array_equal(a.t, ode45(oscillator, [0.0, 10.0], [1.0, 0.0]).t)
+
+
+def test_odeset_options_as_the_fourth_argument():
+    """opts = odeset('RelTol', 1e-6, 'AbsTol', 1e-9); ode45(f, tspan, z0, opts), as in MATLAB."""
+    opts = odeset("RelTol", 1e-6, "AbsTol", 1e-9)
+    assert opts == {"rtol": 1e-6, "atol": 1e-9}
+    a = ode45(oscillator, [0.0, 10.0], [1.0, 0.0], opts)
+    b = ode45(oscillator, [0.0, 10.0], [1.0, 0.0], rtol=1e-6, atol=1e-9)
+    assert np.array_equal(a.t, b.t) and np.array_equal(a.Z, b.Z)
+    assert odeset(RelTol=1e-6, atol=1e-9) == opts
+    assert np.array_equal(solve(oscillator, [0.0, 10.0], [1.0, 0.0], opts).Z, a.Z)
+
+
+def test_plain_options_dict_as_the_fourth_argument():
+    """A dict written by hand, in either spelling, works like odeset's."""
+    a = ode45(oscillator, [0.0, 10.0], [1.0, 0.0], {"RelTol": 1e-6, "max_step": 0.5})
+    b = ode45(oscillator, [0.0, 10.0], [1.0, 0.0], rtol=1e-6, max_step=0.5)
+    assert np.array_equal(a.t, b.t) and np.array_equal(a.Z, b.Z)
+
+
+def test_matlab_style_event_function():
+    """An event returning (value, isterminal, direction) stops at cos t = 0 going down: pi/2."""
+    def events(t, z):
+        return z[0], 1, -1
+
+    result = ode45(oscillator, [0.0, 10.0], [1.0, 0.0], events=events, **TIGHT)
+    assert result.status == 1
+    assert abs(result.t[-1] - np.pi / 2) < 1e-6
+    assert abs(result.te[0] - np.pi / 2) < 1e-6 and result.ie.tolist() == [0]
+
+
+def test_matlab_style_vector_events_and_te_ze_ie():
+    """Two events in one function: te, ze, ie list every crossing in time order, as in MATLAB.
+
+    z1 = cos t crosses 0 at pi/2 + k pi, z2 = -sin t at k pi; neither is terminal here.
+    """
+    def events(t, z):
+        return [z[0], z[1]], [0, 0], [0, 0]
+
+    result = ode45(oscillator, [0.0, 7.0], [1.0, 0.0], events=events, **TIGHT)
+    expected_t = np.array([np.pi / 2, np.pi, 3 * np.pi / 2, 2 * np.pi])
+    assert np.abs(result.te - expected_t).max() < 1e-6
+    assert result.ie.tolist() == [0, 1, 0, 1]
+    assert result.ze.shape == (4, 2)
+    assert np.abs(result.ze - oscillator_exact(expected_t)).max() < 1e-6
+    assert np.abs(result.t_events[0] - expected_t[::2]).max() < 1e-6
+
+
+def test_column_tspan_is_a_tspan():
+    """tspan = [0; 10] (a column, [[0], [10]] in Python) gives the same solve as [0, 10]."""
+    a = ode45(oscillator, [[0.0], [10.0]], [1.0, 0.0])
+    b = ode45(oscillator, [0.0, 10.0], [1.0, 0.0])
+    assert np.array_equal(a.t, b.t) and np.array_equal(a.Z, b.Z)
+
+
+def test_column_return_vector_from_fun():
+    """fun returning zdot = [z2; -z1] as an (n, 1) column is read as the flat derivative."""
+    a = ode45(lambda t, z: np.array([[z[1]], [-z[0]]]), [0.0, 10.0], [1.0, 0.0])
+    b = ode45(oscillator, [0.0, 10.0], [1.0, 0.0])
+    assert np.array_equal(a.t, b.t) and np.array_equal(a.Z, b.Z)
+
+
+def test_matlab_copy_habit_is_refused_and_the_fix_works():
+    """`zdot = z; zdot[0] = ...` raises the aliasing message; `zdot = z.copy()` solves it."""
+    def habit(t, z):
+        zdot = z
+        zdot[0] = z[1]
+        zdot[1] = -z[0]
+        return zdot
+
+    def fixed(t, z):
+        zdot = z.copy()
+        zdot[0] = z[1]
+        zdot[1] = -z[0]
+        return zdot
+
+    z0 = np.array([1.0, 0.0])
+    with pytest.raises(ValueError, match="np.zeros_like"):
+        ode45(habit, [0.0, 10.0], z0)
+    assert np.array_equal(z0, [1.0, 0.0])
+    result = ode45(fixed, [0.0, 10.0], z0, **TIGHT)
+    assert np.abs(result.Z - oscillator_exact(result.t)).max() < 1e-6
+
+
+def test_results_never_share_memory_with_inputs_or_each_other():
+    """z0 is not modified, and Z, the event states and z0 are separate arrays."""
+    z0 = np.array([1.0, 0.0])
+    result = ode45(oscillator, [0.0, 10.0], z0, events=cos_zero(0))
+    assert np.array_equal(z0, [1.0, 0.0])
+    assert not np.shares_memory(result.Z, z0)
+    assert not np.shares_memory(result.Z, result.z_events[0])
+    result.Z[:] = 0.0  # scribbling on one result changes nothing else
+    assert np.array_equal(z0, [1.0, 0.0])
+    assert np.abs(result.z_events[0] - oscillator_exact(result.t_events[0])).max() < 1e-2
+
+
+def test_own_dormand_prince_steps_like_scipys_rk45():
+    """ode45's stepper is SciPy's RK45 algorithm: the same steps and states, to rounding.
+
+    (Sums taken in another order change the error norm in its last bits, and
+    the step-size rule error**(-1/5) carries that into the 1e-11 place.)
+    """
+    from scipy.integrate import RK45
+
+    stepper = RK45(pendulum, 0.0, np.array(PEND_Z0), 10.0, max_step=1.0, rtol=1e-3, atol=1e-6)
+    ends, states = [], []
+    while stepper.status == "running":
+        stepper.step()
+        ends.append(stepper.t)
+        states.append(stepper.y.copy())
+    result = ode45(pendulum, PEND_TSPAN, PEND_Z0, refine=1)
+    assert len(result.t) - 1 == len(ends)
+    assert np.allclose(result.t[1:], ends, rtol=1e-9, atol=0)
+    assert np.allclose(result.Z[1:], states, rtol=1e-9, atol=1e-12)
