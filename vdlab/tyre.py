@@ -8,38 +8,45 @@ z = [x, Vx, omega] (distance [m], speed [m/s], wheel speed [rad/s]):
 
 with the longitudinal tyre force from Pacejka's Magic Formula
 
-    fx = -D sin(C atan(B sx))
+    fx = -D sin(C atan(B s - E (B s - atan(B s))))
 
-and sx the slip ratio (positive when the wheel turns slower than it rolls:
-braking; negative when it spins faster: driving).
+where s is the slip: the slip ratio sx itself (the handout, ``slip="ratio"``)
+or 100 sx (``slip="percent"``, how tyre data are usually fitted). sx is
+positive when the wheel turns slower than it rolls (braking) and negative when
+it spins faster (driving). E is Pacejka's curvature factor; E = 0 is the
+handout's formula.
 
-Two facts worth knowing (both follow from the equations):
+Facts worth knowing (all follow from the equations):
 
 * m R Vxdot + J omegadot = T whatever the tyre does, so the "momentum"
   m R Vx + J omega changes at exactly the rate T. Braking from Vx0 with a
-  rolling wheel (omega0 = Vx0 / R), and a brake the tyre can balance (with the
-  handout's tyre, |T| below roughly 700 N*m), car and wheel come to rest
-  together at t_stop = Vx0 (m R + J / R) / |T|. A harder brake keeps the wheel
-  spinning backwards when the car stops, which then stops later than that.
+  rolling wheel (omega0 = Vx0 / R), and a brake the tyre can balance, car and
+  wheel come to rest together at t_stop = Vx0 (m R + J / R) / |T|.
 * With B = 0.18 and slip as a ratio (|sx| <= 1 while the wheel turns the right
-  way), the tyre never gets near the Magic Formula's peak: |fx| stays below
-  D sin(C atan(B)) ~ 792 N. Torques needing more than that (|T| / R > 792 N)
-  spin the wheel up without limit (Task 3.1) or drive it backwards (Task 3.2).
+  way), the tyre never gets near the Magic Formula's peak (at sx = 9.6): |fx|
+  stays below D sin(C atan(B)) ~ 792 N. Torques needing more spin the wheel up
+  without limit (Task 3.1) or, with the handout's constant torque, drive it
+  backwards (Task 3.2). With slip in percent the peak sits at sx = 9.6 %.
+* A real brake cannot turn a wheel backwards: ``brake_to_stop(brake="friction")``
+  locks it instead, and ``brake="abs"`` holds the slip near the peak.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
 
 from vdlab import _validate
 from vdlab.parameters import Parameter, ParameterTable
 from vdlab.solver import ODEResult, event, ode45
 
 __all__ = [
+    "ABS",
     "BRAKING",
     "DRIVING",
     "AccelerationResult",
@@ -48,6 +55,7 @@ __all__ = [
     "brake_to_stop",
     "handout_stop",
     "magic_formula",
+    "peak_slip",
     "slip_ratio",
     "tyre_forces_eom",
 ]
@@ -63,13 +71,14 @@ BRAKING = ParameterTable(
               slider=(0.15, 0.5, 0.01)),
     Parameter("B", 0.18, "-", "Magic Formula stiffness factor", minimum=0.0, strict=True,
               slider=(0.01, 20.0, 0.01)),
-    # C < 2 keeps C atan(B sx) below pi, so the force never changes sign at large slip.
     Parameter("C", 1.5, "-", "Magic Formula shape factor", minimum=0.0, strict=True,
-              slider=(0.5, 1.95, 0.01)),
+              maximum=2.0, slider=(0.5, 1.95, 0.01)),
     Parameter("D", 3000.0, "N", "Magic Formula peak force", minimum=0.0,
               slider=(0.0, 6000.0, 50.0)),
     Parameter("T", -300.0, "N*m", "torque on the wheel: + drives, - brakes",
               slider=(-1500.0, 1500.0, 10.0)),
+    Parameter("E", 0.0, "-", "Magic Formula curvature factor (0 in the handout)", maximum=1.0,
+              slider=(-2.0, 1.0, 0.05)),
     Parameter("V0", 100 / 3.6, "m/s", "speed at the start", minimum=0.0,
               slider=(0.0, 200 / 3.6, 1 / 3.6), symbol="V_0", display="km/h"),
     Parameter("t_end", 10.0, "s", "length of the simulation (driving)", minimum=0.0, strict=True,
@@ -78,12 +87,45 @@ BRAKING = ParameterTable(
 # Task 3.1 (driving from rest): the same wheel and tyre.
 DRIVING = BRAKING.with_defaults(
     "Wheel and quarter car, driving (Session 3, Task 3.1)", T=500.0, V0=0.0)
-_check = BRAKING.check
 _BRAKE = BRAKING.defaults()
 _DRIVE = DRIVING.defaults()
 
+# Why a range ends where it does, added to the error message.
+_WHY = {
+    "C": "with C > 2, C atan(B s) passes pi at large slip and the Magic Formula's force "
+         "changes sign, so a locked, braking tyre would push the car forwards. Measured "
+         "longitudinal tyres have C of about 1.6",
+    "E": "with E > 1 the curvature term makes the force fall back through zero and change "
+         "sign as the slip grows",
+}
+
+
+def _check(**values: object) -> None:
+    """Check tyre parameters against BRAKING; say why where the range is physics."""
+    for name, value in values.items():
+        try:
+            BRAKING[name].check(value)
+        except ValueError as error:
+            if name in _WHY:
+                raise ValueError(f"{error}: {_WHY[name]}") from None
+            raise
+
+
 # Tight tolerances for accurate=True: far below anything a plot can show.
 ACCURATE = {"rtol": 1e-10, "atol": 1e-12}
+
+# The Magic Formula is fitted to slip as a ratio (the handout) or in percent.
+_SLIP_SCALE = {"ratio": 1.0, "percent": 100.0}
+
+
+def _slip_scale(slip: object) -> float:
+    scale = _SLIP_SCALE.get(slip) if isinstance(slip, str) else None
+    if scale is None:
+        raise ValueError(
+            f"slip must be 'ratio' (the Magic Formula takes sx, as in the handout) or "
+            f"'percent' (it takes 100 sx), got slip = {slip!r}"
+        )
+    return scale
 
 
 def _slip_scalar(Vx: float, omega: float, R: float) -> float:
@@ -93,6 +135,14 @@ def _slip_scalar(Vx: float, omega: float, R: float) -> float:
     if (Vx > 0 and omega < 0) or (Vx < 0 and omega > 0):  # wheel turns the wrong way
         return (Vx - wR) / abs(Vx)
     return (Vx - wR) / max(abs(Vx), abs(wR))
+
+
+def _fx(sx: float, B: float, C: float, D: float, E: float, scale: float) -> float:
+    """The Magic Formula for one slip ratio, unchecked: the solves' inner loop."""
+    Bs = B * (scale * sx)
+    if E:
+        Bs -= E * (Bs - math.atan(Bs))
+    return -D * math.sin(C * math.atan(Bs))
 
 
 def _is_number(value: object) -> bool:
@@ -132,35 +182,89 @@ def slip_ratio(Vx, omega, R: float):
     return sx if sx.ndim else float(sx)
 
 
-def magic_formula(sx, B: float, C: float, D: float):
-    """Longitudinal tyre force fx = -D sin(C atan(B sx)) [N].
+def magic_formula(sx, B: float, C: float, D: float, E: float = _BRAKE["E"], *,
+                  slip: str = "ratio"):
+    """Longitudinal tyre force [N], Pacejka's Magic Formula:
 
-    B stiffness factor [-], C shape factor [-], D peak force [N]. The sign is
-    the handout's: positive slip (braking) gives a negative, retarding force.
+        fx = -D sin(C atan(B s - E (B s - atan(B s))))
+
+    with s = sx (``slip="ratio"``, the handout) or s = 100 sx (``"percent"``).
+    sx slip ratio [-] (a number or an array), B stiffness factor [-],
+    C shape factor [-] (0 < C <= 2), D peak force [N], E curvature factor [-]
+    (E <= 1; 0 gives the handout's fx = -D sin(C atan(B sx))). The sign is the
+    handout's: positive slip (braking) gives a negative, retarding force.
     """
-    _check(B=B, C=C, D=D)
+    _check(B=B, C=C, D=D, E=E)
+    scale = _slip_scale(slip)
     if _is_number(sx):
-        return -D * math.sin(C * math.atan(B * _validate.finite("sx", sx)))
-    sx = _validate.array("sx", sx, "slip ratios")
-    return -D * np.sin(C * np.arctan(B * sx))
+        return _fx(_validate.finite("sx", sx), B, C, D, E, scale)
+    Bs = B * (scale * _validate.array("sx", sx, "slip ratios"))
+    if E:
+        Bs = Bs - E * (Bs - np.arctan(Bs))
+    return -D * np.sin(C * np.arctan(Bs))
+
+
+def peak_slip(B: float, C: float, E: float = _BRAKE["E"], *, slip: str = "ratio") -> float:
+    """The slip ratio sx > 0 [-] where the Magic Formula's force is largest, |fx| = D.
+
+    There C atan(phi) = pi/2, with phi = B s - E (B s - atan(B s)), so
+    phi = tan(pi / (2 C)); for E = 0 that is s = tan(pi / (2 C)) / B. With
+    C <= 1 the force rises towards D sin(C pi/2) forever: the answer is inf.
+    The handout's tyre (B = 0.18, C = 1.5) peaks at sx = 9.6 as a ratio and at
+    sx = 0.096 (9.6 %) in percent.
+    """
+    _check(B=B, C=C, E=E)
+    scale = _slip_scale(slip)
+    if C <= 1:
+        return math.inf
+    target = math.tan(math.pi / (2 * C))
+    if E == 0:
+        return target / (B * scale)
+
+    def phi(x: float) -> float:  # increases with x for every E <= 1
+        return x - E * (x - math.atan(x)) - target
+
+    if E == 1 and target >= math.pi / 2:  # phi = atan(x) never gets there
+        return math.inf
+    high = 1.0
+    while phi(high) < 0:
+        high *= 2
+    return brentq(phi, 0.0, high, xtol=1e-15, rtol=1e-14) / (B * scale)
 
 
 def tyre_forces_eom(
-    t: float, z, m: float, J: float, R: float, B: float, C: float, D: float, T: float
+    t: float, z, m: float, J: float, R: float, B: float, C: float, D: float, T: float,
+    *, slip: str = "ratio", E: float = _BRAKE["E"],
 ) -> np.ndarray:
     """Derivative of the wheel-and-car state, the handout's Eq. 3.9.
 
         xdot = Vx,   Vxdot = fx / m,   omegadot = T / J - (R / J) fx
 
     t [s], z = [x, Vx, omega] [m, m/s, rad/s], m [kg], J [kg*m^2], R [m],
-    B, C [-], D [N], T [N*m] (+ drive, - brake).
+    B, C [-], D [N], T [N*m] (+ drive, - brake). Beyond the handout:
+    ``slip="percent"`` feeds the Magic Formula 100 sx, and E [-] is its
+    curvature factor (see :func:`magic_formula`).
     """
     _x, Vx, omega = _validate.state("z", z, 3, "x, Vx, omega")
     _validate.finite("t", t)
-    _check(m=m, J=J, T=T)
-    sx = slip_ratio(float(Vx), float(omega), R)  # also checks R
-    fx = magic_formula(sx, B, C, D)  # also checks B, C, D
+    _check(m=m, J=J, R=R, B=B, C=C, D=D, T=T, E=E)
+    fx = _fx(_slip_scalar(float(Vx), float(omega), R), B, C, D, E, _slip_scale(slip))
     return np.array([Vx, fx / m, T / J - (R / J) * fx])
+
+
+# ABS (brake="abs"): the slip controller's settings. The default target slip is the
+# tyre's own peak slip; the table's value is that of the handout's tyre in percent.
+ABS = ParameterTable(
+    "ABS slip controller (beyond the handout)",
+    Parameter("abs_slip", peak_slip(_BRAKE["B"], _BRAKE["C"], slip="percent"), "-",
+              "target slip ratio sx* (default: the tyre's peak slip, at most 1)",
+              minimum=0.0, strict=True, maximum=1.0, slider=(0.01, 1.0, 0.01),
+              symbol=r"s_x^*"),
+    Parameter("abs_tau", 0.02, "s", "time in which the controller shrinks a slip error by 1/e",
+              minimum=0.001, maximum=1.0, slider=(0.005, 0.2, 0.005), symbol=r"\tau"),
+)
+_BRAKES = ("torque", "friction", "abs")
+_LOCKED_POINTS = 41  # output points along a locked wheel's (exact) skid
 
 
 @dataclass(frozen=True)
@@ -170,8 +274,9 @@ class BrakingResult:
     t_stop [s], x_stop [m]: when and where the car stops (Vx = 0).
     omega_stop [rad/s]: the wheel speed at that moment.
     t, Z: the solution up to and including the stop; Z[:, 1] is Vx.
-    solution: the last ode45 result (the one that found the stop; a hard brake
-    may need more than one window). method: how the stop was reached.
+    t_lock [s]: when the wheel locked (brake="friction" or "abs"), None if never.
+    torque [N*m]: the brake torque on the wheel at each time in t.
+    solution: the last ode45 result. method: how the stop was reached.
     """
 
     t_stop: float
@@ -181,6 +286,10 @@ class BrakingResult:
     Z: np.ndarray
     solution: ODEResult
     method: str
+    t_lock: float | None = None
+    brake: str = "torque"
+    slip: str = "ratio"
+    torque: np.ndarray | None = None
 
     def __iter__(self):
         yield self.t
@@ -207,10 +316,6 @@ class AccelerationResult:
         yield self.Z
 
 
-def _tyre_params(m, J, R, B, C, D) -> None:
-    _check(m=m, J=J, R=R, B=B, C=C, D=D)
-
-
 def _solver_options(accurate: bool, options: dict) -> dict:
     if not isinstance(accurate, bool):
         raise TypeError(f"accurate must be True or False, got {accurate!r}")
@@ -223,6 +328,95 @@ def _solver_options(accurate: bool, options: dict) -> dict:
     return {**(ACCURATE if accurate else {}), **options}
 
 
+def _wheel_rhs(m, J, R, B, C, D, E, scale, torque: Callable) -> Callable:
+    """The EOM with the parameters checked once, and a brake torque(Vx, omega, fx)."""
+
+    def rhs(t, z):
+        Vx, omega = z[1], z[2]
+        fx = _fx(_slip_scalar(Vx, omega, R), B, C, D, E, scale)
+        return np.array([Vx, fx / m, torque(Vx, omega, fx) / J - (R / J) * fx])
+
+    return rhs
+
+
+def _fired(t_events, t_final: float) -> int | None:
+    """Which terminal event ended a solve at t_final (None: none did)."""
+    for k, te in enumerate(t_events):
+        if len(te) and te[-1] == t_final:
+            return k
+    return None
+
+
+def _run(rhs, t0: float, z0, window: float, events: list, options: dict):
+    """Integrate from (t0, z0) until a terminal event fires, in windows that double.
+
+    Returns t, Z (from t0, with the event point last), the last ode45 solution,
+    the index of the event that fired and a note on how it was reached.
+    """
+    t_parts, Z_parts = [np.array([t0])], [np.asarray(z0, dtype=float)[None, :]]
+    note = ""
+    for _ in range(30):
+        t_start, z_start = float(t_parts[-1][-1]), Z_parts[-1][-1]
+        sol = ode45(rhs, [t_start, t_start + window], z_start, events=events, **options)
+        t_parts.append(sol.t[1:])
+        Z_parts.append(sol.Z[1:])
+        fired = _fired(sol.t_events, sol.t[-1]) if sol.status == 1 else None
+        if sol.status == -1:  # step size collapsed near the stop: finish with a stiff solver
+            rest = solve_ivp(
+                rhs, [sol.t[-1], sol.t[-1] + window], sol.Z[-1], method="LSODA",
+                events=events, rtol=options.get("rtol", 1e-3), atol=options.get("atol", 1e-6),
+            )
+            t_parts.append(rest.t[1:])
+            Z_parts.append(rest.y.T[1:])
+            note = ", finished with LSODA after the step size collapsed"
+            if rest.status == 1:
+                fired = _fired(rest.t_events, rest.t[-1])
+        if fired is not None:
+            return np.concatenate(t_parts), np.concatenate(Z_parts), sol, fired, note
+        window *= 2
+    raise RuntimeError(f"the car did not stop within {t_parts[-1][-1]:.3g} s")
+
+
+def _check_stop_time(T: float, V0: float, m: float, J: float, R: float, D: float) -> None:
+    """Refuse, before solving, a stop that would take longer than t_end's range allows.
+
+    Two lower bounds on the stop time hold for every brake: the brake lowers
+    m R Vx + J omega at most at the rate |T|, and the tyre decelerates the car
+    at most at D / m.
+    """
+    longest = BRAKING["t_end"].maximum
+    by_brake = V0 * (m * R + J / R) / abs(T)
+    by_grip = math.inf if D == 0 else m * V0 / D
+    for name, value, unit, bound, why in [
+        ("T", T, "N*m", by_brake, "a brake lowers m R Vx + J omega by at most |T| per second"),
+        ("D", D, "N", by_grip, "the tyre decelerates the car by at most D/m"),
+    ]:
+        if bound > longest:
+            raise ValueError(
+                f"{name} = {value!r} {unit} cannot stop the car from V0 = {V0:g} m/s within "
+                f"{longest:g} s: {why}, so the stop would take at least {bound:.3g} s"
+            )
+
+
+def _abs_torque(T, m, J, R, target: float, tau: float) -> Callable:
+    """The ABS control law: the brake torque that makes the slip error die out like e^(-t/tau).
+
+    With e = Vx - omega R - sx* Vx (the slip velocity's error) the equations give
+        de/dt = (R/J) Tb + fx ((1 - sx*)/m + R^2/J)
+    for a brake torque -Tb (Tb >= 0), so Tb = (J/R)(-e/tau - k fx) gives de/dt = -e/tau,
+    limited to 0 <= Tb <= |T|. The controller needs fx: a real ABS infers it from the
+    wheel's deceleration, and cycles its valves at 5 to 15 Hz around the same target.
+    """
+    k = (1 - target) / m + R**2 / J
+    Tmax = -T
+
+    def torque(Vx, omega, fx):
+        e = (Vx - omega * R) - target * Vx
+        return -min(max((J / R) * (-e / tau - k * fx), 0.0), Tmax)
+
+    return torque
+
+
 def brake_to_stop(
     T: float = _BRAKE["T"],
     V0: float = _BRAKE["V0"],
@@ -233,21 +427,40 @@ def brake_to_stop(
     C: float = _BRAKE["C"],
     D: float = _BRAKE["D"],
     *,
+    brake: str = "torque",
+    slip: str = "ratio",
+    E: float = _BRAKE["E"],
+    abs_slip: float | None = None,
+    abs_tau: float = ABS["abs_tau"].default,
     accurate: bool = False,
     **solver_options,
 ) -> BrakingResult:
-    """Task 3.2: brake from V0 [m/s] with a constant torque T < 0 [N*m] until Vx = 0.
+    """Task 3.2: brake from V0 [m/s] with a brake of torque T < 0 [N*m] until Vx = 0.
 
-    The wheel starts rolling (omega0 = V0 / R). The stop is located by a
-    terminal event on Vx = 0, so ``t_stop`` is accurate to the solver's
-    tolerance rather than to the spacing of output points. ``accurate=True``
-    uses rtol = 1e-10, atol = 1e-12; any ode45 option (rtol, atol, max_step, ...)
-    can also be given directly.
+    The wheel starts rolling (omega0 = V0 / R). ``brake`` says what T means:
 
-    Near the stop the wheel turns backwards and the slip ratio grows like 1/Vx,
-    which makes the equations stiff. If the explicit solver's step size
-    collapses there, the remaining stretch is finished with LSODA, a solver that
-    switches to an implicit (stiff) method by itself, so the call never aborts.
+    ``"torque"`` (the handout)
+        a constant torque T on the wheel, whichever way it turns; a hard brake
+        turns it backwards.
+    ``"friction"``
+        a brake pad: torque T while the wheel turns forwards. When omega reaches
+        0 the wheel locks and stays locked while the tyre's torque |fx R| <= |T|
+        (it is: a locked wheel has sx = 1, so fx is constant), and the car skids
+        to rest at the constant deceleration |fx(sx = 1)| / m. ``t_lock`` says when.
+    ``"abs"``
+        a slip controller that sets the brake torque Tb (0 <= Tb <= |T|) so that
+        the slip error dies out like exp(-t / abs_tau), holding the slip at
+        ``abs_slip`` (default: the tyre's peak slip, at most 1; see
+        :func:`peak_slip` and the ``ABS`` table). ``torque`` holds -Tb.
+
+    ``slip`` and ``E``: as in :func:`magic_formula`. The stop is located by a
+    terminal event on Vx = 0 (and the lock by one on omega = 0), so ``t_stop`` is
+    accurate to the solver's tolerance. ``accurate=True`` uses rtol = 1e-10,
+    atol = 1e-12; any ode45 option (rtol, atol, max_step, ...) can also be given.
+
+    Near the stop the slip ratio becomes singular and the equations stiff; if
+    the explicit solver's step size collapses there, the rest is finished with
+    LSODA, a solver that switches to an implicit (stiff) method by itself.
     """
     T = _validate.finite("T", T)
     if not T < 0:
@@ -255,48 +468,76 @@ def brake_to_stop(
             f"T must be a brake torque < 0 N*m, got T = {T!r}. (The handout's text says "
             "T = 300 N*m for braking, but its code uses -300: with +300 the car never stops.)"
         )
-    V0 = _validate.positive("V0", V0, "m/s")
-    _tyre_params(m, J, R, B, C, D)
+    _validate.positive("V0", V0, "m/s")
+    _check(T=T, V0=V0, m=m, J=J, R=R, B=B, C=C, D=D, E=E)
+    scale = _slip_scale(slip)
+    if brake not in _BRAKES:
+        raise ValueError(f"brake must be one of {_BRAKES}, got brake = {brake!r}")
+    if brake != "abs" and (abs_slip is not None or abs_tau != ABS["abs_tau"].default):
+        raise ValueError(f"abs_slip and abs_tau set the ABS controller: give brake='abs' "
+                         f"with them (got brake = {brake!r})")
     options = _solver_options(accurate, solver_options)
+    _check_stop_time(T, V0, m, J, R, D)
 
-    def rhs(t, z):
-        return tyre_forces_eom(t, z, m, J, R, B, C, D, T)
+    method = "ode45 (Dormand-Prince) with a terminal event on Vx = 0"
+    if brake == "abs":
+        ABS.check(abs_tau=abs_tau)
+        target = (min(peak_slip(B, C, E, slip=slip), 1.0) if abs_slip is None
+                  else ABS.check(abs_slip=abs_slip)["abs_slip"])
+        torque = _abs_torque(T, m, J, R, target, abs_tau)
+        method += f", ABS holding sx = {target:.4g}"
+    else:
+        def torque(Vx, omega, fx):
+            return T
 
-    stopped = event(lambda t, z: z[1], terminal=True, direction=-1)
+    rhs = _wheel_rhs(m, J, R, B, C, D, E, scale, torque)
+    events = [event(lambda t, z: z[1], terminal=True, direction=-1)]
+    if brake != "torque":  # a real brake cannot turn the wheel backwards: it locks
+        events.append(event(lambda t, z: z[2], terminal=True, direction=-1))
     # While the tyre can balance the brake, m R Vx + J omega reaches zero exactly
     # when the car stops, at P0 / |T|. Harder brakes spin the wheel backwards
     # and the car stops later, so the window is extended until the stop is found.
     window = V0 * (m * R + J / R) / abs(T) + 1.0
-    t_parts, Z_parts = [np.array([0.0])], [np.array([[0.0, V0, V0 / R]])]
-    method = "ode45 (Dormand-Prince) with a terminal event on Vx = 0"
+    t, Z, sol, fired, note = _run(rhs, 0.0, [0.0, V0, V0 / R], window, events, options)
+    method += note
+    t_lock = None
+    fx_locked = _fx(1.0, B, C, D, E, scale)  # omega = 0 < Vx: sx = 1
     for _ in range(30):
-        t_start, z_start = float(t_parts[-1][-1]), Z_parts[-1][-1]
-        sol = ode45(rhs, [t_start, t_start + window], z_start, events=stopped, **options)
-        t_parts.append(sol.t[1:])
-        Z_parts.append(sol.Z[1:])
-        if sol.status == -1:  # step size collapsed near the stop: finish with a stiff solver
-            rest = solve_ivp(
-                rhs, [sol.t[-1], sol.t[-1] + window], sol.Z[-1], method="LSODA",
-                events=stopped, rtol=options.get("rtol", 1e-3), atol=options.get("atol", 1e-6),
-            )
-            t_parts.append(rest.t[1:])
-            Z_parts.append(rest.y.T[1:])
-            method += ", finished with LSODA after the step size collapsed"
-            if rest.status == 1:
-                break
-        elif sol.status == 1:
+        if fired == 0:
             break
-        window *= 2
-    else:
-        raise RuntimeError(
-            f"the car did not stop within {t_parts[-1][-1]:.3g} s (T = {T} N*m, V0 = {V0} m/s)"
-        )
-    t = np.concatenate(t_parts)
-    Z = np.concatenate(Z_parts)
+        Z[-1, 2] = 0.0  # the event put omega at 0 to the root finder's precision
+        if R * abs(fx_locked) <= abs(T):
+            t_lock = float(t[-1])
+            t_skid, Z_skid = _skid(t_lock, Z[-1], -fx_locked / m)
+            t, Z = np.concatenate([t, t_skid]), np.concatenate([Z, Z_skid])
+            method += "; the wheel locked and the car skidded to rest at |fx(sx=1)|/m"
+            break
+        # The wheel only touched omega = 0 and the tyre turns it forwards again.
+        t_more, Z_more, sol, fired, note = _run(rhs, t[-1], Z[-1], window, events, options)
+        t, Z = np.concatenate([t, t_more[1:]]), np.concatenate([Z, Z_more[1:]])
+    applied = np.array([torque(Vx, w, _fx(_slip_scalar(Vx, w, R), B, C, D, E, scale))
+                        for Vx, w in Z[:, 1:]])
+    if t_lock is not None:  # a locked wheel's brake holds exactly the tyre's torque
+        applied[t >= t_lock] = R * fx_locked
     return BrakingResult(
         t_stop=float(t[-1]), x_stop=float(Z[-1, 0]), omega_stop=float(Z[-1, 2]),
-        t=t, Z=Z, solution=sol, method=method,
+        t=t, Z=Z, solution=sol, method=method, t_lock=t_lock, brake=brake, slip=slip,
+        torque=applied,
     )
+
+
+def _skid(t_lock: float, z_lock, a: float) -> tuple[np.ndarray, np.ndarray]:
+    """A locked wheel's skid at the constant deceleration a > 0 [m/s^2], exactly.
+
+        Vx = V - a s,   x = x_lock + V s - a s^2 / 2,   omega = 0,   s = t - t_lock
+    """
+    x_lock, V = z_lock[0], z_lock[1]
+    s = np.linspace(0.0, V / a, _LOCKED_POINTS)[1:]
+    Vx = V - a * s
+    Vx[-1] = 0.0  # the stop itself, free of rounding
+    x = x_lock + V * s - 0.5 * a * s**2
+    x[-1] = x_lock + V**2 / (2 * a)
+    return t_lock + s, np.column_stack([x, Vx, np.zeros_like(s)])
 
 
 def accelerate(
@@ -310,23 +551,25 @@ def accelerate(
     C: float = _DRIVE["C"],
     D: float = _DRIVE["D"],
     *,
+    slip: str = "ratio",
+    E: float = _DRIVE["E"],
     accurate: bool = False,
     **solver_options,
 ) -> AccelerationResult:
     """Task 3.1: drive with a constant torque T [N*m] from speed V0 [m/s] for t_end [s].
 
     The wheel starts rolling (omega0 = V0 / R); from standstill that is 0.
-    Returns x, Vx and omega at t_end and the whole trajectory.
+    ``slip`` and ``E`` as in :func:`magic_formula`. Returns x, Vx and omega at
+    t_end and the whole trajectory.
     """
     T = _validate.finite("T", T)
     t_end = _validate.positive("t_end", t_end, "s")
     V0 = _validate.nonnegative("V0", V0, "m/s")
-    _tyre_params(m, J, R, B, C, D)
+    _check(T=T, t_end=t_end, V0=V0, m=m, J=J, R=R, B=B, C=C, D=D, E=E)
+    scale = _slip_scale(slip)
     options = _solver_options(accurate, solver_options)
-    sol = ode45(
-        lambda t, z: tyre_forces_eom(t, z, m, J, R, B, C, D, T),
-        [0.0, t_end], [0.0, V0, V0 / R], **options,
-    )
+    rhs = _wheel_rhs(m, J, R, B, C, D, E, scale, lambda Vx, omega, fx: T)
+    sol = ode45(rhs, [0.0, t_end], [0.0, V0, V0 / R], **options)
     if sol.status != 0:
         raise RuntimeError(f"the solve did not reach t_end = {t_end} s: {sol.message}")
     x_end, Vx_end, omega_end = sol.Z[-1]
