@@ -33,6 +33,11 @@ STIFF_RUN = 15  # steps at the boundary that mean "stiff" (as in Hairer's DOPRI5
 STIFF_RESET = 6  # ... unless this many steps in a row between them were not
 STIFF_AFTER = 100  # steps in a piece before the test runs: cheap solves stay pure ode45
 WORTH_SWITCHING = 100  # switch only if ode45 would still need this many steps
+# Cost, checked every STIFF_AFTER steps: also switch once ode45 has taken SLOW_STEPS
+# steps in a piece, or would need more than that many further steps. Hairer's test
+# can miss stiffness that grows as the solve goes on (a tyre near standstill,
+# |lambda| ~ 1/Vx, where the estimate stays near |h lambda| ~ 1.5).
+SLOW_STEPS = 1000
 PREDICT_AFTER = 1000  # steps in a piece before the step budget is extrapolated
 _Y1_MINUS_Y6 = RK45.B - np.append(RK45.A[5], 0.0)  # (y1 - y6) / h as a sum over the stages
 _F64 = np.dtype(float)
@@ -384,6 +389,15 @@ def _rk45_phase(run, rhs, piece, z, h0, stiff_fallback, requested, fractions):
             if (stiff_steps >= STIFF_RUN
                     and abs(t_bound - solver.t) > WORTH_SWITCHING * solver.step_size):
                 switch = "the problem is stiff (ode45's step size sat at its stability limit)"
+                break
+            # the more hopeful of two predictions: at the last step's size or at the pace so far
+            remaining = abs(t_bound - solver.t)
+            left = min(remaining / solver.step_size,
+                       len(step_t) * remaining / max(abs(solver.t - t_begin), 1e-300))
+            if len(step_t) % STIFF_AFTER == 0 and (
+                    left > SLOW_STEPS or (len(step_t) >= SLOW_STEPS and left > WORTH_SWITCHING)):
+                switch = (f"it was slow ({len(step_t)} steps so far, about {left:.3g} more at "
+                          f"its step size of {solver.step_size:.3g} s)")
                 break
     run.nfev += solver.nfev
     if step_t:

@@ -38,12 +38,11 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 from vdlab import _validate
 from vdlab.parameters import Parameter, ParameterTable
-from vdlab.solver import ODEResult, event, ode45
+from vdlab.solver import ODEResult, event, solve
 
 __all__ = [
     "ABS",
@@ -262,7 +261,11 @@ ABS = ParameterTable(
               symbol=r"s_x^*"),
     Parameter("abs_tau", 0.02, "s", "time in which the controller shrinks a slip error by 1/e",
               minimum=0.001, maximum=1.0, slider=(0.005, 0.2, 0.005), symbol=r"\tau"),
+    Parameter("abs_speed", 5 / 3.6, "m/s", "speed below which ABS hands over to the plain brake",
+              minimum=0.0, maximum=10.0, slider=(0.0, 20 / 3.6, 1 / 3.6),
+              symbol=r"V_\mathrm{ABS}", display="km/h"),
 )
+_ABS = ABS.defaults()
 _BRAKES = ("torque", "friction", "abs")
 _LOCKED_POINTS = 41  # output points along a locked wheel's (exact) skid
 
@@ -350,29 +353,22 @@ def _fired(t_events, t_final: float) -> int | None:
 def _run(rhs, t0: float, z0, window: float, events: list, options: dict):
     """Integrate from (t0, z0) until a terminal event fires, in windows that double.
 
-    Returns t, Z (from t0, with the event point last), the last ode45 solution,
-    the index of the event that fired and a note on how it was reached.
+    Returns t, Z (from t0, with the event point last), the last solution, the
+    index of the event that fired and the solver that did the work. The one
+    call to ``solve`` is ode45 that finishes with LSODA when the wheel gets
+    stiff (near a stop the slip ratio is singular).
     """
     t_parts, Z_parts = [np.array([t0])], [np.asarray(z0, dtype=float)[None, :]]
-    note = ""
     for _ in range(30):
         t_start, z_start = float(t_parts[-1][-1]), Z_parts[-1][-1]
-        sol = ode45(rhs, [t_start, t_start + window], z_start, events=events, **options)
+        sol = solve(rhs, [t_start, t_start + window], z_start, events=events, **options)
         t_parts.append(sol.t[1:])
         Z_parts.append(sol.Z[1:])
+        if sol.status == -1:
+            raise RuntimeError(sol.message)
         fired = _fired(sol.t_events, sol.t[-1]) if sol.status == 1 else None
-        if sol.status == -1:  # step size collapsed near the stop: finish with a stiff solver
-            rest = solve_ivp(
-                rhs, [sol.t[-1], sol.t[-1] + window], sol.Z[-1], method="LSODA",
-                events=events, rtol=options.get("rtol", 1e-3), atol=options.get("atol", 1e-6),
-            )
-            t_parts.append(rest.t[1:])
-            Z_parts.append(rest.y.T[1:])
-            note = ", finished with LSODA after the step size collapsed"
-            if rest.status == 1:
-                fired = _fired(rest.t_events, rest.t[-1])
         if fired is not None:
-            return np.concatenate(t_parts), np.concatenate(Z_parts), sol, fired, note
+            return np.concatenate(t_parts), np.concatenate(Z_parts), sol, fired
         window *= 2
     raise RuntimeError(f"the car did not stop within {t_parts[-1][-1]:.3g} s")
 
@@ -398,7 +394,7 @@ def _check_stop_time(T: float, V0: float, m: float, J: float, R: float, D: float
             )
 
 
-def _abs_torque(T, m, J, R, target: float, tau: float) -> Callable:
+def _abs_law(T, m, J, R, target: float, tau: float) -> Callable:
     """The ABS control law: the brake torque that makes the slip error die out like e^(-t/tau).
 
     With e = Vx - omega R - sx* Vx (the slip velocity's error) the equations give
@@ -431,7 +427,8 @@ def brake_to_stop(
     slip: str = "ratio",
     E: float = _BRAKE["E"],
     abs_slip: float | None = None,
-    abs_tau: float = ABS["abs_tau"].default,
+    abs_tau: float = _ABS["abs_tau"],
+    abs_speed: float = _ABS["abs_speed"],
     accurate: bool = False,
     **solver_options,
 ) -> BrakingResult:
@@ -445,22 +442,25 @@ def brake_to_stop(
     ``"friction"``
         a brake pad: torque T while the wheel turns forwards. When omega reaches
         0 the wheel locks and stays locked while the tyre's torque |fx R| <= |T|
-        (it is: a locked wheel has sx = 1, so fx is constant), and the car skids
-        to rest at the constant deceleration |fx(sx = 1)| / m. ``t_lock`` says when.
+        (it does: a locked wheel has sx = 1, so fx is constant), and the car
+        skids to rest at the constant deceleration |fx(sx = 1)| / m. ``t_lock``
+        says when it locked.
     ``"abs"``
-        a slip controller that sets the brake torque Tb (0 <= Tb <= |T|) so that
-        the slip error dies out like exp(-t / abs_tau), holding the slip at
-        ``abs_slip`` (default: the tyre's peak slip, at most 1; see
-        :func:`peak_slip` and the ``ABS`` table). ``torque`` holds -Tb.
+        a slip controller sets the brake torque, at most |T|, so that the slip
+        error dies out like exp(-t / abs_tau), holding the slip at ``abs_slip``
+        (default: the tyre's peak slip, at most 1; see :func:`peak_slip` and
+        :func:`_abs_law`). Below ``abs_speed`` it hands over to the plain brake,
+        as real ABS does at walking pace. A target of 1 is a locked wheel: the
+        brake then works as "friction". Settings and ranges: the ``ABS`` table.
 
     ``slip`` and ``E``: as in :func:`magic_formula`. The stop is located by a
-    terminal event on Vx = 0 (and the lock by one on omega = 0), so ``t_stop`` is
+    terminal event on Vx = 0 (and a lock by one on omega = 0), so ``t_stop`` is
     accurate to the solver's tolerance. ``accurate=True`` uses rtol = 1e-10,
     atol = 1e-12; any ode45 option (rtol, atol, max_step, ...) can also be given.
+    The result's ``torque`` is the brake torque at each output time.
 
-    Near the stop the slip ratio becomes singular and the equations stiff; if
-    the explicit solver's step size collapses there, the rest is finished with
-    LSODA, a solver that switches to an implicit (stiff) method by itself.
+    Near the stop the slip ratio becomes singular and the equations stiff;
+    ``vdlab.solve`` then finishes with LSODA, an implicit solver.
     """
     T = _validate.finite("T", T)
     if not T < 0:
@@ -473,56 +473,75 @@ def brake_to_stop(
     scale = _slip_scale(slip)
     if brake not in _BRAKES:
         raise ValueError(f"brake must be one of {_BRAKES}, got brake = {brake!r}")
-    if brake != "abs" and (abs_slip is not None or abs_tau != ABS["abs_tau"].default):
-        raise ValueError(f"abs_slip and abs_tau set the ABS controller: give brake='abs' "
-                         f"with them (got brake = {brake!r})")
+    ABS.check(abs_tau=abs_tau, abs_speed=abs_speed)
+    if brake != "abs" and (abs_slip is not None or abs_tau != _ABS["abs_tau"]
+                           or abs_speed != _ABS["abs_speed"]):
+        raise ValueError(f"abs_slip, abs_tau and abs_speed set the ABS controller: give "
+                         f"brake='abs' with them (got brake = {brake!r})")
     options = _solver_options(accurate, solver_options)
     _check_stop_time(T, V0, m, J, R, D)
 
-    method = "ode45 (Dormand-Prince) with a terminal event on Vx = 0"
+    def constant(Vx, omega, fx):
+        return T
+
+    law = constant
+    how = []
     if brake == "abs":
-        ABS.check(abs_tau=abs_tau)
         target = (min(peak_slip(B, C, E, slip=slip), 1.0) if abs_slip is None
                   else ABS.check(abs_slip=abs_slip)["abs_slip"])
-        torque = _abs_torque(T, m, J, R, target, abs_tau)
-        method += f", ABS holding sx = {target:.4g}"
-    else:
-        def torque(Vx, omega, fx):
-            return T
+        if target < 1 and V0 > abs_speed:
+            law = _abs_law(T, m, J, R, target, abs_tau)
+            how.append(f"ABS held sx = {target:.4g} down to {abs_speed:g} m/s")
+    stop = event(lambda t, z: z[1], terminal=True, direction=-1)
+    lock = event(lambda t, z: z[2], terminal=True, direction=-1)
+    slow = event(lambda t, z: z[1] - abs_speed, terminal=True, direction=-1)
+    events = [stop] if brake == "torque" else [stop, lock] if law is constant else [
+        stop, lock, slow]
+    fx_locked = _fx(1.0, B, C, D, E, scale)  # omega = 0 < Vx: sx = 1
 
-    rhs = _wheel_rhs(m, J, R, B, C, D, E, scale, torque)
-    events = [event(lambda t, z: z[1], terminal=True, direction=-1)]
-    if brake != "torque":  # a real brake cannot turn the wheel backwards: it locks
-        events.append(event(lambda t, z: z[2], terminal=True, direction=-1))
     # While the tyre can balance the brake, m R Vx + J omega reaches zero exactly
     # when the car stops, at P0 / |T|. Harder brakes spin the wheel backwards
     # and the car stops later, so the window is extended until the stop is found.
     window = V0 * (m * R + J / R) / abs(T) + 1.0
-    t, Z, sol, fired, note = _run(rhs, 0.0, [0.0, V0, V0 / R], window, events, options)
-    method += note
-    t_lock = None
-    fx_locked = _fx(1.0, B, C, D, E, scale)  # omega = 0 < Vx: sx = 1
-    for _ in range(30):
-        if fired == 0:
-            break
-        Z[-1, 2] = 0.0  # the event put omega at 0 to the root finder's precision
+    t, Z = np.array([0.0]), np.array([[0.0, V0, V0 / R]])
+    torque = [np.array([law(V0, V0 / R, 0.0)])]
+    solvers, t_lock = [], None
+    while True:
+        rhs = _wheel_rhs(m, J, R, B, C, D, E, scale, law)
+        t_new, Z_new, sol, fired = _run(rhs, t[-1], Z[-1], window, events, options)
+        t, Z = np.concatenate([t, t_new[1:]]), np.concatenate([Z, Z_new[1:]])
+        torque.append([law(Vx, w, _fx(_slip_scalar(Vx, w, R), B, C, D, E, scale))
+                       for Vx, w in Z_new[1:, 1:]])
+        solvers.append(sol.method)
+        if fired == 2:  # below abs_speed the ABS hands over to the plain brake
+            law, events = constant, [stop, lock]
+            continue
+        break
+    if fired == 1:  # omega reached 0 (the event put it there to the root finder's precision)
+        Z[-1, 2] = 0.0
         if R * abs(fx_locked) <= abs(T):
             t_lock = float(t[-1])
-            t_skid, Z_skid = _skid(t_lock, Z[-1], -fx_locked / m)
-            t, Z = np.concatenate([t, t_skid]), np.concatenate([Z, Z_skid])
-            method += "; the wheel locked and the car skidded to rest at |fx(sx=1)|/m"
-            break
-        # The wheel only touched omega = 0 and the tyre turns it forwards again.
-        t_more, Z_more, sol, fired, note = _run(rhs, t[-1], Z[-1], window, events, options)
-        t, Z = np.concatenate([t, t_more[1:]]), np.concatenate([Z, Z_more[1:]])
-    applied = np.array([torque(Vx, w, _fx(_slip_scalar(Vx, w, R), B, C, D, E, scale))
-                        for Vx, w in Z[:, 1:]])
-    if t_lock is not None:  # a locked wheel's brake holds exactly the tyre's torque
-        applied[t >= t_lock] = R * fx_locked
+            t_end, Z_end = _skid(t_lock, Z[-1], -fx_locked / m)
+            how.append("the wheel locked and the car skidded to rest at |fx(sx=1)|/m")
+            torque[-1][-1] = R * fx_locked  # a locked wheel's brake holds the tyre's torque
+            torque.append(np.full(t_end.size, R * fx_locked))
+        else:
+            # The tyre would turn a locked wheel forwards again, so omega can reach 0 only
+            # as car and wheel come to rest together: what is left of Vx is solver noise,
+            # removed at the brake's rate |T| (the momentum invariant).
+            dt = m * R * Z[-1, 1] / abs(T)
+            t_end = np.array([t[-1] + dt])
+            Z_end = np.array([[Z[-1, 0] + 0.5 * Z[-1, 1] * dt, 0.0, 0.0]])
+            how.append("car and wheel came to rest together")
+            torque.append([T])
+        t, Z = np.concatenate([t, t_end]), np.concatenate([Z, Z_end])
+    events_on = "Vx = 0" if brake == "torque" else "Vx = 0 and omega = 0"
+    method = "; ".join([f"{' then '.join(dict.fromkeys(solvers))}, events on {events_on}",
+                        *how])
     return BrakingResult(
         t_stop=float(t[-1]), x_stop=float(Z[-1, 0]), omega_stop=float(Z[-1, 2]),
         t=t, Z=Z, solution=sol, method=method, t_lock=t_lock, brake=brake, slip=slip,
-        torque=applied,
+        torque=np.concatenate(torque),
     )
 
 
@@ -569,7 +588,7 @@ def accelerate(
     scale = _slip_scale(slip)
     options = _solver_options(accurate, solver_options)
     rhs = _wheel_rhs(m, J, R, B, C, D, E, scale, lambda Vx, omega, fx: T)
-    sol = ode45(rhs, [0.0, t_end], [0.0, V0, V0 / R], **options)
+    sol = solve(rhs, [0.0, t_end], [0.0, V0, V0 / R], **options)
     if sol.status != 0:
         raise RuntimeError(f"the solve did not reach t_end = {t_end} s: {sol.message}")
     x_end, Vx_end, omega_end = sol.Z[-1]
