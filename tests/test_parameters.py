@@ -57,7 +57,8 @@ def test_tables_follow_the_handout_argument_order():
                        (quarter_car.quarter_1mass_eom, quarter_car.PARAMETERS_1MASS),
                        (quarter_car.quarter_2mass_eom, quarter_car.PARAMETERS_2MASS),
                        (tyre.tyre_forces_eom, tyre.BRAKING)]:
-        args = [a for a in inspect.signature(eom).parameters if a not in ("t", "z", "road")]
+        args = [name for name, a in inspect.signature(eom).parameters.items()
+                if name not in ("t", "z", "road") and a.kind is not a.KEYWORD_ONLY]
         assert list(table)[: len(args)] == args
 
 

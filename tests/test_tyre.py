@@ -437,24 +437,18 @@ def test_handout_stop_refuses_a_car_that_never_stops():
         handout_stop([0.0, 1.0, 2.0], [0.0, 1.0, 2.0], [3.0, 2.0, 1.0])
 
 
-def test_brake_to_stop_finishes_with_lsoda_when_ode45_gives_up(monkeypatch):
-    """If the explicit solver's step size collapses before the stop (status -1), the stop
-    is still found, by LSODA from where ode45 gave up, and still matches the invariant."""
-    import vdlab.tyre as tyre_module
-    from vdlab.solver import ODEResult
-
-    real_ode45 = tyre_module.ode45
-
-    def collapsing_ode45(fun, tspan, z0, **options):
-        options.pop("events", None)
-        stuck = 8.0  # pretend the step size collapsed here, 0.64 s before the stop
-        t, Z = real_ode45(fun, [tspan[0], min(stuck, tspan[-1])], z0, **options)
-        return ODEResult(t=t, Z=Z, status=-1, message="step size collapsed (simulated)")
-
-    monkeypatch.setattr(tyre_module, "ode45", collapsing_ode45)
-    result = tyre_module.brake_to_stop(rtol=1e-9, atol=1e-12)
+@pytest.mark.parametrize(("name", "value"), [("J", 1e-4), ("B", 100.0), ("D", 1e5), ("m", 1e4),
+                                           ("T", -1.0)])
+def test_brake_to_stop_stiff_wheels_finish_with_lsoda_and_obey_the_invariant(name, value):
+    """Issue 9's stalls (each once took seconds and up to 148k points): the stiff stretch is
+    finished by LSODA, and J omega_stop = P0 + T t_stop still holds exactly."""
+    p = {"T": -300.0, "V0": V0_HANDOUT, "m": m, "J": J, "R": R, "B": B, "C": C, "D": D,
+         name: value}
+    result = brake_to_stop(**p)
     assert "LSODA" in result.method
-    t_exact = (100 / 3.6) * (300 * 0.3 + 1 / 0.3) / 300  # momentum invariant
-    assert result.t_stop == pytest.approx(t_exact, rel=1e-6)
-    assert result.Z[-1, 1] == pytest.approx(0.0, abs=1e-6)
-    assert np.all(np.diff(result.t) > 0) and result.t[0] == 0.0
+    assert abs(result.Z[-1, 1]) <= 1e-9
+    P0 = p["m"] * p["R"] * p["V0"] + p["J"] * p["V0"] / p["R"]
+    assert p["J"] * result.omega_stop == pytest.approx(P0 + p["T"] * result.t_stop, rel=1e-9,
+                                                       abs=1e-9 * P0)
+    assert result.t_stop >= P0 / abs(p["T"]) * (1 - 1e-9)  # the brake's bound
+    assert result.t.size < 5000  # a few hundred points, not 148k

@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import brentq
@@ -62,26 +62,26 @@ __all__ = [
 # Task 3.2 (braking), in the order of tyre_forces_eom's arguments, then the run's.
 BRAKING = ParameterTable(
     "Wheel and quarter car, braking (Session 3, Task 3.2)",
-    Parameter("m", 300.0, "kg", "a quarter of the car's mass", minimum=0.0, strict=True,
+    Parameter("m", 300.0, "kg", "a quarter of the car's mass", minimum=1.0, maximum=1e4,
               slider=(50.0, 1000.0, 10.0)),
-    Parameter("J", 1.0, "kg*m^2", "wheel's moment of inertia", minimum=0.0, strict=True,
+    Parameter("J", 1.0, "kg*m^2", "wheel's moment of inertia", minimum=1e-4, maximum=100.0,
               slider=(0.1, 5.0, 0.1)),
-    Parameter("R", 0.3, "m", "rolling radius", minimum=0.0, strict=True,
+    Parameter("R", 0.3, "m", "rolling radius", minimum=0.05, maximum=2.0,
               slider=(0.15, 0.5, 0.01)),
-    Parameter("B", 0.18, "-", "Magic Formula stiffness factor", minimum=0.0, strict=True,
+    Parameter("B", 0.18, "-", "Magic Formula stiffness factor", minimum=1e-3, maximum=100.0,
               slider=(0.01, 20.0, 0.01)),
-    Parameter("C", 1.5, "-", "Magic Formula shape factor", minimum=0.0, strict=True,
-              maximum=2.0, slider=(0.5, 1.95, 0.01)),
-    Parameter("D", 3000.0, "N", "Magic Formula peak force", minimum=0.0,
+    Parameter("C", 1.5, "-", "Magic Formula shape factor", minimum=0.1, maximum=2.0,
+              slider=(0.5, 1.95, 0.01)),
+    Parameter("D", 3000.0, "N", "Magic Formula peak force", minimum=0.0, maximum=1e5,
               slider=(0.0, 6000.0, 50.0)),
-    Parameter("T", -300.0, "N*m", "torque on the wheel: + drives, - brakes",
-              slider=(-1500.0, 1500.0, 10.0)),
-    Parameter("E", 0.0, "-", "Magic Formula curvature factor (0 in the handout)", maximum=1.0,
-              slider=(-2.0, 1.0, 0.05)),
-    Parameter("V0", 100 / 3.6, "m/s", "speed at the start", minimum=0.0,
+    Parameter("T", -300.0, "N*m", "torque on the wheel: + drives, - brakes", minimum=-1e5,
+              maximum=1e5, slider=(-1500.0, 1500.0, 10.0)),
+    Parameter("E", 0.0, "-", "Magic Formula curvature factor (0 in the handout)", minimum=-10.0,
+              maximum=1.0, slider=(-2.0, 1.0, 0.05)),
+    Parameter("V0", 100 / 3.6, "m/s", "speed at the start", minimum=0.0, maximum=150.0,
               slider=(0.0, 200 / 3.6, 1 / 3.6), symbol="V_0", display="km/h"),
-    Parameter("t_end", 10.0, "s", "length of the simulation (driving)", minimum=0.0, strict=True,
-              slider=(1.0, 30.0, 0.5), symbol=r"t_\mathrm{end}"),
+    Parameter("t_end", 10.0, "s", "length of the simulation (and longest stop)", minimum=0.0,
+              strict=True, maximum=3600.0, slider=(1.0, 30.0, 0.5), symbol=r"t_\mathrm{end}"),
 )
 # Task 3.1 (driving from rest): the same wheel and tyre.
 DRIVING = BRAKING.with_defaults(
@@ -99,11 +99,22 @@ _WHY = {
 }
 
 
-def _check(**values: object) -> None:
+# The equations themselves are defined far beyond the physical ranges (the handout's
+# check call has C = 4): slip_ratio, magic_formula and tyre_forces_eom only ask for
+# the signs below. The solves, sliders and explorers keep to BRAKING's ranges.
+_FORMULA = ParameterTable(
+    "Wheel and tyre equations: where they are defined",
+    *(replace(BRAKING[name], minimum=0.0, strict=True, maximum=math.inf) for name in "mJRBC"),
+    replace(BRAKING["D"], maximum=math.inf),
+    replace(BRAKING["T"], minimum=-math.inf, maximum=math.inf),
+)
+
+
+def _check(formula: bool = False, **values: object) -> None:
     """Check tyre parameters against BRAKING; say why where the range is physics."""
     for name, value in values.items():
         try:
-            BRAKING[name].check(value)
+            (_FORMULA if formula and name in _FORMULA else BRAKING)[name].check(value)
         except ValueError as error:
             if name in _WHY:
                 raise ValueError(f"{error}: {_WHY[name]}") from None
@@ -162,7 +173,7 @@ def slip_ratio(Vx, omega, R: float):
 
     Vx [m/s] and omega [rad/s] may be numbers or arrays (broadcast together).
     """
-    _check(R=R)
+    _check(formula=True, R=R)
     if _is_number(Vx) and _is_number(omega):
         return _slip_scalar(_validate.finite("Vx", Vx), _validate.finite("omega", omega), R)
     Vx_a = _validate.array("Vx", Vx, "speeds in m/s")
@@ -193,7 +204,7 @@ def magic_formula(sx, B: float, C: float, D: float, E: float = _BRAKE["E"], *,
     (E <= 1; 0 gives the handout's fx = -D sin(C atan(B sx))). The sign is the
     handout's: positive slip (braking) gives a negative, retarding force.
     """
-    _check(B=B, C=C, D=D, E=E)
+    _check(formula=True, B=B, C=C, D=D, E=E)
     scale = _slip_scale(slip)
     if _is_number(sx):
         return _fx(_validate.finite("sx", sx), B, C, D, E, scale)
@@ -212,7 +223,7 @@ def peak_slip(B: float, C: float, E: float = _BRAKE["E"], *, slip: str = "ratio"
     The handout's tyre (B = 0.18, C = 1.5) peaks at sx = 9.6 as a ratio and at
     sx = 0.096 (9.6 %) in percent.
     """
-    _check(B=B, C=C, E=E)
+    _check(formula=True, B=B, C=C, E=E)
     scale = _slip_scale(slip)
     if C <= 1:
         return math.inf
@@ -246,7 +257,7 @@ def tyre_forces_eom(
     """
     _x, Vx, omega = _validate.state("z", z, 3, "x, Vx, omega")
     _validate.finite("t", t)
-    _check(m=m, J=J, R=R, B=B, C=C, D=D, T=T, E=E)
+    _check(formula=True, m=m, J=J, R=R, B=B, C=C, D=D, T=T, E=E)
     fx = _fx(_slip_scalar(float(Vx), float(omega), R), B, C, D, E, _slip_scale(slip))
     return np.array([Vx, fx / m, T / J - (R / J) * fx])
 
@@ -373,25 +384,39 @@ def _run(rhs, t0: float, z0, window: float, events: list, options: dict):
     raise RuntimeError(f"the car did not stop within {t_parts[-1][-1]:.3g} s")
 
 
-def _check_stop_time(T: float, V0: float, m: float, J: float, R: float, D: float) -> None:
-    """Refuse, before solving, a stop that would take longer than t_end's range allows.
+def _check_stop(T, V0, m, J, R, B, C, D, E, scale: float, brake: str, atol) -> None:
+    """Refuse, before solving, a stop that cannot be computed or would take too long.
 
     Two lower bounds on the stop time hold for every brake: the brake lowers
     m R Vx + J omega at most at the rate |T|, and the tyre decelerates the car
-    at most at D / m.
+    at most at F / m, F its largest force: D, or |fx(sx = 1)| if a brake that
+    cannot turn the wheel backwards (sx <= 1) never reaches the peak.
     """
+    smallest = 1000 * float(np.max(atol))
+    if V0 < smallest:
+        raise ValueError(
+            f"V0 must be at least {smallest:g} m/s (1000 times the solver's atol) to be "
+            f"resolved, got V0 = {V0!r}: smaller speeds drown in the tolerance. Give a smaller "
+            "atol for slower starts."
+        )
     longest = BRAKING["t_end"].maximum
     by_brake = V0 * (m * R + J / R) / abs(T)
-    by_grip = math.inf if D == 0 else m * V0 / D
-    for name, value, unit, bound, why in [
-        ("T", T, "N*m", by_brake, "a brake lowers m R Vx + J omega by at most |T| per second"),
-        ("D", D, "N", by_grip, "the tyre decelerates the car by at most D/m"),
-    ]:
-        if bound > longest:
-            raise ValueError(
-                f"{name} = {value!r} {unit} cannot stop the car from V0 = {V0:g} m/s within "
-                f"{longest:g} s: {why}, so the stop would take at least {bound:.3g} s"
-            )
+    if by_brake > longest:
+        raise ValueError(
+            f"T = {T!r} N*m is too weak to stop the car from V0 = {V0:g} m/s within {longest:g} s: "
+            f"a brake lowers m R Vx + J omega by at most |T| per second, so the stop takes at "
+            f"least {by_brake:.3g} s"
+        )
+    reach = 1.0 if brake != "torque" else math.inf
+    grip = D if peak_slip(B, C, E) / scale <= reach else abs(_fx(1.0, B, C, D, E, scale))
+    by_grip = math.inf if grip == 0 else m * V0 / grip
+    if by_grip > longest:
+        raise ValueError(
+            f"the tyre (B = {B!r}, C = {C!r}, D = {D!r} N) is too weak to stop the car "
+            f"(m = {m!r} kg) from V0 = {V0:g} m/s within {longest:g} s: its force is at most "
+            f"{grip:.3g} N, a deceleration of {grip / m:.3g} m/s^2, so the stop takes at least "
+            f"{by_grip:.3g} s"
+        )
 
 
 def _abs_law(T, m, J, R, target: float, tau: float) -> Callable:
@@ -479,7 +504,7 @@ def brake_to_stop(
         raise ValueError(f"abs_slip, abs_tau and abs_speed set the ABS controller: give "
                          f"brake='abs' with them (got brake = {brake!r})")
     options = _solver_options(accurate, solver_options)
-    _check_stop_time(T, V0, m, J, R, D)
+    _check_stop(T, V0, m, J, R, B, C, D, E, scale, brake, options.get("atol", 1e-6))
 
     def constant(Vx, omega, fx):
         return T
