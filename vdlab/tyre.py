@@ -34,6 +34,7 @@ Facts worth knowing (all follow from the equations):
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
@@ -70,7 +71,7 @@ BRAKING = ParameterTable(
               slider=(0.15, 0.5, 0.01)),
     Parameter("B", 0.18, "-", "Magic Formula stiffness factor", minimum=1e-3, maximum=100.0,
               slider=(0.01, 20.0, 0.01)),
-    Parameter("C", 1.5, "-", "Magic Formula shape factor", minimum=0.1, maximum=2.0,
+    Parameter("C", 1.5, "-", "Magic Formula shape factor", minimum=0.1, maximum=1.95,
               slider=(0.5, 1.95, 0.01)),
     Parameter("D", 3000.0, "N", "Magic Formula peak force", minimum=0.0, maximum=1e5,
               slider=(0.0, 6000.0, 50.0)),
@@ -91,9 +92,9 @@ _DRIVE = DRIVING.defaults()
 
 # Why a range ends where it does, added to the error message.
 _WHY = {
-    "C": "with C > 2, C atan(B s) passes pi at large slip and the Magic Formula's force "
-         "changes sign, so a locked, braking tyre would push the car forwards. Measured "
-         "longitudinal tyres have C of about 1.6",
+    "C": "as C nears 2 the force of a wheel spun to a large slip falls to zero, and above 2 "
+         "it changes sign (C atan(B s) passes pi), so a braking tyre would push the car "
+         "forwards. Measured longitudinal tyres have C of about 1.6",
     "E": "with E > 1 the curvature term makes the force fall back through zero and change "
          "sign as the slip grows",
 }
@@ -134,6 +135,20 @@ def _slip_scale(slip: object) -> float:
         raise ValueError(
             f"slip must be 'ratio' (the Magic Formula takes sx, as in the handout) or "
             f"'percent' (it takes 100 sx), got slip = {slip!r}"
+        )
+    return scale
+
+
+def _slip_scale_for_solve(slip: object, B: float) -> float:
+    """The slip scale, after checking that B per unit slip ratio stays in BRAKING's range."""
+    scale = _slip_scale(slip)
+    largest = BRAKING["B"].maximum
+    if B * scale > largest:
+        raise ValueError(
+            f"B = {B!r} is too stiff with slip = {slip!r}: the formula takes {scale:g} sx, so "
+            f"that is B = {B * scale:g} per unit slip ratio, above the {largest:g} the solves "
+            "resolve (the force would peak at a slip finer than the solver's rtol). Tyres "
+            "fitted to slip in percent have B of about 0.05 to 0.3."
         )
     return scale
 
@@ -268,8 +283,7 @@ ABS = ParameterTable(
     "ABS slip controller (beyond the handout)",
     Parameter("abs_slip", peak_slip(_BRAKE["B"], _BRAKE["C"], slip="percent"), "-",
               "target slip ratio sx* (default: the tyre's peak slip, at most 1)",
-              minimum=0.0, strict=True, maximum=1.0, slider=(0.01, 1.0, 0.01),
-              symbol=r"s_x^*"),
+              minimum=0.01, maximum=1.0, slider=(0.01, 1.0, 0.01), symbol=r"s_x^*"),
     Parameter("abs_tau", 0.02, "s", "time in which the controller shrinks a slip error by 1/e",
               minimum=0.001, maximum=1.0, slider=(0.005, 0.2, 0.005), symbol=r"\tau"),
     Parameter("abs_speed", 5 / 3.6, "m/s", "speed below which ABS hands over to the plain brake",
@@ -364,24 +378,42 @@ def _fired(t_events, t_final: float) -> int | None:
 def _run(rhs, t0: float, z0, window: float, events: list, options: dict):
     """Integrate from (t0, z0) until a terminal event fires, in windows that double.
 
-    Returns t, Z (from t0, with the event point last), the last solution, the
-    index of the event that fired and the solver that did the work. The one
-    call to ``solve`` is ode45 that finishes with LSODA when the wheel gets
-    stiff (near a stop the slip ratio is singular).
+    Returns t, Z (from t0, with the last point last), the last solution and the
+    index of the event that fired: None if the car still moves at the longest
+    stop t_end allows, -1 if the solver's step size collapsed. The one call to
+    ``solve`` is ode45 that finishes with LSODA when the wheel gets stiff.
     """
+    longest = BRAKING["t_end"].maximum
     t_parts, Z_parts = [np.array([t0])], [np.asarray(z0, dtype=float)[None, :]]
-    for _ in range(30):
+    fired = None
+    while fired is None and t_parts[-1][-1] < longest:
         t_start, z_start = float(t_parts[-1][-1]), Z_parts[-1][-1]
-        sol = solve(rhs, [t_start, t_start + window], z_start, events=events, **options)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            sol = solve(rhs, [t_start, min(t_start + window, longest)], z_start,
+                        events=events, **options)
         t_parts.append(sol.t[1:])
         Z_parts.append(sol.Z[1:])
-        if sol.status == -1:
-            raise RuntimeError(sol.message)
+        if sol.status == -1:  # the caller decides: finish near rest, or explain
+            fired = -1
+            break
+        for warning in caught:
+            warnings.warn_explicit(warning.message, warning.category, warning.filename,
+                                   warning.lineno)
         fired = _fired(sol.t_events, sol.t[-1]) if sol.status == 1 else None
-        if fired is not None:
-            return np.concatenate(t_parts), np.concatenate(Z_parts), sol, fired
         window *= 2
-    raise RuntimeError(f"the car did not stop within {t_parts[-1][-1]:.3g} s")
+    return np.concatenate(t_parts), np.concatenate(Z_parts), sol, fired
+
+
+def _rest_together(t, Z, m: float, J: float, R: float, T: float):
+    """The last point of a stop in which car and wheel come to rest together.
+
+    The brake lowers m R Vx + J omega at exactly the rate |T| until both are 0,
+    so from a state close to rest the stop comes P / |T| later, the car
+    covering about Vx P / (2 |T|) meanwhile.
+    """
+    dt = (m * R * Z[-1, 1] + J * Z[-1, 2]) / abs(T)
+    return np.array([t[-1] + dt]), np.array([[Z[-1, 0] + 0.5 * Z[-1, 1] * dt, 0.0, 0.0]])
 
 
 def _check_stop(T, V0, m, J, R, B, C, D, E, scale: float, brake: str, atol) -> None:
@@ -495,7 +527,7 @@ def brake_to_stop(
         )
     _validate.positive("V0", V0, "m/s")
     _check(T=T, V0=V0, m=m, J=J, R=R, B=B, C=C, D=D, E=E)
-    scale = _slip_scale(slip)
+    scale = _slip_scale_for_solve(slip, B)
     if brake not in _BRAKES:
         raise ValueError(f"brake must be one of {_BRAKES}, got brake = {brake!r}")
     ABS.check(abs_tau=abs_tau, abs_speed=abs_speed)
@@ -542,23 +574,32 @@ def brake_to_stop(
             law, events = constant, [stop, lock]
             continue
         break
+    if fired is None:
+        raise ValueError(
+            f"the car is still moving at Vx = {Z[-1, 1]:.3g} m/s after {t[-1]:g} s, the longest "
+            f"stop t_end's range allows: with T = {T!r} N*m, B = {B!r}, C = {C!r}, D = {D!r} N "
+            f"and E = {E!r} the brake or the tyre is too weak to stop m = {m!r} kg"
+        )
+    near_rest = max(Z[-1, 1], abs(Z[-1, 2]) * R) <= 1e-3 * V0 and Z[-1, 2] >= 0
+    if fired == -1 and not near_rest:
+        raise RuntimeError(sol.message)
     if fired == 1:  # omega reached 0 (the event put it there to the root finder's precision)
         Z[-1, 2] = 0.0
-        if R * abs(fx_locked) <= abs(T):
-            t_lock = float(t[-1])
-            t_end, Z_end = _skid(t_lock, Z[-1], -fx_locked / m)
-            how.append("the wheel locked and the car skidded to rest at |fx(sx=1)|/m")
-            torque[-1][-1] = R * fx_locked  # a locked wheel's brake holds the tyre's torque
-            torque.append(np.full(t_end.size, R * fx_locked))
-        else:
-            # The tyre would turn a locked wheel forwards again, so omega can reach 0 only
-            # as car and wheel come to rest together: what is left of Vx is solver noise,
-            # removed at the brake's rate |T| (the momentum invariant).
-            dt = m * R * Z[-1, 1] / abs(T)
-            t_end = np.array([t[-1] + dt])
-            Z_end = np.array([[Z[-1, 0] + 0.5 * Z[-1, 1] * dt, 0.0, 0.0]])
-            how.append("car and wheel came to rest together")
-            torque.append([T])
+    if fired == 1 and R * abs(fx_locked) <= abs(T):
+        t_lock = float(t[-1])
+        t_end, Z_end = _skid(t_lock, Z[-1], -fx_locked / m)
+        how.append("the wheel locked and the car skidded to rest at |fx(sx=1)|/m")
+        torque[-1][-1] = R * fx_locked  # a locked wheel's brake holds the tyre's torque
+        torque.append(np.full(t_end.size, R * fx_locked))
+    elif fired != 0:
+        # Either the tyre would turn a locked wheel forwards again, so omega can reach 0
+        # only as car and wheel come to rest together, or the step size collapsed within
+        # 0.1 % of V0 of that rest: what is left is finished by the momentum invariant.
+        t_end, Z_end = _rest_together(t, Z, m, J, R, T)
+        how.append("car and wheel came to rest together"
+                   + (" (the last 0.1 % of V0 by the momentum invariant)" if fired == -1 else ""))
+        torque.append([T])
+    if fired != 0:
         t, Z = np.concatenate([t, t_end]), np.concatenate([Z, Z_end])
     events_on = "Vx = 0" if brake == "torque" else "Vx = 0 and omega = 0"
     method = "; ".join([f"{' then '.join(dict.fromkeys(solvers))}, events on {events_on}",
@@ -610,7 +651,7 @@ def accelerate(
     t_end = _validate.positive("t_end", t_end, "s")
     V0 = _validate.nonnegative("V0", V0, "m/s")
     _check(T=T, t_end=t_end, V0=V0, m=m, J=J, R=R, B=B, C=C, D=D, E=E)
-    scale = _slip_scale(slip)
+    scale = _slip_scale_for_solve(slip, B)
     options = _solver_options(accurate, solver_options)
     rhs = _wheel_rhs(m, J, R, B, C, D, E, scale, lambda Vx, omega, fx: T)
     sol = solve(rhs, [0.0, t_end], [0.0, V0, V0 / R], **options)
