@@ -8,46 +8,50 @@ z = [x, Vx, omega] (distance [m], speed [m/s], wheel speed [rad/s]):
 
 with the longitudinal tyre force from Pacejka's Magic Formula
 
-    fx = -D sin(C atan(B sx))
+    fx = -D sin(C atan(B s - E (B s - atan(B s))))
 
-and sx the slip ratio (positive when the wheel turns slower than it rolls:
-braking; negative when it spins faster: driving).
+where s is the slip: the slip ratio sx itself (the handout, ``slip="ratio"``)
+or 100 sx (``slip="percent"``, how tyre data are usually fitted). sx is
+positive when the wheel turns slower than it rolls (braking) and negative when
+it spins faster (driving). E is Pacejka's curvature factor; E = 0 is the
+handout's formula.
 
-Two facts worth knowing (both follow from the equations):
+Facts worth knowing (all follow from the equations):
 
 * m R Vxdot + J omegadot = T whatever the tyre does, so the "momentum"
   m R Vx + J omega changes at exactly the rate T. Braking from Vx0 with a
-  rolling wheel (omega0 = Vx0 / R), and a brake the tyre can balance (with the
-  handout's tyre, |T| below roughly 700 N*m), car and wheel come to rest
-  together at t_stop = Vx0 (m R + J / R) / |T|. A harder brake keeps the wheel
-  spinning backwards when the car stops, which then stops later than that.
+  rolling wheel (omega0 = Vx0 / R), and a brake the tyre can balance, car and
+  wheel come to rest together at t_stop = Vx0 (m R + J / R) / |T|.
 * With B = 0.18 and slip as a ratio (|sx| <= 1 while the wheel turns the right
-  way), the tyre never gets near the Magic Formula's peak: |fx| stays below
-  D sin(C atan(B)) ~ 792 N. Torques needing more than that (|T| / R > 792 N)
-  spin the wheel up without limit (Task 3.1) or drive it backwards (Task 3.2).
+  way), the tyre never gets near the Magic Formula's peak (at sx = 9.6): |fx|
+  stays below D sin(C atan(B)) ~ 792 N. Torques needing more spin the wheel up
+  without limit (Task 3.1) or, with the handout's constant torque, drive it
+  backwards (Task 3.2). With slip in percent the peak sits at sx = 9.6 %.
+* A real brake cannot turn a wheel backwards: ``brake_to_stop(brake="friction")``
+  locks it instead, and ``brake="abs"`` holds the slip near the peak.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
 
 from vdlab import _validate
 from vdlab.parameters import Parameter, ParameterTable
-from vdlab.solver import ODEResult, event, ode45
+from vdlab.solver import ODEResult, solve
 
 __all__ = [
     "BRAKING",
     "DRIVING",
     "AccelerationResult",
-    "BrakingResult",
     "accelerate",
-    "brake_to_stop",
     "handout_stop",
     "magic_formula",
+    "peak_slip",
     "slip_ratio",
     "tyre_forces_eom",
 ]
@@ -55,35 +59,94 @@ __all__ = [
 # Task 3.2 (braking), in the order of tyre_forces_eom's arguments, then the run's.
 BRAKING = ParameterTable(
     "Wheel and quarter car, braking (Session 3, Task 3.2)",
-    Parameter("m", 300.0, "kg", "a quarter of the car's mass", minimum=0.0, strict=True,
+    Parameter("m", 300.0, "kg", "a quarter of the car's mass", minimum=1.0, maximum=1e4,
               slider=(50.0, 1000.0, 10.0)),
-    Parameter("J", 1.0, "kg*m^2", "wheel's moment of inertia", minimum=0.0, strict=True,
+    Parameter("J", 1.0, "kg*m^2", "wheel's moment of inertia", minimum=1e-4, maximum=100.0,
               slider=(0.1, 5.0, 0.1)),
-    Parameter("R", 0.3, "m", "rolling radius", minimum=0.0, strict=True,
+    Parameter("R", 0.3, "m", "rolling radius", minimum=0.05, maximum=2.0,
               slider=(0.15, 0.5, 0.01)),
-    Parameter("B", 0.18, "-", "Magic Formula stiffness factor", minimum=0.0, strict=True,
+    Parameter("B", 0.18, "-", "Magic Formula stiffness factor", minimum=1e-3, maximum=100.0,
               slider=(0.01, 20.0, 0.01)),
-    # C < 2 keeps C atan(B sx) below pi, so the force never changes sign at large slip.
-    Parameter("C", 1.5, "-", "Magic Formula shape factor", minimum=0.0, strict=True,
+    Parameter("C", 1.5, "-", "Magic Formula shape factor", minimum=0.1, maximum=1.95,
               slider=(0.5, 1.95, 0.01)),
-    Parameter("D", 3000.0, "N", "Magic Formula peak force", minimum=0.0,
+    Parameter("D", 3000.0, "N", "Magic Formula peak force", minimum=0.0, maximum=1e5,
               slider=(0.0, 6000.0, 50.0)),
-    Parameter("T", -300.0, "N*m", "torque on the wheel: + drives, - brakes",
-              slider=(-1500.0, 1500.0, 10.0)),
-    Parameter("V0", 100 / 3.6, "m/s", "speed at the start", minimum=0.0,
+    Parameter("T", -300.0, "N*m", "torque on the wheel: + drives, - brakes", minimum=-1e5,
+              maximum=1e5, slider=(-1500.0, 1500.0, 10.0)),
+    Parameter("E", 0.0, "-", "Magic Formula curvature factor (0 in the handout)", minimum=-10.0,
+              maximum=1.0, slider=(-2.0, 1.0, 0.05)),
+    Parameter("V0", 100 / 3.6, "m/s", "speed at the start", minimum=0.0, maximum=150.0,
               slider=(0.0, 200 / 3.6, 1 / 3.6), symbol="V_0", display="km/h"),
-    Parameter("t_end", 10.0, "s", "length of the simulation (driving)", minimum=0.0, strict=True,
-              slider=(1.0, 30.0, 0.5), symbol=r"t_\mathrm{end}"),
+    Parameter("t_end", 10.0, "s", "length of the simulation (and longest stop)", minimum=0.0,
+              strict=True, maximum=3600.0, slider=(1.0, 30.0, 0.5), symbol=r"t_\mathrm{end}"),
 )
 # Task 3.1 (driving from rest): the same wheel and tyre.
 DRIVING = BRAKING.with_defaults(
     "Wheel and quarter car, driving (Session 3, Task 3.1)", T=500.0, V0=0.0)
-_check = BRAKING.check
 _BRAKE = BRAKING.defaults()
 _DRIVE = DRIVING.defaults()
 
+# Why a range ends where it does, added to the error message.
+_WHY = {
+    "C": "as C nears 2 the force of a wheel spun to a large slip falls to zero, and above 2 "
+         "it changes sign (C atan(B s) passes pi), so a braking tyre would push the car "
+         "forwards. Measured longitudinal tyres have C of about 1.6",
+    "E": "with E > 1 the curvature term makes the force fall back through zero and change "
+         "sign as the slip grows",
+}
+
+
+# The equations themselves are defined far beyond the physical ranges (the handout's
+# check call has C = 4): slip_ratio, magic_formula and tyre_forces_eom only ask for
+# the signs below. The solves, sliders and explorers keep to BRAKING's ranges.
+_FORMULA = ParameterTable(
+    "Wheel and tyre equations: where they are defined",
+    *(replace(BRAKING[name], minimum=0.0, strict=True, maximum=math.inf) for name in "mJRBC"),
+    replace(BRAKING["D"], maximum=math.inf),
+    replace(BRAKING["T"], minimum=-math.inf, maximum=math.inf),
+)
+
+
+def _check(formula: bool = False, **values: object) -> None:
+    """Check tyre parameters against BRAKING; say why where the range is physics."""
+    for name, value in values.items():
+        try:
+            (_FORMULA if formula and name in _FORMULA else BRAKING)[name].check(value)
+        except ValueError as error:
+            if name in _WHY:
+                raise ValueError(f"{error}: {_WHY[name]}") from None
+            raise
+
+
 # Tight tolerances for accurate=True: far below anything a plot can show.
 ACCURATE = {"rtol": 1e-10, "atol": 1e-12}
+
+# The Magic Formula is fitted to slip as a ratio (the handout) or in percent.
+_SLIP_SCALE = {"ratio": 1.0, "percent": 100.0}
+
+
+def _slip_scale(slip: object) -> float:
+    scale = _SLIP_SCALE.get(slip) if isinstance(slip, str) else None
+    if scale is None:
+        raise ValueError(
+            f"slip must be 'ratio' (the Magic Formula takes sx, as in the handout) or "
+            f"'percent' (it takes 100 sx), got slip = {slip!r}"
+        )
+    return scale
+
+
+def _slip_scale_for_solve(slip: object, B: float) -> float:
+    """The slip scale, after checking that B per unit slip ratio stays in BRAKING's range."""
+    scale = _slip_scale(slip)
+    largest = BRAKING["B"].maximum
+    if B * scale > largest:
+        raise ValueError(
+            f"B = {B!r} is too stiff with slip = {slip!r}: the formula takes {scale:g} sx, so "
+            f"that is B = {B * scale:g} per unit slip ratio, above the {largest:g} the solves "
+            "resolve (the force would peak at a slip finer than the solver's rtol). Tyres "
+            "fitted to slip in percent have B of about 0.05 to 0.3."
+        )
+    return scale
 
 
 def _slip_scalar(Vx: float, omega: float, R: float) -> float:
@@ -93,6 +156,14 @@ def _slip_scalar(Vx: float, omega: float, R: float) -> float:
     if (Vx > 0 and omega < 0) or (Vx < 0 and omega > 0):  # wheel turns the wrong way
         return (Vx - wR) / abs(Vx)
     return (Vx - wR) / max(abs(Vx), abs(wR))
+
+
+def _fx(sx: float, B: float, C: float, D: float, E: float, scale: float) -> float:
+    """The Magic Formula for one slip ratio, unchecked: the solves' inner loop."""
+    Bs = B * (scale * sx)
+    if E:
+        Bs -= E * (Bs - math.atan(Bs))
+    return -D * math.sin(C * math.atan(Bs))
 
 
 def _is_number(value: object) -> bool:
@@ -113,7 +184,7 @@ def slip_ratio(Vx, omega, R: float):
 
     Vx [m/s] and omega [rad/s] may be numbers or arrays (broadcast together).
     """
-    _check(R=R)
+    _check(formula=True, R=R)
     if _is_number(Vx) and _is_number(omega):
         return _slip_scalar(_validate.finite("Vx", Vx), _validate.finite("omega", omega), R)
     Vx_a = _validate.array("Vx", Vx, "speeds in m/s")
@@ -132,59 +203,74 @@ def slip_ratio(Vx, omega, R: float):
     return sx if sx.ndim else float(sx)
 
 
-def magic_formula(sx, B: float, C: float, D: float):
-    """Longitudinal tyre force fx = -D sin(C atan(B sx)) [N].
+def magic_formula(sx, B: float, C: float, D: float, E: float = _BRAKE["E"], *,
+                  slip: str = "ratio"):
+    """Longitudinal tyre force [N], Pacejka's Magic Formula:
 
-    B stiffness factor [-], C shape factor [-], D peak force [N]. The sign is
-    the handout's: positive slip (braking) gives a negative, retarding force.
+        fx = -D sin(C atan(B s - E (B s - atan(B s))))
+
+    with s = sx (``slip="ratio"``, the handout) or s = 100 sx (``"percent"``).
+    sx slip ratio [-] (a number or an array), B stiffness factor [-],
+    C shape factor [-] (0 < C <= 2), D peak force [N], E curvature factor [-]
+    (E <= 1; 0 gives the handout's fx = -D sin(C atan(B sx))). The sign is the
+    handout's: positive slip (braking) gives a negative, retarding force.
     """
-    _check(B=B, C=C, D=D)
+    _check(formula=True, B=B, C=C, D=D, E=E)
+    scale = _slip_scale(slip)
     if _is_number(sx):
-        return -D * math.sin(C * math.atan(B * _validate.finite("sx", sx)))
-    sx = _validate.array("sx", sx, "slip ratios")
-    return -D * np.sin(C * np.arctan(B * sx))
+        return _fx(_validate.finite("sx", sx), B, C, D, E, scale)
+    Bs = B * (scale * _validate.array("sx", sx, "slip ratios"))
+    if E:
+        Bs = Bs - E * (Bs - np.arctan(Bs))
+    return -D * np.sin(C * np.arctan(Bs))
+
+
+def peak_slip(B: float, C: float, E: float = _BRAKE["E"], *, slip: str = "ratio") -> float:
+    """The slip ratio sx > 0 [-] where the Magic Formula's force is largest, |fx| = D.
+
+    There C atan(phi) = pi/2, with phi = B s - E (B s - atan(B s)), so
+    phi = tan(pi / (2 C)); for E = 0 that is s = tan(pi / (2 C)) / B. With
+    C <= 1 the force rises towards D sin(C pi/2) forever: the answer is inf.
+    The handout's tyre (B = 0.18, C = 1.5) peaks at sx = 9.6 as a ratio and at
+    sx = 0.096 (9.6 %) in percent.
+    """
+    _check(formula=True, B=B, C=C, E=E)
+    scale = _slip_scale(slip)
+    if C <= 1:
+        return math.inf
+    target = math.tan(math.pi / (2 * C))
+    if E == 0:
+        return target / (B * scale)
+
+    def phi(x: float) -> float:  # increases with x for every E <= 1
+        return x - E * (x - math.atan(x)) - target
+
+    if E == 1 and target >= math.pi / 2:  # phi = atan(x) never gets there
+        return math.inf
+    high = 1.0
+    while phi(high) < 0:
+        high *= 2
+    return brentq(phi, 0.0, high, xtol=1e-15, rtol=1e-14) / (B * scale)
 
 
 def tyre_forces_eom(
-    t: float, z, m: float, J: float, R: float, B: float, C: float, D: float, T: float
+    t: float, z, m: float, J: float, R: float, B: float, C: float, D: float, T: float,
+    *, slip: str = "ratio", E: float = _BRAKE["E"],
 ) -> np.ndarray:
     """Derivative of the wheel-and-car state, the handout's Eq. 3.9.
 
         xdot = Vx,   Vxdot = fx / m,   omegadot = T / J - (R / J) fx
 
     t [s], z = [x, Vx, omega] [m, m/s, rad/s], m [kg], J [kg*m^2], R [m],
-    B, C [-], D [N], T [N*m] (+ drive, - brake).
+    B, C [-], D [N], T [N*m] (+ drive, - brake). Beyond the handout:
+    ``slip="percent"`` feeds the Magic Formula 100 sx, and E [-] is its
+    curvature factor (see :func:`magic_formula`).
     """
     _x, Vx, omega = _validate.state("z", z, 3, "x, Vx, omega")
     _validate.finite("t", t)
-    _check(m=m, J=J, T=T)
-    sx = slip_ratio(float(Vx), float(omega), R)  # also checks R
-    fx = magic_formula(sx, B, C, D)  # also checks B, C, D
+    _check(formula=True, m=m, J=J, R=R, B=B, C=C, D=D, T=T, E=E)
+    fx = _fx(_slip_scalar(float(Vx), float(omega), R), B, C, D, E, _slip_scale(slip))
     return np.array([Vx, fx / m, T / J - (R / J) * fx])
-
-
-@dataclass(frozen=True)
-class BrakingResult:
-    """The answer of Task 3.2 and the trajectory up to the stop.
-
-    t_stop [s], x_stop [m]: when and where the car stops (Vx = 0).
-    omega_stop [rad/s]: the wheel speed at that moment.
-    t, Z: the solution up to and including the stop; Z[:, 1] is Vx.
-    solution: the last ode45 result (the one that found the stop; a hard brake
-    may need more than one window). method: how the stop was reached.
-    """
-
-    t_stop: float
-    x_stop: float
-    omega_stop: float
-    t: np.ndarray
-    Z: np.ndarray
-    solution: ODEResult
-    method: str
-
-    def __iter__(self):
-        yield self.t
-        yield self.Z
 
 
 @dataclass(frozen=True)
@@ -207,10 +293,6 @@ class AccelerationResult:
         yield self.Z
 
 
-def _tyre_params(m, J, R, B, C, D) -> None:
-    _check(m=m, J=J, R=R, B=B, C=C, D=D)
-
-
 def _solver_options(accurate: bool, options: dict) -> dict:
     if not isinstance(accurate, bool):
         raise TypeError(f"accurate must be True or False, got {accurate!r}")
@@ -223,80 +305,15 @@ def _solver_options(accurate: bool, options: dict) -> dict:
     return {**(ACCURATE if accurate else {}), **options}
 
 
-def brake_to_stop(
-    T: float = _BRAKE["T"],
-    V0: float = _BRAKE["V0"],
-    m: float = _BRAKE["m"],
-    J: float = _BRAKE["J"],
-    R: float = _BRAKE["R"],
-    B: float = _BRAKE["B"],
-    C: float = _BRAKE["C"],
-    D: float = _BRAKE["D"],
-    *,
-    accurate: bool = False,
-    **solver_options,
-) -> BrakingResult:
-    """Task 3.2: brake from V0 [m/s] with a constant torque T < 0 [N*m] until Vx = 0.
-
-    The wheel starts rolling (omega0 = V0 / R). The stop is located by a
-    terminal event on Vx = 0, so ``t_stop`` is accurate to the solver's
-    tolerance rather than to the spacing of output points. ``accurate=True``
-    uses rtol = 1e-10, atol = 1e-12; any ode45 option (rtol, atol, max_step, ...)
-    can also be given directly.
-
-    Near the stop the wheel turns backwards and the slip ratio grows like 1/Vx,
-    which makes the equations stiff. If the explicit solver's step size
-    collapses there, the remaining stretch is finished with LSODA, a solver that
-    switches to an implicit (stiff) method by itself, so the call never aborts.
-    """
-    T = _validate.finite("T", T)
-    if not T < 0:
-        raise ValueError(
-            f"T must be a brake torque < 0 N*m, got T = {T!r}. (The handout's text says "
-            "T = 300 N*m for braking, but its code uses -300: with +300 the car never stops.)"
-        )
-    V0 = _validate.positive("V0", V0, "m/s")
-    _tyre_params(m, J, R, B, C, D)
-    options = _solver_options(accurate, solver_options)
+def _wheel_rhs(m, J, R, B, C, D, E, scale, torque: Callable) -> Callable:
+    """The EOM with the parameters checked once, and a brake torque(Vx, omega, fx)."""
 
     def rhs(t, z):
-        return tyre_forces_eom(t, z, m, J, R, B, C, D, T)
+        Vx, omega = z[1], z[2]
+        fx = _fx(_slip_scalar(Vx, omega, R), B, C, D, E, scale)
+        return np.array([Vx, fx / m, torque(Vx, omega, fx) / J - (R / J) * fx])
 
-    stopped = event(lambda t, z: z[1], terminal=True, direction=-1)
-    # While the tyre can balance the brake, m R Vx + J omega reaches zero exactly
-    # when the car stops, at P0 / |T|. Harder brakes spin the wheel backwards
-    # and the car stops later, so the window is extended until the stop is found.
-    window = V0 * (m * R + J / R) / abs(T) + 1.0
-    t_parts, Z_parts = [np.array([0.0])], [np.array([[0.0, V0, V0 / R]])]
-    method = "ode45 (Dormand-Prince) with a terminal event on Vx = 0"
-    for _ in range(30):
-        t_start, z_start = float(t_parts[-1][-1]), Z_parts[-1][-1]
-        sol = ode45(rhs, [t_start, t_start + window], z_start, events=stopped, **options)
-        t_parts.append(sol.t[1:])
-        Z_parts.append(sol.Z[1:])
-        if sol.status == -1:  # step size collapsed near the stop: finish with a stiff solver
-            rest = solve_ivp(
-                rhs, [sol.t[-1], sol.t[-1] + window], sol.Z[-1], method="LSODA",
-                events=stopped, rtol=options.get("rtol", 1e-3), atol=options.get("atol", 1e-6),
-            )
-            t_parts.append(rest.t[1:])
-            Z_parts.append(rest.y.T[1:])
-            method += ", finished with LSODA after the step size collapsed"
-            if rest.status == 1:
-                break
-        elif sol.status == 1:
-            break
-        window *= 2
-    else:
-        raise RuntimeError(
-            f"the car did not stop within {t_parts[-1][-1]:.3g} s (T = {T} N*m, V0 = {V0} m/s)"
-        )
-    t = np.concatenate(t_parts)
-    Z = np.concatenate(Z_parts)
-    return BrakingResult(
-        t_stop=float(t[-1]), x_stop=float(Z[-1, 0]), omega_stop=float(Z[-1, 2]),
-        t=t, Z=Z, solution=sol, method=method,
-    )
+    return rhs
 
 
 def accelerate(
@@ -310,23 +327,25 @@ def accelerate(
     C: float = _DRIVE["C"],
     D: float = _DRIVE["D"],
     *,
+    slip: str = "ratio",
+    E: float = _DRIVE["E"],
     accurate: bool = False,
     **solver_options,
 ) -> AccelerationResult:
     """Task 3.1: drive with a constant torque T [N*m] from speed V0 [m/s] for t_end [s].
 
     The wheel starts rolling (omega0 = V0 / R); from standstill that is 0.
-    Returns x, Vx and omega at t_end and the whole trajectory.
+    ``slip`` and ``E`` as in :func:`magic_formula`. Returns x, Vx and omega at
+    t_end and the whole trajectory.
     """
     T = _validate.finite("T", T)
     t_end = _validate.positive("t_end", t_end, "s")
     V0 = _validate.nonnegative("V0", V0, "m/s")
-    _tyre_params(m, J, R, B, C, D)
+    _check(T=T, t_end=t_end, V0=V0, m=m, J=J, R=R, B=B, C=C, D=D, E=E)
+    scale = _slip_scale_for_solve(slip, B)
     options = _solver_options(accurate, solver_options)
-    sol = ode45(
-        lambda t, z: tyre_forces_eom(t, z, m, J, R, B, C, D, T),
-        [0.0, t_end], [0.0, V0, V0 / R], **options,
-    )
+    rhs = _wheel_rhs(m, J, R, B, C, D, E, scale, lambda Vx, omega, fx: T)
+    sol = solve(rhs, [0.0, t_end], [0.0, V0, V0 / R], **options)
     if sol.status != 0:
         raise RuntimeError(f"the solve did not reach t_end = {t_end} s: {sol.message}")
     x_end, Vx_end, omega_end = sol.Z[-1]
@@ -360,3 +379,16 @@ def handout_stop(t, x, Vx) -> tuple[float, float]:
         raise ValueError("Vx never crosses from positive to negative: the car does not stop")
     k = negative[0]
     return float((t[k - 1] + t[k]) / 2), float((x[k - 1] + x[k]) / 2)
+
+
+# brake_to_stop (Task 3.2, with its three brakes and ABS) lives in vdlab.braking, which
+# builds on this module; it is also reachable from here, loaded on first use.
+_BRAKING_NAMES = ("ABS", "BrakingResult", "brake_to_stop")
+
+
+def __getattr__(name: str):
+    if name in _BRAKING_NAMES:
+        from vdlab import braking
+
+        return getattr(braking, name)
+    raise AttributeError(f"module 'vdlab.tyre' has no attribute {name!r}")
