@@ -59,7 +59,7 @@ def test_lazy_submodules_load_on_first_use():
     )
     assert state == {"before": False, "study": "vdlab.explore", "animate": "vdlab.animate",
                      "plots": "vdlab.plots", "check": "vdlab.exercises", "ode45": "vdlab.solver",
-                     "brake_to_stop": "vdlab.tyre", "bound": [f"vdlab.{n}" for n in LAZY]}
+                     "brake_to_stop": "vdlab.braking", "bound": [f"vdlab.{n}" for n in LAZY]}
 
 
 def test_lazy_submodules_are_listed():

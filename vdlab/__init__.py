@@ -39,11 +39,11 @@ from vdlab.roads import sine_road, step_road
 __version__ = "0.1.0"
 
 # Imported on first attribute access (PEP 562), see the docstring.
-_LAZY_MODULES = ("animate", "exercises", "explore", "plots", "solver", "tyre")
+_LAZY_MODULES = ("animate", "braking", "exercises", "explore", "plots", "solver", "tyre")
 _LAZY_NAMES = {
     "ODEResult": "solver", "event": "solver", "ode45": "solver", "odeset": "solver",
     "solve": "solver",
-    "accelerate": "tyre", "brake_to_stop": "tyre", "handout_stop": "tyre",
+    "accelerate": "tyre", "brake_to_stop": "braking", "handout_stop": "tyre", "peak_slip": "tyre",
     "magic_formula": "tyre", "slip_ratio": "tyre", "tyre_forces_eom": "tyre",
 }
 
@@ -76,6 +76,7 @@ __all__ = [
     "event",
     "handout_stop",
     "magic_formula",
+    "peak_slip",
     "ode45",
     "pendulum_energy",
     "pendulum_eom",
