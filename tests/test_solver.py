@@ -776,4 +776,4 @@ def test_own_dormand_prince_steps_like_scipys_rk45():
     result = ode45(pendulum, PEND_TSPAN, PEND_Z0, refine=1)
     assert len(result.t) - 1 == len(ends)
     assert np.allclose(result.t[1:], ends, rtol=1e-9, atol=0)
-    assert np.allclose(result.Z[1:], states, rtol=1e-9, atol=1e-12)
+    assert np.abs(result.Z[1:] - np.array(states)).max() < 1e-10  # |z| ~ 0.5
