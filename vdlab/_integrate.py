@@ -35,6 +35,11 @@ STIFF_RUN = 15  # steps at the boundary that mean "stiff" (as in Hairer's DOPRI5
 STIFF_RESET = 6  # ... unless this many steps in a row between them were not
 STIFF_AFTER = 100  # steps in a piece before the test runs: cheap solves stay pure ode45
 WORTH_SWITCHING = 100  # switch only if ode45 would still need this many steps
+# Cost, checked every STIFF_AFTER steps: also switch once ode45 has taken SLOW_STEPS
+# steps in a piece, or would need more than that many further steps. Hairer's test
+# can miss stiffness that grows as the solve goes on (a tyre near standstill,
+# |lambda| ~ 1/Vx, where the estimate stays near |h lambda| ~ 1.5).
+SLOW_STEPS = 1000
 PREDICT_AFTER = 1000  # steps in a piece before the step budget is extrapolated
 _F64 = np.dtype(float)
 
@@ -439,6 +444,15 @@ def _dopri_phase(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None
                     stiff_steps = 0
             if stiff_steps >= STIFF_RUN and abs(t_bound - t) > WORTH_SWITCHING * abs(t - t_old):
                 switch = "the problem is stiff (ode45's step size sat at its stability limit)"
+                break
+            # the more hopeful of two predictions: at the last step's size or at the pace so far
+            remaining, h_last = abs(t_bound - t), abs(t - t_old)
+            left = min(remaining / h_last,
+                       len(ends) * remaining / max(abs(t - t_begin), 1e-300))
+            if len(ends) % STIFF_AFTER == 0 and (
+                    left > SLOW_STEPS or (len(ends) >= SLOW_STEPS and left > WORTH_SWITCHING)):
+                switch = (f"it was slow ({len(ends)} steps so far, about {left:.3g} more at "
+                          f"its step size of {h_last:.3g} s)")
                 break
     if ends:
         t_ends = np.array(ends)
