@@ -386,6 +386,28 @@ def _save(run: _Run, t_part: np.ndarray, z_part: np.ndarray) -> None:
     run.z_out.append(z_part)
 
 
+def _stiff_or_slow(counts: list, K: list, steps: int, t_begin: float, t_old: float, t: float,
+                   t_bound: float) -> str | None:
+    """Why solve() should hand the rest of the piece to LSODA after this step, or None."""
+    if _dopri.looks_stiff(K, STIFF_HLAMBDA):
+        counts[:] = [counts[0] + 1, 0]
+    else:
+        counts[1] += 1
+        if counts[1] >= STIFF_RESET:
+            counts[0] = 0
+    remaining, h_last = abs(t_bound - t), abs(t - t_old)
+    if counts[0] >= STIFF_RUN and remaining > WORTH_SWITCHING * h_last:
+        return "the problem is stiff (ode45's step size sat at its stability limit)"
+    if steps % STIFF_AFTER:
+        return None
+    # the more hopeful of two predictions: at the last step's size or at the pace so far
+    left = min(remaining / h_last, steps * remaining / max(abs(t - t_begin), 1e-300))
+    if left > SLOW_STEPS or (steps >= SLOW_STEPS and left > WORTH_SWITCHING):
+        return (f"it was slow ({steps} steps so far, about {left:.3g} more at "
+                f"its step size of {h_last:.3g} s)")
+    return None
+
+
 def _dopri_phase(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None,
                  h0: float | None, stiff_fallback: bool, requested, fractions):
     """Step one piece with Dormand-Prince (ode45).
@@ -407,7 +429,7 @@ def _dopri_phase(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None
     y_begin = y
     ends, states, stages = [], [], []
     t_stop = z_stop = switch = None
-    stiff_steps = calm_steps = 0
+    stiffness = [0, 0]  # steps at the stability limit, calm steps in a row since the last
     finished = t == t_bound
     while not finished:
         result = _dopri.step(rhs, t, y, f, h_abs, t_bound, max_step, direction, rtol, atol)
@@ -436,23 +458,8 @@ def _dopri_phase(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None
                 break
         finished = direction * (t - t_bound) >= 0
         if stiff_fallback and len(ends) >= STIFF_AFTER and not finished:
-            if _dopri.looks_stiff(K, STIFF_HLAMBDA):
-                stiff_steps, calm_steps = stiff_steps + 1, 0
-            else:
-                calm_steps += 1
-                if calm_steps >= STIFF_RESET:
-                    stiff_steps = 0
-            if stiff_steps >= STIFF_RUN and abs(t_bound - t) > WORTH_SWITCHING * abs(t - t_old):
-                switch = "the problem is stiff (ode45's step size sat at its stability limit)"
-                break
-            # the more hopeful of two predictions: at the last step's size or at the pace so far
-            remaining, h_last = abs(t_bound - t), abs(t - t_old)
-            left = min(remaining / h_last,
-                       len(ends) * remaining / max(abs(t - t_begin), 1e-300))
-            if len(ends) % STIFF_AFTER == 0 and (
-                    left > SLOW_STEPS or (len(ends) >= SLOW_STEPS and left > WORTH_SWITCHING)):
-                switch = (f"it was slow ({len(ends)} steps so far, about {left:.3g} more at "
-                          f"its step size of {h_last:.3g} s)")
+            switch = _stiff_or_slow(stiffness, K, len(ends), t_begin, t_old, t, t_bound)
+            if switch:
                 break
     if ends:
         t_ends = np.array(ends)

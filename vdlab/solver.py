@@ -519,15 +519,21 @@ def solve(
 ) -> ODEResult:
     """ode45, finished with a stiff solver when ode45 would be slow. Same arguments and output.
 
-    It starts exactly as :func:`ode45` (on a non-stiff problem the result is
-    identical). In each piece between breakpoints, once ode45 has taken
-    100 steps, every step is also tested for stiffness (Hairer's estimate of
-    |h lambda| at the stability limit 3.25, on 15 steps in a row), and if ode45
-    would still need at least 100 more steps, or if its step size collapses,
-    the rest of the piece is finished with LSODA (an implicit BDF method once
-    it sees stiffness). The output follows ode45's rules: the same output
-    times (refine points or the requested ``tspan``), breakpoints are never
-    evaluated, a terminal event ends the output at the event point.
+    It starts exactly as :func:`ode45`, and on a cheap non-stiff problem the
+    result is identical. The rest of a piece between breakpoints is finished
+    with LSODA (an implicit BDF method once it sees stiffness) when, after
+    ode45's first 100 steps in the piece,
+
+    * the step is held at ode45's stability limit: Hairer's estimate of
+      |h lambda| reaches 3.25 on 15 steps (reset by 6 calm steps in a row),
+      and at least 100 more steps would be needed; or
+    * the cost says so (checked every 100 steps): more than 1000 further steps
+      predicted, or 1000 taken with at least 100 to go; or
+    * ode45's step size collapses (unless a NaN caused it: that is an error).
+
+    The output follows ode45's rules: the same output times (refine points or
+    the requested ``tspan``), breakpoints are never evaluated, a terminal event
+    ends the output at the event point.
     ``result.method`` and ``result.message`` say whether and where it switched.
     """
     opts = _merge_options("solve", options, {
