@@ -205,7 +205,7 @@ def _normalise_options(given: Mapping[str, object], caller: str) -> dict:
     out: dict = {}
     for name, value in given.items():
         key = _option_name(name, caller)
-        if key in out and out[key] is not value:
+        if key in out:
             raise TypeError(f"{caller}: the option {key} is given twice (as {name!r} too)")
         out[key] = value
     return out
@@ -231,9 +231,10 @@ def _merge_options(caller: str, options: object, keywords: dict, matlab: dict) -
         if key in explicit:
             raise TypeError(f"{caller}: the option {key} is given twice")
         explicit[key] = value
-    for key in explicit.keys() & from_dict.keys():
-        raise TypeError(f"{caller}: the option {key} is given both in the options dict and "
-                        "as a keyword")
+    twice = sorted(explicit.keys() & from_dict.keys())
+    if twice:
+        raise TypeError(f"{caller}: the option {twice[0]} is given both in the options dict "
+                        "and as a keyword")
     merged.update(from_dict)
     merged.update(explicit)
     return merged
