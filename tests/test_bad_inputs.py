@@ -27,7 +27,9 @@ import pytest
 from vdlab import (
     event,
     ode45,
+    pendulum_energy,
     pendulum_eom,
+    pendulum_xy,
     quarter_1mass_eom,
     quarter_2mass_eom,
     sine_road,
@@ -331,6 +333,18 @@ def eom_rows():
           for t, exc, shown in [(NAN, ValueError, "nan"), (INF, ValueError, "inf"),
                                 (1j, TypeError, "1j"), ("1", TypeError, "'1'"),
                                 (True, TypeError, "True")]],
+        # arrays that numpy would read as numbers without a word
+        bad("pendulum_xy-theta-numeric-strings", lambda: pendulum_xy(["0.1", "0.2"], 1.0),
+            TypeError, "theta", "['0.1', '0.2']"),
+        bad("pendulum_xy-theta-bool-in-list", lambda: pendulum_xy([0.1, True], 1.0), TypeError,
+            "theta", "[0.1, True]"),
+        bad("pendulum_energy-theta-complex", lambda: pendulum_energy([0.1j], [0.0], 9.81, 1.0,
+                                                                     1.0), TypeError, "theta",
+            "0.1j"),
+        bad("sine_road-t-complex-array", lambda: sine_road()(np.array([0.0, 1j])), TypeError,
+            "t", "1.j"),
+        bad("step_road-t-string-in-list", lambda: step_road()([0.0, "1"]), TypeError, "t",
+            "[0.0, '1']"),
         # event(), odeset() and ParameterTable.checker
         bad("event-fun-number", lambda: event(3.0), TypeError, "fun", "3.0"),
         bad("event-terminal-string", lambda: event(crossing, terminal="yes"), TypeError,

@@ -21,6 +21,7 @@ _INF = math.inf
 
 
 def number(name: str, value: object) -> float:
+    """Return a real number (Python's or numpy's) as a float; bools, strings, complex refused."""
     kind = type(value)
     if kind is float or kind is int or kind is np.float64:  # the common cases, checked first
         return float(value)
@@ -175,19 +176,10 @@ def real_array(name: str, value: object, what: str = "numbers") -> np.ndarray:
 
 
 def array(name: str, value: object, what: str = "numbers") -> np.ndarray:
-    """Return ``value`` as a float array; reject strings, bools, NaN and inf by name."""
-    if isinstance(value, str | bool) or (
-        isinstance(value, np.ndarray) and value.dtype.kind not in "fiu"
-    ):
-        raise TypeError(f"{name} must be a number or an array of {what}, got {show(value)}")
-    try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(
-            f"{name} must be a number or an array of {what}, got {show(value)}"
-        ) from None
+    """Return ``value`` as a float array; reject strings, bools, complex, NaN and inf by name."""
+    arr = real_array(name, value, what)
     if not np.isfinite(arr).all():
-        raise ValueError(f"{name} must contain only finite {what}, got {show(value)}")
+        raise ValueError(f"{name} must contain only finite {what}, got {name} = {show(value)}")
     return arr
 
 
