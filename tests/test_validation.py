@@ -14,6 +14,8 @@ import re
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from vdlab import (
     accelerate,
@@ -21,11 +23,14 @@ from vdlab import (
     brake_to_stop,
     handout_stop,
     magic_formula,
+    pendulum,
     pendulum_energy,
     pendulum_eom,
     pendulum_xy,
     quarter_1mass_eom,
     quarter_2mass_eom,
+    quarter_car,
+    roads,
     sine_road,
     slip_ratio,
     static_equilibrium_1mass,
@@ -33,8 +38,10 @@ from vdlab import (
     step_road,
     suspension_travel_1mass,
     suspension_travel_2mass,
+    tyre,
     tyre_forces_eom,
 )
+from vdlab._integrate import refine_weights
 
 NAN, INF = math.nan, math.inf
 
@@ -317,3 +324,67 @@ def test_numpy_scalars_are_accepted():
 def test_zero_peak_force_gives_no_tyre_force():
     """D = 0 is allowed: a frictionless road gives fx = 0 at any slip."""
     assert magic_formula(0.7, 0.18, 1.5, 0.0) == 0.0
+
+
+# ------------------------------------------------------------------ the fast checks
+ALL_PARAMETERS = [p for table in (pendulum.PARAMETERS, quarter_car.PARAMETERS_1MASS,
+                                  quarter_car.PARAMETERS_2MASS, tyre.BRAKING, roads.PARAMETERS)
+                  for p in table.values()]
+
+
+def allowed_by_definition(p, v: float) -> bool:
+    """The physical range read straight from the Parameter's fields."""
+    above = p.minimum < v if p.strict else p.minimum <= v
+    return math.isfinite(v) and above and v <= p.maximum
+
+
+def edge_values(p):
+    """The range's ends and their floating-point neighbours, where a fast path could slip."""
+    out = [0.0, -0.0, 1.0, -1.0, math.nan, math.inf, -math.inf, 1e308, -1e308, 5e-324]
+    for end in (p.minimum, p.maximum):
+        if math.isfinite(end):
+            out += [end, math.nextafter(end, math.inf), math.nextafter(end, -math.inf)]
+    return out
+
+
+@pytest.mark.parametrize("p", ALL_PARAMETERS, ids=lambda p: p.name)
+def test_fast_checks_agree_with_the_range_at_its_edges(p):
+    """Parameter.check and ParameterTable.checker accept exactly the documented range."""
+    table_check = type(pendulum.PARAMETERS)("one", p).checker(p.name)
+    for v in edge_values(p):
+        if allowed_by_definition(p, v):
+            assert p.check(v) == v
+            table_check(v)
+        else:
+            with pytest.raises(ValueError, match=rf"\b{re.escape(p.name)}\b"):
+                p.check(v)
+            with pytest.raises(ValueError, match=rf"\b{re.escape(p.name)}\b"):
+                table_check(v)
+
+
+@settings(max_examples=300, deadline=None)
+@given(index=st.integers(0, len(ALL_PARAMETERS) - 1),
+       v=st.floats(allow_nan=True, allow_infinity=True))
+def test_fast_checks_agree_with_the_range_anywhere(index, v):
+    """Random floats: accepted by the fast check if and only if inside the range."""
+    p = ALL_PARAMETERS[index]
+    if allowed_by_definition(p, v):
+        assert p.check(v) == v
+    else:
+        with pytest.raises(ValueError):
+            p.check(v)
+
+
+def test_checker_takes_ints_and_numpy_numbers_but_not_bools():
+    """The slow path behind the fast one: 440 and np.float64(440) pass, True does not."""
+    check = quarter_car.PARAMETERS_1MASS.checker("g", "m", "K", "c")
+    check(10, np.float64(440.0), np.int64(22000), 0)
+    with pytest.raises(TypeError, match=r"\bm\b.*True"):
+        check(9.8, True, 22000.0, 2800.0)
+
+
+def test_refine_weights_cache_is_bounded():
+    """Forty different refine values leave at most 16 weight tables in memory."""
+    for refine in range(2, 42):
+        refine_weights(refine)
+    assert refine_weights.cache_info().currsize <= 16
