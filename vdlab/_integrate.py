@@ -1,14 +1,16 @@
 """The stepping engine behind ``vdlab.ode45`` and ``vdlab.solve`` (private).
 
 ``run`` takes arguments already checked by ``vdlab.solver`` and integrates
-piece by piece (between breakpoints). Each piece is stepped with SciPy's RK45
-(Dormand-Prince 5(4), MATLAB's ode45); ``solve`` may finish it with LSODA when
-RK45's step size is held down by stability (stiffness) or collapses.
+piece by piece (between breakpoints). Each piece is stepped with Dormand-Prince
+5(4), MATLAB's ode45 (``vdlab._dopri``, SciPy's RK45 algorithm on Python
+floats); ``solve`` may finish it with SciPy's LSODA when ode45's step size is
+held down by stability (stiffness), when it would take too many steps, or when
+it collapses.
 
 Per step only what the output needs is kept (the step's end, state and
 Runge-Kutta stages, or LSODA's interpolant); the output points are computed
 for a whole stretch of steps at once afterwards, which keeps the stepping loop
-as lean as a bare ``solve_ivp`` loop.
+lean.
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 import numpy as np
-from scipy.integrate import LSODA, RK45
+from scipy.integrate import LSODA
 from scipy.optimize import brentq
 
 from vdlab import _dopri
@@ -142,7 +144,7 @@ def call_student(fun: Callable, t: float, z: np.ndarray) -> object:
 
 def _overflow(caller: str, t: float, y: np.ndarray) -> ValueError:
     return ValueError(
-        f"{caller}'s trial state overflowed to z = {y} at t = {t:.6g} s: the derivatives are "
+        f"{caller}'s trial state z = {y} at t = {t:.6g} s is not finite: the derivatives are "
         "too large to integrate. A parameter is probably far outside its physical range, "
         "or the solution grows without bound."
     )
@@ -190,7 +192,7 @@ def check_first_call(rhs: Callable, t0: float, z0: list) -> list:
 def refine_weights(refine: int) -> np.ndarray:
     """Interpolation weights (stages x refine-1) for points at k/refine of a step."""
     fractions = np.arange(1, refine) / refine
-    return RK45.P @ np.stack([fractions**p for p in range(1, RK45.P.shape[1] + 1)])
+    return _dopri.P @ np.stack([fractions**p for p in range(1, _dopri.P.shape[1] + 1)])
 
 
 def _dense_values(t_old, h, y_old, K, times) -> np.ndarray:
@@ -200,8 +202,8 @@ def _dense_values(t_old, h, y_old, K, times) -> np.ndarray:
     started at t_old[i] with length h[i], start state y_old[i] and stages K[i].
     """
     sigma = (times - t_old) / h
-    powers = np.stack([sigma**p for p in range(1, RK45.P.shape[1] + 1)], axis=1)
-    Q = np.einsum("ikn,kp->inp", K, RK45.P)
+    powers = np.stack([sigma**p for p in range(1, _dopri.P.shape[1] + 1)], axis=1)
+    Q = np.einsum("ikn,kp->inp", K, _dopri.P)
     return y_old + h[:, None] * np.einsum("inp,ip->in", Q, powers)
 
 
@@ -240,7 +242,7 @@ def _stretch_output(t_begin, ends, ys, fractions, requested, direction, t_limit,
     return times, states
 
 
-def _rk45_output(t_begin, z_begin, ends, ys, K, fractions, requested, direction, t_limit):
+def _dopri_output(t_begin, z_begin, ends, ys, K, fractions, requested, direction, t_limit):
     starts = np.concatenate([[t_begin], ends[:-1]])
     y_starts = np.concatenate([z_begin[None, :], ys[:-1]])
     h = ends - starts
@@ -467,7 +469,7 @@ def _dopri_phase(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None
             t_ends[-1] = end  # label the piece's end with the breakpoint itself
         ys = np.array(states)
         K_all = np.array(stages) if stages else None
-        _save(run, *_rk45_output(t_begin, np.array(y_begin), t_ends, ys, K_all, fractions,
+        _save(run, *_dopri_output(t_begin, np.array(y_begin), t_ends, ys, K_all, fractions,
                                  requested, direction, t_stop))
     _end_at_event(run, t_stop, z_stop)
     return t, y, switch
