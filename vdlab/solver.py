@@ -9,7 +9,8 @@ MATLAB                                          vdlab
 ``[t, Z, te, ze, ie] = ode45(...)``             ``r = ode45(...)``; ``r.te``, ``r.ze``, ``r.ie``
 
 What is the same as MATLAB
-    * the method: Dormand-Prince 5(4), the pair MATLAB's ode45 uses (SciPy's ``RK45``);
+    * the method: Dormand-Prince 5(4), the pair MATLAB's ode45 uses, stepped
+      exactly as SciPy's ``RK45`` steps it (``vdlab._dopri``);
     * the default tolerances, ``rtol=1e-3`` and ``atol=1e-6``, and the default
       largest step, a tenth of the time span;
     * the output: for a two-element ``tspan`` every solver step is shown with
@@ -25,8 +26,9 @@ What differs
     * ``breakpoints=[...]`` restarts the integration at known discontinuities
       (MATLAB users split ``tspan`` by hand for this);
     * your function receives a read-only ``z``: ``zdot = z; zdot[0] = ...`` is
-      an error here (in MATLAB it makes a copy; in Python it would overwrite
-      the solver's state), and the message says how to write it;
+      an error here (in MATLAB it makes a copy; in Python ``zdot`` is the same
+      array as ``z``, so the write would change the state), and the message
+      says how to write it;
     * a solve that would take more than ``max_steps`` steps stops at once with
       an error saying what to change, instead of running for hours.
 
