@@ -101,20 +101,21 @@ def pendulum_cos_and_damping_sign(t, z, g, L, b, m):  # two mistakes
 PENDULUM_WRONG = [
     (pendulum_small_angle, "small-angle approximation"),
     (pendulum_cos, "uses cos θ"),
-    (pendulum_damping_sign, "damping (friction) term has the wrong sign"),
-    (pendulum_over_mL, "divided by m·L"),
-    (pendulum_over_m, "divided by the mass m only"),
+    (pendulum_damping_sign, "damping (friction) term (the one with b) has the wrong sign"),
+    (pendulum_over_mL, "yours scales like b/(m·L): it is divided by L instead of L²"),
+    (pendulum_over_m, "yours scales like b/m: it is not divided by L²"),
     (pendulum_L_over_g, "g and L are the wrong way round"),
-    (pendulum_gravity_sign, "gravity term has the wrong sign"),
+    (pendulum_gravity_sign, "gravity term (the one with g) has the wrong sign"),
     (pendulum_swapped_output, "wrong order"),
     (pendulum_degrees, "already in radians"),
     (pendulum_deg2rad, "already in radians"),
     (pendulum_z1dot_is_z1, "z1dot is wrong"),
     (pendulum_precedence, "Operator precedence"),
-    (pendulum_no_damping, "the damping term (the one with b) is missing"),
-    (pendulum_damping_cubed, "the damping term (the one with b) is wrong"),
+    (pendulum_no_damping, "the damping (friction) term (the one with b) is missing"),
+    (pendulum_damping_cubed, "it is divided by L³ instead of L²"),
     (pendulum_cos_and_damping_sign, "uses cos θ"),
-    (pendulum_cos_and_damping_sign, "damping (friction) term has the wrong sign"),
+    (pendulum_cos_and_damping_sign,
+     "damping (friction) term (the one with b) has the wrong sign"),
 ]
 
 
@@ -220,21 +221,23 @@ def quarter1_plus_g_and_damper_uses_y(t, z, g, m, K, c):  # two mistakes
 
 
 QUARTER1_WRONG = [
-    (quarter1_damping_sign, "damping term has the wrong sign"),
-    (quarter1_no_gravity, "Gravity is missing"),
-    (quarter1_plus_g, "Gravity has the wrong sign"),
+    (quarter1_damping_sign, "damping term (the one with c) has the wrong sign"),
+    (quarter1_no_gravity, "gravity is missing"),
+    (quarter1_plus_g, "gravity has the wrong sign"),
     (quarter1_damper_uses_y, "The damper uses the road height y"),
     (quarter1_spring_uses_ydot, "The spring uses the road's velocity ydot"),
     (quarter1_y_ydot_swapped, "y and ydot are swapped"),
     (quarter1_no_road, "The road is missing"),
-    (quarter1_K_not_over_m, "spring term is not divided by the mass m"),
-    (quarter1_K_over_c, "spring term is divided by c"),
-    (quarter1_spring_sign, "spring term has the wrong sign"),
+    (quarter1_K_not_over_m, "should scale like K/m, but yours scales like K: it is not divided "
+                            "by m"),
+    (quarter1_K_over_c, "spring term (the one with K) should scale like K/m, but yours scales like "
+                       "K/c: it is divided by c where m belongs"),
+    (quarter1_spring_sign, "spring term (the one with K) has the wrong sign"),
     (quarter1_mg, "m·g"),
     (quarter1_no_brackets, "Brackets are missing"),
     (quarter1_ydot_without_pi, "not the time derivative of the road height"),
     (quarter1_z1dot_is_z1, "z1dot is wrong"),
-    (quarter1_plus_g_and_damper_uses_y, "Gravity has the wrong sign"),
+    (quarter1_plus_g_and_damper_uses_y, "gravity has the wrong sign"),
     (quarter1_plus_g_and_damper_uses_y, "The damper uses the road height y"),
 ]
 
@@ -300,15 +303,15 @@ def rest_as_list(g, m, K):
 
 REST_WRONG = [
     (rest_sign, "wrong sign"),
-    (rest_upside_down, "Upside down"),
-    (rest_no_mass, "The mass m is missing"),
-    (rest_no_gravity, "Gravity g is missing"),
-    (rest_no_stiffness, "The stiffness K is missing"),
-    (rest_times_K, "check where K goes"),
-    (rest_fixed_g, "fixed number for g"),
+    (rest_upside_down, "it is upside down"),
+    (rest_no_mass, "m is missing from it. A heavier body sinks further"),
+    (rest_no_gravity, "g is missing from it. The body sinks under its weight"),
+    (rest_no_stiffness, "it is not divided by K. A stiffer spring sinks less"),
+    (rest_times_K, "it has K on the wrong side of the fraction"),
+    (rest_fixed_g, "it uses a fixed number, 9.81, where the input g belongs"),
     (rest_centimetres, "centimetres"),
     (rest_zero, "free length"),
-    (rest_half, "x_rest (the body's rest position) is wrong"),
+    (rest_half, "half the right size"),
     (rest_as_list, "returns 2 numbers"),
 ]
 
@@ -438,22 +441,26 @@ def quarter2_body_and_wheel(t, z, g, mu, ms, K, kt, c):  # one mistake in each e
 
 
 QUARTER2_WRONG = [
-    (quarter2_wheel_over_ms, "divided by ms, the body's mass"),
-    (quarter2_no_tyre, "The tyre term is missing"),
+    (quarter2_wheel_over_ms, "is wrong in the same way: it is divided by ms where mu belongs"),
+    (quarter2_no_tyre, "the tyre term (the one with kt) is missing"),
     (quarter2_tyre_uses_xs, "The tyre term uses the body's position xs"),
-    (quarter2_suspension_sign_on_wheel, "suspension forces on the wheel have the wrong sign"),
-    (quarter2_damping_sign_on_wheel, "damping term in the wheel's equation has the wrong sign"),
-    (quarter2_no_gravity_on_wheel, "Gravity is missing from the wheel's acceleration"),
+    (quarter2_suspension_sign_on_wheel, "the suspension spring term (the one with K) and the "
+                                        "damping term (the one with c) have the wrong sign"),
+    (quarter2_damping_sign_on_wheel,
+     "z4dot (the wheel's acceleration): the damping term (the one with c) has the wrong sign"),
+    (quarter2_no_gravity_on_wheel, "z4dot (the wheel's acceleration): gravity is missing"),
     (quarter2_z3dot_is_z3, "z3dot is wrong"),
     (quarter2_erratum, "erratum"),
-    (quarter2_body_damping_sign, "In the body's equation the damping term has the wrong sign"),
+    (quarter2_body_damping_sign,
+     "z2dot (the body's acceleration): the damping term (the one with c) has the wrong sign"),
     (quarter2_step_at_zero, "road step is at the wrong time"),
     (quarter2_step_height, "road step has the wrong height"),
     (quarter2_masses_swapped, "The two masses are swapped"),
-    (quarter2_tyre_and_damping_sign, "The tyre term has the wrong sign"),
-    (quarter2_tyre_and_damping_sign, "damping term in the wheel's equation has the wrong sign"),
-    (quarter2_body_and_wheel, "Gravity is missing from the body's acceleration"),
-    (quarter2_body_and_wheel, "The tyre term is missing"),
+    (quarter2_tyre_and_damping_sign, "the tyre term (the one with kt) and the damping term "
+                                     "(the one with c) have the wrong sign"),
+    (quarter2_tyre_and_damping_sign, "a compressed tyre pushes the wheel up"),
+    (quarter2_body_and_wheel, "z2dot (the body's acceleration): gravity is missing"),
+    (quarter2_body_and_wheel, "the tyre term (the one with kt) is missing"),
 ]
 
 
@@ -690,18 +697,22 @@ def tyre_no_R_and_fx_sign(t, z, m, J, R, B, C, D, T):  # two mistakes
 
 
 TYRE_WRONG = [
-    (tyre_fx_sign, "tyre force (or the slip ratio) has the wrong sign"),
+    (tyre_fx_sign, "tyre force fx (the one with D) has the wrong sign in Vxdot and omegadot"),
     (tyre_cos, "not zero at zero slip"),
-    (tyre_no_R, "missing the radius R"),
-    (tyre_moment_sign, "moment on the wheel has the wrong sign"),
-    (tyre_Vxdot_is_fx, "Vxdot is not divided by the mass m"),
+    (tyre_no_R, "it is missing a factor R. A force at the rim turns the wheel"),
+    (tyre_moment_sign, "tyre force's moment (the one with D) has the wrong sign"),
+    (tyre_Vxdot_is_fx, "fx (the one with D) should scale like D/m, but yours scales like D: "
+                      "it is not divided by m"),
     (tyre_wrong_order, "wrong order"),
     (tyre_tan, "arctan"),
-    (tyre_T_not_over_J, "The torque T is not divided"),
+    (tyre_T_not_over_J, "torque term (the one with T) should scale like T/J, but yours scales "
+                       "like T"),
     (tyre_xdot_is_x, "xdot is wrong"),
     (tyre_slip_uses_omega, "not with omega"),
     (tyre_slip_without_zero_case, "divides 0 by 0"),
-    (tyre_Vxdot_over_J, "Vxdot is divided by J"),
+    (tyre_Vxdot_over_J, "Vxdot (the car's acceleration): the tyre force fx (the one with D) "
+                       "should scale like D/m, but yours scales like D/J: it is divided by J "
+                       "where m belongs"),
     (tyre_no_R_and_fx_sign, "omegadot"),
 ]
 
@@ -823,7 +834,7 @@ STOP_WRONG = [
     (stop_last_negative, "the handout uses the first one"),
     (stop_ignores_exact_zero, "Vx exactly 0, the handout takes that sample itself"),
     (stop_one_late, "one sample too late"),
-    (stop_swapped, "swapped"),
+    (stop_swapped, "The results are in the wrong order"),
     (stop_argmin, "|Vx| is smallest"),
     (stop_interpolated, "interpolate"),
     (stop_only_time, "it should return two numbers, t_stop and x_stop"),

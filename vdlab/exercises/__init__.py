@@ -1,0 +1,289 @@
+"""Exercise checkers: is my function right, and if not, which term is wrong?
+
+In a notebook::
+
+    from vdlab.exercises import check, check_answer, use_or_reference
+
+    check("pendulum_eom", pendulum_eom)                  # a green ✓, or a red ✗ with a hint
+    eom = use_or_reference("pendulum_eom", pendulum_eom)  # yours if it passes, else vdlab's
+    check_answer("task3.2_stop", t_stop, x_stop)          # a number the notebook asks for
+
+The exercises are the handout's functions (``EXERCISES`` lists them) and the
+numeric answers the notebooks ask for (``ANSWERS``).
+
+How a check works
+    1. Your function is called at about 40 inputs: the handout's own check call and
+       values, and random states, times and parameters from the parameter tables
+       (always the same ones: the random generator has a fixed seed). It gets
+       read-only arrays: writing into its input z stops it with an explanation.
+       Whatever it does, the check returns a result: an error, a missing
+       ``return``, a ``...`` still in the code, a loop that never ends (stopped
+       after TIME_LIMIT seconds). Anything it prints is hidden.
+    2. Its results are compared with vdlab's reference function.
+    3. If they differ, the check looks for the mistake without telling you the
+       answer: a known misconception (degrees, the small-angle approximation, the
+       handout's errata), entries in the wrong order, the handout's numbers typed
+       in instead of the inputs, and then, term by term, a wrong sign, a missing
+       term, or a term that scales wrongly with a parameter ("should scale like
+       1/(m·L²)"), and physical laws the answer breaks.
+
+Adding an exercise: write an ``Exercise`` spec and ``register`` it (see
+CONTRIBUTING.md and vdlab/exercises/session1_pendulum.py, the shortest spec).
+"""
+
+from __future__ import annotations
+
+import difflib
+import functools
+import html
+import inspect
+from collections.abc import Callable
+from dataclasses import dataclass
+from types import MappingProxyType
+
+import numpy as np
+
+from vdlab._timelimit import StudentCodeTimeout, time_limit
+from vdlab.exercises import _answers, _diagnose, _run, _spec
+from vdlab.exercises._answers import Answer, Value, register_answer
+from vdlab.exercises._spec import (
+    Exercise,
+    Mistake,
+    Output,
+    Property,
+    State,
+    Term,
+    register,
+    unregister,
+)
+from vdlab.exercises._words import describe
+
+__all__ = [
+    "ANSWERS", "EXERCISES", "TIME_LIMIT", "Answer", "CheckResult", "Exercise", "Mistake",
+    "Output", "Property", "State", "Term", "Value", "check", "check_answer", "reference",
+    "register", "register_answer", "unregister", "use_or_reference",
+]
+
+TIME_LIMIT = 2.0  # [s] for all the calls of the student's function in one check, and per call
+EXERCISES = MappingProxyType(_spec.REGISTRY)  # name -> Exercise, read-only
+ANSWERS = MappingProxyType(_answers.REGISTRY)  # name -> Answer, read-only
+
+
+@dataclass(frozen=True, repr=False)
+class CheckResult:
+    """What check() found: ``passed``, a ``message`` for the student, the exercise ``name``.
+
+    ``if check(...):`` is True when the function passed. As the last line of a
+    notebook cell it shows as a green or red box; print() gives one plain line.
+    """
+
+    name: str
+    passed: bool
+    message: str
+
+    def __bool__(self) -> bool:
+        return self.passed
+
+    def __str__(self) -> str:
+        return f"{'✓' if self.passed else '✗'} {self.message}"
+
+    def __repr__(self) -> str:
+        return str(self)
+
+    def _repr_html_(self) -> str:
+        if self.passed:
+            border, background, colour = "#2e7d32", "#e8f5e9", "#1b5e20"
+        else:
+            border, background, colour = "#c62828", "#ffebee", "#b71c1c"
+        text = html.escape(str(self)).replace("\n", "<br>")
+        return (
+            f'<div style="border: 1px solid {border}; border-left: 6px solid {border}; '
+            f"background: {background}; color: {colour}; padding: 6px 10px; "
+            f'border-radius: 4px; font-family: sans-serif; line-height: 1.4">{text}</div>'
+        )
+
+
+def check(name: str, student_function: object) -> CheckResult:
+    """Check ``student_function`` against the reference of the exercise ``name``.
+
+    ``name`` is the handout's function name, e.g. "quarter_1mass_eom" (see
+    EXERCISES; another name raises ValueError). Whatever ``student_function``
+    is or does, check() returns a CheckResult and never raises.
+    """
+    if callable(name) and student_function in _spec.REGISTRY:  # check(pendulum_eom, "...")
+        return CheckResult(
+            str(student_function), False,
+            f'The two inputs of check are the wrong way round: write '
+            f'check("{student_function}", {student_function}).',
+        )
+    ex = _exercise(name)
+    try:
+        with _run.quietly():
+            message = _find_problem(ex, student_function)
+    except KeyboardInterrupt:
+        raise
+    except BaseException as error:  # a bug in the checker must not stop the notebook
+        if isinstance(error, StudentCodeTimeout) and error.what != f"Your {ex.name}":
+            raise  # an outer time limit (an explorer's): its owner reports it
+        message = (
+            f"The checker itself failed ({type(error).__name__}: {error}). "
+            "This is not your fault: please tell your instructor."
+        )
+    if message is None:
+        count = len(_diagnose.table(ex).samples)
+        return CheckResult(name, True,
+                           f"{name} matches the reference at {count} {ex.tested}. Well done!")
+    return CheckResult(name, False, message)
+
+
+def check_answer(name: str, *values: object) -> CheckResult:
+    """Check numbers the notebook asks for, e.g. ``check_answer("task3.2_stop", t, x)``.
+
+    Each answer has a stated tolerance; the right values are computed by vdlab when
+    you check and never shown. ANSWERS lists the names. Never raises for your values.
+    """
+    if name not in _answers.REGISTRY:
+        raise ValueError(_unknown("answer", name, tuple(_answers.REGISTRY)))
+    answer = _answers.REGISTRY[name]
+    passed, message = _answers.check_values(answer, values)
+    return CheckResult(name, passed, message)
+
+
+def use_or_reference(name: str, student_function: object) -> Callable:
+    """Your function if it passes check(), otherwise vdlab's reference; says which.
+
+    Prints one line, so the plots that follow are never silently made with the
+    reference. Never raises for a bad student function. Your function comes back
+    wrapped: it gets a read-only state, each call has a time limit of TIME_LIMIT s,
+    and a column result (n, 1) is flattened for ode45.
+    """
+    result = check(name, student_function)
+    if result.passed:
+        print(f"Using your {name}.")
+        return _guarded(_exercise(name), student_function)
+    if _is_vdlab_function(student_function):
+        why = "is vdlab's own function, not yours"
+    elif result.message.startswith(_run.NOT_DONE):
+        why = "is not finished yet"
+    else:
+        why = "does not pass the check"
+    problems = result.message.split("\n• ")[1:] or [result.message]  # its bullet points
+    reason = " ".join(problems[0].split())  # on one line
+    if len(problems) > 1:
+        more = len(problems) - 1
+        reason += f" (And {more} more problem{'s' if more > 1 else ''}: check() shows all.)"
+    print(
+        f"⚠ Using vdlab's reference {name}, because yours {why}: {reason} "
+        "Your plots below are NOT from your own code."
+    )
+    return reference(name)
+
+
+def reference(name: str) -> Callable:
+    """vdlab's reference function for the exercise ``name``."""
+    return _exercise(name).reference
+
+
+# --------------------------------------------------------------------------------------
+# Helpers
+# --------------------------------------------------------------------------------------
+
+
+def _unknown(kind: str, name: object, names: tuple[str, ...]) -> str:
+    close = difflib.get_close_matches(str(name), names, n=1)
+    hint = f" Did you mean {close[0]!r}?" if close else ""
+    return f"unknown {kind} {name!r}.{hint} The {kind}s are: {', '.join(names)}."
+
+
+def _exercise(name: str) -> Exercise:
+    if name not in _spec.REGISTRY:
+        raise ValueError(_unknown("exercise", name, tuple(_spec.REGISTRY)))
+    return _spec.REGISTRY[name]
+
+
+def _is_vdlab_function(func: object) -> bool:
+    """vdlab's own functions (a reference, or functools.partial of one)."""
+    func = getattr(func, "func", func)
+    module = getattr(func, "__module__", "") or ""
+    return callable(func) and (module == "vdlab" or module.startswith("vdlab."))
+
+
+def _find_problem(ex: Exercise, func: object) -> str | None:
+    """None if func is right, else a message that says what is wrong."""
+    if not callable(func):
+        return _not_callable(ex, func)
+    if _is_vdlab_function(func):
+        return (f"This is vdlab's own {getattr(func, '__name__', 'function')}, not a function "
+                f"you wrote, so there is nothing of yours to check. Define your own {ex.name} "
+                "in a cell, run that cell, and check it.")
+    return _signature_problem(ex, func) or _diagnose.compare(ex, func, TIME_LIMIT)
+
+
+def _not_callable(ex: Exercise, thing: object) -> str:
+    call = f'check("{ex.name}", {ex.name})'
+    if isinstance(thing, str):
+        return (f"You passed the text {_run.short(repr(thing))}. Pass the function itself, "
+                f"without quotes: {call}.")
+    if thing is None:
+        return ("You passed None instead of a function. Did the cell that defines your "
+                f"function run? Then pass it by its name: {call}.")
+    if isinstance(thing, list | tuple | np.ndarray | int | float | np.number):
+        return (f"You passed {_run.kind_of(thing)}, not a function: probably the result "
+                f"of calling your function. Pass the function itself, without brackets "
+                f"after its name: {call}.")
+    return f"You passed {_run.kind_of(thing)}, not a function. Write {call}."
+
+
+def _signature_problem(ex: Exercise, func: Callable) -> str | None:
+    """A message if the function cannot take the handout's inputs in the handout's order."""
+    try:
+        signature = inspect.signature(func)
+    except (TypeError, ValueError):  # some built-in callables have none: just call it
+        return None
+    expected = ", ".join(ex.params)
+    try:
+        signature.bind(*ex.params)
+    except TypeError:
+        theirs = ", ".join(signature.parameters)
+        count = len(signature.parameters)
+        return (f"{ex.name} must take {len(ex.params)} inputs, in the handout's order: "
+                f"({expected}). Yours takes {count}: ({theirs}).")
+    names = [
+        p.name for p in signature.parameters.values()
+        if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)
+    ][: len(ex.params)]
+    if sorted(names) == sorted(ex.params) and names != list(ex.params):
+        return (f"Your inputs are in a different order from the handout's: yours are "
+                f"({', '.join(names)}), the handout's are ({expected}). The solver passes "
+                f"the values in the handout's order, so use that order.{ex.order_note}")
+    return None
+
+
+def _guarded(ex: Exercise, func: Callable) -> Callable:
+    """The student's function as the solver should call it: read-only inputs, a time
+    limit per call, a flat result for an equation of motion."""
+    what = f"Your {ex.name}"
+    flat = "z" in ex.params
+
+    @functools.wraps(func)
+    def guarded(*args):
+        try:
+            with time_limit(TIME_LIMIT, what):
+                out = func(*_run.read_only(args))
+        except StudentCodeTimeout as error:
+            if error.what != what:
+                raise
+            called = describe(ex, args, None) if len(args) == len(ex.params) else ""
+            raise StudentCodeTimeout(f"{what} (called {called})", error.limit,
+                                     error.elapsed) from None
+        except ValueError as error:
+            if _run.is_aliasing(error):
+                raise ValueError(_run.aliasing_message(ex)) from None
+            raise
+        return np.asarray(out, dtype=float).ravel() if flat else out
+
+    return guarded
+
+
+# The handout's exercises and answers register themselves.
+from vdlab.exercises import session1_pendulum, session2_quarter_car, session3_tyre  # noqa: E402, F401, I001

@@ -1,0 +1,243 @@
+"""What an exercise is: the spec an instructor writes, and the registry of all of them.
+
+A spec describes the exercise, not its wrong answers: its inputs (read from the
+reference function's signature), what it returns, the terms of each returned
+entry and how each term must scale with the parameters, physical properties the
+right answer has, and hand-written mistakes only for genuine misconceptions
+(degrees, the small-angle approximation, the handout's errata, ...). The engine
+(_diagnose.py) turns that into messages. See CONTRIBUTING.md, "Adding an exercise".
+"""
+
+from __future__ import annotations
+
+import inspect
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from vdlab.parameters import ParameterTable
+
+__all__ = ["Exercise", "Mistake", "Output", "Property", "State", "Term"]
+
+
+@dataclass(frozen=True)
+class Output:
+    """One returned entry: its ``name`` (as in the handout), its ``meaning`` in words and
+    the ``hint`` shown when it is wrong and nothing more specific is known."""
+
+    name: str
+    meaning: str
+    hint: str = ""
+
+
+@dataclass(frozen=True)
+class State:
+    """One entry of the state z: its symbol ("θ"), its words ("the angle θ (z1)") and the
+    range it is sampled from (SI units)."""
+
+    symbol: str
+    words: str
+    low: float
+    high: float
+
+
+@dataclass(frozen=True)
+class Term:
+    """One term of one returned entry, e.g. the damping term -b/(m L^2) z2 of z2dot.
+
+    entry   the returned entry it belongs to ("z2dot")
+    key     the parameter it is proportional to, and only it in this entry ("b");
+            None for an answer that is one product (a rest position -m g / K)
+    words   how to name it ("the damping term (the one with b)")
+    scales  its power of each parameter it is a power law in, besides key:
+            {"m": -1, "L": -2} means it scales like b/(m L^2); an omitted parameter
+            has power 0, unless it is listed in ``other``
+    other   parameters it depends on in another way (R inside the slip ratio)
+    sign    why its sign is what it is, for a term of the wrong sign
+    notes   a sentence of physics per parameter, for a term that scales wrongly with it
+    """
+
+    entry: str
+    key: str | None
+    words: str
+    scales: Mapping[str, float] = field(default_factory=dict)
+    other: tuple[str, ...] = ()
+    sign: str = ""
+    notes: Mapping[str, str] = field(default_factory=dict)
+
+    def power(self, name: str) -> float:
+        """The term's power of parameter ``name`` (1 for its key)."""
+        return 1.0 if name == self.key else float(self.scales.get(name, 0.0))
+
+
+@dataclass(frozen=True)
+class Property:
+    """A law the right answer obeys, e.g. a momentum balance.
+
+    residual(args, out) is zero for the right answer (args: the inputs, in the
+    handout's order; out: the returned entries as a float array). ``message``
+    explains the law; it is shown when a wrong answer breaks it and nothing more
+    specific was found in ``entries``.
+    """
+
+    residual: Callable[[tuple, np.ndarray], float]
+    message: str
+    entries: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Mistake:
+    """A hand-written wrong answer for a genuine misconception, and what to tell about it."""
+
+    function: Callable
+    message: str
+
+
+@dataclass(frozen=True, eq=False)  # compared and hashed by identity: a cache key
+class Exercise:
+    """Everything the checker knows about one exercise.
+
+    name        the handout's function name, e.g. "pendulum_eom"
+    reference   vdlab's function; its inputs (those without a default) are the exercise's
+    outputs     the returned entries, in order
+    result      what it returns, in words ("zdot with 2 numbers, [z1dot, z2dot]")
+    returns     the handout's return line ("return zdot")
+    parameters  the ParameterTable the parameters are sampled from: the handout's
+                values and the slider ranges
+    states      the entries of the state z (for an equation of motion)
+    check_call  the handout's own check call, always among the samples
+    terms, properties, mistakes   see Term, Property, Mistake
+    samples     samples(rng, exercise) -> [args, ...], instead of the standard ones
+    case        case(*args) -> words for the case an input is in, or None
+    """
+
+    name: str
+    reference: Callable
+    outputs: tuple[Output, ...]
+    result: str
+    returns: str = "return zdot"
+    parameters: ParameterTable | None = None
+    states: tuple[State, ...] = ()
+    check_call: tuple | None = None
+    terms: tuple[Term, ...] = ()
+    properties: tuple[Property, ...] = ()
+    mistakes: tuple[Mistake, ...] = ()
+    samples: Callable[[np.random.Generator, Exercise], list] | None = None
+    case: Callable[..., str | None] | None = None
+    case_hint: str = ""  # added when an entry is wrong in some cases only
+    order_note: str = ""  # added to the message about inputs in the wrong order
+    tested: str = "random states, times and parameter sets"
+    linear: bool = False  # a linear model: say how an entry reacts wrongly to the state
+    seed: int = 0
+    count: int = 40
+
+    @property
+    def params(self) -> tuple[str, ...]:
+        """The inputs in the handout's order, from the reference's signature."""
+        signature = inspect.signature(self.reference)
+        return tuple(p.name for p in signature.parameters.values() if p.default is p.empty)
+
+    @property
+    def output_names(self) -> tuple[str, ...]:
+        return tuple(o.name for o in self.outputs)
+
+    @property
+    def constants(self) -> tuple[str, ...]:
+        """The inputs that are parameters (not the time t or the state z)."""
+        return tuple(p for p in self.params if p not in ("t", "z"))
+
+
+# --------------------------------------------------------------------------------------
+# Standard samples: the handout's check call, the handout's values, random parameter sets
+# --------------------------------------------------------------------------------------
+
+HANDOUT_SAMPLES = 5  # samples at the handout's parameter values
+
+
+def time_range(ex: Exercise) -> tuple[float, float]:
+    """Times are sampled over the handout's run, [0, t_end]."""
+    table = ex.parameters
+    return 0.0, (table["t_end"].default if table is not None and "t_end" in table else 10.0)
+
+
+def random_args(ex: Exercise, rng: np.random.Generator, *, handout: bool = False,
+                t: float | None = None) -> tuple:
+    """One sample of the inputs: the parameters at the handout's values (handout=True) or
+    uniform over their slider ranges; a random state and time."""
+    values = []
+    for name in ex.params:
+        if name == "t":
+            values.append(float(rng.uniform(*time_range(ex))) if t is None else t)
+        elif name == "z":
+            values.append(rng.uniform([s.low for s in ex.states], [s.high for s in ex.states]))
+        elif handout:
+            values.append(ex.parameters[name].default)
+        else:
+            low, high, _step = ex.parameters[name].slider
+            values.append(float(rng.uniform(low, high)))
+    return tuple(values)
+
+
+def standard_samples(rng: np.random.Generator, ex: Exercise) -> list[tuple]:
+    samples = []
+    if ex.check_call is not None:
+        samples.append(tuple(np.array(a, dtype=float) if isinstance(a, list) else a
+                             for a in ex.check_call))
+    samples += [random_args(ex, rng, handout=True) for _ in range(HANDOUT_SAMPLES)]
+    while len(samples) < ex.count:
+        samples.append(random_args(ex, rng))
+    return samples
+
+
+def samples_of(ex: Exercise) -> list[tuple]:
+    rng = np.random.default_rng(ex.seed)  # fixed: a message does not change from run to run
+    return (ex.samples or standard_samples)(rng, ex)
+
+
+# --------------------------------------------------------------------------------------
+# The registry
+# --------------------------------------------------------------------------------------
+
+REGISTRY: dict[str, Exercise] = {}
+
+
+def register(exercise: Exercise, *, replace: bool = False) -> Exercise:
+    """Add ``exercise`` to the exercises check() knows; returns it.
+
+    Raises ValueError if the name is taken (pass replace=True to replace it) or if
+    the spec does not fit its reference function.
+    """
+    if not isinstance(exercise, Exercise):
+        raise TypeError(f"exercise must be an Exercise spec, got {exercise!r}")
+    if exercise.name in REGISTRY and not replace:
+        raise ValueError(f"an exercise named {exercise.name!r} is already registered; "
+                         "pass replace=True to replace it")
+    _check_spec(exercise)
+    REGISTRY[exercise.name] = exercise
+    return exercise
+
+
+def unregister(name: str) -> None:
+    """Remove the exercise ``name`` (e.g. one a test registered)."""
+    REGISTRY.pop(name, None)
+
+
+def _check_spec(ex: Exercise) -> None:
+    """Mistakes in a spec are the instructor's: say which, when it is registered."""
+    problems = []
+    names = ex.output_names
+    for term in ex.terms:
+        if term.entry not in names:
+            problems.append(f"term {term.words!r}: no output named {term.entry!r}")
+        for p in [term.key or "", *term.scales, *term.other, *term.notes]:
+            if p and p not in ex.constants:
+                problems.append(f"term {term.words!r}: {p!r} is not a parameter of {ex.name}")
+    for p in ex.constants:
+        if ex.samples is None and (ex.parameters is None or p not in ex.parameters):
+            problems.append(f"parameter {p!r} is not in the exercise's ParameterTable, so "
+                            "it cannot be sampled: give the table or a samples function")
+    if "z" in ex.params and ex.samples is None and not ex.states:
+        problems.append("the function takes a state z: describe its entries in states")
+    if problems:
+        raise ValueError(f"exercise {ex.name!r}: " + "; ".join(problems))

@@ -1,0 +1,132 @@
+"""The samples of an exercise, the reference's values there, and partial derivatives.
+
+Everything about vdlab's own functions is worked out once per exercise and cached;
+the student's partial derivatives are worked out only when a message needs them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cache
+
+import numpy as np
+
+from vdlab.exercises._run import Budget, bad_as_nan, quietly, run_student, run_trusted
+from vdlab.exercises._spec import Exercise, samples_of
+from vdlab.exercises._words import describe
+
+RTOL = 1e-9  # results agree if |yours - reference| <= RTOL |reference| + ATOL (1 + size)
+ATOL = 1e-10
+@dataclass(frozen=True)
+class Table:
+    """The samples of an exercise and what the reference and the hand-written mistakes give."""
+
+    samples: list  # argument tuples, in the order of the handout's signature
+    cases: list  # a few words for each sample (e.g. "after the road step"), or None
+    reference: np.ndarray  # shape (samples, outputs)
+    scale: np.ndarray  # shape (samples, 1): 1 + the size of the reference's result
+    mistakes: list  # for each hand-written mistake, its values (NaN where it fails)
+    changes: list  # for each hand-written mistake, the entries where it differs
+
+
+@cache
+def table(ex: Exercise) -> Table:
+    samples = samples_of(ex)
+    cases = [ex.case(*args) if ex.case else None for args in samples]
+    with quietly():
+        ref = np.array([run_trusted(ex, ex.reference, args) for args in samples])
+        mistakes = [np.array([run_trusted(ex, m.function, args) for args in samples])
+                    for m in ex.mistakes]
+    scale = 1 + np.max(np.abs(ref), axis=1, keepdims=True)
+    changes = [set(np.flatnonzero(~agree(m, ref, scale).all(axis=0))) for m in mistakes]
+    return Table(samples, cases, ref, scale, mistakes, changes)
+
+
+def agree(a: np.ndarray, b: np.ndarray, scale, rtol: float = RTOL, atol: float = ATOL):
+    """Where a and b agree: both close, or both failed (NaN)."""
+    bad_a, bad_b = np.isnan(a), np.isnan(b)
+    with np.errstate(invalid="ignore"):
+        close = np.abs(a - b) <= rtol * np.abs(b) + atol * scale
+    return np.where(bad_a | bad_b, bad_a & bad_b, close)
+
+
+def where(ex: Exercise, tab: Table, k: int) -> str:
+    return describe(ex, tab.samples[k], tab.cases[k])
+
+
+# --------------------------------------------------------------------------------------
+# Partial derivatives, worked out only when needed
+# --------------------------------------------------------------------------------------
+
+
+class Probe:
+    """Partial derivatives of the student's function at every sample, cached.
+
+    A partial derivative is a central difference, (f(p + h) - f(p - h)) / 2h, with
+    the same h for the student's function and the reference, so the same function
+    gives the same estimate (and for terms linear in p, as most are, it is exact).
+    """
+
+    def __init__(self, ex: Exercise, func, tab: Table, budget: Budget) -> None:
+        self.ex, self.func, self.tab, self.budget = ex, func, tab, budget
+        self.cache: dict = {}
+
+    def call(self, args: tuple) -> np.ndarray | None:
+        """The student's values at args (NaN if it fails), None when the time is up."""
+        values, problem = run_student(self.ex, self.func, args, self.budget)
+        if problem and problem[0] == "timeout":
+            return None
+        return np.full(len(self.ex.outputs), np.nan) if problem else bad_as_nan(values)
+
+    def student(self, at: tuple) -> np.ndarray | None:
+        if at not in self.cache:
+            self.cache[at] = partials(self.ex, self.tab.samples, at, self.call)
+        return self.cache[at]
+
+
+def shifted(args: tuple, at: tuple, step: float) -> tuple:
+    """args with one input (at = (index,)) or one entry of the state (index, j) moved."""
+    args = list(args)
+    if len(at) == 1:
+        args[at[0]] = args[at[0]] + step
+    else:
+        z = np.array(args[at[0]], dtype=float)
+        z[at[1]] += step
+        args[at[0]] = z
+    return tuple(args)
+
+
+def partials(ex: Exercise, samples, at: tuple, call) -> np.ndarray | None:
+    """d(result)/d(one input) at every sample; None if the function ran out of time."""
+    rows = []
+    for args in samples:
+        value = args[at[0]] if len(at) == 1 else args[at[0]][at[1]]
+        h = 1e-5 * max(abs(float(value)), 1.0)
+        up, down = call(shifted(args, at, h)), call(shifted(args, at, -h))
+        if up is None or down is None:
+            return None
+        rows.append((up - down) / (2 * h))
+    return np.array(rows)
+
+
+@cache
+def trusted_partials(ex: Exercise, which: int, at: tuple) -> np.ndarray:
+    """Partials of the reference (which = -1) or of hand-written mistake number `which`."""
+    func = ex.reference if which < 0 else ex.mistakes[which].function
+    with quietly():
+        return partials(ex, table(ex).samples, at, lambda a: run_trusted(ex, func, a))
+
+
+def same_slope(a: np.ndarray, b: np.ndarray, scale) -> np.ndarray:
+    """Where two partial derivatives agree (looser than results: they are estimates)."""
+    return agree(a, b, scale, rtol=1e-6, atol=1e-8)
+
+
+def only_in_cases(ex: Exercise, tab: Table, wrong: np.ndarray) -> str:
+    """' It is wrong only in ...' if the mistake shows up in some cases only."""
+    cases = [c for c in dict.fromkeys(tab.cases) if c]  # each case once, in order
+    bad = [c for c in cases if any(wrong[k] for k, tc in enumerate(tab.cases) if tc == c)]
+    if not cases or len(bad) == len(cases) or len(bad) > 2:  # more would not help
+        return ""
+    these = "this case" if len(bad) == 1 else "these cases"
+    return f" It is wrong only in {these}: {'; '.join(bad)}.{ex.case_hint}"
