@@ -205,7 +205,8 @@ def _is_vdlab_function(func: object) -> bool:
     """vdlab's own functions (a reference, or functools.partial of one)."""
     func = getattr(func, "func", func)
     module = getattr(func, "__module__", "") or ""
-    return callable(func) and (module == "vdlab" or module.startswith("vdlab."))
+    return callable(func) and (module == "vdlab" or module.startswith("vdlab.")) and not (
+        module.startswith("vdlab.exercises."))  # (a spec's mistakes are checked in tests)
 
 
 def _find_problem(ex: Exercise, func: object) -> str | None:

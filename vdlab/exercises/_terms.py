@@ -163,20 +163,33 @@ def _fit(ex: Exercise, tab, theirs: np.ndarray, ref: np.ndarray):
 # --------------------------------------------------------------------------------------
 
 
-def _expected(ex: Exercise, term: Term) -> dict[str, float]:
-    """The term's powers, in the order the spec gives them (its key first)."""
-    order = ([term.key] if term.key else []) + list(term.scales) + list(ex.constants)
+def _expected(ex: Exercise, term: Term, d: dict) -> dict[str, float]:
+    """The term's powers, in the order the spec gives them. Its key is left out (the term
+    is named after it) unless the student's power of the key is wrong too."""
+    key = [term.key] if term.key and term.key in d else []
+    order = key + list(term.scales) + list(ex.constants)
     return {p: term.power(p) for p in dict.fromkeys(order)
-            if p not in term.other and term.power(p) != 0}
+            if p not in term.other and term.power(p) != 0 and (p != term.key or key)}
 
 
 def _theirs(ex: Exercise, term: Term, d: dict) -> dict[str, float]:
-    expected = _expected(ex, term)
-    out = dict(expected)
+    out = dict(_expected(ex, term, d))
     for p, dp in d.items():
         if p not in term.other:
             out[p] = out.get(p, 0.0) + dp
     return {p: e for p, e in out.items() if e != 0}
+
+
+def _scalings(expected: dict, theirs: dict, d: dict) -> str:
+    """'should scale like 1/m, but yours scales like 1/c', also when one of them is 1."""
+    moved = and_([p for p in d if p in expected or p in theirs])
+    if not expected:
+        return f"should not change with {moved}, but yours scales like {power_product(theirs)}"
+    if not theirs:
+        return f"should scale like {power_product(expected)}, but yours does not change with " \
+               f"{moved}"
+    return f"should scale like {power_product(expected)}, but yours scales like " \
+           f"{power_product(theirs)}"
 
 
 def _change(term: Term, d: dict, factor: float = 1.0) -> str:
@@ -241,11 +254,10 @@ def _line(ex: Exercise, v: Verdict, i: int) -> Line:
     if v.kind == "factor":
         return Line(f"{where}: {t.words} is {factor_words(v.factor)}.{wrong_sign}", i, True, v)
     if v.kind == "scale":
-        expected, theirs = _expected(ex, t), _theirs(ex, t, v.d)
+        expected, theirs = _expected(ex, t, v.d), _theirs(ex, t, v.d)
         change = _change(t, v.d, v.factor)
         if expected != theirs:
-            text = (f"{where}: {t.words} should scale like {power_product(expected)}, but "
-                    f"yours scales like {power_product(theirs)}: {change}.")
+            text = f"{where}: {t.words} {_scalings(expected, theirs, v.d)}: {change}."
         else:
             text = f"{where}: {t.words}: {change}."
         if abs(v.factor - 1) > 1e-6 and "fixed number" not in change:

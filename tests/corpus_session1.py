@@ -1,0 +1,135 @@
+"""Session 1's wrong-answer corpus: pendulum_eom as students write it, right and wrong.
+
+Each wrong function has one mistake (a few have two) and the words its message must
+contain. The functions are written as a student would: plain numpy, one line each.
+"""
+
+import math
+
+import numpy as np
+
+# --------------------------------------------------------------------------------------
+# Session 1: pendulum_eom(t, z, g, L, b, m)
+# --------------------------------------------------------------------------------------
+
+
+def pendulum_ok(t, z, g, L, b, m):
+    z1 = z[0]
+    z2 = z[1]
+    z1dot = z2
+    z2dot = -(g / L) * np.sin(z1) - (b / (m * L**2)) * z2
+    return np.array([z1dot, z2dot])
+
+
+def pendulum_ok_math(t, z, g, L, b, m):  # math.sin, a list, another order of the terms
+    theta, theta_dot = z
+    return [theta_dot, -b * theta_dot / (m * L * L) - g * math.sin(theta) / L]
+
+
+def pendulum_small_angle(t, z, g, L, b, m):
+    return [z[1], -(g / L) * z[0] - (b / (m * L**2)) * z[1]]
+
+
+def pendulum_cos(t, z, g, L, b, m):
+    return [z[1], -(g / L) * np.cos(z[0]) - (b / (m * L**2)) * z[1]]
+
+
+def pendulum_damping_sign(t, z, g, L, b, m):
+    return [z[1], -(g / L) * np.sin(z[0]) + (b / (m * L**2)) * z[1]]
+
+
+def pendulum_over_mL(t, z, g, L, b, m):
+    return [z[1], -(g / L) * np.sin(z[0]) - (b / (m * L)) * z[1]]
+
+
+def pendulum_over_m(t, z, g, L, b, m):
+    return [z[1], -(g / L) * np.sin(z[0]) - (b / m) * z[1]]
+
+
+def pendulum_L_over_g(t, z, g, L, b, m):
+    return [z[1], -(L / g) * np.sin(z[0]) - (b / (m * L**2)) * z[1]]
+
+
+def pendulum_gravity_sign(t, z, g, L, b, m):
+    return [z[1], (g / L) * np.sin(z[0]) - (b / (m * L**2)) * z[1]]
+
+
+def pendulum_swapped_output(t, z, g, L, b, m):
+    z2dot = -(g / L) * np.sin(z[0]) - (b / (m * L**2)) * z[1]
+    return [z2dot, z[1]]
+
+
+def pendulum_degrees(t, z, g, L, b, m):
+    theta_deg = z[0] * 180 / np.pi
+    return [z[1], -(g / L) * np.sin(theta_deg) - (b / (m * L**2)) * z[1]]
+
+
+def pendulum_deg2rad(t, z, g, L, b, m):
+    return [z[1], -(g / L) * np.sin(np.deg2rad(z[0])) - (b / (m * L**2)) * z[1]]
+
+
+def pendulum_z1dot_is_z1(t, z, g, L, b, m):
+    return [z[0], -(g / L) * np.sin(z[0]) - (b / (m * L**2)) * z[1]]
+
+
+def pendulum_precedence(t, z, g, L, b, m):
+    return [z[1], -g / L * np.sin(z[0]) - b / m * L**2 * z[1]]
+
+
+def pendulum_no_damping(t, z, g, L, b, m):
+    return [z[1], -(g / L) * np.sin(z[0])]
+
+
+def pendulum_damping_cubed(t, z, g, L, b, m):
+    return [z[1], -(g / L) * np.sin(z[0]) - (b / (m * L**3)) * z[1]]
+
+
+def pendulum_cos_and_damping_sign(t, z, g, L, b, m):  # two mistakes
+    return [z[1], -(g / L) * np.cos(z[0]) + (b / (m * L**2)) * z[1]]
+
+
+def pendulum_g_and_L_swapped(t, z, g, L, b, m):
+    return [z[1], -(L / g) * np.sin(z[0]) - (b / (m * L**2)) * z[1]]
+
+
+def pendulum_gravity_over_mL(t, z, g, L, b, m):
+    return [z[1], -(g / (m * L)) * np.sin(z[0]) - (b / (m * L**2)) * z[1]]
+
+
+def pendulum_fixed_g(t, z, g, L, b, m):  # the handout's 9.81 typed in
+    return [z[1], -(9.81 / L) * np.sin(z[0]) - (b / (m * L**2)) * z[1]]
+
+
+def pendulum_states_swapped(t, z, g, L, b, m):
+    theta_dot, theta = z
+    return [theta_dot, -(g / L) * np.sin(theta) - (b / (m * L**2)) * theta_dot]
+
+
+PENDULUM_WRONG = [
+    (pendulum_small_angle, "small-angle approximation"),
+    (pendulum_cos, "uses cos θ"),
+    (pendulum_damping_sign, "damping (friction) term (the one with b) has the wrong sign"),
+    (pendulum_over_mL, "yours scales like 1/(m·L): it is divided by L instead of L²"),
+    (pendulum_over_m, "yours scales like 1/m: it is not divided by L²"),
+    (pendulum_L_over_g, "g and L are the wrong way round"),
+    (pendulum_gravity_sign, "gravity term (the one with g) has the wrong sign"),
+    (pendulum_swapped_output, "wrong order"),
+    (pendulum_degrees, "already in radians"),
+    (pendulum_deg2rad, "already in radians"),
+    (pendulum_z1dot_is_z1, "z1dot is wrong"),
+    (pendulum_precedence, "Operator precedence"),
+    (pendulum_no_damping, "the damping (friction) term (the one with b) is missing"),
+    (pendulum_damping_cubed, "it is divided by L³ instead of L²"),
+    (pendulum_cos_and_damping_sign, "uses cos θ"),
+    (pendulum_cos_and_damping_sign,
+     "damping (friction) term (the one with b) has the wrong sign"),
+    (pendulum_g_and_L_swapped, "g and L are the wrong way round"),
+    (pendulum_gravity_over_mL, "The mass cancels out of it"),
+    (pendulum_fixed_g, "use the function's input g instead of fixed numbers (such as g = 9.81)"),
+    (pendulum_states_swapped, "You take the state entries in the wrong order: z[0] is θ and "
+                              "z[1] is θ̇"),
+]
+
+
+
+CORPUS = {"pendulum_eom": ([pendulum_ok, pendulum_ok_math], PENDULUM_WRONG)}

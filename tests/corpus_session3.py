@@ -1,0 +1,420 @@
+"""Session 3's wrong-answer corpus: the slip ratio, the wheel and the car, the stop."""
+
+import math
+
+import numpy as np
+from handout_code import handout_slip
+
+# --------------------------------------------------------------------------------------
+# Session 3: slip_ratio(Vx, omega, R)
+# --------------------------------------------------------------------------------------
+
+
+# A student who types in the handout's if/elseif chain exactly (tests/handout_code.py).
+slip_handout_chain = handout_slip
+
+
+def slip_ok_short(Vx, omega, R):
+    wR = omega * R
+    if Vx == wR:
+        return 0.0
+    if Vx * omega < 0:
+        return (Vx - wR) / abs(Vx)
+    return (Vx - wR) / max(abs(Vx), abs(wR))
+
+
+def slip_opposite_over_rim(Vx, omega, R):
+    wR = omega * R
+    if Vx == wR:
+        return 0.0
+    if Vx * omega < 0:
+        return (Vx - wR) / abs(wR)
+    return (Vx - wR) / max(abs(Vx), abs(wR))
+
+
+def slip_numpy_no_zero_case(Vx, omega, R):  # NaN at standstill
+    wR = omega * R
+    if Vx * omega < 0:
+        return (Vx - wR) / np.abs(Vx)
+    return (Vx - wR) / np.maximum(np.abs(Vx), np.abs(wR))
+
+
+def slip_always_over_speed(Vx, omega, R):
+    if Vx == omega * R:
+        return 0
+    return (Vx - omega * R) / abs(Vx)
+
+
+def slip_sign_flipped(Vx, omega, R):
+    wR = omega * R
+    if Vx == wR:
+        return 0.0
+    if Vx * omega < 0:
+        return (wR - Vx) / abs(Vx)
+    return (wR - Vx) / max(abs(Vx), abs(wR))
+
+
+def slip_uses_omega(Vx, omega, R):
+    if Vx == omega:
+        return 0.0
+    if Vx * omega < 0:
+        return (Vx - omega) / abs(Vx)
+    return (Vx - omega) / max(abs(Vx), abs(omega))
+
+
+def slip_percent(Vx, omega, R):
+    return 100 * slip_ok_short(Vx, omega, R)
+
+
+def slip_over_smaller(Vx, omega, R):
+    wR = omega * R
+    if Vx == wR:
+        return 0.0
+    if Vx * omega < 0:
+        return (Vx - wR) / abs(Vx)
+    return (Vx - wR) / min(abs(Vx), abs(wR))
+
+
+def slip_without_abs(Vx, omega, R):
+    wR = omega * R
+    if Vx == wR:
+        return 0.0
+    if Vx * omega < 0:
+        return (Vx - wR) / Vx
+    if abs(Vx) >= abs(wR):
+        return (Vx - wR) / Vx
+    return (Vx - wR) / wR
+
+
+def slip_printed_formula(Vx, omega, R):
+    wR = omega * R
+    if Vx == wR:
+        return 0.0
+    if Vx * omega < 0 or abs(Vx) >= abs(wR):
+        return 1 - wR / abs(Vx) if Vx > 0 else (Vx - wR) / abs(Vx)
+    return wR / Vx - 1
+
+
+def slip_always_over_rim(Vx, omega, R):
+    if Vx == omega * R:
+        return 0.0
+    return (Vx - omega * R) / abs(omega * R)
+
+
+def slip_missing_branches(Vx, omega, R):  # no case for a locked wheel: returns None there
+    wR = omega * R
+    if Vx == wR:
+        return 0.0
+    if Vx * omega < 0:
+        return (Vx - wR) / abs(Vx)
+    if Vx * omega > 0:
+        return (Vx - wR) / max(abs(Vx), abs(wR))
+    if Vx == 0:
+        return (Vx - wR) / abs(wR)
+
+
+def slip_typo_in_one_branch(Vx, omega, R):  # divides by |Vx| when Vx = 0
+    wR = omega * R
+    if Vx == wR:
+        return 0.0
+    if Vx == 0:
+        return (Vx - wR) / abs(Vx)
+    if Vx * omega < 0:
+        return (Vx - wR) / abs(Vx)
+    return (Vx - wR) / max(abs(Vx), abs(wR))
+
+
+SLIP_WRONG = [
+    (slip_opposite_over_rim, "not by the wheel's rim speed"),
+    (slip_numpy_no_zero_case, "divides 0 by 0"),
+    (slip_always_over_speed, "You always divide by the car's speed"),
+    (slip_sign_flipped, "wrong sign"),
+    (slip_uses_omega, "not with omega"),
+    (slip_percent, "percentage"),
+    (slip_over_smaller, "smaller of |Vx| and |omega·R|"),
+    (slip_without_abs, "use abs"),
+    (slip_printed_formula, "printed formula"),
+    (slip_always_over_rim, "You always divide by the wheel's rim speed"),
+    (slip_missing_branches, "returns nothing (None) at Vx = 10, omega = 0"),
+    (slip_missing_branches, "a locked wheel"),
+    (slip_typo_in_one_branch, "ZeroDivisionError"),
+    (slip_typo_in_one_branch, "the car stands still while the wheel turns"),
+]
+
+
+# --------------------------------------------------------------------------------------
+# Session 3: tyre_forces_eom(t, z, m, J, R, B, C, D, T)
+# --------------------------------------------------------------------------------------
+
+
+def tyre_ok(t, z, m, J, R, B, C, D, T):
+    x = z[0]  # noqa: F841 (as in the handout)
+    Vx = z[1]
+    omega = z[2]
+    sx = slip_handout_chain(Vx, omega, R)
+    fx = -D * np.sin(C * np.arctan(B * sx))
+    xdot = Vx
+    Vxdot = fx / m
+    omegadot = T / J - (fx * R) / J
+    return np.array([xdot, Vxdot, omegadot])
+
+
+def tyre_ok_math(t, z, m, J, R, B, C, D, T):  # math functions, a list, (T - R fx) / J
+    x, Vx, omega = z
+    fx = -D * math.sin(C * math.atan(B * slip_ok_short(Vx, omega, R)))
+    return [Vx, fx / m, (T - R * fx) / J]
+
+
+def _tyre_with(z, m, J, R, B, C, D, T, fx_sign=-1, outer=np.sin, inner=np.arctan, slip=None):
+    Vx, omega = z[1], z[2]
+    sx = (slip or slip_ok_short)(Vx, omega, R)
+    return fx_sign * D * outer(C * inner(B * sx))
+
+
+def tyre_fx_sign(t, z, m, J, R, B, C, D, T):
+    fx = _tyre_with(z, m, J, R, B, C, D, T, fx_sign=+1)
+    return [z[1], fx / m, T / J - fx * R / J]
+
+
+def tyre_cos(t, z, m, J, R, B, C, D, T):
+    fx = _tyre_with(z, m, J, R, B, C, D, T, outer=np.cos)
+    return [z[1], fx / m, T / J - fx * R / J]
+
+
+def tyre_no_R(t, z, m, J, R, B, C, D, T):
+    fx = _tyre_with(z, m, J, R, B, C, D, T)
+    return [z[1], fx / m, T / J - fx / J]
+
+
+def tyre_moment_sign(t, z, m, J, R, B, C, D, T):
+    fx = _tyre_with(z, m, J, R, B, C, D, T)
+    return [z[1], fx / m, T / J + fx * R / J]
+
+
+def tyre_Vxdot_is_fx(t, z, m, J, R, B, C, D, T):
+    fx = _tyre_with(z, m, J, R, B, C, D, T)
+    return [z[1], fx, T / J - fx * R / J]
+
+
+def tyre_wrong_order(t, z, m, J, R, B, C, D, T):
+    fx = _tyre_with(z, m, J, R, B, C, D, T)
+    return [z[1], T / J - fx * R / J, fx / m]
+
+
+def tyre_tan(t, z, m, J, R, B, C, D, T):
+    fx = _tyre_with(z, m, J, R, B, C, D, T, inner=np.tan)
+    return [z[1], fx / m, T / J - fx * R / J]
+
+
+def tyre_T_not_over_J(t, z, m, J, R, B, C, D, T):
+    fx = _tyre_with(z, m, J, R, B, C, D, T)
+    return [z[1], fx / m, T - fx * R / J]
+
+
+def tyre_xdot_is_x(t, z, m, J, R, B, C, D, T):
+    fx = _tyre_with(z, m, J, R, B, C, D, T)
+    return [z[0], fx / m, T / J - fx * R / J]
+
+
+def tyre_slip_uses_omega(t, z, m, J, R, B, C, D, T):
+    fx = _tyre_with(z, m, J, R, B, C, D, T, slip=lambda Vx, omega, R: slip_uses_omega(
+        Vx, omega, 1.0))
+    return [z[1], fx / m, T / J - fx * R / J]
+
+
+def tyre_slip_without_zero_case(t, z, m, J, R, B, C, D, T):
+    fx = _tyre_with(z, m, J, R, B, C, D, T, slip=slip_numpy_no_zero_case)
+    return [z[1], fx / m, T / J - fx * R / J]
+
+
+def tyre_Vxdot_over_J(t, z, m, J, R, B, C, D, T):
+    fx = _tyre_with(z, m, J, R, B, C, D, T)
+    return [z[1], fx / J, T / J - fx * R / J]
+
+
+def tyre_no_R_and_fx_sign(t, z, m, J, R, B, C, D, T):  # two mistakes
+    fx = _tyre_with(z, m, J, R, B, C, D, T, fx_sign=+1)
+    return [z[1], fx / m, T / J - fx / J]
+
+
+def tyre_arctan_in_degrees(t, z, m, J, R, B, C, D, T):  # as if atan gave degrees
+    fx = -D * np.sin(C * np.arctan(B * slip_ok_short(z[1], z[2], R)) * np.pi / 180)
+    return [z[1], fx / m, T / J - fx * R / J]
+
+
+def tyre_degrees_into_sin(t, z, m, J, R, B, C, D, T):  # as if sin took degrees
+    fx = -D * np.sin(np.degrees(C * np.arctan(B * slip_ok_short(z[1], z[2], R))))
+    return [z[1], fx / m, T / J - fx * R / J]
+
+
+def tyre_wheel_over_m(t, z, m, J, R, B, C, D, T):
+    fx = _tyre_with(z, m, J, R, B, C, D, T)
+    return [z[1], fx / m, T / m - fx * R / m]
+
+
+def tyre_wheel_extra_term(t, z, m, J, R, B, C, D, T):  # a term from nowhere
+    fx = _tyre_with(z, m, J, R, B, C, D, T)
+    return [z[1], fx / m, T / J - fx * R / J - 0.1 * z[2]]
+
+
+TYRE_WRONG = [
+    (tyre_fx_sign, "tyre force fx (the one with D) has the wrong sign in Vxdot and omegadot"),
+    (tyre_cos, "not zero at zero slip"),
+    (tyre_no_R, "it is missing a factor R. A force at the rim turns the wheel"),
+    (tyre_moment_sign, "tyre force's moment (the one with D) has the wrong sign"),
+    (tyre_Vxdot_is_fx, "fx (the one with D) should scale like 1/m, but yours does not change "
+                      "with m: it is not divided by m"),
+    (tyre_wrong_order, "wrong order"),
+    (tyre_tan, "arctan"),
+    (tyre_T_not_over_J, "torque term (the one with T) should scale like 1/J, but yours does not "
+                       "change with J"),
+    (tyre_xdot_is_x, "xdot is wrong"),
+    (tyre_slip_uses_omega, "not with omega"),
+    (tyre_slip_without_zero_case, "divides 0 by 0"),
+    (tyre_Vxdot_over_J, "Vxdot (the car's acceleration): the tyre force fx (the one with D) "
+                       "should scale like 1/m, but yours scales like 1/J: it is divided by J "
+                       "where m belongs"),
+    (tyre_no_R_and_fx_sign, "omegadot"),
+    (tyre_arctan_in_degrees, "The Magic Formula works in radians"),
+    (tyre_degrees_into_sin, "The Magic Formula works in radians"),
+    (tyre_wheel_over_m, "each of the torque term (the one with T) and the tyre force's moment "
+                        "(the one with D) is wrong in the same way: it is divided by m where J "
+                        "belongs"),
+    (tyre_wheel_extra_term, "The car and the wheel do not balance"),
+]
+
+
+# --------------------------------------------------------------------------------------
+# Session 3: handout_stop(t, x, Vx) -> (t_stop, x_stop)
+# --------------------------------------------------------------------------------------
+
+
+def stop_ok(t, x, Vx):  # the handout's find() logic
+    kstop1 = np.flatnonzero(Vx == 0)
+    if len(kstop1) > 0:
+        t_stop = t[kstop1[0]]
+        x_stop = x[kstop1[0]]
+    else:
+        kstop2 = np.flatnonzero(Vx < 0)
+        t_stop = (t[kstop2[0] - 1] + t[kstop2[0]]) / 2
+        x_stop = (x[kstop2[0] - 1] + x[kstop2[0]]) / 2
+    return t_stop, x_stop
+
+
+def stop_ok_loop(t, x, Vx):  # a for loop instead of find()
+    for k in range(len(Vx)):
+        if Vx[k] == 0:
+            return [t[k], x[k]]
+    for k in range(len(Vx)):
+        if Vx[k] < 0:
+            return [(t[k - 1] + t[k]) / 2, (x[k - 1] + x[k]) / 2]
+
+
+def stop_first_negative(t, x, Vx):
+    zeros = np.flatnonzero(Vx == 0)
+    if len(zeros) > 0:
+        return t[zeros[0]], x[zeros[0]]
+    k = np.flatnonzero(Vx < 0)[0]
+    return t[k], x[k]
+
+
+def stop_indices(t, x, Vx):
+    zeros = np.flatnonzero(Vx == 0)
+    if len(zeros) > 0:
+        return zeros[0], x[zeros[0]]
+    k = np.flatnonzero(Vx < 0)[0]
+    return (k - 1 + k) / 2, (x[k - 1] + x[k]) / 2
+
+
+def stop_last_negative(t, x, Vx):
+    zeros = np.flatnonzero(Vx == 0)
+    if len(zeros) > 0:
+        return t[zeros[-1]], x[zeros[-1]]
+    k = np.flatnonzero(Vx < 0)[-1]
+    return (t[k - 1] + t[k]) / 2, (x[k - 1] + x[k]) / 2
+
+
+def stop_ignores_exact_zero(t, x, Vx):
+    k = np.flatnonzero(Vx < 0)[0]
+    return (t[k - 1] + t[k]) / 2, (x[k - 1] + x[k]) / 2
+
+
+def stop_one_late(t, x, Vx):
+    zeros = np.flatnonzero(Vx == 0)
+    if len(zeros) > 0:
+        return t[zeros[0]], x[zeros[0]]
+    k = np.flatnonzero(Vx < 0)[0]
+    return (t[k] + t[k + 1]) / 2, (x[k] + x[k + 1]) / 2
+
+
+def stop_swapped(t, x, Vx):
+    t_stop, x_stop = stop_ok(t, x, Vx)
+    return x_stop, t_stop
+
+
+def stop_argmin(t, x, Vx):
+    k = np.argmin(np.abs(Vx))
+    return t[k], x[k]
+
+
+def stop_interpolated(t, x, Vx):
+    zeros = np.flatnonzero(Vx == 0)
+    if len(zeros) > 0:
+        return t[zeros[0]], x[zeros[0]]
+    k = np.flatnonzero(Vx < 0)[0]
+    t_stop = np.interp(0, [Vx[k], Vx[k - 1]], [t[k], t[k - 1]])
+    x_stop = np.interp(0, [Vx[k], Vx[k - 1]], [x[k], x[k - 1]])
+    return t_stop, x_stop
+
+
+def stop_only_time(t, x, Vx):
+    return stop_ok(t, x, Vx)[0]
+
+
+def stop_where_tuple_bug(t, x, Vx):  # np.where returns a tuple, which is never empty
+    kstop1 = np.where(Vx == 0)
+    if len(kstop1) > 0:
+        return t[kstop1[0][0]], x[kstop1[0][0]]
+    kstop2 = np.where(Vx < 0)[0]
+    return (t[kstop2[0] - 1] + t[kstop2[0]]) / 2, (x[kstop2[0] - 1] + x[kstop2[0]]) / 2
+
+
+def stop_before(t, x, Vx):
+    zeros = np.flatnonzero(Vx == 0)
+    if len(zeros) > 0:
+        return t[zeros[0]], x[zeros[0]]
+    k = np.flatnonzero(Vx < 0)[0]
+    return t[k - 1], x[k - 1]
+
+
+def stop_matlab_shift(t, x, Vx):  # t(k-1) and t(k) became t[k-2] and t[k-1]
+    zeros = np.flatnonzero(Vx == 0)
+    if len(zeros) > 0:
+        return t[zeros[0]], x[zeros[0]]
+    k = np.flatnonzero(Vx < 0)[0]
+    return (t[k - 2] + t[k - 1]) / 2, (x[k - 2] + x[k - 1]) / 2
+
+
+STOP_WRONG = [
+    (stop_first_negative, "You return the first sample with Vx < 0"),
+    (stop_indices, "t_stop is a sample number (an index)"),
+    (stop_last_negative, "the handout uses the first one"),
+    (stop_ignores_exact_zero, "Vx exactly 0, the handout takes that sample itself"),
+    (stop_one_late, "one sample too late"),
+    (stop_swapped, "The results are in the wrong order"),
+    (stop_argmin, "|Vx| is smallest"),
+    (stop_interpolated, "interpolate"),
+    (stop_only_time, "it should return two numbers, t_stop and x_stop"),
+    (stop_where_tuple_bug, "a tuple is never empty"),
+    (stop_where_tuple_bug, "Vx crosses zero between two samples"),
+    (stop_before, "last sample before Vx turns negative"),
+    (stop_matlab_shift, "one sample too early"),
+]
+
+
+
+CORPUS = {
+    "slip_ratio": ([slip_handout_chain, slip_ok_short], SLIP_WRONG),
+    "tyre_forces_eom": ([tyre_ok, tyre_ok_math], TYRE_WRONG),
+    "handout_stop": ([stop_ok, stop_ok_loop], STOP_WRONG),
+}
