@@ -111,16 +111,18 @@ def _close(a: float, b: float, rtol: float) -> bool:
     return abs(a - b) <= rtol * abs(b)
 
 
-def _size(value: float, right: float, spec: Value) -> str:
-    """'too large', 'a little too small', ... for a value of the right sign."""
+def _size(value: float, right: float) -> str:
+    """'is too large', 'is a little too small in size (by less than 10 %)', ..."""
     ratio = abs(value) / abs(right)
-    bigger = ratio > 1
-    what = "too large" if bigger else "too small"
-    if (ratio > 2) or (ratio < 0.5):
-        what = f"far {what} ({'more than twice' if bigger else 'less than half'} the right size)"
+    what = "too large" if ratio > 1 else "too small"
+    how = ""
+    if ratio > 2 or ratio < 0.5:
+        what = f"far {what}"
+        how = f" ({'more than twice' if ratio > 1 else 'less than half'} the right size)"
     elif abs(ratio - 1) < 0.1:
-        what = f"a little {what} (by less than 10 %)"
-    return f"is {what}" + (" in size" if right < 0 else "")
+        what = f"a little {what}"
+        how = " (by less than 10 %)"
+    return f"is {what}{' in size' if right < 0 else ''}{how}"
 
 
 def _verdict(value: float, right: float, spec: Value) -> str | None:
@@ -141,7 +143,7 @@ def _verdict(value: float, right: float, spec: Value) -> str | None:
         return "has the wrong sign."
     if right == 0:
         return "should be 0."
-    return _size(value, right, spec) + "."
+    return _size(value, right) + "."
 
 
 def check_values(answer: Answer, values: tuple) -> tuple[bool, str]:

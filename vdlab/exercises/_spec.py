@@ -179,11 +179,16 @@ def random_args(ex: Exercise, rng: np.random.Generator, *, handout: bool = False
     return tuple(values)
 
 
+def check_call(ex: Exercise) -> list[tuple]:
+    """The handout's check call as a sample (its lists as arrays), if it has one."""
+    if ex.check_call is None:
+        return []
+    return [tuple(np.array(a, dtype=float) if isinstance(a, list) else a
+                  for a in ex.check_call)]
+
+
 def standard_samples(rng: np.random.Generator, ex: Exercise) -> list[tuple]:
-    samples = []
-    if ex.check_call is not None:
-        samples.append(tuple(np.array(a, dtype=float) if isinstance(a, list) else a
-                             for a in ex.check_call))
+    samples = check_call(ex)
     samples += [random_args(ex, rng, handout=True) for _ in range(HANDOUT_SAMPLES)]
     while len(samples) < ex.count:
         samples.append(random_args(ex, rng))

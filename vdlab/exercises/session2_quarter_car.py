@@ -20,6 +20,7 @@ from vdlab.exercises._spec import (
     Property,
     State,
     Term,
+    check_call,
     random_args,
     register,
 )
@@ -159,7 +160,7 @@ _THIRD_LAW = ("pushes the wheel with the opposite of the force it puts on the bo
 def _two_mass_samples(rng: np.random.Generator, ex: Exercise) -> list[tuple]:
     """Half the times before the road step, half after it."""
     t_end = PARAMETERS_2MASS["t_end"].default
-    samples = [(10.0, np.array([1.0, 2.0, 3.0, 4.0]), 9.8, 1.0, 2.0, 3.0, 4.0, 5.0)]
+    samples = check_call(ex)
     while len(samples) < ex.count:
         before = len(samples) % 2 == 1
         t = float(rng.uniform(0.05, _t_step - 0.05) if before else
@@ -196,6 +197,7 @@ QUARTER_2MASS_EOM = register(Exercise(
         Output("z4dot", "the wheel's acceleration"),
     ),
     result="zdot with 4 numbers, [z1dot, z2dot, z3dot, z4dot]",
+    check_call=(10, [1, 2, 3, 4], 9.8, 1, 2, 3, 4, 5),
     states=(State("xs", "the body's position xs (z1)", -0.4, 0.4),
             State("ẋs", "the body's velocity (z2)", -3.0, 3.0),
             State("xu", "the wheel's position xu (z3)", -0.4, 0.4),

@@ -21,6 +21,7 @@ from vdlab.exercises._spec import (
     Property,
     State,
     Term,
+    check_call,
     random_args,
     register,
 )
@@ -218,7 +219,7 @@ def _tyre_samples(rng: np.random.Generator, ex: Exercise) -> list[tuple]:
     """The handout's check call, its values at telling states, random states and values."""
     states = [(0.0, 0.0, 0.0), (50.0, _V0, _V0 / _R), (5.0, 10.0, 20.0), (5.0, 5.0, 60.0),
               (70.0, 2.0, -8.0), (3.0, 0.0, 30.0), (90.0, 12.0, 0.0), (80.0, -3.0, -30.0)]
-    samples = [(10.0, np.array([1.0, 2.0, 3.0]), 100.0, 1.0, 2.0, 3.0, 4.0, 5.0, 400.0)]
+    samples = check_call(ex)
     for k, state in enumerate(states):  # driving and braking, as in Tasks 3.1 and 3.2
         table = DRIVING if k % 2 else BRAKING
         args = [table[p].default for p in ex.constants]
@@ -273,6 +274,7 @@ TYRE_FORCES_EOM = register(Exercise(
         Output("omegadot", "the wheel's angular acceleration"),
     ),
     result="zdot with 3 numbers, [xdot, Vxdot, omegadot]",
+    check_call=(10, [1, 2, 3], 100, 1, 2, 3, 4, 5, 400),
     states=(State("x", "the distance x (z1)", 0.0, 200.0),
             State("Vx", "the speed Vx (z2)", -30.0, 30.0),
             State("omega", "the wheel speed omega (z3)", -120.0, 120.0)),

@@ -1,0 +1,207 @@
+"""check_answer: the numbers the notebooks ask for, checked without giving them away.
+
+The right values here come from independent sources: closed forms, the exact
+invariant m R Vx + J omega (Task 3.2 stops at 700/81 s), or scipy's LSODA at
+tight tolerances, never from vdlab's own answer.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from vdlab.exercises import ANSWERS, Answer, Value, check_answer, register_answer
+from vdlab.exercises._answers import REGISTRY
+from vdlab.pendulum import PARAMETERS as PENDULUM
+from vdlab.quarter_car import PARAMETERS_1MASS, PARAMETERS_2MASS
+from vdlab.roads import PARAMETERS as ROADS
+from vdlab.tyre import BRAKING, DRIVING
+
+
+def _wheel(table, T):
+    m, J, R, B, C, D = (table[p].default for p in ("m", "J", "R", "B", "C", "D"))
+
+    def rhs(t, z):  # the handout's Eq. 3.9 with its slip ratio, written out again
+        x, Vx, omega = z
+        wR = omega * R
+        if Vx == wR:
+            sx = 0.0
+        elif Vx * omega < 0:
+            sx = (Vx - wR) / abs(Vx)
+        else:
+            sx = (Vx - wR) / max(abs(Vx), abs(wR))
+        fx = -D * math.sin(C * math.atan(B * sx))
+        return [Vx, fx / m, T / J - R * fx / J]
+
+    return rhs, R
+
+
+def _drive():
+    rhs, _ = _wheel(DRIVING, DRIVING["T"].default)
+    sol = solve_ivp(rhs, [0, DRIVING["t_end"].default], [0, 0, 0], method="LSODA",
+                    rtol=1e-10, atol=1e-10)
+    return sol.y[0, -1], sol.y[1, -1]
+
+
+def _stop():
+    rhs, R = _wheel(BRAKING, BRAKING["T"].default)
+    V0 = BRAKING["V0"].default
+
+    def stopped(t, z):
+        return z[1]
+
+    stopped.terminal, stopped.direction = True, -1
+    sol = solve_ivp(rhs, [0, 20], [0, V0, V0 / R], method="LSODA", events=stopped,
+                    rtol=1e-10, atol=1e-10)
+    return sol.t_events[0][0], sol.y_events[0][0][0]
+
+
+def _rest_2mass():
+    g, mu, ms, K, kt = (PARAMETERS_2MASS[p].default for p in ("g", "mu", "ms", "K", "kt"))
+    xu = -(ms + mu) * g / kt  # the tyre carries both masses
+    return xu - ms * g / K, xu  # the suspension carries the body
+
+
+INDEPENDENT = {  # name -> the right values, from outside vdlab's answers
+    "pendulum_period": lambda: (2 * math.pi * math.sqrt(PENDULUM["L"].default
+                                                        / PENDULUM["g"].default),),
+    "rest_1mass": lambda: (-PARAMETERS_1MASS["m"].default * PARAMETERS_1MASS["g"].default
+                           / PARAMETERS_1MASS["K"].default,),
+    "rest_2mass": _rest_2mass,
+    "task3.1_drive": _drive,
+    "task3.2_stop": _stop,
+}
+HANDOUT_ANSWERS = tuple(ANSWERS)
+
+
+def test_every_answer_has_an_independent_reference():
+    assert set(HANDOUT_ANSWERS) <= set(INDEPENDENT)
+
+
+def test_task_3_2_stops_when_the_invariant_says():
+    """m R Vx + J omega falls at the rate |T|: car and wheel stop together at 700/81 s."""
+    assert _stop()[0] == pytest.approx(700 / 81, rel=1e-8)
+
+
+def _shown(values) -> list[str]:
+    texts = []
+    for v in values:
+        texts += [f"{v:.4g}", f"{v:.3g}", f"{v:.2f}", f"{v:.1f}", f"{abs(v):.3g}"]
+    return texts
+
+
+@pytest.mark.parametrize("name", HANDOUT_ANSWERS)
+def test_right_values_pass_and_the_tolerance_is_stated(name):
+    right = INDEPENDENT[name]()
+    answer = ANSWERS[name]
+    inside = [v * (1 + 0.5 * s.rtol) for v, s in zip(right, answer.values, strict=True)]
+    result = check_answer(name, *inside)
+    assert result.passed, result.message
+    assert "Well done" in result.message
+    assert f"±{answer.values[0].rtol * 100:g} %" in result.message
+
+
+@pytest.mark.parametrize("name", HANDOUT_ANSWERS)
+@pytest.mark.parametrize("factor, words", [
+    (1.03, "a little too large (by less than 10 %)"), (0.95, "a little too small"),
+    (1.3, "is too large"), (0.7, "is too small"), (2.5, "far too large (more than twice"),
+    (0.2, "far too small (less than half"),
+])
+def test_wrong_values_say_how_they_are_off_without_the_answer(name, factor, words):
+    right = INDEPENDENT[name]()
+    wrong = [right[0] * factor, *right[1:]]
+    result = check_answer(name, *wrong)
+    assert not result.passed
+    assert words in result.message
+    assert ANSWERS[name].values[0].name in result.message
+    for text in _shown(right):
+        assert text not in result.message
+    assert "allows ±" in result.message
+
+
+@pytest.mark.parametrize("name, change, words", [
+    ("task3.1_drive", lambda x, Vx: (x, 3.6 * Vx), "is it in km/h?"),
+    ("task3.1_drive", lambda x, Vx: (100 * x, Vx), "is it in centimetres?"),
+    ("rest_1mass", lambda x: (-x,), "has the wrong sign (its size is right)"),
+    ("rest_1mass", lambda x: (1000 * x,), "is it in millimetres?"),
+    ("rest_2mass", lambda xs, xu: (xs + ROADS["height"].default, xu),
+     "is where the body rests after the road step"),
+    ("rest_2mass", lambda xs, xu: (xs, -PARAMETERS_2MASS["mu"].default
+                                   * PARAMETERS_2MASS["g"].default
+                                   / PARAMETERS_2MASS["kt"].default),
+     "counts only the wheel's weight"),
+    ("rest_2mass", lambda xs, xu: (xu, xs), "Your values are in the wrong order"),
+    ("pendulum_period", lambda T: (2 * math.pi / T,), "is the angular frequency"),
+    ("pendulum_period", lambda T: (T / (2 * math.pi),), "divided by 2π"),
+    ("pendulum_period", lambda T: (T / 2,), "is half a period"),
+])
+def test_known_slips_are_named(name, change, words):
+    result = check_answer(name, *change(*INDEPENDENT[name]()))
+    assert not result.passed
+    assert words in result.message, result.message
+
+
+def test_the_rim_speed_for_the_car_s_speed_is_named():
+    x, _ = INDEPENDENT["task3.1_drive"]()
+    rhs, R = _wheel(DRIVING, DRIVING["T"].default)
+    sol = solve_ivp(rhs, [0, DRIVING["t_end"].default], [0, 0, 0], method="LSODA",
+                    rtol=1e-10, atol=1e-10)
+    message = check_answer("task3.1_drive", x, sol.y[2, -1] * R).message
+    assert "is the wheel's rim speed ω·R" in message
+
+
+def test_km_per_h_taken_as_m_per_s_is_named():
+    """Braking from 100 "m/s": the stop, solved independently, is named as that slip."""
+    rhs, R = _wheel(BRAKING, BRAKING["T"].default)
+
+    def stopped(t, z):
+        return z[1]
+
+    stopped.terminal, stopped.direction = True, -1
+    sol = solve_ivp(rhs, [0, 100], [0, 100, 100 / R], method="LSODA", events=stopped,
+                    rtol=1e-10, atol=1e-10)
+    message = check_answer("task3.2_stop", sol.t_events[0][0], sol.y_events[0][0][0]).message
+    assert message.count("the car starts at 100 m/s") == 2
+
+
+@pytest.mark.parametrize("values, words", [
+    ((None,), "x_rest is None"),
+    (("-0.196",), "x_rest is text"),
+    ((...,), "Not done yet"),
+    ((np.array([-0.1, -0.2]),), "not one number"),
+    ((float("nan"),), "not a finite number"),
+    ((True,), "not a number"),
+    ((), "needs 1 value (x_rest), you gave 0"),
+    ((1.0, 2.0), "you gave 2"),
+])
+def test_bad_values_get_a_message_and_never_raise(values, words):
+    result = check_answer("rest_1mass", *values)
+    assert not result.passed
+    assert words in result.message
+
+
+def test_a_one_element_array_is_a_number():
+    (right,) = INDEPENDENT["rest_1mass"]()
+    assert check_answer("rest_1mass", np.array([right])).passed
+
+
+def test_an_unknown_answer_is_named():
+    with pytest.raises(ValueError, match="unknown answer 'task3.2'.*Did you mean"):
+        check_answer("task3.2", 1.0, 2.0)
+
+
+def test_a_new_answer_takes_a_few_lines():
+    """An instructor's answer: the period of a mass on a spring, computed when checked."""
+    k, m = 100.0, 2.0
+    register_answer(Answer(
+        name="spring_period", question="The spring's period",
+        values=(Value("T", "the period", "s", 0.01),),
+        solve=lambda: (2 * math.pi * math.sqrt(m / k),)))
+    try:
+        assert check_answer("spring_period", 0.8886).passed
+        assert "a little too small" in check_answer("spring_period", 0.86).message
+    finally:
+        REGISTRY.pop("spring_period")

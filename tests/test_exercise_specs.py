@@ -1,0 +1,207 @@
+"""The exercise specs themselves: their terms, laws and samples are true of the reference,
+and a new exercise registered from a spec gets a working checker."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from vdlab.exercises import (
+    EXERCISES,
+    Exercise,
+    Output,
+    Property,
+    State,
+    Term,
+    check,
+    register,
+    unregister,
+)
+from vdlab.exercises._spec import samples_of
+from vdlab.parameters import Parameter, ParameterTable
+
+HANDOUT_EXERCISES = tuple(EXERCISES)
+TERMS = [(name, term) for name in HANDOUT_EXERCISES for term in EXERCISES[name].terms]
+
+
+def _term(ex: Exercise, term: Term, args: tuple) -> float:
+    """The reference's term at args: key·∂f/∂key by a central difference (it is linear)."""
+    i = ex.output_names.index(term.entry)
+    if term.key is None:
+        return float(np.ravel(ex.reference(*args))[i])
+    k = ex.params.index(term.key)
+    key = float(args[k])
+    h = 1e-6 * max(abs(key), 1.0)
+    up, down = list(args), list(args)
+    up[k], down[k] = key + h, key - h
+    return key * float((np.ravel(ex.reference(*up))[i] - np.ravel(ex.reference(*down))[i])
+                       / (2 * h))
+
+
+SCALED = [(n, t) for n, t in TERMS if set(EXERCISES[n].constants) - set(t.other)]
+
+
+@pytest.mark.parametrize("name, term", SCALED, ids=[f"{n}-{t.entry}-{t.key}" for n, t in SCALED])
+def test_each_term_scales_as_its_spec_says(name, term):
+    """Scaling one parameter by 1.5 scales the reference's term by 1.5**power."""
+    ex = EXERCISES[name]
+    checked = 0
+    for args in samples_of(ex)[:10]:
+        base = _term(ex, term, args)
+        if abs(base) < 1e-6:
+            continue
+        for p in ex.constants:
+            if p in term.other:
+                continue
+            moved = list(args)
+            moved[ex.params.index(p)] = args[ex.params.index(p)] * 1.5
+            ratio = _term(ex, term, tuple(moved)) / base
+            assert ratio == pytest.approx(1.5 ** term.power(p), rel=1e-6), (p, args)
+            checked += 1
+    assert checked > 0
+
+
+@pytest.mark.parametrize("name", [n for n in HANDOUT_EXERCISES if EXERCISES[n].properties])
+def test_the_reference_obeys_each_law_of_its_spec(name):
+    ex = EXERCISES[name]
+    for prop in ex.properties:
+        for args in samples_of(ex):
+            out = np.ravel(np.asarray(ex.reference(*args), dtype=float))
+            size = 1 + abs(prop.residual(args, np.zeros_like(out)))
+            assert abs(prop.residual(args, out)) <= 1e-9 * size
+
+
+@pytest.mark.parametrize("name", [n for n in HANDOUT_EXERCISES if EXERCISES[n].parameters])
+def test_samples_come_from_the_parameter_tables(name):
+    """Every sampled parameter is the handout's value, a value of the handout's check call,
+    or inside the table's slider range."""
+    ex = EXERCISES[name]
+    table = ex.parameters
+    call = ex.check_call or ()
+    for args in samples_of(ex):
+        for p in ex.constants:
+            if p not in table:
+                continue
+            value = args[ex.params.index(p)]
+            low, high, _ = table[p].slider
+            assert (low <= value <= high or value == table[p].default
+                    or value in call), (p, value)
+
+
+@pytest.mark.parametrize("name", HANDOUT_EXERCISES)
+def test_a_spec_has_terms_or_says_why_not(name):
+    """Terms are the default; only the branchy exercises live on hand-written mistakes."""
+    ex = EXERCISES[name]
+    assert ex.terms or name == "handout_stop"
+    for term in ex.terms:
+        assert term.sign, f"{name}: {term.words} needs a sign explanation"
+
+
+# --------------------------------------------------------------------------------------
+# A new exercise from a spec: a mass on a spring
+# --------------------------------------------------------------------------------------
+
+SPRING = ParameterTable(
+    "Mass on a spring",
+    Parameter("k", 100.0, "N/m", "spring stiffness", minimum=0.0, strict=True,
+              slider=(10.0, 1000.0, 10.0)),
+    Parameter("m", 2.0, "kg", "mass", minimum=0.0, strict=True, slider=(0.5, 10.0, 0.1)),
+)
+
+
+def spring_mass_eom(t: float, z, k: float, m: float) -> np.ndarray:
+    """zdot for a mass m on a spring k: [xdot, -(k/m) x]."""
+    return np.array([z[1], -(k / m) * z[0]])
+
+
+def _energy_rate(args, out) -> float:
+    """d/dt (m v²/2 + k x²/2) = v (m vdot + k x) = 0: the spring stores what it takes."""
+    t, z, k, m = args
+    return z[1] * (m * out[1] + k * z[0])
+
+
+SPRING_MASS = Exercise(
+    name="spring_mass_eom",
+    reference=spring_mass_eom,
+    parameters=SPRING,
+    outputs=(Output("z1dot", "the velocity", "z1dot is the velocity, already in the state z."),
+             Output("z2dot", "the acceleration")),
+    result="zdot with 2 numbers, [z1dot, z2dot]",
+    states=(State("x", "the position x (z1)", -1.0, 1.0),
+            State("v", "the velocity v (z2)", -5.0, 5.0)),
+    terms=(Term("z2dot", "k", "the spring term (the one with k)", {"m": -1},
+                sign="the spring pulls the mass back towards x = 0.",
+                notes={"m": "The acceleration is the force divided by the mass m."}),),
+    properties=(Property(_energy_rate, entries=("z2dot",),
+                         message="Your spring does not conserve energy."),),
+)
+
+
+@pytest.fixture()
+def spring_exercise():
+    register(SPRING_MASS)
+    yield "spring_mass_eom"
+    unregister("spring_mass_eom")
+
+
+def test_a_registered_exercise_checks_a_right_answer(spring_exercise):
+    def mine(t, z, k, m):
+        x, v = z
+        return [v, -k * x / m]
+
+    result = check(spring_exercise, mine)
+    assert result.passed, result.message
+    assert "spring_mass_eom matches the reference at 40" in result.message
+
+
+@pytest.mark.parametrize("function, expected", [
+    (lambda t, z, k, m: [z[1], (k / m) * z[0]],
+     "z2dot (the acceleration): the spring term (the one with k) has the wrong sign: the "
+     "spring pulls the mass back towards x = 0."),
+    (lambda t, z, k, m: [z[1], 0.0 * z[0]],
+     "z2dot (the acceleration): the spring term (the one with k) is missing (or k is missing "
+     "from it)."),
+    (lambda t, z, k, m: [z[1], -(k / m**2) * z[0]],
+     "should scale like 1/m, but yours scales like 1/m²: it is divided by m² instead of m. "
+     "The acceleration is the force divided by the mass m."),
+    (lambda t, z, k, m: [-(k / m) * z[0], z[1]],
+     "The entries are in the wrong order: zdot must follow the state z = [x, v]."),
+    (lambda t, z, k, m: [z[1], -(100 / 2) * z[0]],
+     "use the function's inputs k and m instead of fixed numbers (such as k = 100 and m = 2)"),
+    (lambda t, z, k, m: [z[0], -(k / m) * z[0]], "z1dot is the velocity, already in the state z."),
+], ids=["sign", "missing", "m squared", "order", "handout numbers", "z1dot"])
+def test_a_registered_exercise_explains_wrong_answers(spring_exercise, function, expected):
+    result = check(spring_exercise, function)
+    assert not result.passed
+    assert expected in result.message, result.message
+
+
+def test_a_broken_law_is_explained_when_nothing_more_specific_is_found(spring_exercise):
+    def damped(t, z, k, m):  # an extra damping term the spec knows nothing about
+        return [z[1], -(k / m) * z[0] - 0.3 * z[1]]
+
+    message = check(spring_exercise, damped).message
+    assert "Your spring does not conserve energy." in message
+    assert "should not depend on the velocity v (z2)" in message
+
+
+def test_registering_checks_the_spec():
+    with pytest.raises(ValueError, match="already registered"):
+        register(EXERCISES["pendulum_eom"])
+    bad = Exercise(name="spring_bad", reference=spring_mass_eom, parameters=SPRING,
+                   outputs=SPRING_MASS.outputs, result="", states=SPRING_MASS.states,
+                   terms=(Term("z3dot", "q", "a term"),))
+    with pytest.raises(ValueError, match=r"no output named 'z3dot'.*'q' is not a parameter"):
+        register(bad)
+    with pytest.raises(TypeError, match="Exercise spec"):
+        register("spring_mass_eom")
+
+
+def test_unregistered_exercises_are_unknown(spring_exercise):
+    unregister(spring_exercise)
+    with pytest.raises(ValueError, match="unknown exercise 'spring_mass_eom'"):
+        check(spring_exercise, spring_mass_eom)
+    assert math.isfinite(len(EXERCISES))  # the registry itself is intact
+    assert "pendulum_eom" in EXERCISES
