@@ -106,16 +106,19 @@ def test_right_values_pass_and_the_tolerance_is_stated(name):
 
 @pytest.mark.parametrize("name", HANDOUT_ANSWERS)
 @pytest.mark.parametrize("factor, words", [
-    (1.03, "a little too large (by less than 10 %)"), (0.95, "a little too small"),
-    (1.3, "is too large"), (0.7, "is too small"), (2.5, "far too large (more than twice"),
-    (0.2, "far too small (less than half"),
+    (1.03, ("a little too large", "(by less than 10 %)")), (0.95, ("a little too small",)),
+    (1.3, ("is too large",)), (0.7, ("is too small",)),
+    (2.5, ("far too large", "(more than twice the right size)")),
+    (0.2, ("far too small", "(less than half the right size)")),
 ])
 def test_wrong_values_say_how_they_are_off_without_the_answer(name, factor, words):
     right = INDEPENDENT[name]()
     wrong = [right[0] * factor, *right[1:]]
     result = check_answer(name, *wrong)
     assert not result.passed
-    assert words in result.message
+    assert all(w in result.message for w in words), result.message
+    if right[0] < 0:  # a position below zero: "too large" means too far down
+        assert " in size" in result.message
     assert ANSWERS[name].values[0].name in result.message
     for text in _shown(right):
         assert text not in result.message
