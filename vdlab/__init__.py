@@ -12,9 +12,17 @@ Where things live
     animate      animations that play anywhere: pendulum, quarter car, wheel
     exercises    check(name, function): the notebooks' exercise checkers
     student      python -m vdlab.student: student notebooks from the solutions
+
+``import vdlab`` loads only the equations (numpy). Everything heavier is
+imported the first time it is used: the solvers and the tyre's runs bring in
+SciPy (``vdlab.ode45``, ``from vdlab import ode45``), and ``plots``,
+``explore``, ``animate`` and ``exercises`` bring in matplotlib, ipywidgets,
+ipympl and IPython (``vdlab.explore.pendulum()``). A script that only solves an
+ODE does not pay for the widget stack.
 """
 
-from vdlab import animate, exercises, explore, plots
+import importlib
+
 from vdlab.pendulum import pendulum_energy, pendulum_eom, pendulum_xy
 from vdlab.quarter_car import (
     ImpulseDroppedWarning,
@@ -27,22 +35,39 @@ from vdlab.quarter_car import (
     suspension_travel_2mass,
 )
 from vdlab.roads import sine_road, step_road
-from vdlab.solver import ODEResult, event, ode45
-from vdlab.tyre import (
-    accelerate,
-    brake_to_stop,
-    handout_stop,
-    magic_formula,
-    slip_ratio,
-    tyre_forces_eom,
-)
 
 __version__ = "0.1.0"
+
+# Imported on first attribute access (PEP 562), see the docstring.
+_LAZY_MODULES = ("animate", "exercises", "explore", "plots", "solver", "tyre")
+_LAZY_NAMES = {
+    "ODEResult": "solver", "event": "solver", "ode45": "solver", "odeset": "solver",
+    "solve": "solver",
+    "accelerate": "tyre", "brake_to_stop": "tyre", "handout_stop": "tyre",
+    "magic_formula": "tyre", "slip_ratio": "tyre", "tyre_forces_eom": "tyre",
+}
+
+
+def __getattr__(name: str):
+    if name in _LAZY_MODULES:
+        return importlib.import_module(f"vdlab.{name}")  # also binds vdlab.<name>
+    if name in _LAZY_NAMES:
+        value = getattr(importlib.import_module(f"vdlab.{_LAZY_NAMES[name]}"), name)
+        globals()[name] = value  # later look-ups are plain attribute reads
+        return value
+    raise AttributeError(f"module 'vdlab' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY_MODULES) | set(_LAZY_NAMES))
+
 
 __all__ = [
     "ImpulseDroppedWarning",
     "ODEResult",
     "animate",
+    "odeset",
+    "solve",
     "exercises",
     "explore",
     "accelerate",
