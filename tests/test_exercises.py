@@ -603,3 +603,26 @@ def test_use_or_reference_flattens_a_column_result_for_the_solver(capsys):
     assert "Using your quarter_1mass_eom" in capsys.readouterr().out
     sol = vdlab.ode45(lambda t, z: function(t, z, 9.8, 440, 22000, 2800), [0, 1], [0, 0])
     assert sol.Z.shape[1] == 2
+
+
+def test_a_limit_around_check_belongs_to_its_owner(monkeypatch):
+    """An explorer's time limit around check() is reported by the explorer, not swallowed."""
+    monkeypatch.setattr(exercises, "TIME_LIMIT", 5.0)
+    from vdlab._timelimit import time_limit
+
+    with pytest.raises(StudentCodeTimeout, match="The explorer"), \
+            time_limit(0.3, "The explorer"):
+        check("pendulum_eom", endless)
+
+
+def test_a_time_limit_inside_the_student_function_is_theirs():
+    """A limit the student's own code sets (say, around a helper) is their function's error."""
+    from vdlab._timelimit import time_limit
+
+    def guarded_helper(t, z, g, L, b, m):
+        with time_limit(0.01, "My helper"):
+            while True:
+                pass
+
+    message = check("pendulum_eom", guarded_helper).message
+    assert message.startswith("My helper was stopped after 0.")

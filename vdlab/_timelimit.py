@@ -55,11 +55,14 @@ class StudentCodeTimeout(BaseException):
     """Raised when code inside ``time_limit`` runs past its limit.
 
     Attributes: ``what`` (the words for the code that was stopped), ``limit``
-    and ``elapsed`` (both in s). ``str()`` is the message for the student.
+    and ``elapsed`` (both in s), and ``limiter``, the time limit that raised it:
+    ``error.limiter.running`` is True while that limit's ``with`` block still
+    runs (an outer limit's), False once it has ended (an inner one's).
+    ``str()`` is the message for the student.
     """
 
-    def __init__(self, what: str, limit: float, elapsed: float) -> None:
-        self.what, self.limit, self.elapsed = what, limit, elapsed
+    def __init__(self, what: str, limit: float, elapsed: float, *, limiter=None) -> None:
+        self.what, self.limit, self.elapsed, self.limiter = what, limit, elapsed, limiter
         message = (f"{what} was stopped after {elapsed:.2f} s: it did not finish within "
                    f"its time limit of {limit:g} s.")
         if elapsed > limit + _LATE:
@@ -91,6 +94,7 @@ class _SignalLimit:
 
     def __init__(self, seconds: float, what: str) -> None:
         self.seconds, self.what = seconds, what
+        self.active = False
 
     def __enter__(self) -> None:
         self.start = time.perf_counter()
@@ -104,6 +108,10 @@ class _SignalLimit:
         if self.outer_deadline < self.deadline:  # the outer limit comes first
             signal.setitimer(signal.ITIMER_REAL, delay, _REPEAT)
 
+    @property
+    def running(self) -> bool:
+        return self.active
+
     def _on_alarm(self, signum, frame) -> None:
         if not self.active:  # the block has ended; the clean-up is about to run
             return
@@ -111,7 +119,8 @@ class _SignalLimit:
         if now >= self.outer_deadline and callable(self.previous):
             self.previous(signum, frame)  # an outer limit ran out first: its exception
         elif now >= self.deadline:
-            raise StudentCodeTimeout(self.what, self.seconds, time.perf_counter() - self.start)
+            raise StudentCodeTimeout(self.what, self.seconds, time.perf_counter() - self.start,
+                                     limiter=self)
 
     def __exit__(self, *exc) -> None:
         while True:  # our alarm may arrive just before `active = False`: then again
@@ -149,6 +158,7 @@ class _TracedLimit:
         self.seconds, self.what = seconds, what
         self.stop = type("_Stop", (_Stop,), {})  # its own class: nested limits tell theirs apart
         self.lock = threading.Lock()
+        self.inside = False
 
     def __enter__(self) -> None:
         self.start = time.perf_counter()
@@ -162,10 +172,15 @@ class _TracedLimit:
         self.previous = sys.gettrace()
         sys.settrace(self._tracer)
 
+    @property
+    def running(self) -> bool:
+        return self.inside
+
     def _tracer(self, frame, event, arg):
         # (not on "exception" events: that would replace the watchdog's exception)
         if event in ("call", "line") and time.perf_counter() > self.deadline:
-            raise StudentCodeTimeout(self.what, self.seconds, time.perf_counter() - self.start)
+            raise StudentCodeTimeout(self.what, self.seconds, time.perf_counter() - self.start,
+                                     limiter=self)
         return self._tracer
 
     def _fire(self) -> None:
@@ -187,4 +202,4 @@ class _TracedLimit:
                 pass
         if kind is not None and issubclass(kind, self.stop):
             elapsed = time.perf_counter() - self.start
-            raise StudentCodeTimeout(self.what, self.seconds, elapsed) from None
+            raise StudentCodeTimeout(self.what, self.seconds, elapsed, limiter=self) from None

@@ -27,8 +27,9 @@ How a check works
        term, or a term that scales wrongly with a parameter ("should scale like
        1/(m·L²)"), and physical laws the answer breaks.
 
-Adding an exercise: write an ``Exercise`` spec and ``register`` it (see
-CONTRIBUTING.md and vdlab/exercises/session1_pendulum.py, the shortest spec).
+Adding an exercise: write an ``Exercise`` spec and ``register`` it; adding a
+numeric answer: an ``Answer`` and ``register_answer``. vdlab/exercises/_spec.py
+says how, step by step; session1_pendulum.py is the shortest real spec.
 """
 
 from __future__ import annotations
@@ -123,7 +124,7 @@ def check(name: str, student_function: object) -> CheckResult:
     except KeyboardInterrupt:
         raise
     except BaseException as error:  # a bug in the checker must not stop the notebook
-        if isinstance(error, StudentCodeTimeout) and error.what != f"Your {ex.name}":
+        if isinstance(error, StudentCodeTimeout) and _run.is_outer(error):
             raise  # an outer time limit (an explorer's): its owner reports it
         message = (
             f"The checker itself failed ({type(error).__name__}: {error}). "

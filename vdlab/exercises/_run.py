@@ -92,9 +92,11 @@ def run_student(ex: Exercise, func: Callable, args: tuple, budget: Budget):
     except KeyboardInterrupt:
         raise
     except StudentCodeTimeout as error:
-        if error.what != budget.what:  # an outer limit (an explorer's, a test's): not ours
+        if error.what == budget.what:
+            return None, ("timeout", str(error))
+        if is_outer(error):  # an explorer's or a test's limit around the check: theirs
             raise
-        return None, ("timeout", str(error))
+        return None, ("error", str(error))  # a limit inside the student's own code
     except BaseException as error:  # anything at all, even SystemExit from exit()
         if is_aliasing(error):
             line = student_line(error)
@@ -102,6 +104,11 @@ def run_student(ex: Exercise, func: Callable, args: tuple, budget: Budget):
             return None, ("aliasing", aliasing_message(ex) + where)
         return None, explain_error(ex, error, func)
     return as_values(ex, out)
+
+
+def is_outer(error: StudentCodeTimeout) -> bool:
+    """True for the time limit of code around ours, whose owner reports it."""
+    return error.limiter is None or error.limiter.running
 
 
 def run_trusted(ex: Exercise, func: Callable, args: tuple) -> np.ndarray:

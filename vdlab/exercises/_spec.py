@@ -2,10 +2,28 @@
 
 A spec describes the exercise, not its wrong answers: its inputs (read from the
 reference function's signature), what it returns, the terms of each returned
-entry and how each term must scale with the parameters, physical properties the
-right answer has, and hand-written mistakes only for genuine misconceptions
+entry and how each term must scale with the parameters, physical laws the right
+answer obeys, and hand-written mistakes only for genuine misconceptions
 (degrees, the small-angle approximation, the handout's errata, ...). The engine
-(_diagnose.py) turns that into messages. See CONTRIBUTING.md, "Adding an exercise".
+(_diagnose.py, _terms.py) turns that into messages.
+
+Adding an exercise, step by step (tests/test_exercise_specs.py does it for a mass
+on a spring, ``spring_mass_eom(t, z, k, m)``):
+
+1. Write the reference function, with the handout's name and argument order,
+   and a ParameterTable with each parameter's handout value and slider range
+   (the samples are drawn from those ranges).
+2. Describe it: ``Exercise(name, reference, outputs=(Output(...), ...),
+   result="zdot with 2 numbers, ...", parameters=TABLE, states=(State(...), ...))``.
+3. Name each term of each entry: ``Term("z2dot", "k", "the spring term (the one
+   with k)", {"m": -1}, sign="the spring pulls the mass back.")``. The checker
+   then tells a wrong sign, a missing term, a wrong divisor ("should scale like
+   1/m, but yours scales like 1/m²") and numbers typed in for the inputs.
+4. Add a ``Property`` for a law the answer must obey (a momentum balance), and a
+   ``Mistake`` only for a misconception the terms cannot name.
+5. ``register(spec)``; ``check("spring_mass_eom", f)`` works. Put the handout's
+   exercises in the session's spec module (session1_pendulum.py, ...), and add
+   right and wrong student answers to tests/corpus_session*.py.
 """
 
 from __future__ import annotations

@@ -291,20 +291,25 @@ register_answer(Answer(
     solve=lambda: (static_equilibrium_1mass(_one["g"], _one["m"], _one["K"]),),
 ))
 
+def _after_step(what: str) -> tuple:
+    """The slip of giving a rest position after the road step instead of before it."""
+    return (lambda x: x + _h,
+            f"is where {what} rests after the road step; the question asks for before it "
+            "(y = 0).")
+
+
 register_answer(Answer(
     name="rest_2mass",
     question="The two-mass model's rest positions before the road step (Task 2.2's values)",
     values=(
         Value("xs", "the body's rest position", "m", 0.01, slips=(
-            (lambda xs: xs + _h, "is where the body rests after the road step; the question "
-                                 "asks for before it (y = 0)."),
+            _after_step("the body"),
             (lambda xs: -_ms * _g2 / _K,
              "is how far the suspension alone is compressed. The body sits on the "
              "suspension, which sits on the wheel: the wheel sinks too, and xs includes that."),
         )),
         Value("xu", "the wheel's rest position", "m", 0.01, slips=(
-            (lambda xu: xu + _h, "is where the wheel rests after the road step; the question "
-                                 "asks for before it (y = 0)."),
+            _after_step("the wheel"),
             (lambda xu: -_mu * _g2 / _kt,
              "counts only the wheel's weight. The tyre carries the body as well: it is "
              "compressed by the weight of both masses."),
