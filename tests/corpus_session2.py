@@ -216,7 +216,7 @@ REST_WRONG = [
     (rest_no_stiffness, "it is not divided by K. A stiffer spring sinks less"),
     (rest_times_K, "it has K on the wrong side of the fraction"),
     (rest_fixed_g, "it uses a fixed number, 9.81, where the input g belongs"),
-    (rest_centimetres, "centimetres"),
+    (rest_centimetres, "100 times the right size: centimetres instead of metres?"),
     (rest_zero, "free length"),
     (rest_half, "half the right size"),
     (rest_as_list, "returns 2 numbers"),

@@ -130,7 +130,7 @@ SLIP_WRONG = [
     (slip_always_over_speed, "You always divide by the car's speed"),
     (slip_sign_flipped, "wrong sign"),
     (slip_uses_omega, "not with omega"),
-    (slip_percent, "percentage"),
+    (slip_percent, "100 times the right size: a percentage, where the handout uses a plain ratio?"),
     (slip_over_smaller, "smaller of |Vx| and |omega·R|"),
     (slip_without_abs, "use abs"),
     (slip_printed_formula, "printed formula"),
@@ -281,6 +281,7 @@ TYRE_WRONG = [
                         "(the one with D) is wrong in the same way: it is divided by m where J "
                         "belongs"),
     (tyre_wheel_extra_term, "The car and the wheel do not balance"),
+    (tyre_wheel_extra_term, "It reacts wrongly to the wheel speed omega (z3)"),
 ]
 
 

@@ -436,8 +436,9 @@ def test_a_function_that_writes_into_z_is_told_why():
     for function in (matlab_habit, changes_z_afterwards, in_place):
         result = check("pendulum_eom", function)
         assert not result.passed
-        assert result.message.startswith(ALIASING_MESSAGE), function.__name__
-    assert "(in the line `z[0] = 1e6`)" in check("pendulum_eom", changes_z_afterwards).message
+        assert ALIASING_MESSAGE in result.message, function.__name__
+    assert check("pendulum_eom", changes_z_afterwards).message == (
+        f"In the line `z[0] = 1e6`: {ALIASING_MESSAGE}")
     assert check("pendulum_eom", pendulum_ok).passed
 
 

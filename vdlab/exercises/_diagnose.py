@@ -29,7 +29,7 @@ from vdlab.exercises._table import (
     trusted_partials,
     where,
 )
-from vdlab.exercises._words import and_, entry, number
+from vdlab.exercises._words import and_, entry
 
 _STRUCTURAL = ("not_done", "aliasing", "name", "none", "text", "type", "complex", "shape")
 
@@ -186,7 +186,7 @@ def _fixed_numbers(ex: Exercise, tab: Table, probe: Probe, right: np.ndarray) ->
     if not fixed:
         return None
     inputs = and_(fixed)
-    examples = and_([f"{p} = {number(table_[p].default)}" for p in fixed])
+    examples = and_([f"{p} = {table_[p].default:g}" for p in fixed])
     return (f"Your function is right for the handout's values, but not when "
             f"{'this input changes' if len(fixed) == 1 else 'these inputs change'}: use the "
             f"function's input{'s' if len(fixed) > 1 else ''} {inputs} instead of fixed "
@@ -240,7 +240,7 @@ def _reactions(ex: Exercise, tab: Table, probe: Probe, i: int) -> str:
 
 
 def _reaction(theirs: np.ndarray, ref: np.ndarray) -> str | None:
-    scale = 1 + np.max(np.abs(ref))
+    scale = 1 + np.abs(ref)  # per sample: at a kink (the slip ratio's) a slope is huge
     if same_slope(theirs, ref, scale).all():
         return None
     if np.all(np.abs(ref) <= 1e-12 * scale):

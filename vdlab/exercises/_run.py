@@ -100,8 +100,8 @@ def run_student(ex: Exercise, func: Callable, args: tuple, budget: Budget):
     except BaseException as error:  # anything at all, even SystemExit from exit()
         if is_aliasing(error):
             line = student_line(error)
-            where = f" (in the line `{line}`)" if line else ""
-            return None, ("aliasing", aliasing_message(ex) + where)
+            where = f"In the line `{line}`: " if line else ""
+            return None, ("aliasing", where + aliasing_message(ex))
         return None, explain_error(ex, error, func)
     return as_values(ex, out)
 

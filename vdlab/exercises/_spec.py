@@ -41,12 +41,14 @@ __all__ = ["Exercise", "Mistake", "Output", "Property", "State", "Term"]
 
 @dataclass(frozen=True)
 class Output:
-    """One returned entry: its ``name`` (as in the handout), its ``meaning`` in words and
-    the ``hint`` shown when it is wrong and nothing more specific is known."""
+    """One returned entry: its ``name`` (as in the handout), its ``meaning`` in words, the
+    ``hint`` shown when it is wrong and nothing more specific is known, and its SI
+    ``unit`` ("m", "-" for a ratio), which decides the unit slips named for it."""
 
     name: str
     meaning: str
     hint: str = ""
+    unit: str = ""
 
 
 @dataclass(frozen=True)

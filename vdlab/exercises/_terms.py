@@ -110,6 +110,9 @@ def _verdict(ex: Exercise, tab, probe, i: int, term: Term, theirs, ref) -> Verdi
     if fit is None:
         return Verdict(term, "wrong", cases=only_in_cases(ex, tab, ~same))
     sign, factor, d = fit
+    if term.key in d:  # key·∂f/∂key is (1 + d_key) times a term that goes like key^(1 + d_key)
+        sign *= float(np.sign(1 + d[term.key]))
+        factor /= abs(1 + d[term.key])
     kind = "scale" if d else ("factor" if abs(factor - 1) > 1e-6 else "sign")
     return Verdict(term, kind, sign=sign, factor=factor, d=d)
 
@@ -251,8 +254,10 @@ def _line(ex: Exercise, v: Verdict, i: int) -> Line:
     if v.kind == "sign":
         return Line(f"{where}: {t.words} has the wrong sign: {t.sign}".rstrip(": "), i, True, v)
     wrong_sign = " It also has the wrong sign." if v.sign < 0 else ""
+    unit = ex.outputs[i].unit
     if v.kind == "factor":
-        return Line(f"{where}: {t.words} is {factor_words(v.factor)}.{wrong_sign}", i, True, v)
+        return Line(f"{where}: {t.words} is {factor_words(v.factor, unit)}{wrong_sign}", i,
+                    True, v)
     if v.kind == "scale":
         expected, theirs = _expected(ex, t, v.d), _theirs(ex, t, v.d)
         change = _change(t, v.d, v.factor)
@@ -261,7 +266,7 @@ def _line(ex: Exercise, v: Verdict, i: int) -> Line:
         else:
             text = f"{where}: {t.words}: {change}."
         if abs(v.factor - 1) > 1e-6 and "fixed number" not in change:
-            text += f" Besides, it is {factor_words(v.factor)}."
+            text += f" Besides, it is {factor_words(v.factor, unit)}"
         return Line(text + wrong_sign + _notes(t, v.d), i, True, v)
     return Line(f"{where}: {t.words} is wrong.{v.cases}", i, False, v)
 

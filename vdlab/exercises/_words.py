@@ -42,27 +42,30 @@ def power_product(powers: dict[str, float]) -> str:
     return text
 
 
-_FACTORS = (  # (factor, words): a constant factor between yours and the right answer
-    (100.0, "100 times the right size: a percentage, or centimetres instead of metres?"),
-    (0.01, "a hundredth of the right size: a percentage the wrong way, or metres taken "
-           "for centimetres?"),
-    (1000.0, "1000 times the right size: millimetres instead of metres?"),
-    (180 / math.pi, "180/π ≈ 57.3 times the right size: degrees instead of radians?"),
-    (math.pi / 180, "π/180 ≈ 0.0175 times the right size: radians converted once too "
-                    "often, as if they were degrees?"),
-    (3.6, "3.6 times the right size: km/h instead of m/s?"),
-    (1 / 3.6, "1/3.6 of the right size: m/s converted as if it were km/h?"),
-    (2.0, "twice the right size"),
-    (0.5, "half the right size"),
+_FACTORS = (  # (factor, the units it is a slip for ("" any), words)
+    (100.0, "-", "100 times the right size: a percentage, where the handout uses a plain "
+                 "ratio?"),
+    (100.0, "m", "100 times the right size: centimetres instead of metres?"),
+    (100.0, "", "100 times the right size: a percentage, or centimetres instead of metres?"),
+    (0.01, "", "a hundredth of the right size: a percentage the wrong way, or metres taken "
+               "for centimetres?"),
+    (1000.0, "m", "1000 times the right size: millimetres instead of metres?"),
+    (180 / math.pi, "", "180/π ≈ 57.3 times the right size: degrees instead of radians?"),
+    (math.pi / 180, "", "π/180 ≈ 0.0175 times the right size: radians converted once too "
+                        "often, as if they were degrees?"),
+    (3.6, "", "3.6 times the right size: km/h instead of m/s?"),
+    (1 / 3.6, "", "1/3.6 of the right size: m/s converted as if it were km/h?"),
+    (2.0, "", "twice the right size."),
+    (0.5, "", "half the right size."),
 )
 
 
-def factor_words(factor: float) -> str:
-    """'twice the right size', '100 times the right size: a percentage ...?'."""
-    for known, words in _FACTORS:
-        if math.isclose(factor, known, rel_tol=1e-6):
+def factor_words(factor: float, unit: str = "") -> str:
+    """'twice the right size.', '100 times the right size: centimetres instead of metres?'."""
+    for known, units, words in _FACTORS:
+        if math.isclose(factor, known, rel_tol=1e-6) and units in ("", unit):
             return words
-    return f"{factor:.3g} times the right size"
+    return f"{factor:.3g} times the right size."
 
 
 def describe(ex: Exercise, args: tuple, case: str | None) -> str:

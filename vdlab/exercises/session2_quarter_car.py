@@ -130,7 +130,7 @@ STATIC_EQUILIBRIUM_1MASS = register(Exercise(
     parameters=PARAMETERS_1MASS,
     outputs=(Output("x_rest", "the body's rest position",
                     "x_rest (the body's rest position) is wrong: at rest, the spring's force "
-                    "balances the body's weight."),),
+                    "balances the body's weight.", unit="m"),),
     result="the rest position, one number",
     returns="return x_rest",
     terms=(Term("x_rest", None, "the rest position", {"g": 1, "m": 1, "K": -1},

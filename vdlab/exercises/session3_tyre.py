@@ -197,7 +197,7 @@ SLIP_RATIO = register(Exercise(
     name="slip_ratio",
     reference=slip_ratio,
     parameters=BRAKING,
-    outputs=(Output("sx", "the slip ratio", "The slip ratio sx is wrong."),),
+    outputs=(Output("sx", "the slip ratio", "The slip ratio sx is wrong.", unit="-"),),
     result="the slip ratio sx, one number",
     returns="return sx",
     terms=(Term("sx", None, "the slip ratio", other=("Vx", "omega", "R"),
