@@ -109,7 +109,9 @@ def check(name: str, student_function: object) -> CheckResult:
 
     ``name`` is the handout's function name, e.g. "quarter_1mass_eom" (see
     EXERCISES; another name raises ValueError). Whatever ``student_function``
-    is or does, check() returns a CheckResult and never raises.
+    is or does, check() returns a CheckResult and never raises, except to pass on
+    the StudentCodeTimeout of a time limit around check() itself (an explorer's),
+    which its owner reports.
     """
     if callable(name) and student_function in _spec.REGISTRY:  # check(pendulum_eom, "...")
         return CheckResult(

@@ -158,7 +158,11 @@ def _reference_with_state_order(ex: Exercise, index: int, order: tuple) -> np.nd
 
 
 def _fixed_numbers(ex: Exercise, tab: Table, probe: Probe, right: np.ndarray) -> str | None:
-    """Right at the handout's values, wrong when a parameter moves: a number typed in."""
+    """Right at the handout's values, wrong when a parameter moves: a number typed in.
+
+    A sample where the handout's values apply, but which moving a parameter takes into
+    another case (the slip ratio's rolling wheel), is no evidence: all such samples
+    must turn wrong."""
     table_ = ex.parameters
     if table_ is None:
         return None
@@ -166,22 +170,21 @@ def _fixed_numbers(ex: Exercise, tab: Table, probe: Probe, right: np.ndarray) ->
         args[ex.params.index(p)] == table_[p].default for p in ex.constants if p in table_)]
     if not handout:
         return None
-    k = handout[0]
-    args = tab.samples[k]
     fixed = []
     for p in ex.constants:
-        if p not in table_:
-            continue
-        default = table_[p].default
+        default = table_[p].default if p in table_ else 0.0
         if default in (0.0, 1.0):  # a 1 typed in is a factor left out: the terms say which
             continue
-        moved = list(args)
-        moved[ex.params.index(p)] = default * 1.25
-        theirs = probe.call(tuple(moved))
-        if theirs is None:
-            return None
-        ref = run_trusted(ex, ex.reference, tuple(moved))
-        if not agree(theirs, ref, 1 + np.max(np.abs(ref))).all():
+        wrong = []  # moving p makes the answer wrong at every such sample, not just one
+        for k in handout[:5]:
+            moved = list(tab.samples[k])
+            moved[ex.params.index(p)] = default * 1.25
+            theirs = probe.call(tuple(moved))
+            if theirs is None:
+                return None
+            ref = run_trusted(ex, ex.reference, tuple(moved))
+            wrong.append(not agree(theirs, ref, 1 + np.max(np.abs(ref))).all())
+        if all(wrong):
             fixed.append(p)
     if not fixed:
         return None
