@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from vdlab.braking import brake_to_stop
 from vdlab.exercises._answers import Answer, Value, register_answer
 from vdlab.exercises._spec import (
     Exercise,
@@ -29,7 +30,6 @@ from vdlab.tyre import (
     BRAKING,
     DRIVING,
     accelerate,
-    brake_to_stop,
     handout_stop,
     slip_ratio,
     tyre_forces_eom,
