@@ -37,7 +37,9 @@ from __future__ import annotations
 import difflib
 import functools
 import html
+import importlib
 import inspect
+import pkgutil
 from collections.abc import Callable
 from dataclasses import dataclass
 from types import MappingProxyType
@@ -289,5 +291,14 @@ def _guarded(ex: Exercise, func: Callable) -> Callable:
     return guarded
 
 
-# The handout's exercises and answers register themselves.
-from vdlab.exercises import session1_pendulum, session2_quarter_car, session3_tyre  # noqa: E402, F401, I001
+def _register_sessions() -> None:
+    """Import every ``session*.py`` module here: each registers its exercises and answers.
+
+    A new session's spec module is found by its name alone; nothing else to edit.
+    """
+    for info in sorted(pkgutil.iter_modules(__path__), key=lambda i: i.name):
+        if info.name.startswith("session"):
+            importlib.import_module(f"{__name__}.{info.name}")
+
+
+_register_sessions()
