@@ -101,8 +101,9 @@ def wrap_derivative(fun: Callable, n: int, caller: str) -> Callable[[float, list
     """fun(t, z) as the stepper calls it: a list of floats in, a list of n floats out.
 
     ``fun`` receives a new read-only array: a write into it raises with
-    ALIASING_MESSAGE instead of silently changing the solver's state. The
-    wrapper counts its calls in ``rhs.calls[0]``.
+    ALIASING_MESSAGE, the course's rule for all student code (in SciPy the
+    same write would change the solver's state). The wrapper counts its calls
+    in ``rhs.calls[0]``.
     """
     shape = (n,)
     calls = [0]
