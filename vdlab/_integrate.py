@@ -1,14 +1,16 @@
 """The stepping engine behind ``vdlab.ode45`` and ``vdlab.solve`` (private).
 
 ``run`` takes arguments already checked by ``vdlab.solver`` and integrates
-piece by piece (between breakpoints). Each piece is stepped with SciPy's RK45
-(Dormand-Prince 5(4), MATLAB's ode45); ``solve`` may finish it with LSODA when
-RK45's step size is held down by stability (stiffness) or collapses.
+piece by piece (between breakpoints). Each piece is stepped with Dormand-Prince
+5(4), MATLAB's ode45 (``vdlab._dopri``, SciPy's RK45 algorithm on Python
+floats); ``solve`` may finish it with SciPy's LSODA when ode45's step size is
+held down by stability (stiffness), when it would take too many steps, or when
+it collapses.
 
 Per step only what the output needs is kept (the step's end, state and
 Runge-Kutta stages, or LSODA's interpolant); the output points are computed
 for a whole stretch of steps at once afterwards, which keeps the stepping loop
-as lean as a bare ``solve_ivp`` loop.
+lean.
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 import numpy as np
-from scipy.integrate import LSODA, RK45
+from scipy.integrate import LSODA
 from scipy.optimize import brentq
 
 from vdlab import _dopri
@@ -99,8 +101,9 @@ def wrap_derivative(fun: Callable, n: int, caller: str) -> Callable[[float, list
     """fun(t, z) as the stepper calls it: a list of floats in, a list of n floats out.
 
     ``fun`` receives a new read-only array: a write into it raises with
-    ALIASING_MESSAGE instead of silently changing the solver's state. The
-    wrapper counts its calls in ``rhs.calls[0]``.
+    ALIASING_MESSAGE, the course's rule for all student code (in SciPy the
+    same write would change the solver's state). The wrapper counts its calls
+    in ``rhs.calls[0]``.
     """
     shape = (n,)
     calls = [0]
@@ -142,7 +145,7 @@ def call_student(fun: Callable, t: float, z: np.ndarray) -> object:
 
 def _overflow(caller: str, t: float, y: np.ndarray) -> ValueError:
     return ValueError(
-        f"{caller}'s trial state overflowed to z = {y} at t = {t:.6g} s: the derivatives are "
+        f"{caller}'s trial state z = {y} at t = {t:.6g} s is not finite: the derivatives are "
         "too large to integrate. A parameter is probably far outside its physical range, "
         "or the solution grows without bound."
     )
@@ -190,7 +193,7 @@ def check_first_call(rhs: Callable, t0: float, z0: list) -> list:
 def refine_weights(refine: int) -> np.ndarray:
     """Interpolation weights (stages x refine-1) for points at k/refine of a step."""
     fractions = np.arange(1, refine) / refine
-    return RK45.P @ np.stack([fractions**p for p in range(1, RK45.P.shape[1] + 1)])
+    return _dopri.P @ np.stack([fractions**p for p in range(1, _dopri.P.shape[1] + 1)])
 
 
 def _dense_values(t_old, h, y_old, K, times) -> np.ndarray:
@@ -200,8 +203,8 @@ def _dense_values(t_old, h, y_old, K, times) -> np.ndarray:
     started at t_old[i] with length h[i], start state y_old[i] and stages K[i].
     """
     sigma = (times - t_old) / h
-    powers = np.stack([sigma**p for p in range(1, RK45.P.shape[1] + 1)], axis=1)
-    Q = np.einsum("ikn,kp->inp", K, RK45.P)
+    powers = np.stack([sigma**p for p in range(1, _dopri.P.shape[1] + 1)], axis=1)
+    Q = np.einsum("ikn,kp->inp", K, _dopri.P)
     return y_old + h[:, None] * np.einsum("inp,ip->in", Q, powers)
 
 
@@ -240,7 +243,7 @@ def _stretch_output(t_begin, ends, ys, fractions, requested, direction, t_limit,
     return times, states
 
 
-def _rk45_output(t_begin, z_begin, ends, ys, K, fractions, requested, direction, t_limit):
+def _dopri_output(t_begin, z_begin, ends, ys, K, fractions, requested, direction, t_limit):
     starts = np.concatenate([[t_begin], ends[:-1]])
     y_starts = np.concatenate([z_begin[None, :], ys[:-1]])
     h = ends - starts
@@ -386,6 +389,28 @@ def _save(run: _Run, t_part: np.ndarray, z_part: np.ndarray) -> None:
     run.z_out.append(z_part)
 
 
+def _stiff_or_slow(counts: list, K: list, steps: int, t_begin: float, t_old: float, t: float,
+                   t_bound: float) -> str | None:
+    """Why solve() should hand the rest of the piece to LSODA after this step, or None."""
+    if _dopri.looks_stiff(K, STIFF_HLAMBDA):
+        counts[:] = [counts[0] + 1, 0]
+    else:
+        counts[1] += 1
+        if counts[1] >= STIFF_RESET:
+            counts[0] = 0
+    remaining, h_last = abs(t_bound - t), abs(t - t_old)
+    if counts[0] >= STIFF_RUN and remaining > WORTH_SWITCHING * h_last:
+        return "the problem is stiff (ode45's step size sat at its stability limit)"
+    if steps % STIFF_AFTER:
+        return None
+    # the more hopeful of two predictions: at the last step's size or at the pace so far
+    left = min(remaining / h_last, steps * remaining / max(abs(t - t_begin), 1e-300))
+    if left > SLOW_STEPS or (steps >= SLOW_STEPS and left > WORTH_SWITCHING):
+        return (f"it was slow ({steps} steps so far, about {left:.3g} more at "
+                f"its step size of {h_last:.3g} s)")
+    return None
+
+
 def _dopri_phase(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None,
                  h0: float | None, stiff_fallback: bool, requested, fractions):
     """Step one piece with Dormand-Prince (ode45).
@@ -407,7 +432,7 @@ def _dopri_phase(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None
     y_begin = y
     ends, states, stages = [], [], []
     t_stop = z_stop = switch = None
-    stiff_steps = calm_steps = 0
+    stiffness = [0, 0]  # steps at the stability limit, calm steps in a row since the last
     finished = t == t_bound
     while not finished:
         result = _dopri.step(rhs, t, y, f, h_abs, t_bound, max_step, direction, rtol, atol)
@@ -436,23 +461,8 @@ def _dopri_phase(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None
                 break
         finished = direction * (t - t_bound) >= 0
         if stiff_fallback and len(ends) >= STIFF_AFTER and not finished:
-            if _dopri.looks_stiff(K, STIFF_HLAMBDA):
-                stiff_steps, calm_steps = stiff_steps + 1, 0
-            else:
-                calm_steps += 1
-                if calm_steps >= STIFF_RESET:
-                    stiff_steps = 0
-            if stiff_steps >= STIFF_RUN and abs(t_bound - t) > WORTH_SWITCHING * abs(t - t_old):
-                switch = "the problem is stiff (ode45's step size sat at its stability limit)"
-                break
-            # the more hopeful of two predictions: at the last step's size or at the pace so far
-            remaining, h_last = abs(t_bound - t), abs(t - t_old)
-            left = min(remaining / h_last,
-                       len(ends) * remaining / max(abs(t - t_begin), 1e-300))
-            if len(ends) % STIFF_AFTER == 0 and (
-                    left > SLOW_STEPS or (len(ends) >= SLOW_STEPS and left > WORTH_SWITCHING)):
-                switch = (f"it was slow ({len(ends)} steps so far, about {left:.3g} more at "
-                          f"its step size of {h_last:.3g} s)")
+            switch = _stiff_or_slow(stiffness, K, len(ends), t_begin, t_old, t, t_bound)
+            if switch:
                 break
     if ends:
         t_ends = np.array(ends)
@@ -460,7 +470,7 @@ def _dopri_phase(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None
             t_ends[-1] = end  # label the piece's end with the breakpoint itself
         ys = np.array(states)
         K_all = np.array(stages) if stages else None
-        _save(run, *_rk45_output(t_begin, np.array(y_begin), t_ends, ys, K_all, fractions,
+        _save(run, *_dopri_output(t_begin, np.array(y_begin), t_ends, ys, K_all, fractions,
                                  requested, direction, t_stop))
     _end_at_event(run, t_stop, z_stop)
     return t, y, switch
