@@ -20,6 +20,7 @@ the body first drops and then settles.
 
 from __future__ import annotations
 
+import math
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -305,3 +306,230 @@ def state_space_2mass(g: float, mu: float, ms: float, K: float, kt: float, c: fl
 
 
 __all__ += ["StateSpace", "state_space_1mass", "state_space_2mass"]
+
+
+@dataclass(frozen=True)
+class Modes:
+    """Natural frequencies and damping of a quarter car, the body mode first.
+
+    f_undamped [Hz]  natural frequencies with the damper removed (c = 0)
+    f_n [Hz]         |lambda| / 2 pi for each mode's eigenvalue lambda
+    zeta [-]         damping ratio -Re(lambda) / |lambda| (> 1: overdamped)
+    f_d [Hz]         damped frequency |Im(lambda)| / 2 pi (0 if overdamped)
+    shapes           one row per mode: the complex amplitudes of [x] or [xs, xu],
+                     scaled so the largest is 1
+    eigenvalues      the state matrix's eigenvalues [1/s], two per mode
+
+    An overdamped mode has two real eigenvalues; then f_n is the geometric mean
+    of their magnitudes and zeta = -(sum)/(2 sqrt(product)), as for a complex pair.
+    Unpacks as ``f_n, zeta = modes_2mass(...)``.
+    """
+
+    f_undamped: np.ndarray
+    f_n: np.ndarray
+    zeta: np.ndarray
+    f_d: np.ndarray
+    shapes: np.ndarray
+    eigenvalues: np.ndarray
+
+    def __iter__(self):
+        yield self.f_n
+        yield self.zeta
+
+
+def _pair_up(eigenvalues: np.ndarray) -> list[tuple[complex, complex]]:
+    """Eigenvalues grouped into modes: complex conjugate pairs, then real roots by size."""
+    lam = np.asarray(eigenvalues, dtype=complex)
+    # A root is real if its imaginary part is rounding noise next to its size.
+    real = np.abs(lam.imag) <= 1e-9 * np.abs(lam)
+    upper = [complex(v) for v in lam[~real] if v.imag > 0]
+    reals = sorted((complex(v.real) for v in lam[real]), key=abs)
+    pairs = [(v, v.conjugate()) for v in upper]
+    pairs += [(reals[k], reals[k + 1]) for k in range(0, len(reals), 2)]
+    return pairs
+
+
+def _body_share(shape: np.ndarray) -> float:
+    """How much of a mode is the body's motion: |xs| / (|xs| + |xu|) (1 for one mass)."""
+    return abs(shape[0]) / np.sum(np.abs(shape))
+
+
+def _modes(A: np.ndarray, positions: list[int], f_undamped: np.ndarray,
+           undamped_shapes: np.ndarray) -> Modes:
+    values, vectors = np.linalg.eig(A)
+    rows = []
+    for a, b in _pair_up(values):
+        omega_n = math.sqrt((a * b).real)
+        k = int(np.argmin(np.abs(values - a)))
+        shape = vectors[positions, k]
+        shape = shape / shape[np.argmax(np.abs(shape))]
+        rows.append((omega_n, -(a + b).real / (2 * omega_n), abs(a.imag), shape, (a, b)))
+    rows.sort(key=lambda row: -_body_share(row[3]))  # the body mode first
+    order = np.argsort([-_body_share(s) for s in undamped_shapes], kind="stable")
+    two_pi = 2 * math.pi
+    return Modes(
+        f_undamped=np.asarray(f_undamped)[order],
+        f_n=np.array([r[0] for r in rows]) / two_pi,
+        zeta=np.array([r[1] for r in rows]),
+        f_d=np.array([r[2] for r in rows]) / two_pi,
+        shapes=np.array([r[3] for r in rows]),
+        eigenvalues=np.array([r[4] for r in rows]),
+    )
+
+
+def modes_1mass(m: float, K: float, c: float) -> Modes:
+    """The one-mass model's single mode: m lambda^2 + c lambda + K = 0.
+
+    f_undamped = sqrt(K/m) / 2 pi, zeta = c / (2 sqrt(K m)). m [kg], K [N/m], c [N*s/m].
+    """
+    ss = state_space_1mass(0.0, m, K, c)  # gravity only shifts the rest position
+    return _modes(ss.A, [0], np.array([math.sqrt(K / m) / (2 * math.pi)]), np.ones((1, 1)))
+
+
+def modes_2mass(mu: float, ms: float, K: float, kt: float, c: float) -> Modes:
+    """The two-mass model's body mode (about 1.1 Hz) and wheel-hop mode (about 11 Hz).
+
+    The eigenvalues of the state matrix (state_space_2mass), grouped into modes;
+    f_undamped from the undamped problem  det(Kmat - omega^2 M) = 0  with
+    M = diag(ms, mu), Kmat = [[K, -K], [-K, K + kt]]. mu, ms [kg], K, kt [N/m],
+    c [N*s/m], in quarter_2mass_eom's order. Shapes are [xs, xu].
+    """
+    ss = state_space_2mass(0.0, mu, ms, K, kt, c)
+    stiffness_over_mass = np.array([[K / ms, -K / ms], [-K / mu, (K + kt) / mu]])
+    omega2, shapes = np.linalg.eig(stiffness_over_mass)
+    return _modes(ss.A, [0, 2], np.sqrt(omega2.real) / (2 * math.pi), shapes.T)
+
+
+@dataclass(frozen=True)
+class FrequencyResponse:
+    """Steady-state response to a sine road y = Re(e^(i 2 pi f t)) [per metre of road].
+
+    Complex amplitudes at the frequencies f [Hz]: |.| is the gain, angle the phase.
+    body      body displacement over road displacement (the transmissibility) [-]
+    body_acc  body acceleration [m/s^2 per m]
+    travel    suspension travel: x - y (one mass) or xs - xu (two masses) [-]
+    tyre      tyre deflection xu - y [-] (two masses; None for one); times kt it
+              is the dynamic tyre load [N per m]
+    Unpacks as ``f, body = frequency_response_2mass(...)``.
+    """
+
+    f: np.ndarray
+    body: np.ndarray
+    body_acc: np.ndarray
+    travel: np.ndarray
+    tyre: np.ndarray | None = None
+
+    def __iter__(self):
+        yield self.f
+        yield self.body
+
+
+def _frequencies(f) -> np.ndarray:
+    f = _validate.array("f", f, "frequencies in Hz")
+    if np.any(f < 0):
+        raise ValueError(f"f must hold frequencies >= 0 Hz, got {_validate.show(f)}")
+    return f
+
+
+def _response(ss: StateSpace, f: np.ndarray) -> np.ndarray:
+    """States per metre of road: (i omega I - A) z = B [1, i omega], for every f at once."""
+    omega = 2 * math.pi * np.atleast_1d(f)
+    n = ss.A.shape[0]
+    lhs = 1j * omega[:, None, None] * np.eye(n) - ss.A
+    u = np.stack([np.ones_like(omega), 1j * omega], axis=1).astype(complex)
+    return np.linalg.solve(lhs, (ss.B @ u.T).T[..., None])[..., 0]
+
+
+def frequency_response_1mass(f, m: float, K: float, c: float) -> FrequencyResponse:
+    """The one-mass model's response to a sine road at frequencies f [Hz].
+
+        x / y = (K + i omega c) / (K - m omega^2 + i omega c),   omega = 2 pi f
+
+    At f -> 0 the body follows the road (body -> 1, travel -> 0).
+    """
+    f = _frequencies(f)
+    z = _response(state_space_1mass(0.0, m, K, c), f)
+    body = z[:, 0].reshape(f.shape)
+    omega = 2 * math.pi * f
+    return FrequencyResponse(f=f, body=body, body_acc=-(omega**2) * body, travel=body - 1)
+
+
+def frequency_response_2mass(f, mu: float, ms: float, K: float, kt: float,
+                             c: float) -> FrequencyResponse:
+    """The two-mass model's response to a sine road at frequencies f [Hz].
+
+    From the state-space form: (i omega I - A) Z = B [1, i omega]. At f -> 0
+    both masses follow the road (body -> 1, travel and tyre -> 0).
+    """
+    f = _frequencies(f)
+    z = _response(state_space_2mass(0.0, mu, ms, K, kt, c), f)
+    xs, xu = z[:, 0].reshape(f.shape), z[:, 2].reshape(f.shape)
+    omega = 2 * math.pi * f
+    return FrequencyResponse(f=f, body=xs, body_acc=-(omega**2) * xs, travel=xs - xu,
+                             tyre=xu - 1)
+
+
+@dataclass(frozen=True)
+class RMS:
+    """Root-mean-square measures of a ride, about the static rest position.
+
+    body_acc [m/s^2] (comfort), travel [m] (space the suspension needs),
+    tyre_load [N] (dynamic tyre load, road holding; None for one mass).
+    """
+
+    body_acc: float
+    travel: float
+    tyre_load: float | None = None
+
+
+def _rms(t: np.ndarray, values: np.ndarray) -> float:
+    """sqrt of the time average of values^2, by the trapezoidal rule (t need not be even)."""
+    return math.sqrt(np.trapezoid(values**2, t) / (t[-1] - t[0]))
+
+
+def _window(t, Z, n: int, t_start: float) -> tuple[np.ndarray, np.ndarray]:
+    t, Z = _trajectory(t, Z, n)
+    t_start = _validate.finite("t_start", t_start)
+    keep = t >= t_start
+    if keep.sum() < 2:
+        raise ValueError(f"t_start = {t_start!r} s leaves fewer than 2 output times "
+                         f"(the solve ends at {t[-1]:g} s)")
+    return t[keep], Z[keep]
+
+
+def rms_1mass(t, Z, g: float, m: float, K: float, c: float, road: Road, *,
+              t_start: float = 0.0) -> RMS:
+    """RMS body acceleration and suspension travel of a one-mass solve, from t_start [s].
+
+    Travel is measured from its static value -m g / K; give t_start after the start
+    transient. t, Z: the solve's output; road the one it was solved on.
+    """
+    _check_road(road)
+    t, Z = _window(t, Z, 2, t_start)
+    A, B, d = state_space_1mass(g, m, K, c)
+    y, ydot = road(t)
+    zdot = Z @ A.T + np.column_stack([y, ydot]) @ B.T + d
+    travel = Z[:, 0] - y + m * g / K
+    return RMS(body_acc=_rms(t, zdot[:, 1]), travel=_rms(t, travel))
+
+
+def rms_2mass(t, Z, g: float, mu: float, ms: float, K: float, kt: float, c: float,
+              road: Road, *, t_start: float = 0.0) -> RMS:
+    """RMS body acceleration, suspension travel and dynamic tyre load of a two-mass solve.
+
+    Each is measured from its static value (travel -ms g / K, tyre load
+    (ms + mu) g), from t_start [s]. The tyre load is kt (y - xu) [N].
+    """
+    _check_road(road)
+    t, Z = _window(t, Z, 4, t_start)
+    A, B, d = state_space_2mass(g, mu, ms, K, kt, c)
+    y, ydot = road(t)
+    zdot = Z @ A.T + np.column_stack([y, ydot]) @ B.T + d
+    travel = Z[:, 0] - Z[:, 2] + ms * g / K
+    tyre_load = kt * (y - Z[:, 2]) - (ms + mu) * g
+    return RMS(body_acc=_rms(t, zdot[:, 1]), travel=_rms(t, travel),
+               tyre_load=_rms(t, tyre_load))
+
+
+__all__ += ["FrequencyResponse", "Modes", "RMS", "frequency_response_1mass",
+            "frequency_response_2mass", "modes_1mass", "modes_2mass", "rms_1mass", "rms_2mass"]
