@@ -1,4 +1,8 @@
-"""The quarter car beyond the handout: state-space form, modes, frequency response."""
+"""The quarter car beyond the handout: state-space form, modes, frequency response, RMS.
+
+References: the EOM functions, characteristic equations written here, and the
+steady state of long ode45 solves on sine roads.
+"""
 
 import numpy as np
 import pytest
@@ -6,11 +10,21 @@ import pytest
 from vdlab.quarter_car import (
     PARAMETERS_1MASS,
     PARAMETERS_2MASS,
+    frequency_response_1mass,
+    frequency_response_2mass,
+    modes_1mass,
+    modes_2mass,
     quarter_1mass_eom,
     quarter_2mass_eom,
+    rms_1mass,
+    rms_2mass,
     state_space_1mass,
     state_space_2mass,
+    static_equilibrium_1mass,
+    static_equilibrium_2mass,
 )
+from vdlab.roads import sine_road
+from vdlab.solver import ode45
 
 P1 = PARAMETERS_1MASS.defaults()
 P2 = PARAMETERS_2MASS.defaults()
@@ -73,18 +87,6 @@ def test_state_space_names_a_bad_parameter(bad):
 
 
 # ----------------------------------------------------------------------------- modes
-from vdlab.quarter_car import (  # noqa: E402
-    frequency_response_1mass,
-    frequency_response_2mass,
-    modes_1mass,
-    modes_2mass,
-    rms_1mass,
-    rms_2mass,
-    static_equilibrium_1mass,
-    static_equilibrium_2mass,
-)
-from vdlab.roads import sine_road  # noqa: E402
-from vdlab.solver import ode45  # noqa: E402
 
 
 @pytest.mark.parametrize(("m", "K", "c"), [(440.0, 22000.0, 2800.0), (100.0, 80000.0, 0.0),
