@@ -82,3 +82,49 @@ def pendulum_energy(theta, theta_dot, g: float, L: float, m: float) -> np.ndarra
             f"{theta_dot.shape}"
         )
     return 0.5 * m * L**2 * theta_dot**2 + m * g * L * (1 - np.cos(theta))
+
+
+# ---------------------------------------------------------------------------
+# Beyond the handout: the exact period and the small-angle (linear) pendulum
+# ---------------------------------------------------------------------------
+def pendulum_period(theta0, g: float, L: float):
+    """Exact period [s] of the undamped pendulum released at rest from theta0 [rad].
+
+        T = 4 sqrt(L / g) K(k),   k = sin(theta0 / 2)
+
+    K is the complete elliptic integral of the first kind (scipy.special.ellipk,
+    which takes m = k^2). For small angles T -> 2 pi sqrt(L / g), the period of
+    the linear pendulum, and T grows without bound as |theta0| -> pi (released
+    upside down, the mass never comes back: T = inf). theta0 may be an array.
+    g [m/s^2] > 0, L [m].
+    """
+    from scipy.special import ellipk  # SciPy loads on first use, not with vdlab
+
+    _check(g=g, L=L)
+    if g == 0:
+        raise ValueError("g must be > 0 for a period, got g = 0: without gravity the "
+                         "pendulum does not swing")
+    theta = _validate.array("theta0", theta0, "angles in radians")
+    if np.any(np.abs(theta) > math.pi):
+        raise ValueError(f"theta0 must be an angle from -pi to pi rad, got theta0 = {theta0!r}")
+    period = 4 * math.sqrt(L / g) * ellipk(np.sin(theta / 2) ** 2)
+    return float(period) if period.ndim == 0 else period
+
+
+def pendulum_linear_eom(t: float, z, g: float, L: float, b: float, m: float) -> np.ndarray:
+    """The small-angle pendulum: sin(theta) ~ theta in the handout's Eq. 1.5.
+
+        z1dot = z2
+        z2dot = -(g/L) z1 - b/(m L^2) z2
+
+    Same arguments and units as pendulum_eom. A linear oscillator with
+    omega_n = sqrt(g / L) and zeta = b / (2 m L^2 omega_n): its period does not
+    depend on the amplitude, which pendulum_period shows is only true for small swings.
+    """
+    z1, z2 = _validate.state("z", z, 2, "theta, thetadot")
+    _validate.finite("t", t)
+    _check(g=g, L=L, b=b, m=m)
+    return np.array([z2, -(g / L) * z1 - (b / (m * L**2)) * z2])
+
+
+__all__ += ["pendulum_linear_eom", "pendulum_period"]
