@@ -111,16 +111,17 @@ def _run(rhs, t0: float, z0, window: float, events: list, options: dict):
     ``solve`` is ode45 that finishes with LSODA when the wheel gets stiff.
     """
     longest = BRAKING["t_end"].maximum
-    t_parts, Z_parts = [np.array([t0])], [np.asarray(z0, dtype=float)[None, :]]
+    t_start, z_start = float(t0), np.asarray(z0, dtype=float)
+    t_parts, Z_parts = [np.array([t_start])], [z_start[None, :]]
     fired = None
-    while fired is None and t_parts[-1][-1] < longest:
-        t_start, z_start = float(t_parts[-1][-1]), Z_parts[-1][-1]
+    while fired is None and t_start < longest:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             sol = solve(rhs, [t_start, min(t_start + window, longest)], z_start,
                         events=events, **options)
         t_parts.append(sol.t[1:])
         Z_parts.append(sol.Z[1:])
+        t_start, z_start = float(sol.t[-1]), sol.Z[-1]
         if sol.status == -1:  # the caller decides: finish near rest, or explain
             fired = -1
             break

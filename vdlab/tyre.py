@@ -28,7 +28,14 @@ Facts worth knowing (all follow from the equations):
   without limit (Task 3.1) or, with the handout's constant torque, drive it
   backwards (Task 3.2). With slip in percent the peak sits at sx = 9.6 %.
 * A real brake cannot turn a wheel backwards: ``brake_to_stop(brake="friction")``
-  locks it instead, and ``brake="abs"`` holds the slip near the peak.
+  (vdlab.braking) locks it instead, and ``brake="abs"`` holds the slip near the peak.
+
+Ranges: the equations (slip_ratio, magic_formula, tyre_forces_eom) take any
+positive parameters (the handout's check call has C = 4). The solves
+(accelerate, brake_to_stop) keep to the physical ranges of the BRAKING table
+and refuse what leaves them, with the reason: C above 1.95 (the force of a
+wheel spun to a large slip vanishes at C = 2 and changes sign above), a tyre
+stiffer than B = 100 per unit slip, a stop longer than an hour.
 """
 
 from __future__ import annotations
