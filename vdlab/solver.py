@@ -9,7 +9,8 @@ MATLAB                                          vdlab
 ``[t, Z, te, ze, ie] = ode45(...)``             ``r = ode45(...)``; ``r.te``, ``r.ze``, ``r.ie``
 
 What is the same as MATLAB
-    * the method: Dormand-Prince 5(4), the pair MATLAB's ode45 uses (SciPy's ``RK45``);
+    * the method: Dormand-Prince 5(4), the pair MATLAB's ode45 uses, stepped
+      exactly as SciPy's ``RK45`` steps it (``vdlab._dopri``);
     * the default tolerances, ``rtol=1e-3`` and ``atol=1e-6``, and the default
       largest step, a tenth of the time span;
     * the output: for a two-element ``tspan`` every solver step is shown with
@@ -25,8 +26,9 @@ What differs
     * ``breakpoints=[...]`` restarts the integration at known discontinuities
       (MATLAB users split ``tspan`` by hand for this);
     * your function receives a read-only ``z``: ``zdot = z; zdot[0] = ...`` is
-      an error here (in MATLAB it makes a copy; in Python it would overwrite
-      the solver's state), and the message says how to write it;
+      an error here (in MATLAB it makes a copy; in Python ``zdot`` is the same
+      array as ``z``, so the write would change the state), and the message
+      says how to write it;
     * a solve that would take more than ``max_steps`` steps stops at once with
       an error saying what to change, instead of running for hours.
 
@@ -205,7 +207,7 @@ def _normalise_options(given: Mapping[str, object], caller: str) -> dict:
     out: dict = {}
     for name, value in given.items():
         key = _option_name(name, caller)
-        if key in out and out[key] is not value:
+        if key in out:
             raise TypeError(f"{caller}: the option {key} is given twice (as {name!r} too)")
         out[key] = value
     return out
@@ -231,9 +233,10 @@ def _merge_options(caller: str, options: object, keywords: dict, matlab: dict) -
         if key in explicit:
             raise TypeError(f"{caller}: the option {key} is given twice")
         explicit[key] = value
-    for key in explicit.keys() & from_dict.keys():
-        raise TypeError(f"{caller}: the option {key} is given both in the options dict and "
-                        "as a keyword")
+    twice = sorted(explicit.keys() & from_dict.keys())
+    if twice:
+        raise TypeError(f"{caller}: the option {twice[0]} is given both in the options dict "
+                        "and as a keyword")
     merged.update(from_dict)
     merged.update(explicit)
     return merged
@@ -519,15 +522,21 @@ def solve(
 ) -> ODEResult:
     """ode45, finished with a stiff solver when ode45 would be slow. Same arguments and output.
 
-    It starts exactly as :func:`ode45` (on a non-stiff problem the result is
-    identical). In each piece between breakpoints, once ode45 has taken
-    100 steps, every step is also tested for stiffness (Hairer's estimate of
-    |h lambda| at the stability limit 3.25, on 15 steps in a row), and if ode45
-    would still need at least 100 more steps, or if its step size collapses,
-    the rest of the piece is finished with LSODA (an implicit BDF method once
-    it sees stiffness). The output follows ode45's rules: the same output
-    times (refine points or the requested ``tspan``), breakpoints are never
-    evaluated, a terminal event ends the output at the event point.
+    It starts exactly as :func:`ode45`, and on a cheap non-stiff problem the
+    result is identical. The rest of a piece between breakpoints is finished
+    with LSODA (an implicit BDF method once it sees stiffness) when, after
+    ode45's first 100 steps in the piece,
+
+    * the step is held at ode45's stability limit: Hairer's estimate of
+      |h lambda| reaches 3.25 on 15 steps (reset by 6 calm steps in a row),
+      and at least 100 more steps would be needed; or
+    * the cost says so (checked every 100 steps): more than 1000 further steps
+      predicted, or 1000 taken with at least 100 to go; or
+    * ode45's step size collapses (unless a NaN caused it: that is an error).
+
+    The output follows ode45's rules: the same output times (refine points or
+    the requested ``tspan``), breakpoints are never evaluated, a terminal event
+    ends the output at the event point.
     ``result.method`` and ``result.message`` say whether and where it switched.
     """
     opts = _merge_options("solve", options, {
