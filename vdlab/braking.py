@@ -102,23 +102,29 @@ def _fired(t_events, t_final: float) -> int | None:
     return None
 
 
-def _run(rhs, t0: float, z0, window: float, events: list, options: dict):
+def _run(rhs, t0: float, z0, window: float, events: list, options: dict,
+         wheel_rate: Callable):
     """Integrate from (t0, z0) until a terminal event fires, in windows that double.
 
     Returns t, Z (from t0, with the last point last), the last solution and the
     index of the event that fired: None if the car still moves at the longest
     stop t_end allows, -1 if the solver's step size collapsed. The one call to
     ``solve`` is ode45 that finishes with LSODA when the wheel gets stiff.
+    A restart (t0 > 0) begins with a step of 1 / wheel_rate(z0), inside ode45's
+    stability limit: the automatic first step can be far too long for a wheel
+    that is already stiff, and a step that long rings (omega dips below 0).
     """
     longest = BRAKING["t_end"].maximum
     t_start, z_start = float(t0), np.asarray(z0, dtype=float)
     t_parts, Z_parts = [np.array([t_start])], [z_start[None, :]]
     fired = None
     while fired is None and t_start < longest:
+        t_bound = min(t_start + window, longest)
+        first = {} if t_start == 0 or "first_step" in options else {
+            "first_step": min(1 / wheel_rate(z_start), t_bound - t_start)}
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            sol = solve(rhs, [t_start, min(t_start + window, longest)], z_start,
-                        events=events, **options)
+            sol = solve(rhs, [t_start, t_bound], z_start, events=events, **options, **first)
         t_parts.append(sol.t[1:])
         Z_parts.append(sol.Z[1:])
         t_start, z_start = float(sol.t[-1]), sol.Z[-1]
@@ -283,6 +289,13 @@ def brake_to_stop(
     events = [stop] if brake == "torque" else [stop, lock] if law is constant else [
         stop, lock, slow]
     fx_locked = _fx(1.0, B, C, D, E, scale)  # omega = 0 < Vx: sx = 1
+    # The wheel's fastest rate [1/s]: the Magic Formula's steepest slope, D B C (1 + |E|)
+    # per unit of s, over the speed that divides the slip, times 1/m + R^2/J.
+    slope = D * B * scale * C * (1 + abs(E))
+
+    def rate(z):
+        return slope * (1 / m + R**2 / J) / max(abs(z[1]), abs(z[2]) * R, 1e-300)
+
 
     # While the tyre can balance the brake, m R Vx + J omega reaches zero exactly
     # when the car stops, at P0 / |T|. Harder brakes spin the wheel backwards
@@ -293,7 +306,7 @@ def brake_to_stop(
     solvers, t_lock = [], None
     while True:
         rhs = _wheel_rhs(m, J, R, B, C, D, E, scale, law)
-        t_new, Z_new, sol, fired = _run(rhs, t[-1], Z[-1], window, events, options)
+        t_new, Z_new, sol, fired = _run(rhs, t[-1], Z[-1], window, events, options, rate)
         t, Z = np.concatenate([t, t_new[1:]]), np.concatenate([Z, Z_new[1:]])
         torque.append([law(Vx, w, _fx(_slip_scalar(Vx, w, R), B, C, D, E, scale))
                        for Vx, w in Z_new[1:, 1:]])
