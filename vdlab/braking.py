@@ -296,7 +296,6 @@ def brake_to_stop(
     def rate(z):
         return slope * (1 / m + R**2 / J) / max(abs(z[1]), abs(z[2]) * R, 1e-300)
 
-
     # While the tyre can balance the brake, m R Vx + J omega reaches zero exactly
     # when the car stops, at P0 / |T|. Harder brakes spin the wheel backwards
     # and the car stops later, so the window is extended until the stop is found.
@@ -324,24 +323,13 @@ def brake_to_stop(
     near_rest = max(Z[-1, 1], abs(Z[-1, 2]) * R) <= 1e-3 * V0 and Z[-1, 2] >= 0
     if fired == -1 and not near_rest:
         raise RuntimeError(sol.message)
-    if fired == 1:  # omega reached 0 (the event put it there to the root finder's precision)
-        Z[-1, 2] = 0.0
-    if fired == 1 and R * abs(fx_locked) <= abs(T):
-        t_lock = float(t[-1])
-        t_end, Z_end = _skid(t_lock, Z[-1], -fx_locked / m)
-        how.append("the wheel locked and the car skidded to rest at |fx(sx=1)|/m")
-        torque[-1][-1] = R * fx_locked  # a locked wheel's brake holds the tyre's torque
-        torque.append(np.full(t_end.size, R * fx_locked))
-    elif fired != 0:
-        # Either the tyre would turn a locked wheel forwards again, so omega can reach 0
-        # only as car and wheel come to rest together, or the step size collapsed within
-        # 0.1 % of V0 of that rest: what is left is finished by the momentum invariant.
-        t_end, Z_end = _rest_together(t, Z, m, J, R, T)
-        how.append("car and wheel came to rest together"
-                   + (" (the last 0.1 % of V0 by the momentum invariant)" if fired == -1 else ""))
-        torque.append([T])
-    if fired != 0:
+    if fired != 0:  # the wheel reached omega = 0, or the step size collapsed near rest
+        t_lock, t_end, Z_end, torque_end, note = _end_of_stop(t, Z, fired, m, J, R, T,
+                                                              fx_locked)
+        torque[-1][-1] = torque_end[0]
         t, Z = np.concatenate([t, t_end]), np.concatenate([Z, Z_end])
+        torque.append(torque_end[1:])
+        how.append(note)
     events_on = "Vx = 0" if brake == "torque" else "Vx = 0 and omega = 0"
     method = "; ".join([f"{' then '.join(dict.fromkeys(solvers))}, events on {events_on}",
                         *how])
@@ -350,6 +338,29 @@ def brake_to_stop(
         t=t, Z=Z, solution=sol, method=method, t_lock=t_lock, brake=brake, slip=slip,
         torque=np.concatenate(torque),
     )
+
+
+def _end_of_stop(t, Z, fired: int, m, J, R, T, fx_locked: float):
+    """How a stop ends once omega reached 0 (fired = 1) or the solver gave up near rest (-1).
+
+    Returns t_lock, the times and states that finish the stop, the brake torque
+    at the last solved point and at each of those, and a note for the method.
+    """
+    if fired == 1:
+        Z[-1, 2] = 0.0  # the event put omega at 0 to the root finder's precision
+    if fired == 1 and R * abs(fx_locked) <= abs(T):
+        t_lock = float(t[-1])
+        t_end, Z_end = _skid(t_lock, Z[-1], -fx_locked / m)
+        # a locked wheel's brake holds exactly the tyre's torque, |R fx(1)| <= |T|
+        held = np.full(t_end.size + 1, R * fx_locked)
+        return t_lock, t_end, Z_end, held, (
+            "the wheel locked and the car skidded to rest at |fx(sx=1)|/m")
+    # Either the tyre would turn a locked wheel forwards again, so omega can reach 0
+    # only as car and wheel come to rest together, or the step size collapsed within
+    # 0.1 % of V0 of that rest: what is left is finished by the momentum invariant.
+    t_end, Z_end = _rest_together(t, Z, m, J, R, T)
+    note = " (the last 0.1 % of V0 by the momentum invariant)" if fired == -1 else ""
+    return None, t_end, Z_end, np.full(2, T), "car and wheel came to rest together" + note
 
 
 def _skid(t_lock: float, z_lock, a: float) -> tuple[np.ndarray, np.ndarray]:
