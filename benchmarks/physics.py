@@ -108,7 +108,7 @@ def rides(repeat: int) -> None:
     speed, duration, settle = 20.0, 30.0, 5.0
     print(f"4. Two masses on ISO 8608 roads at {speed:g} m/s (RMS over {duration:g} s, one "
           f"period of the road, after a {settle:g} s settle; 'FR' is sum |H|^2 A^2/2)")
-    print(f"  {'class':6} {'build (ms)':>10} {'solve (ms)':>10} {'body acc (m/s^2)':>17} "
+    print(f"  {'class':6} {'build (ms)':>10} {'ode45 (ms)':>10} {'body acc (m/s^2)':>17} "
           f"{'FR':>7} {'travel (mm)':>12} {'FR':>7} {'tyre load (N)':>14} {'FR':>7}")
     for road_class in "ABCDE":
         road, ms_build, _ = timed(repeat, iso8608_road, road_class, speed, duration)
@@ -187,7 +187,8 @@ def slowest(count: int, seed: int) -> None:
                 warnings.simplefilter("ignore")
                 out = f"{call().t.size} points"
         except ValueError as error:  # a clear refusal: the parameter set leaves the model
-            reason = " ".join(str(error).split()[:4])
+            words = [w for w in str(error).split()[:8] if not any(c.isdigit() for c in w)]
+            reason = " ".join(words[:5])
             refused[reason] = refused.get(reason, 0) + 1
             out = f"refused: {str(error)[:70]}"
         except Exception as error:  # anything else is a bug worth reporting
