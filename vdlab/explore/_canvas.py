@@ -1,0 +1,277 @@
+"""The live figure in the browser: all of the explorers' contact with the renderer.
+
+Why not a PNG per frame (ipympl, or ``interact`` with an inline figure)? Each
+frame then costs an Agg render and a PNG encoded in the kernel and decoded in
+the browser, and ipympl adds a round trip in which the browser asks for the
+frame. While a slider is dragged that chain, not the physics, sets the frame
+rate (6-15 frames/s measured on a 2-core machine).
+
+Here matplotlib still draws everything that stands still: axes, ticks, labels,
+legends, grids and pinned ghosts, once, into a PNG (the *background*). What
+moves, the artists marked ``animated=True`` (matplotlib's own convention for
+blitting), is sent as numbers: each line's points already converted to pixels,
+each text's position and string. A small script in the page paints the
+background and draws the lines and texts over it on a <canvas>. A slider move
+then costs the solve plus a few kilobytes of float32, and the browser draws in
+well under a millisecond.
+
+The widget is an ``anywidget.AnyWidget`` (public API only: ``_esm`` and traits
+tagged ``sync=True``). It works in JupyterLab, Notebook 7 and Voila. Every
+frame's data lives in synced traits, so a page that connects late (Voila, a
+re-opened notebook) draws the current frame. ``tests/test_explore_canvas.py``
+checks what this module relies on, in anywidget and in matplotlib.
+"""
+
+from __future__ import annotations
+
+import io
+
+import anywidget
+import matplotlib as mpl
+import numpy as np
+import traitlets
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.colors import to_hex
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.text import Text
+from PIL import Image
+
+# Pixels beyond this are off every canvas; clamping keeps float32 and canvas paths sane.
+_FAR = 1e6
+
+# matplotlib's dash patterns, in multiples of the line width (rcParams lines.*_pattern).
+_DASHES = {"--": "lines.dashed_pattern", ":": "lines.dotted_pattern",
+           "-.": "lines.dashdot_pattern"}
+_VERTICAL = {"top": "top", "bottom": "bottom", "center": "middle", "center_baseline": "middle",
+             "baseline": "alphabetic"}
+
+_ESM = r"""
+function render({ model, el }) {
+  const canvas = document.createElement("canvas");
+  canvas.className = "vdlab-live-canvas";
+  canvas.dataset.frames = "0";
+  el.appendChild(canvas);
+  const ctx = canvas.getContext("2d");
+  let background = null, loading = false, queued = false, frames = 0;
+
+  const view = (name) => {
+    const v = model.get(name);
+    return v && v.byteLength ? v : null;
+  };
+  function loadBackground() {
+    const v = view("background");
+    if (!v) return;
+    const bytes = new Uint8Array(v.buffer, v.byteOffset, v.byteLength);
+    const url = URL.createObjectURL(new Blob([bytes], { type: "image/png" }));
+    const next = new Image();
+    loading = true;  // never draw new curves on the old axes
+    next.onload = () => {
+      URL.revokeObjectURL(url); background = next; loading = false; schedule();
+    };
+    next.onerror = () => { URL.revokeObjectURL(url); loading = false; };
+    next.src = url;
+  }
+  function schedule() {
+    if (!queued) { queued = true; requestAnimationFrame(draw); }
+  }
+  function drawLine(c, xy, start) {
+    ctx.save();
+    if (c.clip) { ctx.beginPath(); ctx.rect(...c.clip); ctx.clip(); }
+    ctx.globalAlpha = c.alpha;
+    if (c.lw > 0) {
+      ctx.strokeStyle = c.color; ctx.lineWidth = c.lw; ctx.setLineDash(c.dash);
+      ctx.lineJoin = "round"; ctx.lineCap = c.dash.length ? "butt" : "round";
+      ctx.beginPath();
+      let pen = false;
+      for (let i = 0; i < c.n; i++) {
+        const x = xy[start + 2 * i], y = xy[start + 2 * i + 1];
+        if (!Number.isFinite(x) || !Number.isFinite(y)) { pen = false; continue; }
+        if (pen) ctx.lineTo(x, y); else { ctx.moveTo(x, y); pen = true; }
+      }
+      ctx.stroke();
+    }
+    if (c.marker) {
+      ctx.setLineDash([]); ctx.fillStyle = c.mfc; ctx.strokeStyle = c.mec; ctx.lineWidth = 1;
+      for (let i = 0; i < c.n; i++) {
+        const x = xy[start + 2 * i], y = xy[start + 2 * i + 1];
+        if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+        ctx.beginPath(); ctx.arc(x, y, c.ms, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
+      }
+    }
+    ctx.restore();
+  }
+  function wrap(text, width) {
+    const out = [];
+    for (const para of text.split("\n")) {
+      let line = "";
+      for (const word of para.split(" ")) {
+        const trial = line ? line + " " + word : word;
+        if (width > 0 && line && ctx.measureText(trial).width > width) {
+          out.push(line); line = word;
+        } else line = trial;
+      }
+      out.push(line);
+    }
+    return out;
+  }
+  function drawText(t) {
+    if (!t.s) return;
+    ctx.save();
+    ctx.font = `${t.weight} ${t.size}px "DejaVu Sans", Verdana, sans-serif`;
+    ctx.fillStyle = t.color; ctx.textAlign = t.ha; ctx.textBaseline = "middle";
+    const lines = wrap(t.s, t.wrap), step = 1.25 * t.size, height = step * lines.length;
+    const top = t.va === "top" ? t.y : t.va === "bottom" || t.va === "alphabetic" ? t.y - height
+                : t.y - height / 2;
+    if (t.box) {
+      const width = Math.max(...lines.map((l) => ctx.measureText(l).width));
+      const left = t.ha === "left" ? t.x : t.ha === "right" ? t.x - width : t.x - width / 2;
+      const pad = 0.4 * t.size;
+      ctx.fillStyle = t.box.fc; ctx.strokeStyle = t.box.ec; ctx.lineWidth = 1;
+      ctx.fillRect(left - pad, top - pad, width + 2 * pad, height + 2 * pad);
+      ctx.strokeRect(left - pad, top - pad, width + 2 * pad, height + 2 * pad);
+      ctx.fillStyle = t.color;
+    }
+    lines.forEach((l, i) => ctx.fillText(l, t.x, top + step * (i + 0.5)));
+    ctx.restore();
+  }
+  function draw() {
+    queued = false;
+    if (loading || !background) return;
+    const width = model.get("width"), height = model.get("height");
+    const ratio = window.devicePixelRatio || 1;
+    const w = Math.round(width * ratio), h = Math.round(height * ratio);
+    if (canvas.width !== w || canvas.height !== h) {
+      canvas.width = w; canvas.height = h;
+      canvas.style.width = width + "px"; canvas.style.height = height + "px";
+    }
+    ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
+    ctx.drawImage(background, 0, 0, width, height);
+    const v = view("points");
+    const xy = v ? new Float32Array(v.buffer.slice(v.byteOffset, v.byteOffset + v.byteLength))
+                 : new Float32Array(0);
+    let start = 0;
+    for (const c of model.get("lines")) { drawLine(c, xy, start); start += 2 * c.n; }
+    for (const t of model.get("texts")) drawText(t);
+    frames += 1;
+    canvas.dataset.frames = String(frames);
+  }
+  model.on("change:background", loadBackground);
+  model.on("change:points", schedule);
+  model.on("change:texts", schedule);
+  model.on("change:lines", schedule);
+  loadBackground();
+}
+export default { render };
+"""
+
+
+class LiveCanvas(anywidget.AnyWidget):
+    """A figure drawn in the browser: a background picture plus live lines and texts."""
+
+    _esm = _ESM
+    width = traitlets.Int(0).tag(sync=True)
+    height = traitlets.Int(0).tag(sync=True)
+    background = traitlets.Bytes(b"").tag(sync=True)  # PNG of everything that stands still
+    lines = traitlets.List().tag(sync=True)           # style and length of each live line
+    points = traitlets.Bytes(b"").tag(sync=True)      # their pixels: float32 x0, y0, x1, y1...
+    texts = traitlets.List().tag(sync=True)           # live texts: string, place, style
+
+
+def attach(fig: Figure) -> LiveCanvas:
+    """Give ``fig`` an Agg canvas for its backgrounds and return its live widget."""
+    FigureCanvasAgg(fig)
+    width, height = (int(round(v)) for v in fig.bbox.size)
+    return LiveCanvas(width=width, height=height,
+                      layout={"width": f"{width}px", "height": f"{height}px"})
+
+
+def live_artists(fig: Figure) -> list:
+    """The artists that move: those marked animated, in drawing order."""
+    found = [a for ax in fig.axes for a in ax.get_children() if a.get_animated()]
+    found += [a for a in fig.texts if a.get_animated()]
+    for artist in found:
+        if not isinstance(artist, Line2D | Text):
+            raise TypeError(f"a live artist must be a Line2D or a Text, got {artist!r}")
+    return sorted(found, key=lambda a: a.get_zorder())
+
+
+def draw_background(fig: Figure) -> bytes:
+    """Draw everything except the live artists; return it as a PNG."""
+    fig.canvas.draw()  # Figure.draw leaves out animated artists unless it is saving
+    pixels = np.asarray(fig.canvas.buffer_rgba())
+    with io.BytesIO() as png:
+        Image.fromarray(pixels).save(png, format="png", compress_level=1)
+        return png.getvalue()
+
+
+def _top_left(fig: Figure, xy: np.ndarray) -> np.ndarray:
+    """matplotlib's display pixels (origin bottom left) -> canvas pixels (top left)."""
+    out = np.clip(xy, -_FAR, _FAR)
+    out[:, 1] = fig.bbox.height - out[:, 1]
+    return out
+
+
+def _clip(fig: Figure, artist) -> list | None:
+    box = artist.get_clip_box() if artist.get_clip_on() else None
+    if box is None:
+        return None
+    x0, y0, w, h = box.bounds
+    return [x0, fig.bbox.height - y0 - h, w, h]
+
+
+def _line(fig: Figure, line: Line2D, scale: float) -> tuple[dict, np.ndarray]:
+    xy = np.column_stack([np.asarray(line.get_xdata(), float),
+                          np.asarray(line.get_ydata(), float)])
+    pixels = _top_left(fig, line.get_transform().transform(xy)) if len(xy) else xy
+    style = line.get_linestyle()
+    lw = line.get_linewidth() * scale if style not in ("None", "", " ") else 0.0
+    dash = []
+    if style in _DASHES:
+        dash = [d * lw for d in mpl.rcParams[_DASHES[style]]]
+    marker = line.get_marker()
+    spec = {
+        "n": len(xy), "color": to_hex(line.get_color()), "lw": lw, "dash": dash,
+        "alpha": 1.0 if line.get_alpha() is None else float(line.get_alpha()),
+        "marker": marker == "o", "ms": line.get_markersize() * scale / 2,
+        "mfc": to_hex(line.get_markerfacecolor()), "mec": to_hex(line.get_markeredgecolor()),
+        "clip": _clip(fig, line),
+    }
+    if marker not in ("o", "None", None, ""):
+        raise ValueError(f"a live line's marker must be 'o' or none, got {marker!r}")
+    return spec, pixels
+
+
+def _text(fig: Figure, text: Text, scale: float) -> dict:
+    x, y = _top_left(fig, text.get_transform().transform([text.get_position()]))[0]
+    patch = text.get_bbox_patch()
+    box = None
+    if patch is not None and text.get_text():
+        box = {"fc": to_hex(patch.get_facecolor(), keep_alpha=True),
+               "ec": to_hex(patch.get_edgecolor())}
+    return {"s": text.get_text(), "x": float(x), "y": float(y), "color": to_hex(text.get_color()),
+            "size": text.get_fontsize() * scale, "weight": str(text.get_fontweight()),
+            "ha": text.get_horizontalalignment(), "va": _VERTICAL[text.get_verticalalignment()],
+            "wrap": 0.9 * fig.bbox.width if text.get_wrap() else 0, "box": box}
+
+
+def send_frame(canvas: LiveCanvas, fig: Figure, background: bytes | None) -> None:
+    """Send the live artists' current state (and a new background, if given) in one message."""
+    scale = fig.dpi / 72  # points -> pixels
+    lines, pixels, texts = [], [], []
+    for artist in live_artists(fig):
+        if not artist.get_visible():
+            continue
+        if isinstance(artist, Line2D):
+            spec, xy = _line(fig, artist, scale)
+            lines.append(spec)
+            pixels.append(xy)
+        else:
+            texts.append(_text(fig, artist, scale))
+    points = np.concatenate(pixels).astype(np.float32) if pixels else np.zeros((0, 2), np.float32)
+    with canvas.hold_sync():  # background and curves arrive together
+        if background is not None:
+            canvas.background = background
+        canvas.lines = lines
+        canvas.texts = texts
+        canvas.points = points.tobytes()

@@ -1,0 +1,412 @@
+"""The shared machinery: a Model (vdlab.explore.spec) -> sliders, figure, live frames.
+
+A frame is made as soon as a slider's value arrives: solve, set the curves'
+data, send the curves to the page (vdlab.explore._canvas). ipywidgets keeps at
+most one slider message in flight and sends the latest value when the kernel
+is free, so dragging fast never queues stale solves: the coalescing is done
+there, and each frame shows the hand's latest position.
+
+Axes limits stay still while you drag: they grow (never shrink) when a curve
+leaves them, in rare jumps to round numbers. Tick "autoscale" to fit every
+frame instead. Only when limits, pins or size change is the still part of the
+figure (axes, ticks, labels, ghosts) drawn again.
+"""
+
+from __future__ import annotations
+
+import base64
+import inspect
+import io
+import math
+import weakref
+from collections.abc import Callable
+
+import ipywidgets as widgets
+import numpy as np
+from IPython import get_ipython
+from matplotlib.figure import Figure
+
+from vdlab import _validate
+from vdlab.explore import _canvas
+from vdlab.explore.spec import Choice, Line, Model, Panel
+from vdlab.parameters import Parameter
+
+__all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits", "nice_limit"]
+
+GHOST = {"color": "0.6", "alpha": 0.5, "lw": 1.0}
+MESSAGE_STYLE = {"ha": "center", "va": "center", "fontsize": 11, "color": "C3", "wrap": True,
+                 "bbox": {"fc": "white", "ec": "C3"}}
+
+# The live explorers by the notebook cell that made them: running a cell again closes
+# the explorer it made before, so re-running never piles up figures in the kernel.
+_BY_CELL: dict[str, weakref.ref] = {}
+
+
+# ----------------------------------------------------------------------------- checks
+def check_scale(scale: object) -> float:
+    if isinstance(scale, bool) or not (isinstance(scale, int | float) and 0.5 <= scale <= 3):
+        raise ValueError(f"scale must be a number from 0.5 to 3 (1 = normal size), got {scale!r}")
+    return float(scale)
+
+
+def check_function(eom: object, name: str, call: str, n_args: int) -> Callable:
+    """A student's function, checked before the explorer is built.
+
+    ``call`` is how the handout writes it, e.g. "pendulum_eom(t, z, g, L, b, m)".
+    """
+    if not callable(eom):
+        raise TypeError(f"{name} must be a function like {call}, got {name} = {eom!r}")
+    try:
+        inspect.signature(eom).bind(*range(n_args))
+    except TypeError as problem:
+        raise TypeError(f"{name} must take the arguments {call}: {problem}") from None
+    except ValueError:  # a builtin without a signature: let the first solve tell
+        pass
+    return eom
+
+
+def check_t_end(model: Model, t_end: object) -> float:
+    if "t_end" in model.parameters:
+        return model.parameters["t_end"].check(t_end)
+    return _validate.positive("t_end", t_end, "s")
+
+
+def _check_initial(p: Parameter, value: object) -> float:
+    """A slider's starting value: inside the physical range and the slider's range."""
+    v = p.check(value)
+    low, high, _step = p.slider
+    if not low <= v <= high:
+        unit = "" if p.unit == "-" else f" {p.unit}"
+        raise ValueError(f"{p.name} = {value!r}{unit} is outside the explorer's slider range, "
+                         f"{low:.4g} to {high:.4g}{unit}")
+    return v
+
+
+# ----------------------------------------------------------------------------- limits
+def nice_limit(value: float) -> float:
+    """The next 'nice' number (1, 2, 2.5, 5 x 10^k) at or above value."""
+    if value <= 0 or not math.isfinite(value):
+        return 1.0
+    power = 10 ** math.floor(math.log10(value))
+    for factor in (1, 2, 2.5, 5):
+        if value <= factor * power:
+            return factor * power
+    return 10 * power
+
+
+def fit_limits(ax, y: np.ndarray, autoscale: bool, symmetric: bool = False) -> None:
+    """Make ax's y limits hold ``y``: they only grow, unless autoscale is on."""
+    y = np.asarray(y, dtype=float)
+    y = y[np.isfinite(y)]
+    if y.size == 0:
+        return
+    lo, hi = float(y.min()), float(y.max())
+    if symmetric:
+        top = nice_limit(1.1 * max(abs(lo), abs(hi), 1e-9))
+        want = (-top, top)
+    else:
+        # Round outwards to a grid, so growing limits move in rare jumps; a curve that
+        # touches zero (a distance from the start) keeps zero as its limit.
+        step = nice_limit(max(hi - lo, 1e-9) / 4)
+        want = (0.0 if lo == 0 else step * math.floor(lo / step - 0.1),
+                0.0 if hi == 0 else step * math.ceil(hi / step + 0.1))
+    old = ax.get_ylim()
+    new = want if autoscale else (min(old[0], want[0]), max(old[1], want[1]))
+    if new != old:
+        ax.set_ylim(*new)
+
+
+# ----------------------------------------------------------------------------- widgets
+def _decimals(step: float) -> int:
+    return max(0, -math.floor(math.log10(step) + 1e-9))
+
+
+def _round(value: float) -> float:
+    return float(f"{value:.12g}")  # 30.000000000000004 degrees reads 30
+
+
+def _slider(p: Parameter, value: float) -> widgets.FloatSlider:
+    low, high, step = (_round(p.to_display(v)) for v in p.slider)
+    return widgets.FloatSlider(
+        value=_round(p.to_display(value)), min=low, max=high, step=step,
+        description=p.label(), readout_format=f".{_decimals(step)}f", continuous_update=True,
+        tooltip=p.meaning, style={"description_width": "110px"},
+        layout=widgets.Layout(width="330px"))
+
+
+def _choice(c: Choice, value: object) -> widgets.ToggleButtons:
+    if value not in c.values:
+        raise ValueError(f"{c.name} must be one of {list(c.values)}, got {c.name} = {value!r}")
+    return widgets.ToggleButtons(options=list(c.options), value=value, description=c.label,
+                                 style={"button_width": "90px", "description_width": "50px"})
+
+
+def _button(description: str, on_click: Callable[[], None], **kwargs) -> widgets.Button:
+    button = widgets.Button(description=description, layout=widgets.Layout(width="100px"),
+                            **kwargs)
+    button.on_click(lambda _b: on_click())
+    return button
+
+
+# ----------------------------------------------------------------------------- engine
+class Explorer:
+    """Sliders and choices -> model.solve -> the curves' data -> a live frame."""
+
+    def __init__(self, model: Model, values: dict, scale: float):
+        self.model = model
+        self.fixed = values  # every SI value; the sliders' and choices' are read live
+        self.sliders = {n: _slider(model.parameters[n], values[n]) for n in model.sliders}
+        self.choices = {c.name: _choice(c, values[c.name]) for c in model.choices}
+        self.defaults = {n: w.value for n, w in self.controls.items()}
+        self.summary = widgets.HTML()
+        self.autoscale = False
+        self.ghosts: list = []
+        self.result: dict | None = None
+        self.error: str | None = None
+        self.solves = self.frames = 0
+        self._holding = False
+        self._drawn_state: tuple = ()
+
+        self.fig = Figure(figsize=(9.6, model.height), dpi=72 * scale)
+        widths = [p.width for p in model.panels]
+        axes = self.fig.subplots(1, len(widths), gridspec_kw={"width_ratios": widths},
+                                 squeeze=False)[0]
+        self.fig.subplots_adjust(left=0.07, right=0.98, bottom=0.17, top=0.9, wspace=0.45)
+        self._panels = [self._setup_panel(ax, p, values["t_end"])
+                        for ax, p in zip(axes, model.panels, strict=True)]
+        self.initial_limits = [(ax, ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes]
+        self.message = self.fig.text(0.5, 0.5, "", animated=True, **MESSAGE_STYLE)
+        self.canvas = _canvas.attach(self.fig)
+        for control in self.controls.values():
+            control.observe(self._on_change, names="value")
+
+    @property
+    def controls(self) -> dict:
+        return {**self.sliders, **self.choices}
+
+    # -- panels -----------------------------------------------------------
+    def _setup_panel(self, ax, panel: Panel, t_end: float) -> Callable[[dict | None, bool], None]:
+        if panel.custom is not None:
+            update = panel.custom(ax)
+            return lambda result, autoscale: update(result, autoscale) if result else None
+        parts = [(ax, panel)]
+        if panel.twin is not None:
+            parts.append((ax.twinx(), panel.twin))
+        drawn = []
+        for axis, p in parts:
+            artists = [axis.plot([], [], label=line.label or None, animated=True,
+                                 **line.style)[0] for line in p.lines]
+            drawn.append((axis, p, artists))
+            axis.set_ylim(*p.ylim)
+            axis.set_ylabel(p.ylabel)
+            if p.legend:
+                axis.legend(loc=p.legend, fontsize=8)
+        ax.set_xlim(0, t_end)
+        ax.set_xlabel(panel.xlabel)
+        ax.grid(True)
+
+        def update(result: dict | None, autoscale: bool) -> None:
+            for axis, p, artists in drawn:
+                ys = []
+                for line, artist in zip(p.lines, artists, strict=True):
+                    x, y = _line_data(result, line)
+                    artist.set_data(x, y)
+                    ys.append(y)
+                if result is not None:
+                    fit_limits(axis, np.concatenate(ys), autoscale, p.symmetric)
+        return update
+
+    # -- events -----------------------------------------------------------
+    def values(self) -> dict:
+        """Every value the model's solve receives: SI, by name."""
+        v = dict(self.fixed)
+        for name, slider in self.sliders.items():
+            v[name] = self.model.parameters[name].from_display(slider.value)
+        v.update({name: w.value for name, w in self.choices.items()})
+        return v
+
+    def _on_change(self, _change=None) -> None:
+        if not self._holding:
+            self.update()
+
+    def update(self) -> None:
+        """Solve for the current values and send the frame."""
+        values = self.values()
+        self._set_disabled(values)
+        self.solves += 1
+        try:
+            self.result, self.error = self.model.solve(values), None
+        except Exception as problem:  # a slider corner or a student's function: say it
+            self.result, self.error = None, _explain(problem)
+        if self.model.summary is not None:
+            self.summary.value = "" if self.result is None else \
+                self.model.summary(values, self.result)
+        self.redraw()
+
+    def redraw(self) -> None:
+        """Draw the current result again (pins, autoscale, reset): no new solve."""
+        for update in self._panels:
+            update(self.result, self.autoscale)
+        self.message.set_text("" if self.error is None else
+                              f"Cannot show these values:\n{self.error}")
+        state = (tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes),
+                 len(self.ghosts), tuple(self.fig.bbox.size))
+        background = None
+        if state != self._drawn_state:
+            background = _canvas.draw_background(self.fig)
+            self._drawn_state = state
+        _canvas.send_frame(self.canvas, self.fig, background)
+        self.frames += 1
+
+    def _set_disabled(self, values: dict) -> None:
+        off = dict(self.model.disabled(values)) if self.model.disabled else {}
+        for name, control in self.controls.items():
+            control.disabled = name in off
+            if name in self.sliders:
+                control.tooltip = off.get(name, self.model.parameters[name].meaning)
+
+    # -- buttons ----------------------------------------------------------
+    def reset(self) -> None:
+        self._holding = True  # one solve for all the controls put back
+        try:
+            for name, value in self.defaults.items():
+                self.controls[name].value = value
+        finally:
+            self._holding = False
+        for ax, xlim, ylim in self.initial_limits:
+            ax.set_xlim(*xlim)
+            ax.set_ylim(*ylim)
+        self.update()
+
+    def pin(self) -> None:
+        for artist in _canvas.live_artists(self.fig):
+            if hasattr(artist, "get_xydata") and len(artist.get_xdata()) > 1:
+                (ghost,) = artist.axes.plot(*artist.get_data(), **GHOST)
+                self.ghosts.append(ghost)
+        self.redraw()
+
+    def clear(self) -> None:
+        for ghost in self.ghosts:
+            ghost.remove()
+        self.ghosts = []
+        self.redraw()
+
+    def set_autoscale(self, on: bool) -> None:
+        self.autoscale = bool(on)
+        self.redraw()
+
+    def close(self) -> None:
+        """Close every widget of this explorer (the kernel then frees its figure)."""
+        for w in [*self.controls.values(), self.summary, self.canvas]:
+            w.close()
+
+
+def _line_data(result: dict | None, line: Line) -> tuple:
+    if result is None or result.get(line.y) is None:
+        return [], []
+    return result[line.x], result[line.y]
+
+
+def _explain(problem: Exception) -> str:
+    text = str(problem) or type(problem).__name__
+    if isinstance(problem, ValueError) and "read-only" in text:
+        return _validate.ALIASING_MESSAGE  # numpy's words for a write into z
+    return text if isinstance(problem, ValueError | TypeError | RuntimeError) else \
+        f"{type(problem).__name__}: {text}"
+
+
+class ExplorerBox(widgets.VBox):
+    """The explorer's top-level widget: a VBox that also offers a PNG of its figure.
+
+    JupyterLab and Voila show the live widget; a static HTML export (no widget
+    manager) falls back to the PNG, so a posted page shows the default state.
+    """
+
+    def __init__(self, explorer: Explorer, children: list):
+        super().__init__(children)
+        self.explorer = explorer  # for tests and for the curious: box.explorer.result
+
+    def _repr_mimebundle_(self, **kwargs):
+        bundle = super()._repr_mimebundle_(**kwargs)
+        if bundle is not None:
+            with io.BytesIO() as png:
+                self.explorer.fig.savefig(png, format="png")  # saving draws the live artists
+                bundle["image/png"] = base64.b64encode(png.getvalue()).decode("ascii")
+        return bundle
+
+    def close(self) -> None:
+        self.explorer.close()
+        for row in self.children:
+            for w in getattr(row, "children", ()):
+                w.close()
+            row.close()
+        super().close()
+
+
+def _layout(e: Explorer, title: str, scale: float) -> ExplorerBox:
+    auto = widgets.Checkbox(value=False, description="autoscale", indent=False,
+                            layout=widgets.Layout(width="100px"))
+    auto.observe(lambda change: e.set_autoscale(change["new"]), names="value")
+    buttons = widgets.HBox([
+        _button("Reset", e.reset, icon="undo"),
+        _button("Pin", e.pin, icon="thumb-tack",
+                tooltip="keep the current curves as faded ghosts to compare"),
+        _button("Clear pins", e.clear), auto])
+    controls = list(e.sliders.values())
+    rows = [widgets.HTML(f"<b>{title}</b>")]
+    rows += [widgets.HBox(controls[i:i + 3]) for i in range(0, len(controls), 3)]
+    if e.choices:
+        rows.append(widgets.HBox(list(e.choices.values())))
+    rows += [buttons, e.summary, e.canvas]
+    if scale != 1:  # projector mode: larger text for the controls too
+        rows.insert(0, widgets.HTML(
+            f"<style>.vdlab-large .widget-label, .vdlab-large .widget-readout, "
+            f".vdlab-large button, .vdlab-large .widget-html-content "
+            f"{{font-size: {100 * scale:.0f}% !important}}</style>"))
+    box = ExplorerBox(e, rows)
+    if scale != 1:
+        box.add_class("vdlab-large")
+    return box
+
+
+def _cell_id() -> str | None:
+    """The notebook cell being run (JupyterLab and nbclient send its id), if any."""
+    shell = get_ipython()
+    header = getattr(shell, "parent_header", None) or {}
+    return (header.get("metadata") or {}).get("cellId")
+
+
+def explorer(model: Model, *, scale: float = 1.0, t_end: float | None = None,
+             **values: object) -> ExplorerBox:
+    """A live explorer of ``model``: its sliders, choices, Reset, Pin and the figure.
+
+    ``values`` start the sliders (SI units, checked against the parameter table
+    and the slider's range) or set parameters that have no slider. ``scale``
+    > 1 makes the figure and the controls larger for a projector.
+    """
+    scale = check_scale(scale)
+    choices = {c.name: c for c in model.choices}
+    unknown = set(values) - set(model.parameters) - set(choices)
+    if unknown:
+        raise TypeError(f"{model.name} has no parameter(s) {sorted(unknown)}; it has "
+                        f"{[*model.parameters, *choices]}")
+    start = {**model.parameters.defaults(), **{c.name: c.default for c in model.choices}}
+    for name, value in values.items():
+        if name in choices:
+            start[name] = value  # checked when its control is made
+        elif name in model.sliders:
+            start[name] = _check_initial(model.parameters[name], value)
+        else:
+            start[name] = model.parameters[name].check(value)
+    default_t_end = start.get("t_end", 10.0)
+    start["t_end"] = check_t_end(model, default_t_end if t_end is None else t_end)
+    e = Explorer(model, start, scale)
+    box = _layout(e, model.title, scale)
+    cell = _cell_id()
+    if cell is not None:
+        old = _BY_CELL.pop(cell, None)
+        if old is not None and old() is not None:
+            old().close()
+        _BY_CELL[cell] = weakref.ref(box)
+    e.update()  # the first frame, also what a static export shows
+    return box

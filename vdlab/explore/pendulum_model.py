@@ -1,0 +1,86 @@
+"""The pendulum explorer (Session 1): theta(t), thetadot(t) and the mass's path."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import numpy as np
+
+from vdlab import pendulum as physics
+from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit
+from vdlab.explore.solve import integrate
+from vdlab.explore.spec import Line, Model, Panel
+from vdlab.parameters import DISPLAY_UNITS
+
+__all__ = ["pendulum", "pendulum_model"]
+
+P = physics.PARAMETERS
+ANGLE = P["theta0"]  # its display unit (degrees) is the angle's unit on the plots
+RATE_UNIT, RATE_FACTOR = DISPLAY_UNITS["deg/s"]
+
+
+def _path_panel(ax) -> Callable[[dict, bool], None]:
+    """x-y path of the mass, equal axes; the limits follow L (growing only)."""
+    (path,) = ax.plot([], [], color="C2", animated=True)
+    (rod,) = ax.plot([], [], color="k", lw=1, animated=True)
+    (bob,) = ax.plot([], [], "o", color="C3", animated=True)
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.grid(True)
+    ax.set_xlim(-3.3, 3.3)
+    ax.set_ylim(-3.3, 0.5)
+
+    def update(r: dict, autoscale: bool) -> None:
+        path.set_data(r["x"], r["y"])
+        rod.set_data([0, r["x"][0]], [0, r["y"][0]])
+        bob.set_data([r["x"][0]], [r["y"][0]])
+        reach = nice_limit(1.1 * r["L"])
+        old = ax.get_xlim()[1]
+        new = reach if autoscale else max(old, reach)
+        if new != old:
+            ax.set_xlim(-new, new)
+            ax.set_ylim(-new, 0.15 * new)
+    return update
+
+
+def pendulum_model(eom: Callable | None = None) -> Model:
+    """The pendulum as a Model, solved with ``eom`` (default vdlab's pendulum_eom)."""
+    rhs = physics.pendulum_eom if eom is None else check_function(
+        eom, "eom", "pendulum_eom(t, z, g, L, b, m)", 6)
+
+    def solve(v: dict) -> dict:
+        times = np.linspace(0.0, v["t_end"], 501)
+        t, Z = integrate(lambda t, z: rhs(t, z, v["g"], v["L"], v["b"], v["m"]),
+                         times, [v["theta0"], 0.0])
+        x, y = physics.pendulum_xy(Z[:, 0], v["L"])
+        return {"t": t, "theta": ANGLE.to_display(Z[:, 0]), "omega": RATE_FACTOR * Z[:, 1],
+                "x": x, "y": y, "L": v["L"]}
+
+    def summary(v: dict, _r: dict) -> str:
+        period = 2 * math.pi * math.sqrt(v["L"] / v["g"]) if v["g"] > 0 else math.inf
+        return f"small-angle period 2π√(L/g) = <b>{period:.2f} s</b>"
+
+    return Model(
+        "pendulum", "Pendulum explorer — Session 1", P, ("L", "b", "m", "theta0", "g"), solve,
+        panels=(
+            Panel(f"θ ({ANGLE.display_unit})", (Line("theta", style={"color": "C0"}),),
+                  ylim=(-45, 45), symmetric=True, width=1.25),
+            Panel(f"dθ/dt ({RATE_UNIT})", (Line("omega", style={"color": "C1"}),),
+                  ylim=(-100, 100), symmetric=True, width=1.25),
+            Panel("y (m)", custom=_path_panel),
+        ),
+        study=("theta", "omega"), summary=summary, height=2.9)
+
+
+def pendulum(eom: Callable | None = None, *, scale: float = 1.0, t_end: float | None = None,
+             **values: float) -> ExplorerBox:
+    """Explore the damped pendulum (Session 1): theta(t), thetadot(t) and the path.
+
+    ``eom``: your function with the handout's signature ``eom(t, z, g, L, b, m)``
+    (default vdlab's ``pendulum_eom``). ``values`` start the sliders, in SI
+    units as in ``vdlab.pendulum.PARAMETERS`` (``theta0`` in radians), e.g.
+    ``pendulum(L=1.0, theta0=np.radians(60))``. ``scale=1.6`` for a projector.
+    """
+    return explorer(pendulum_model(eom), scale=scale, t_end=t_end, **values)

@@ -1,0 +1,168 @@
+"""The quarter-car explorer (Session 2): displacements, body acceleration, travel.
+
+vdlab's own model is solved exactly (vdlab.explore.solve.linear_response): it
+is linear, and each road is a constant plus a sinusoid between breakpoints. A
+student's function is solved with the course's ODE solver instead.
+"""
+
+from __future__ import annotations
+
+import inspect
+from collections.abc import Callable
+
+import numpy as np
+
+from vdlab import quarter_car as physics
+from vdlab import roads
+from vdlab.explore.engine import ExplorerBox, check_function, explorer
+from vdlab.explore.solve import integrate, linear_response, road_pieces
+from vdlab.explore.spec import Choice, Line, Model, Panel
+from vdlab.parameters import DISPLAY_UNITS, ParameterTable
+
+__all__ = ["quarter_car", "quarter_car_model"]
+
+ONE, TWO = physics.PARAMETERS_1MASS, physics.PARAMETERS_2MASS
+PARAMETERS = ParameterTable(
+    "Quarter car and road (Session 2)",
+    *(TWO[n] for n in ("K", "c", "ms", "mu", "kt")), ONE["m"],
+    *(roads.PARAMETERS[n] for n in ("amplitude", "height", "rise_time", "omega", "t_step")),
+    TWO["t_end"])
+SLIDERS = ("K", "c", "m", "ms", "mu", "kt", "amplitude", "height", "rise_time")
+MASSES = Choice("masses", "model", (("1 mass", 1), ("2 masses", 2)), 2)
+ROAD = Choice("road", "road", (("sine", "sine"), ("step", "step")), "step")
+ROAD_CONTROLS = ("road", "amplitude", "height", "rise_time")
+TRAVEL_UNIT, TRAVEL_FACTOR = DISPLAY_UNITS["mm"]
+# the handout's road for each model: Task 2.1's sine, Task 2.2's step
+HANDOUT_ROAD = {1: "sine", 2: "step"}
+CALLS = {1: "quarter_1mass_eom(t, z, g, m, K, c)",
+         2: "quarter_2mass_eom(t, z, g, mu, ms, K, kt, c)"}
+
+
+def _road(v: dict, kind: str):
+    if kind == "sine":
+        return roads.sine_road(amplitude=v["amplitude"], omega=v["omega"])
+    return roads.step_road(height=v["height"], t_step=v["t_step"], rise_time=v["rise_time"])
+
+
+def _takes_road(eom: Callable) -> bool:
+    try:
+        return "road" in inspect.signature(eom).parameters
+    except ValueError:
+        return False
+
+
+def _arguments(n: int, v: dict) -> tuple:
+    """The handout's arguments after (t, z), with the handout's g for the model."""
+    if n == 1:
+        return ONE["g"].default, v["m"], v["K"], v["c"]
+    return TWO["g"].default, v["mu"], v["ms"], v["K"], v["kt"], v["c"]
+
+
+def _exact(n: int, v: dict, road, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(Z, body acceleration) of vdlab's model, exact on the grid."""
+    space = (physics.state_space_1mass if n == 1 else physics.state_space_2mass)(*_arguments(n, v))
+    A, B, d = space
+    Z = linear_response(A, B, d, np.zeros(2 * n), times, road_pieces(road, times[-1]))
+    u = np.column_stack(road(times))
+    return Z, Z @ A[1] + u @ B[1] + d[1]
+
+
+def quarter_car_model(eom_1mass: Callable | None = None,
+                      eom_2mass: Callable | None = None) -> Model:
+    """The quarter car as a Model; the students' functions replace vdlab's, per model."""
+    student = {1: eom_1mass, 2: eom_2mass}
+    for n, eom in student.items():
+        if eom is not None:
+            check_function(eom, f"eom_{n}mass", CALLS[n], 6 if n == 1 else 8)
+
+    def solve(v: dict) -> dict:
+        n = v["masses"]
+        times = np.linspace(0.0, v["t_end"], 801)
+        eom = student[n]
+        road = _road(v, v["road"] if eom is None or _takes_road(eom) else HANDOUT_ROAD[n])
+        if eom is None:
+            Z, acc = _exact(n, v, road, times)
+        else:
+            args = _arguments(n, v)
+            extra = {"road": road} if _takes_road(eom) else {}
+
+            def rhs(t, z):
+                return eom(t, z, *args, **extra)
+            t, Z = integrate(rhs, times, np.zeros(2 * n), breakpoints=road.breakpoints)
+            times = t
+            acc = physics.body_acceleration(t, Z, rhs)
+        y = road(times)[0]
+        below = Z[:, 2] if n == 2 else y
+        return {"t": times, "xs": Z[:, 0], "xu": Z[:, 2] if n == 2 else None, "y": y,
+                "acc": acc, "travel": TRAVEL_FACTOR * (Z[:, 0] - below)}
+
+    def disabled(v: dict) -> dict[str, str]:
+        n = v["masses"]
+        off = dict.fromkeys(("ms", "mu", "kt"), "two-mass model only") if n == 1 else \
+            {"m": "one-mass model only (the two-mass model has ms and mu)"}
+        if v["road"] == "sine":
+            off.update(dict.fromkeys(("height", "rise_time"), "step road only"))
+        else:
+            off["amplitude"] = "sine road only"
+        eom = student[n]
+        if eom is not None and not _takes_road(eom):
+            off.update(dict.fromkeys(ROAD_CONTROLS, "your function has no road= argument"))
+        return off
+
+    def summary(v: dict, _r: dict) -> str:
+        n = v["masses"]
+        eom = student[n]
+        if eom is None:
+            text = "vdlab's model, solved exactly"
+            if n == 1 and v["road"] == "step" and v["rise_time"] == 0 and v["height"] != 0:
+                text += ("; on an ideal step the damper's impulse is lost (no function "
+                         "value can carry it): give the step a rise time")
+            return text
+        name = getattr(eom, "__name__", "your function")
+        if _takes_road(eom):
+            return f"your <code>{name}</code>, driven by the road chosen here"
+        return (f"your <code>{name}</code> on its own road: road controls are off because it "
+                f"has no <code>road=</code> argument (the {HANDOUT_ROAD[n]} road is drawn)")
+
+    return Model(
+        "quarter_car", "Quarter-car explorer — Session 2", PARAMETERS, SLIDERS, solve,
+        panels=(
+            Panel("displacement (m)", (Line("xs", label="body", style={"color": "C0"}),
+                                       Line("xu", label="wheel", style={"color": "C1"}),
+                                       Line("y", label="road",
+                                            style={"color": "k", "lw": 1, "ls": ":"})),
+                  ylim=(-0.3, 0.3), legend="lower right"),
+            Panel("body accel. (m/s²)", (Line("acc", style={"color": "C2"}),), ylim=(-10, 10),
+                  symmetric=True),
+            Panel(f"suspension travel ({TRAVEL_UNIT})", (Line("travel", style={"color": "C4"}),),
+                  ylim=(-250, 50)),
+        ),
+        choices=(MASSES, ROAD), study=("xs", "acc"), summary=summary, disabled=disabled)
+
+
+def quarter_car(eom_1mass: Callable | None = None, eom_2mass: Callable | None = None, *,
+                eom: Callable | None = None, masses: int = 2, road: str | None = None,
+                scale: float = 1.0, t_end: float | None = None,
+                **values: float) -> ExplorerBox:
+    """Explore the quarter car (Session 2): displacements, body acceleration, travel.
+
+    ``masses``: 1 (Task 2.1: the body m on the road) or 2 (Task 2.2: body ms and
+    wheel mu). ``road``: "sine" or "step" (default: the handout's road for the
+    model); a step with ``rise_time`` > 0 rises along a half-cosine, so the
+    one-mass damper feels its kick (see vdlab.roads).
+
+    ``eom_1mass``, ``eom_2mass``: your functions with the handout's signatures
+    (``eom=`` is the two-mass one). If a function takes ``road=``, the road
+    chosen here drives it; if not, it keeps its own road and the road controls
+    are off. ``values`` start the sliders, in SI units (vdlab.quarter_car's and
+    vdlab.roads' PARAMETERS).
+    """
+    if eom is not None:
+        if eom_2mass is not None:
+            raise TypeError("give the two-mass function once: eom= or eom_2mass=, not both")
+        eom_2mass = eom
+    if masses not in (1, 2) or isinstance(masses, bool):
+        raise ValueError(f"masses must be 1 or 2, got masses = {masses!r}")
+    road = HANDOUT_ROAD[masses] if road is None else road
+    return explorer(quarter_car_model(eom_1mass, eom_2mass), masses=masses, road=road,
+                    scale=scale, t_end=t_end, **values)

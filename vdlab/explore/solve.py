@@ -1,0 +1,121 @@
+"""The explorers' solve paths: one per kind of problem.
+
+* Nonlinear models (the pendulum, the wheel) and every student function:
+  ``integrate``, the course's ODE solver (vdlab.solver).
+* The quarter car, linear between the road's breakpoints: ``linear_response``,
+  exact on the output grid (no step-size control, no tolerance): each piece of
+  the road is a constant plus a sinusoid, for which zdot = A z + B u(t) + d has
+  a closed-form solution.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.linalg import expm
+
+from vdlab import solver
+from vdlab.roads import SineRoad, StepRoad
+
+__all__ = ["RoadPiece", "integrate", "linear_response", "road_pieces"]
+
+
+def integrate(fun: Callable, times: np.ndarray, z0: Sequence[float], *,
+              breakpoints: Sequence[float] = (), events=None) -> solver.ODEResult:
+    """Solve dz/dt = fun(t, z) at ``times`` with the course's solver.
+
+    Stiff corners of the slider box (a very stiff tyre) need a solver that
+    switches to a stiff method by itself: LSODA, at ode45's tolerances, until
+    vdlab.solver offers its ode45 with a stiffness fallback.
+    """
+    if len(breakpoints):
+        return solver.ode45(fun, times, z0, breakpoints=breakpoints, events=events)
+    sol = solve_ivp(fun, (times[0], times[-1]), z0, method="LSODA", t_eval=times,
+                    events=events, rtol=1e-3, atol=1e-6)
+    if sol.status < 0:
+        raise RuntimeError(sol.message)
+    t, Z = sol.t, sol.y.T
+    if sol.status == 1:  # a terminal event: end the output at the event point
+        t = np.append(t, sol.t_events[0][:1])
+        Z = np.vstack([Z, sol.y_events[0][:1]])
+    return solver.ODEResult(t, Z, status=sol.status, message=sol.message)
+
+
+# A piece of road input on (start, end]:
+#   u(t) = u0 + us sin(w (t - t_ref)) + uc cos(w (t - t_ref)),   u = [y, ydot]
+RoadPiece = tuple[float, float, float, float, np.ndarray, np.ndarray, np.ndarray]
+
+
+def road_pieces(road: SineRoad | StepRoad, t_end: float) -> list[RoadPiece]:
+    """The road as pieces that are each a constant plus one sinusoid."""
+    zero = np.zeros(2)
+    if isinstance(road, SineRoad):
+        a, w = road.amplitude, road.omega
+        return [(0.0, t_end, 0.0, w, zero, np.array([a, 0.0]), np.array([0.0, a * w]))]
+    if not isinstance(road, StepRoad):
+        raise TypeError(f"the exact quarter-car solve needs a vdlab sine or step road, "
+                        f"got {road!r}")
+    h, t0, tau = road.height, road.t_step, road.rise_time
+    pieces = [(0.0, t0, 0.0, 0.0, zero, zero, zero)]
+    if tau > 0:  # half-cosine rise: y = h/2 (1 - cos(pi (t - t0) / tau))
+        w = np.pi / tau
+        pieces.append((t0, t0 + tau, t0, w, np.array([h / 2, 0.0]),
+                       np.array([0.0, h / 2 * w]), np.array([-h / 2, 0.0])))
+    # An ideal step's ydot is an impulse no function can carry: dropped, as the EOMs do.
+    pieces.append((t0 + tau, max(t_end, t0 + tau), 0.0, 0.0, np.array([h, 0.0]), zero, zero))
+    return [p for p in pieces if p[1] > p[0]]
+
+
+_BLOCK = 32  # output times per matrix product in linear_response
+
+
+def linear_response(A: np.ndarray, B: np.ndarray, d: np.ndarray, z0: Sequence[float],
+                    times: np.ndarray, pieces: list[RoadPiece]) -> np.ndarray:
+    """Exact z(times) of zdot = A z + B u(t) + d, u given as road pieces.
+
+    On each piece z = zp + e, where zp(t) is the steady response to the
+    piece's constant and sinusoid (A must be invertible, and i w not one of its
+    eigenvalues: true for any damped suspension with springs), and the rest
+    decays as e(t) = expm(A (t - s)) e(s). On an evenly spaced grid one matrix
+    Phi = expm(A h) carries e from one output time to the next.
+    """
+    times = np.asarray(times, dtype=float)
+    n = A.shape[0]
+    Z = np.empty((times.size, n))
+    z = np.asarray(z0, dtype=float)
+    h = times[1] - times[0] if times.size > 1 else 0.0
+    if not np.allclose(np.diff(times), h, rtol=1e-9, atol=1e-12):
+        raise ValueError("linear_response needs evenly spaced times (np.linspace)")
+    phi = expm(A * h)
+    powers = np.empty((_BLOCK, n, n))
+    powers[0] = np.eye(n)
+    for k in range(1, _BLOCK):
+        powers[k] = phi @ powers[k - 1]
+    phi_block = phi @ powers[-1]
+    identity = np.eye(n)
+    for start, end, t_ref, w, u0, us, uc in pieces:
+        steady = -np.linalg.solve(A, B @ u0 + d)
+        wave = np.linalg.solve(1j * w * identity - A, B @ (uc - 1j * us)) if w else np.zeros(n)
+
+        def particular(t, steady=steady, wave=wave, w=w, t_ref=t_ref):
+            return steady + np.real(np.multiply.outer(np.exp(1j * w * (np.atleast_1d(t) - t_ref)),
+                                                      wave))
+        first = start == 0.0
+        inside = np.flatnonzero(((times >= start) if first else (times > start)) & (times <= end))
+        e = z - particular(start)[0]
+        if inside.size:
+            e = expm(A * (times[inside[0]] - start)) @ e
+            transient = np.empty((inside.size, n))
+            for k in range(0, inside.size, _BLOCK):  # e, Phi e, Phi^2 e, ... a block at once
+                block = powers[:min(_BLOCK, inside.size - k)] @ e
+                transient[k:k + len(block)] = block
+                e = phi_block @ e
+            e = transient[-1]
+            Z[inside] = particular(times[inside]) + transient
+            last = times[inside[-1]]
+        else:
+            last = start
+        z = particular(end)[0] + expm(A * (end - last)) @ e
+    return Z
