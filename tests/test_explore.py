@@ -1,14 +1,16 @@
 """The live explorers, driven programmatically as a student drives them with the mouse.
 
-A test sets ``slider.value`` and then draws a frame the way the browser asks for
-one (``explorer.refresh()``), and checks the plotted data against an
-independent solve of the same model.
+A test sets ``slider.value`` (what the browser's message does: the frame is made
+at once) and checks what the page is sent to draw, against an independent solve
+of the same model. ``drawn(e, key)`` reads a curve back from the explorer's
+artists (``e.artists``); ``canvas_texts(e)`` is every string the browser is told to paint.
 """
 
 from __future__ import annotations
 
-import itertools
+import gc
 import math
+import weakref
 
 import ipywidgets as widgets
 import numpy as np
@@ -17,249 +19,314 @@ from scipy.integrate import solve_ivp
 
 import vdlab
 from vdlab import explore
+from vdlab._validate import ALIASING_MESSAGE
+from vdlab.explore import engine
+from vdlab.explore.tyre_model import slip_at_peak
 
 TIGHT = {"method": "DOP853", "rtol": 1e-10, "atol": 1e-12}
+NAMES = list(explore.MODELS)  # the registry: every built-in model has an explorer
 
 
-def sliders_of(box) -> dict:
-    """Every FloatSlider inside the widget tree, by its description."""
-    found, todo = {}, [box]
-    while todo:
-        w = todo.pop()
-        if isinstance(w, widgets.FloatSlider):
-            found[w.description] = w
-        todo.extend(getattr(w, "children", ()))
-    return found
+def build(name: str, **kwargs):
+    return getattr(explore, name)(**kwargs)
 
 
-@pytest.fixture(params=["pendulum", "quarter_car", "tyre"])
+def canvas_texts(e) -> str:
+    """Every string the page paints over the figure (the in-figure messages)."""
+    return "\n".join(t["s"] for t in e.canvas.texts)
+
+
+def drawn(e, key: str) -> tuple[np.ndarray, np.ndarray]:
+    x, y = e.artists[key].get_data()
+    return np.asarray(x, float), np.asarray(y, float)
+
+
+@pytest.fixture(params=NAMES)
 def box(request):
-    return getattr(explore, request.param)()
+    return build(request.param)
 
 
-def test_explorer_is_a_widget_with_sliders_that_have_units(box):
-    """One call gives a VBox; its sliders are reachable through .children and carry units."""
-    assert isinstance(box, widgets.VBox)
-    found = sliders_of(box)
-    assert len(found) >= 5
-    for description, slider in found.items():
-        assert "(" in description and ")" in description, f"no unit in {description!r}"
-        assert slider.continuous_update
-        assert slider.min <= slider.value <= slider.max
-
-
-def test_first_frame_is_drawn_with_data(box):
-    """The explorer shows its default state at once (also what a static export shows)."""
+# ----------------------------------------------------------------------------- structure
+def test_explorer_is_a_widget_whose_sliders_come_from_the_parameter_table(box):
+    """Sliders: the table's label (unit included), range and handout value, in display units."""
     e = box.explorer
-    assert e.solves == 1 and e.error is None
-    assert all(len(line.get_xdata()) > 0 for line in e.lines[:2])
+    assert isinstance(box, widgets.VBox) and len(e.sliders) >= 5
+    for name, slider in e.sliders.items():
+        p = e.model.parameters[name]
+        assert slider.description.startswith(p.label()) and slider.description.endswith(")")
+        low, high, _step = p.slider
+        assert slider.min == pytest.approx(p.to_display(low))
+        assert slider.max == pytest.approx(p.to_display(high))
+        assert slider.value == pytest.approx(p.to_display(p.default))
+        assert slider.continuous_update
 
 
+def test_first_frame_is_sent_with_data_and_no_message(box):
+    """The default state draws curves at once, with nothing in the message box."""
+    e = box.explorer
+    assert e.solves == 1 and e.error is None and canvas_texts(e) == ""
+    assert e.canvas.background[:8] == b"\x89PNG\r\n\x1a\n"
+    assert all(spec["n"] > 0 for spec in e.canvas.lines[:2])
+    assert len(e.canvas.points) == 8 * sum(spec["n"] for spec in e.canvas.lines)
+
+
+def test_the_page_is_sent_each_lines_pixels(box):
+    """What the browser draws is the line's data through the axes' transform (top-left origin)."""
+    e = box.explorer
+    points = np.frombuffer(e.canvas.points, dtype=np.float32).reshape(-1, 2)
+    first = engine._canvas.live_artists(e.fig)[0]
+    expected = first.get_transform().transform(np.column_stack(first.get_data()))
+    n = e.canvas.lines[0]["n"]
+    np.testing.assert_allclose(points[:n, 0], expected[:, 0], rtol=1e-5, atol=0.01)
+    np.testing.assert_allclose(points[:n, 1], e.fig.bbox.height - expected[:, 1], rtol=1e-5,
+                               atol=0.01)
+
+
+# ----------------------------------------------------------------------------- physics
 def test_pendulum_slider_redraws_the_expected_solution():
     """Moving L to 1 m plots theta(t) of the L = 1 m pendulum (checked with DOP853)."""
-    box = explore.pendulum()
-    sliders_of(box)["L (m)"].value = 1.0
-    box.explorer.refresh()
-    t, theta = box.explorer.lines[0].get_data()
+    e = explore.pendulum().explorer
+    e.sliders["L"].value = 1.0
+    t, theta = drawn(e, "theta")
     ref = solve_ivp(lambda t, z: [z[1], -9.81 / 1.0 * math.sin(z[0]) - 1.0 / (1.0 * 1.0) * z[1]],
                     [0, 10], [math.radians(30), 0], t_eval=t, **TIGHT)
     assert np.max(np.abs(theta - np.degrees(ref.y[0]))) < 0.5  # degrees, at rtol 1e-3
-    x, y = box.explorer.lines[2].get_data()
+    x, y = e.result["x"], e.result["y"]
     np.testing.assert_allclose(np.hypot(x, y), 1.0, rtol=1e-12)  # the path lies on |r| = L
+
+
+def test_theta0_slider_is_in_degrees_and_the_solve_in_radians():
+    e = explore.pendulum(theta0=math.radians(60)).explorer
+    assert e.sliders["theta0"].value == pytest.approx(60.0)
+    assert drawn(e, "theta")[1][0] == pytest.approx(60.0)
 
 
 def test_quarter_car_slider_redraws_the_expected_solution():
     """Two masses on the step road with K = 30 kN/m: the body settles where statics says."""
-    box = explore.quarter_car()
-    sliders_of(box)["K (N/m)"].value = 30000.0
-    box.explorer.refresh()
-    t, xs = box.explorer.lines[0].get_data()
+    e = explore.quarter_car().explorer
+    e.sliders["K"].value = 30000.0
+    t, xs = drawn(e, "xs")
     xs_rest, _xu = vdlab.static_equilibrium_2mass(9.81, 40, 400, 30000, 190000, y=0.15)
     assert xs[-1] == pytest.approx(xs_rest, abs=2e-3)
     assert t[-1] == pytest.approx(10.0)
 
 
+def test_one_mass_mode_uses_the_handout_440_kg_and_9_8():
+    """Task 2.1's body (m = 440 kg, g = 9.8) on a smoothed step settles at 0.15 - m g / K."""
+    e = explore.quarter_car(masses=1, road="step", rise_time=0.01).explorer
+    _t, xs = drawn(e, "xs")
+    assert len(drawn(e, "xu")[0]) == 0  # no wheel in the one-mass model
+    assert xs[-1] == pytest.approx(0.15 - 440 * 9.8 / 22000, abs=1e-3)
+    assert e.sliders["ms"].disabled and not e.sliders["m"].disabled
+
+
 def test_tyre_explorer_reports_the_stop_matching_the_invariant():
-    """Braking at T = -200 N m from 100 km/h stops at V0 (m R + J/R) / |T| (exact)."""
-    box = explore.tyre()
-    sliders_of(box)["T (N·m)"].value = -200.0
-    box.explorer.refresh()
-    t, Vx = box.explorer.lines[0].get_data()
-    t_exact = (100 / 3.6) * (300 * 0.3 + 1 / 0.3) / 200
-    # 8.64 s at -300 N m becomes 12.96 s at -200: past the 10 s window, still moving
-    assert t_exact > 10 and t[-1] == pytest.approx(10.0) and Vx[-1] > 0
-    sliders_of(box)["T (N·m)"].value = -600.0
-    box.explorer.refresh()
-    t, Vx = box.explorer.lines[0].get_data()
+    """Braking at T from 100 km/h stops at V0 (m R + J/R) / |T| (exact invariant)."""
+    e = explore.tyre().explorer
+    e.sliders["T"].value = -200.0
+    t, Vx = drawn(e, "Vx")
+    assert (100 / 3.6) * (300 * 0.3 + 1 / 0.3) / 200 > 10  # 12.96 s: past the window
+    assert t[-1] == pytest.approx(10.0) and Vx[-1] > 0
+    e.sliders["T"].value = -600.0
+    t, _Vx = drawn(e, "Vx")
     assert t[-1] == pytest.approx((100 / 3.6) * (300 * 0.3 + 1 / 0.3) / 600, rel=1e-3)
-    answers = next(w for w in box.children if isinstance(w, widgets.HTML) and "stops" in w.value)
-    assert f"{t[-1]:.2f} s" in answers.value
+    assert f"{t[-1]:.2f} s" in e.summary.value
 
 
-def test_latest_value_wins_and_stale_values_are_never_solved():
-    """Ten slider moves before a frame cost one solve, with the last value."""
-    box = explore.pendulum()
-    e = box.explorer
-    before = e.solves
-    slider = sliders_of(box)["L (m)"]
-    for value in np.linspace(0.5, 2.0, 10):
-        slider.value = float(value)
-    e.refresh()
-    assert e.solves == before + 1
-    x, y = e.lines[2].get_data()
-    np.testing.assert_allclose(np.hypot(x, y), 2.0, rtol=1e-12)
+@pytest.mark.parametrize(("B", "C"), [(0.18, 1.5), (1.0, 1.2), (10.0, 1.9), (20.0, 1.5)])
+def test_magic_formula_panel_shows_the_peak(B, C):
+    """The slip range follows B and C: the curve reaches +-D inside the panel."""
+    e = explore.tyre(B=B, C=C).explorer
+    ax = e.fig.axes[2]
+    peak = math.tan(math.pi / (2 * C)) / B  # independent: d/ds sin(C atan(B s)) = 0
+    assert slip_at_peak(B, C) == pytest.approx(peak)
+    assert ax.get_xlim()[1] > peak
+    curve = ax.lines[0].get_ydata()
+    assert np.max(np.abs(curve)) == pytest.approx(3.0, rel=1e-3)  # D = 3000 N in kN
 
 
-def test_display_only_change_does_not_resolve(box):
+# ----------------------------------------------------------------------------- controls
+def test_display_only_changes_do_not_solve_again(box):
     """Ticking autoscale, pinning and clearing redraw without solving again."""
     e = box.explorer
     before = e.solves
     e.set_autoscale(True)
-    e.refresh()
     e.pin()
-    e.refresh()
     assert len(e.ghosts) > 0
     e.clear()
-    e.refresh()
-    assert e.ghosts == [] and e.solves == before
+    assert e.ghosts == [] and e.solves == before and e.frames >= 4
 
 
 def test_pin_keeps_the_old_curve_as_a_ghost():
-    """After pinning and moving b, the ghost shows the old curve and the live line the new."""
-    box = explore.pendulum()
-    e = box.explorer
-    old = e.lines[0].get_ydata().copy()
+    e = explore.pendulum().explorer
+    old = drawn(e, "theta")[1].copy()
     e.pin()
-    sliders_of(box)["b (N·m·s/rad)"].value = 10.0
-    e.refresh()
+    e.sliders["b"].value = 10.0
     assert np.array_equal(e.ghosts[0].get_ydata(), old)
-    assert not np.allclose(e.lines[0].get_ydata(), old)
+    assert not np.allclose(drawn(e, "theta")[1], old)
 
 
-def test_reset_restores_the_handout_values(box):
+def test_reset_restores_the_handout_values_with_one_solve(box):
     e = box.explorer
-    for slider in sliders_of(box).values():
+    for slider in e.sliders.values():
         slider.value = slider.max
-    e.refresh()
+    before = e.solves
     e.reset()
-    e.refresh()
-    assert e.values() == e.defaults
+    assert {n: w.value for n, w in e.controls.items()} == e.defaults
+    assert e.solves == before + 1
 
 
 def test_axes_do_not_jump_while_dragging_back_and_forth():
     """Limits only grow: sweeping a slider back leaves them where they were."""
-    box = explore.quarter_car()
-    e = box.explorer
-    slider = sliders_of(box)["c (N·s/m)"]
+    e = explore.quarter_car().explorer
+    slider = e.sliders["c"]
     for value in (500.0, 6000.0, 500.0):
         slider.value = value
-        e.refresh()
     limits = [ax.get_ylim() for ax in e.fig.axes]
+    backgrounds = e.canvas.background
     for value in (6000.0, 500.0, 3000.0):
         slider.value = value
-        e.refresh()
     assert [ax.get_ylim() for ax in e.fig.axes] == limits
+    assert e.canvas.background is backgrounds  # the still part was not sent again
 
 
-def _corners(box, names):
-    s = sliders_of(box)
-    return [dict(zip(names, combo, strict=True))
-            for combo in itertools.product(*[(s[n].min, s[n].max) for n in names])]
-
-
-@pytest.mark.parametrize("name", ["pendulum", "quarter_car", "tyre"])
-def test_every_slider_at_its_ends_gives_a_plot_or_a_message(name):
-    """No slider position raises: each frame shows curves or a readable message."""
-    box = getattr(explore, name)()
-    e = box.explorer
-    for slider in sliders_of(box).values():
+@pytest.mark.parametrize("name", NAMES)
+def test_every_slider_at_its_ends_gives_curves(name):
+    """Each slider at its ends, with the others at the handout's values, draws curves."""
+    e = build(name).explorer
+    for slider in e.sliders.values():
+        if slider.disabled:
+            continue
         for value in (slider.min, slider.max):
             slider.value = value
-            e.refresh()
-            assert e.error is None or e.message.get_text(), (slider.description, value)
-            assert e.error is not None or len(e.lines[0].get_xdata()) > 0
+            assert e.error is None, (slider.description, value, e.error)
+            assert e.canvas.lines[0]["n"] > 0
         e.reset()
 
 
-@pytest.mark.parametrize(("name", "main"), [
-    ("pendulum", ["L (m)", "b (N·m·s/rad)", "θ₀ (deg)"]),
-    ("quarter_car", ["K (N/m)", "c (N·s/m)", "kt (N/m)"]),
-    ("tyre", ["T (N·m)", "B (-)", "D (N)"]),
-])
-def test_corners_of_the_main_sliders_never_raise(name, main):
-    box = getattr(explore, name)()
-    e = box.explorer
-    for corner in _corners(box, main):
-        for label, value in corner.items():
-            sliders_of(box)[label].value = value
-        e.refresh()
-        assert e.error is None or e.message.get_text()
-
-
-def test_one_mass_model_and_road_choice_are_controls():
-    """Switching to one mass on the smoothed step keeps the damper's kick (vdlab.roads)."""
-    box = explore.quarter_car()
-    e = box.explorer
-    e.sliders_extra["model"].value = 1
-    e.sliders_extra["road"].value = "smooth step"
-    e.refresh()
-    t, xs = e.lines[0].get_data()
-    assert len(e.lines[1].get_xdata()) == 0  # no wheel in the one-mass model
-    # body (ms = 400 kg on K = 22 kN/m) settles 0.15 m up: x = 0.15 - m g / K
-    assert xs[-1] == pytest.approx(0.15 - 400 * 9.81 / 22000, abs=3e-3)
-
-
-def test_a_students_eom_is_explored_and_a_broken_one_shows_a_message():
+# ----------------------------------------------------------------------------- students
+def test_a_students_eom_is_explored():
     def my_pendulum(t, z, g, L, b, m):
         return [z[1], -(g / L) * np.sin(z[0]) - b / (m * L**2) * z[1]]
 
-    good = explore.pendulum(eom=my_pendulum)
-    ref = explore.pendulum()
-    np.testing.assert_allclose(good.explorer.lines[0].get_ydata(),
-                               ref.explorer.lines[0].get_ydata(),
-                               rtol=1e-9, atol=1e-9)
+    good = explore.pendulum(eom=my_pendulum).explorer
+    ref = explore.pendulum().explorer
+    np.testing.assert_allclose(drawn(good, "theta")[1], drawn(ref, "theta")[1], atol=1e-9)
 
+
+def test_a_broken_eom_shows_its_error_in_the_figure():
     def broken(t, z, g, L, b, m):
         return [z[1], -(g / k) * np.sin(z[0])]  # noqa: F821  (the handout's k/K typo)
 
-    bad = explore.pendulum(eom=broken)
-    assert bad.explorer.error is not None and "k" in bad.explorer.message.get_text()
+    e = explore.pendulum(eom=broken).explorer
+    assert "name 'k' is not defined" in canvas_texts(e)
+    assert all(spec["n"] == 0 for spec in e.canvas.lines[:2])  # no stale curves
 
 
-def test_parameter_study_overlays_one_curve_per_value_with_a_legend():
-    """L = 0.5, 2, 3: three curves per panel; each ends where its own solve ends."""
-    fig = explore.parameter_study("pendulum", L=[0.5, 2, 3])
-    ax = fig.axes[0]
-    assert [line.get_label() for line in ax.lines] == ["L = 0.5 m", "L = 2 m", "L = 3 m"]
-    assert ax.get_legend() is not None
-    # First zero crossing of the linearised damped oscillator released from rest:
-    # theta ~ e^(-zeta wn t) (cos wd t + zeta wn / wd sin wd t), zero at
-    # wd t = pi - atan(wd / (zeta wn))
-    first_zero, expected = [], []
-    for line, L in zip(ax.lines, (0.5, 2, 3), strict=True):
-        t, theta = line.get_data()
-        first_zero.append(t[np.flatnonzero(theta < 0)[0]])
-        wn, zeta = np.sqrt(9.81 / L), 1.0 / (2 * 1.0 * L**2 * np.sqrt(9.81 / L))
-        wd = wn * np.sqrt(1 - zeta**2)
-        expected.append((np.pi - np.arctan2(wd, zeta * wn)) / wd)
-    # 30 deg is not quite small (period +1.7 %) and the output grid is 0.02 s
-    np.testing.assert_allclose(first_zero, expected, rtol=0.05)
+def test_an_eom_that_writes_into_z_gets_the_aliasing_message():
+    def aliased(t, z, g, L, b, m):
+        zdot = z
+        zdot[0] = z[1]
+        zdot[1] = -(g / L) * np.sin(z[0])
+        return zdot
+
+    e = explore.pendulum(eom=aliased).explorer
+    assert ALIASING_MESSAGE in canvas_texts(e)
 
 
-@pytest.mark.parametrize(("model", "kwargs"), [
-    ("quarter_car", {"c": [1400, 2800]}),
-    ("tyre", {"T": [-200, 300]}),
+@pytest.mark.parametrize("bad", ["x", 3, {}])
+def test_an_eom_that_is_not_a_function_fails_at_build(bad):
+    with pytest.raises(TypeError, match=r"eom must .*pendulum_eom\(t, z, g, L, b, m\)"):
+        explore.pendulum(eom=bad)
+
+
+def test_an_eom_with_the_wrong_arguments_fails_at_build():
+    with pytest.raises(TypeError, match=r"eom_2mass must take the arguments"):
+        explore.quarter_car(eom_2mass=lambda t, z, g, m, K, c: z)
+
+
+def _two_mass(t, z, g, mu, ms, K, kt, c, road=None):
+    y = 0.15 if t > 2 else 0.0  # the handout's road, written into the function
+    if road is not None:
+        y = road(t)[0]
+    xs, vs, xu, vu = z
+    return [vs, -g - K / ms * (xs - xu) - c / ms * (vs - vu),
+            vu, -g - kt / mu * (xu - y) + K / mu * (xs - xu) + c / mu * (vs - vu)]
+
+
+def test_a_students_two_mass_function_without_road_disables_the_road_controls():
+    def own_road(t, z, g, mu, ms, K, kt, c):
+        return _two_mass(t, z, g, mu, ms, K, kt, c)
+
+    e = explore.quarter_car(eom_2mass=own_road).explorer
+    assert e.choices["road"].disabled and e.sliders["height"].disabled
+    assert "no <code>road=</code> argument" in e.summary.value
+    xs_rest, _ = vdlab.static_equilibrium_2mass(9.81, 40, 400, 22000, 190000, y=0.15)
+    assert drawn(e, "xs")[1][-1] == pytest.approx(xs_rest, abs=2e-3)
+
+
+def test_a_students_function_with_road_is_driven_by_the_chosen_road():
+    """On the sine road a student's road= function gives vdlab's exact solution."""
+    e = explore.quarter_car(eom_2mass=_two_mass, road="sine").explorer
+    ref = explore.quarter_car(road="sine").explorer
+    assert not e.choices["road"].disabled
+    np.testing.assert_allclose(drawn(e, "xs")[1], drawn(ref, "xs")[1], atol=2e-3)
+
+
+def test_one_and_two_mass_functions_are_passed_separately():
+    def one_mass(t, z, g, m, K, c):
+        y, ydot = 0.1 * np.sin(np.pi * t), 0.1 * np.pi * np.cos(np.pi * t)
+        return [z[1], -g - K / m * (z[0] - y) - c / m * (z[1] - ydot)]
+
+    e = explore.quarter_car(eom_1mass=one_mass, masses=1).explorer
+    ref = explore.quarter_car(masses=1, road="sine").explorer
+    np.testing.assert_allclose(drawn(e, "xs")[1], drawn(ref, "xs")[1], atol=2e-3)
+    e.choices["masses"].value = 2  # no two-mass function given: vdlab's own
+    assert "vdlab's model" in e.summary.value and e.error is None
+
+
+# ----------------------------------------------------------------------------- bad input
+@pytest.mark.parametrize(("call", "kwargs", "words"), [
+    ("pendulum", {"L": -1}, ["L must be", "L = -1"]),
+    ("pendulum", {"L": 7.0}, ["L = 7.0", "slider range", "0.1 to 5"]),
+    ("tyre", {"T": 1e6}, ["T = 1000000.0", "slider range", "-1500 to 1500"]),
+    ("tyre", {"m": 0}, ["m must be", "m = 0"]),
+    ("pendulum", {"t_end": -1}, ["t_end must be", "t_end = -1"]),
+    ("quarter_car", {"road": "smooth"}, ["road must be one of", "'smooth'"]),
+    ("quarter_car", {"masses": 3}, ["masses must be 1 or 2", "masses = 3"]),
+    ("pendulum", {"scale": 10}, ["scale must be", "10"]),
 ])
-def test_parameter_study_other_models(model, kwargs):
-    fig = explore.parameter_study(model, **kwargs)
-    assert len(fig.axes[0].lines) == 2
+def test_bad_values_fail_at_build_naming_the_parameter(call, kwargs, words):
+    with pytest.raises(ValueError) as info:
+        build(call, **kwargs)
+    for word in words:
+        assert word in str(info.value)
 
 
-def test_parameter_study_needs_exactly_one_list():
-    with pytest.raises(ValueError, match="exactly one parameter"):
-        explore.parameter_study("pendulum", L=1.0)
-    with pytest.raises(TypeError, match="no parameter"):
-        explore.parameter_study("pendulum", k=[1, 2])
+def test_an_unknown_parameter_is_named():
+    with pytest.raises(TypeError, match=r"pendulum has no parameter\(s\) \['k'\]"):
+        explore.pendulum(k=1.0)
+
+
+# ----------------------------------------------------------------------------- lifetime
+def test_rerunning_a_cell_releases_the_explorer_it_replaces(monkeypatch):
+    """20 runs of one cell leave one explorer alive: each run closes and frees the one before."""
+    monkeypatch.setattr(engine, "_cell_id", lambda: "cell-1")
+    explorers, figures, canvases = [], [], []
+    for _ in range(20):
+        e = explore.pendulum().explorer
+        explorers.append(weakref.ref(e))
+        figures.append(weakref.ref(e.fig))
+        canvases.append(weakref.ref(e.canvas))
+        del e
+    gc.collect()
+    assert [ref() is None for ref in explorers] == [True] * 19 + [False]
+    assert [ref() is None for ref in figures] == [True] * 19 + [False]
+    assert sum(ref() is not None for ref in canvases) == 1
+    monkeypatch.setattr(engine, "_cell_id", lambda: "cell-2")  # another cell keeps its own
+    explore.pendulum()
+    gc.collect()
+    assert explorers[-1]() is not None
 
 
 def test_static_export_falls_back_to_a_picture_of_the_default_state():
@@ -267,9 +334,7 @@ def test_static_export_falls_back_to_a_picture_of_the_default_state():
     import base64
 
     box = explore.tyre()
-    canvas = box.explorer.fig.canvas
     bundle = box._repr_mimebundle_()
     png = base64.b64decode(bundle["image/png"])
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 5000
     assert "application/vnd.jupyter.widget-view+json" in bundle  # the live widget first
-    assert box.explorer.fig.canvas is canvas  # printing did not steal the live canvas

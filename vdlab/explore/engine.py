@@ -125,11 +125,16 @@ def _round(value: float) -> float:
     return float(f"{value:.12g}")  # 30.000000000000004 degrees reads 30
 
 
+def _label(p: Parameter) -> str:
+    """'L (m)'; a pure number says so, 'B (-)', so every slider shows a unit."""
+    return f"{p.name} (-)" if p.unit == "-" else p.label()
+
+
 def _slider(p: Parameter, value: float) -> widgets.FloatSlider:
     low, high, step = (_round(p.to_display(v)) for v in p.slider)
     return widgets.FloatSlider(
         value=_round(p.to_display(value)), min=low, max=high, step=step,
-        description=p.label(), readout_format=f".{_decimals(step)}f", continuous_update=True,
+        description=_label(p), readout_format=f".{_decimals(step)}f", continuous_update=True,
         tooltip=p.meaning, style={"description_width": "110px"},
         layout=widgets.Layout(width="330px"))
 
@@ -161,6 +166,7 @@ class Explorer:
         self.summary = widgets.HTML()
         self.autoscale = False
         self.ghosts: list = []
+        self.artists: dict = {}  # result key -> the Line2D of a standard panel
         self.result: dict | None = None
         self.error: str | None = None
         self.solves = self.frames = 0
@@ -171,7 +177,9 @@ class Explorer:
         widths = [p.width for p in model.panels]
         axes = self.fig.subplots(1, len(widths), gridspec_kw={"width_ratios": widths},
                                  squeeze=False)[0]
-        self.fig.subplots_adjust(left=0.07, right=0.98, bottom=0.17, top=0.9, wspace=0.45)
+        twins = any(p.twin is not None for p in model.panels)  # room for a right-hand axis
+        self.fig.subplots_adjust(left=0.07, right=0.98, bottom=0.17, top=0.9,
+                                 wspace=0.65 if twins else 0.45)
         self._panels = [self._setup_panel(ax, p, values["t_end"])
                         for ax, p in zip(axes, model.panels, strict=True)]
         self.initial_limits = [(ax, ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes]
@@ -197,6 +205,7 @@ class Explorer:
             artists = [axis.plot([], [], label=line.label or None, animated=True,
                                  **line.style)[0] for line in p.lines]
             drawn.append((axis, p, artists))
+            self.artists.update({line.y: a for line, a in zip(p.lines, artists, strict=True)})
             axis.set_ylim(*p.ylim)
             axis.set_ylabel(p.ylabel)
             if p.legend:

@@ -30,6 +30,7 @@ def integrate(fun: Callable, times: np.ndarray, z0: Sequence[float], *,
     switches to a stiff method by itself: LSODA, at ode45's tolerances, until
     vdlab.solver offers its ode45 with a stiffness fallback.
     """
+    fun = _read_only_state(fun)
     if len(breakpoints):
         return solver.ode45(fun, times, z0, breakpoints=breakpoints, events=events)
     sol = solve_ivp(fun, (times[0], times[-1]), z0, method="LSODA", t_eval=times,
@@ -41,6 +42,16 @@ def integrate(fun: Callable, times: np.ndarray, z0: Sequence[float], *,
         t = np.append(t, sol.t_events[0][:1])
         Z = np.vstack([Z, sol.y_events[0][:1]])
     return solver.ODEResult(t, Z, status=sol.status, message=sol.message)
+
+
+def _read_only_state(fun: Callable) -> Callable:
+    """fun, given a read-only copy of z: a write into z raises (see _validate.ALIASING_MESSAGE)
+    instead of silently changing the solver's state."""
+    def wrapped(t, z):
+        z = np.array(z, dtype=float)
+        z.flags.writeable = False
+        return fun(t, z)
+    return wrapped
 
 
 # A piece of road input on (start, end]:
