@@ -27,12 +27,16 @@ from IPython import get_ipython
 from matplotlib.figure import Figure
 
 from vdlab import _validate
+from vdlab._timelimit import StudentCodeTimeout, time_limit
 from vdlab.explore import _canvas
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.parameters import Parameter
 
-__all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits", "nice_limit"]
+__all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits", "nice_limit",
+           "who_runs"]
 
+# A frame may take this long; then the figure says what was stopped (a student's endless loop).
+TIME_LIMIT = 2.0  # [s]
 GHOST = {"color": "0.6", "alpha": 0.5, "lw": 1.0}
 MESSAGE_STYLE = {"ha": "center", "va": "center", "fontsize": 11, "color": "C3", "wrap": True,
                  "bbox": {"fc": "white", "ec": "C3"}}
@@ -63,6 +67,14 @@ def check_function(eom: object, name: str, call: str, n_args: int) -> Callable:
     except ValueError:  # a builtin without a signature: let the first solve tell
         pass
     return eom
+
+
+def who_runs(*functions: Callable | None) -> str:
+    """The words for the time limit's message: the student's function if one is given."""
+    given = [f for f in functions if f is not None]
+    if not given:
+        return "The solve"
+    return "Your function " + " or ".join(getattr(f, "__name__", "eom") for f in given)
 
 
 def check_t_end(model: Model, t_end: object) -> float:
@@ -244,8 +256,9 @@ class Explorer:
         self._set_disabled(values)
         self.solves += 1
         try:
-            self.result, self.error = self.model.solve(values), None
-        except Exception as problem:  # a slider corner or a student's function: say it
+            with time_limit(TIME_LIMIT, self.model.what):
+                self.result, self.error = self.model.solve(values), None
+        except (Exception, StudentCodeTimeout) as problem:  # a student's function: say it
             self.result, self.error = None, _explain(problem)
         if self.model.summary is not None:
             self.summary.value = "" if self.result is None else \
@@ -320,7 +333,8 @@ def _explain(problem: Exception) -> str:
     text = str(problem) or type(problem).__name__
     if isinstance(problem, ValueError) and "read-only" in text:
         return _validate.ALIASING_MESSAGE  # numpy's words for a write into z
-    return text if isinstance(problem, ValueError | TypeError | RuntimeError) else \
+    plain = ValueError | TypeError | RuntimeError | StudentCodeTimeout
+    return text if isinstance(problem, plain) else \
         f"{type(problem).__name__}: {text}"
 
 

@@ -8,7 +8,7 @@ from collections.abc import Callable
 import numpy as np
 
 from vdlab import pendulum as physics
-from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit
+from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit, who_runs
 from vdlab.explore.solve import integrate
 from vdlab.explore.spec import Line, Model, Panel
 from vdlab.parameters import DISPLAY_UNITS
@@ -71,7 +71,7 @@ def pendulum_model(eom: Callable | None = None) -> Model:
                   ylim=(-100, 100), symmetric=True, width=1.25),
             Panel("y (m)", custom=_path_panel),
         ),
-        study=("theta", "omega"), summary=summary, height=2.9)
+        study=("theta", "omega"), summary=summary, height=2.9, what=who_runs(eom))
 
 
 def pendulum(eom: Callable | None = None, *, scale: float = 1.0, t_end: float | None = None,

@@ -14,7 +14,7 @@ import numpy as np
 
 from vdlab import quarter_car as physics
 from vdlab import roads
-from vdlab.explore.engine import ExplorerBox, check_function, explorer
+from vdlab.explore.engine import ExplorerBox, check_function, explorer, who_runs
 from vdlab.explore.solve import integrate, linear_response, road_pieces
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.parameters import DISPLAY_UNITS, ParameterTable
@@ -88,9 +88,9 @@ def quarter_car_model(eom_1mass: Callable | None = None,
 
             def rhs(t, z):
                 return eom(t, z, *args, **extra)
-            t, Z = integrate(rhs, times, np.zeros(2 * n), breakpoints=road.breakpoints)
-            times = t
-            acc = physics.body_acceleration(t, Z, rhs)
+            times, Z = integrate(rhs, times, np.zeros(2 * n), breakpoints=road.breakpoints)
+            Z.flags.writeable = False  # the rows go to the student's function again
+            acc = physics.body_acceleration(times, Z, rhs)
         y = road(times)[0]
         below = Z[:, 2] if n == 2 else y
         return {"t": times, "xs": Z[:, 0], "xu": Z[:, 2] if n == 2 else None, "y": y,
@@ -137,7 +137,8 @@ def quarter_car_model(eom_1mass: Callable | None = None,
             Panel(f"suspension travel ({TRAVEL_UNIT})", (Line("travel", style={"color": "C4"}),),
                   ylim=(-250, 50)),
         ),
-        choices=(MASSES, ROAD), study=("xs", "acc"), summary=summary, disabled=disabled)
+        choices=(MASSES, ROAD), study=("xs", "acc"), summary=summary, disabled=disabled,
+        what=who_runs(eom_1mass, eom_2mass))
 
 
 def quarter_car(eom_1mass: Callable | None = None, eom_2mass: Callable | None = None, *,

@@ -13,7 +13,6 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 
 import numpy as np
-from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
 from vdlab import solver
@@ -24,34 +23,12 @@ __all__ = ["RoadPiece", "integrate", "linear_response", "road_pieces"]
 
 def integrate(fun: Callable, times: np.ndarray, z0: Sequence[float], *,
               breakpoints: Sequence[float] = (), events=None) -> solver.ODEResult:
-    """Solve dz/dt = fun(t, z) at ``times`` with the course's solver.
+    """Solve dz/dt = fun(t, z) at ``times``: the course's ode45 with its stiffness fallback.
 
-    Stiff corners of the slider box (a very stiff tyre) need a solver that
-    switches to a stiff method by itself: LSODA, at ode45's tolerances, until
-    vdlab.solver offers its ode45 with a stiffness fallback.
+    ``fun`` gets a read-only z, so a student's write into z is an error that
+    explains Python's aliasing, never a silently wrong curve.
     """
-    fun = _read_only_state(fun)
-    if len(breakpoints):
-        return solver.ode45(fun, times, z0, breakpoints=breakpoints, events=events)
-    sol = solve_ivp(fun, (times[0], times[-1]), z0, method="LSODA", t_eval=times,
-                    events=events, rtol=1e-3, atol=1e-6)
-    if sol.status < 0:
-        raise RuntimeError(sol.message)
-    t, Z = sol.t, sol.y.T
-    if sol.status == 1:  # a terminal event: end the output at the event point
-        t = np.append(t, sol.t_events[0][:1])
-        Z = np.vstack([Z, sol.y_events[0][:1]])
-    return solver.ODEResult(t, Z, status=sol.status, message=sol.message)
-
-
-def _read_only_state(fun: Callable) -> Callable:
-    """fun, given a read-only copy of z: a write into z raises (see _validate.ALIASING_MESSAGE)
-    instead of silently changing the solver's state."""
-    def wrapped(t, z):
-        z = np.array(z, dtype=float)
-        z.flags.writeable = False
-        return fun(t, z)
-    return wrapped
+    return solver.solve(fun, times, z0, breakpoints=breakpoints, events=events)
 
 
 # A piece of road input on (start, end]:

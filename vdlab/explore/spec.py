@@ -112,6 +112,7 @@ class Model:
     summary     ``summary(values, result) -> str``: one HTML line above the figure
     disabled    ``disabled(values) -> {name: reason}``: controls that do not apply now
     height      the figure's height in inches (its width is 9.6)
+    what        who runs in ``solve``, for the time limit's message ("Your pendulum_eom")
     """
 
     name: str
@@ -125,6 +126,7 @@ class Model:
     summary: Callable[[dict, dict], str] | None = None
     disabled: Callable[[dict], Mapping[str, str]] | None = None
     height: float = 3.0
+    what: str = "The solve"
 
     def __post_init__(self) -> None:
         for name in self.sliders:

@@ -8,7 +8,7 @@ from collections.abc import Callable
 import numpy as np
 
 from vdlab import tyre as physics
-from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit
+from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit, who_runs
 from vdlab.explore.solve import integrate
 from vdlab.explore.spec import Line, Model, Panel
 from vdlab.solver import event
@@ -100,7 +100,7 @@ def tyre_model(eom: Callable | None = None) -> Model:
                   ylim=(-4, 4), symmetric=True, legend="upper right"),
             Panel("fx (kN)", custom=_magic_formula_panel),
         ),
-        study=("Vx", "wR"), summary=summary)
+        study=("Vx", "wR"), summary=summary, what=who_runs(eom))
 
 
 def tyre(eom: Callable | None = None, *, scale: float = 1.0, t_end: float | None = None,
