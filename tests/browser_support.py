@@ -98,13 +98,13 @@ class JupyterLab:
         env.update(
             JUPYTER_CONFIG_DIR=str(dirs["config"]),
             # Only the user data dir moves: the venv's share/jupyter (labextensions of
-            # ipympl and jupyterlab_widgets, the python3 kernelspec) stays on the path.
+            # anywidget and jupyterlab_widgets, the python3 kernelspec) stays on the path.
             JUPYTER_DATA_DIR=str(dirs["data"]),
             JUPYTER_RUNTIME_DIR=str(dirs["runtime"]),
             IPYTHONDIR=str(dirs["ipython"]),
             PYDEVD_DISABLE_FILE_VALIDATION="1",
         )
-        # The notebooks choose their backend themselves (%matplotlib inline, ipympl):
+        # The notebooks choose their backend themselves (%matplotlib inline):
         # `make test` exports MPLBACKEND=Agg for the unit tests, a student has none.
         env.pop("MPLBACKEND", None)
         return env

@@ -3,8 +3,9 @@
 What nbval and test_explore.py cannot see: that the JavaScript half works. Each test
 opens a notebook in a private JupyterLab (a throw-away copy of notebooks/), runs it with
 JupyterLab's own "Run All Cells", and looks at the page: no error output, the widgets
-and the ipympl figures drawn, the animation players alive; then it drives an
-explorer's slider with the keyboard and checks that the figure's pixels change.
+and the explorers' live canvases drawn, the animation players alive; then it drives
+each explorer's slider with the keyboard and with a mouse drag and checks that new
+frames reach the canvas and its pixels change.
 
 Screenshots go to test-artifacts/browser/ (git-ignored), one per notebook and
 explorer, also when a test fails. Needs /usr/bin/chromium and Python playwright (no
@@ -28,19 +29,17 @@ ARTIFACTS = ROOT / "test-artifacts" / "browser"
 VERSIONS = ("solutions", "student")
 NOTEBOOKS = [f"{v}/{p.name}" for v in VERSIONS
              for p in sorted((ROOT / "notebooks" / v).glob("*.ipynb"))]
-# One explorer per session, explored from the solution notebook of that session.
-EXPLORERS = {
-    "pendulum": "solutions/01_pendulum.ipynb",
-    "quarter_car": "solutions/02_quarter_car.ipynb",
-    "tyre": "solutions/03_tyre_braking.ipynb",
-}
+# The explorers are driven in the lecture notebook, which shows all three.
+LECTURE = "lecture/explorers.ipynb"
+EXPLORERS = ("pendulum", "quarter_car", "tyre")
 TITLES = {"pendulum": "Pendulum explorer", "quarter_car": "Quarter-car explorer",
           "tyre": "Tyre explorer"}
 EXPLORE_CALL = re.compile(r"\bexplore\.(pendulum|quarter_car|tyre)\(")
 ANIMATION_CALL = re.compile(r"\b(pendulum|quarter_car|wheel)_animation\(")
 
-# The output area of an explorer: sliders and an ipympl figure.
-EXPLORER_OUTPUT = ".jp-OutputArea-output:has(.jupyter-matplotlib):has(.widget-slider)"
+# The output area of an explorer: sliders and its live canvas (vdlab.explore._canvas).
+LIVE_CANVAS = "canvas.vdlab-live-canvas"
+EXPLORER_OUTPUT = f".jp-OutputArea-output:has({LIVE_CANVAS}):has(.widget-slider)"
 
 OPEN_MS = 90_000        # open a notebook and start its kernel
 RUN_MS = 240_000        # Run All Cells of one notebook
@@ -63,8 +62,6 @@ def lab(tmp_path_factory):
         _unavailable(reason)
     tmp = tmp_path_factory.mktemp("browser")
     notebook_dir = bs.copy_notebooks(tmp)
-    for name, path in EXPLORERS.items():
-        _explorer_notebook(notebook_dir, name, path)
     bs.write_notebook(notebook_dir / "canary.ipynb",
                       ["print('before the error')", "1 / 0", "print('never reached')"])
     server = bs.JupyterLab(notebook_dir, tmp / "lab").start()
@@ -101,18 +98,6 @@ def page(browser, lab):
         context.close()
         with contextlib.suppress(Exception):
             lab.shutdown_kernels()
-
-
-def _explorer_notebook(notebook_dir: Path, name: str, session: str) -> str:
-    """The notebook to explore `name` in: the session's solution notebook if it calls
-    the explorer, else a small one with the session's first cell and the one call."""
-    nb = json.loads((notebook_dir / session).read_text(encoding="utf-8"))
-    code = ["".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code"]
-    if any(f"explore.{name}(" in src for src in code):
-        return session
-    path = notebook_dir / f"explore_{name}.ipynb"
-    bs.write_notebook(path, [code[0], f"vdlab.explore.{name}()"])
-    return path.name
 
 
 # ------------------------------------------------------------------------------ helpers
@@ -156,11 +141,11 @@ def _open_and_run(nb: bs.Notebook) -> None:
     assert not missing, f"code cells {missing} of {len(counts)} never ran (no execution count)"
 
 
-# Figures (ipympl canvases) drawn: every one has a size and an image on it.
+# Live canvases drawn: every one has a size and at least one frame on it.
 _JS_FIGURES_DRAWN = """() => {
   const figs = [...document.querySelectorAll(
-      '.jp-NotebookPanel:not(.lm-mod-hidden) .jupyter-matplotlib-canvas-div canvas:first-child')];
-  return figs.length > 0 && figs.every(c => c.width > 0 && c.height > 0);
+      '.jp-NotebookPanel:not(.lm-mod-hidden) canvas.vdlab-live-canvas')];
+  return figs.length > 0 && figs.every(c => c.width > 0 && +c.dataset.frames > 0);
 }"""
 
 
@@ -174,9 +159,9 @@ def _check_explorers_rendered(page, n_explorers: int) -> None:
         page.wait_for_function(_JS_FIGURES_DRAWN, timeout=RENDER_MS, polling=200)
     except Exception:
         sizes = page.evaluate("() => [...document.querySelectorAll("
-                              "'.jupyter-matplotlib-canvas-div canvas')].map(c => c.width + "
-                              "'x' + c.height)")
-        raise AssertionError(f"ipympl figure never drawn (canvas sizes {sizes})") from None
+                              "'canvas.vdlab-live-canvas')].map(c => c.width + "
+                              "'x' + c.height + ' frames ' + c.dataset.frames)")
+        raise AssertionError(f"live figure never drawn (canvases {sizes})") from None
     for i in range(outputs.count()):
         out = outputs.nth(i)
         sliders = out.locator(".widget-slider")
@@ -186,7 +171,7 @@ def _check_explorers_rendered(page, n_explorers: int) -> None:
             assert box and box["width"] > 50 and box["height"] > 10, \
                 f"explorer {i + 1}, slider {j + 1} not laid out: {box}"
             assert sliders.nth(j).locator(".noUi-handle").count() == 1
-        canvas = out.locator(".jupyter-matplotlib-canvas-div canvas").first
+        canvas = out.locator(LIVE_CANVAS).first
         canvas.scroll_into_view_if_needed()
         colours, ink = bs.png_stats(canvas.screenshot())
         assert colours > 20 and ink > 0.02, \
@@ -232,11 +217,11 @@ def _wait_changed(read, before, timeout_s: float, what: str):
 
 
 # ------------------------------------------------------------------------------ tests
-WIDGET_PLUGINS = ["@jupyter-widgets/jupyterlab-manager:plugin", "matplotlib-jupyter:main"]
+WIDGET_PLUGINS = ["@jupyter-widgets/jupyterlab-manager:plugin", "anywidget:plugin"]
 
 
 def test_lab_loads_the_widget_extensions(page, lab):
-    """With private JUPYTER_DATA_DIR etc., the venv's ipywidgets and ipympl labextensions
+    """With private JUPYTER_DATA_DIR etc., the venv's ipywidgets and anywidget labextensions
     (sys.prefix/share/jupyter/labextensions) are still found and activated."""
     page.goto(f"{lab.base}/lab?reset&token={lab.token}", timeout=OPEN_MS)
     page.wait_for_function("() => window.jupyterapp && window.jupyterapp.started !== undefined",
@@ -272,48 +257,73 @@ def test_notebook_runs_clean_in_jupyterlab(page, lab, path):
         _open_and_run(nb)
         if n_explorers:
             _check_explorers_rendered(page, n_explorers)
-        elif page.locator(".jupyter-matplotlib").count():
-            page.wait_for_function(_JS_FIGURES_DRAWN, timeout=RENDER_MS, polling=200)
         if n_players:
             _check_players(page, n_players)
         nb.screenshot_full(_shot_path(path))
 
 
-@pytest.mark.parametrize("name", list(EXPLORERS))
-def test_explorer_slider_redraws_the_figure(page, lab, name):
-    """Click a slider handle, press ArrowRight 3 times: readout and figure pixels change."""
-    path = _explorer_notebook(lab.notebook_dir, name, EXPLORERS[name])
-    label = f"explorer-{name}"
-    nb = bs.Notebook(page, lab, path)
-    with _screenshot_on_failure(nb, label):
-        _open_and_run(nb)
-        _check_explorers_rendered(page, 1)
-        box = page.locator(EXPLORER_OUTPUT).filter(has_text=TITLES[name]).first
-        slider = box.locator(".widget-slider").first
-        readout = slider.locator(".widget-readout")
-        canvas = box.locator(".jupyter-matplotlib-canvas-div canvas").first
-        box.scroll_into_view_if_needed()
-        # The first frame is on screen when two screenshots in a row agree.
-        shot = canvas.screenshot()
-        for _ in range(20):
-            time.sleep(0.15)
-            again = canvas.screenshot()
-            if bs.same_pixels(shot, again):
-                break
-            shot = again
-        value = readout.inner_text()
+def _frames(canvas) -> int:
+    return int(canvas.evaluate("c => +c.dataset.frames"))
 
-        slider.locator(".noUi-handle").click()
-        for _ in range(3):
-            page.keyboard.press("ArrowRight")
-        new_value = _wait_changed(readout.inner_text, value, 3.0, f"readout of {name}'s slider")
-        assert _number(new_value) > _number(value), (value, new_value)
-        deadline = time.monotonic() + FRAME_S
-        while bs.same_pixels(shot, canvas.screenshot()):
-            if time.monotonic() > deadline:
-                raise AssertionError(f"slider moved {value} -> {new_value}, but the figure's "
-                                     f"pixels did not change within {FRAME_S:.0f} s")
-            time.sleep(0.1)
+
+def _settled_shot(canvas) -> bytes:
+    """A screenshot of the canvas once two in a row agree (no frame on its way)."""
+    shot = canvas.screenshot()
+    for _ in range(20):
+        time.sleep(0.15)
+        again = canvas.screenshot()
+        if bs.same_pixels(shot, again):
+            break
+        shot = again
+    return shot
+
+
+def _wait_new_pixels(canvas, shot: bytes, what: str) -> None:
+    deadline = time.monotonic() + FRAME_S
+    while bs.same_pixels(shot, canvas.screenshot()):
+        if time.monotonic() > deadline:
+            raise AssertionError(f"{what}, but the figure's pixels did not change within "
+                                 f"{FRAME_S:.0f} s")
+        time.sleep(0.1)
+
+
+def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
+    """In the lecture notebook, each explorer's first slider: ArrowRight x3, then a mouse
+    drag; both times the readout moves, new frames reach the canvas, its pixels change."""
+    nb = bs.Notebook(page, lab, LECTURE)
+    with _screenshot_on_failure(nb, "explorers"):
+        _open_and_run(nb)
+        _check_explorers_rendered(page, len(EXPLORERS))
+        for name in EXPLORERS:
+            box = page.locator(EXPLORER_OUTPUT).filter(has_text=TITLES[name]).first
+            slider = box.locator(".widget-slider").first
+            readout = slider.locator(".widget-readout")
+            handle = slider.locator(".noUi-handle")
+            canvas = box.locator(LIVE_CANVAS).first
+            box.scroll_into_view_if_needed()
+            shot, value, frames = _settled_shot(canvas), readout.inner_text(), _frames(canvas)
+
+            handle.click()
+            for _ in range(3):
+                page.keyboard.press("ArrowRight")
+            new_value = _wait_changed(readout.inner_text, value, 3.0, f"{name}'s readout")
+            assert _number(new_value) > _number(value), (value, new_value)
+            _wait_new_pixels(canvas, shot, f"{name}: key presses moved {value} -> {new_value}")
+            assert _frames(canvas) > frames
+
+            shot, value, frames = _settled_shot(canvas), readout.inner_text(), _frames(canvas)
+            grip = handle.bounding_box()
+            x, y = grip["x"] + grip["width"] / 2, grip["y"] + grip["height"] / 2
+            page.mouse.move(x, y)
+            page.mouse.down()
+            for step in range(1, 21):  # 1 s of dragging, 3 px at a time
+                page.mouse.move(x - 3 * step, y)
+                time.sleep(0.05)
+            page.mouse.up()
+            new_value = _wait_changed(readout.inner_text, value, 3.0, f"{name}'s readout (drag)")
+            _wait_new_pixels(canvas, shot, f"{name}: a drag moved {value} -> {new_value}")
+            nb.wait_settled()
+            assert _frames(canvas) > frames + 1, "a drag should bring several frames"
+            box.screenshot(path=str(_shot_path(f"explorer-{name}")))
         nb.wait_settled()
         assert not nb.errors(), nb.errors()
-        box.screenshot(path=str(_shot_path(label)))

@@ -65,7 +65,12 @@ def voila_url():
         log.close()
 
 
+def _frames(canvas) -> int:
+    return int(canvas.evaluate("c => +c.dataset.frames"))
+
+
 def test_lecture_mode_shows_explorers_and_a_slider_redraws(voila_url):
+    """Three explorers, no code; a key press and a mouse drag each bring new frames."""
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as playwright:
@@ -73,34 +78,44 @@ def test_lecture_mode_shows_explorers_and_a_slider_redraws(voila_url):
         try:
             page = browser.new_page(viewport={"width": 1400, "height": 900})
             page.goto(voila_url, timeout=120_000)
-            canvases = page.locator(".jupyter-matplotlib-canvas-div canvas")
             page.wait_for_function(
-                "() => document.querySelectorAll('.jupyter-matplotlib-canvas-div canvas')"
-                ".length >= 3", timeout=120_000)
+                "() => { const c = document.querySelectorAll('canvas.vdlab-live-canvas');"
+                " return c.length >= 3 && [...c].every(x => +x.dataset.frames > 0); }",
+                timeout=120_000)
             assert page.locator(".widget-slider").count() >= 15  # three explorers
             # no code in lecture mode, only outputs and widgets
             assert "vdlab.explore.pendulum(" not in page.inner_text("body")
-            canvas = canvases.first
+            canvas = page.locator("canvas.vdlab-live-canvas").first
             canvas.scroll_into_view_if_needed()
-            deadline = time.monotonic() + 20  # the first frame arrives after the widgets
-            while bs.png_stats(canvas.screenshot())[1] < 0.01 and time.monotonic() < deadline:
-                time.sleep(0.2)
-            before = canvas.screenshot()
+            assert bs.png_stats(canvas.screenshot())[1] > 0.01  # the first frame has ink
             slider = page.locator(".widget-slider").first
             readout = slider.locator(".widget-readout")
-            value = readout.inner_text()
-            slider.locator(".noUi-handle").click()
-            for _ in range(3):
-                page.keyboard.press("ArrowRight")
-            deadline = time.monotonic() + 10
-            while readout.inner_text() == value or bs.same_pixels(before, canvas.screenshot()):
-                if time.monotonic() > deadline:
-                    ARTIFACTS.mkdir(parents=True, exist_ok=True)
-                    page.screenshot(path=str(ARTIFACTS / "voila-failed.png"), full_page=True)
-                    raise AssertionError(
-                        f"slider readout {value!r} -> {readout.inner_text()!r}; the figure "
-                        "did not change within 10 s")
-                time.sleep(0.1)
+            handle = slider.locator(".noUi-handle")
+            for move in ("keys", "drag"):
+                before, value, frames = canvas.screenshot(), readout.inner_text(), _frames(canvas)
+                if move == "keys":
+                    handle.click()
+                    for _ in range(3):
+                        page.keyboard.press("ArrowRight")
+                else:
+                    grip = handle.bounding_box()
+                    x, y = grip["x"] + grip["width"] / 2, grip["y"] + grip["height"] / 2
+                    page.mouse.move(x, y)
+                    page.mouse.down()
+                    for step in range(1, 11):
+                        page.mouse.move(x - 6 * step, y)
+                        time.sleep(0.03)
+                    page.mouse.up()
+                deadline = time.monotonic() + 10
+                while (readout.inner_text() == value or _frames(canvas) <= frames
+                       or bs.same_pixels(before, canvas.screenshot())):
+                    if time.monotonic() > deadline:
+                        ARTIFACTS.mkdir(parents=True, exist_ok=True)
+                        page.screenshot(path=str(ARTIFACTS / "voila-failed.png"), full_page=True)
+                        raise AssertionError(
+                            f"{move}: readout {value!r} -> {readout.inner_text()!r}, frames "
+                            f"{frames} -> {_frames(canvas)}; the figure did not change in 10 s")
+                    time.sleep(0.1)
             ARTIFACTS.mkdir(parents=True, exist_ok=True)
             page.screenshot(path=str(ARTIFACTS / "voila-lecture.png"))
         finally:
