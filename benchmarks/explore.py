@@ -1,18 +1,34 @@
-"""How fast do the live explorers answer a slider? (run by hand)
+"""How long does the kernel take per slider move? (run by hand)
 
-For each explorer, one "update" is what the kernel does when a student drags a slider:
-the slider's new value arrives, and the browser then asks for a frame, which solves the
-model and redraws (``explorer.refresh()`` is exactly that frame). The naive version of
-the same explorer is ``interact`` with an inline figure: every change solves, builds a
-new three-panel figure and renders it to PNG (what the inline backend does).
+    .venv/bin/python benchmarks/explore.py            # every slider, 21 values each way
+    .venv/bin/python benchmarks/explore.py --values 11
 
-Targets (issue 4): median <= 50 ms per update, >= 3x faster than the naive version.
+One "update" is what the kernel does when a slider's value arrives from the
+browser: solve, set the curves' data, send the frame (and, when the limits
+change, draw and send the still background). ``slider.value = v`` runs exactly
+that. Every slider of every explorer is swept over its whole range, up and back
+down, with the others at the handout's values; then the corners of the three
+main sliders (all 8 combinations of their ends) are visited. The sweep runs in
+an asyncio event loop, as in a kernel: while a slider moves, axes that must
+grow wait until it rests (engine.SETTLE); those redraws of the still background
+are timed apart ("settle", once per pause).
+
+The naive version of the same explorer is what ``interact`` with an inline figure
+does per change: solve with vdlab.ode45, build a new three-panel figure, render
+it to PNG.
+
+Targets (issue 11): median <= 15 ms and p95 <= 40 ms per update, over every
+slider's whole range including the stiff corners. Numbers on a shared machine
+are pessimistic: the load average is printed with them.
 """
 
 from __future__ import annotations
 
 import argparse
+import asyncio
 import io
+import itertools
+import os
 import time
 
 import matplotlib
@@ -21,100 +37,108 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-import vdlab  # noqa: E402
 from vdlab import explore  # noqa: E402
+from vdlab.explore import engine  # noqa: E402
+
+MAIN = {"pendulum": ("L", "b", "theta0"), "quarter_car": ("K", "c", "kt"),
+        "tyre": ("T", "B", "D")}
 
 
-def sweep(slider, n: int) -> np.ndarray:
-    """Slider values going back and forth over the middle of its range."""
-    lo = slider.min + 0.2 * (slider.max - slider.min)
-    hi = slider.min + 0.8 * (slider.max - slider.min)
-    half = np.linspace(lo, hi, n // 2)
-    return np.concatenate([half, half[::-1]])
+CPU: list[float] = []  # the kernel's CPU time per update: what a shared machine cannot inflate
 
 
-def time_explorer(name: str, slider_label: str, n: int) -> np.ndarray:
-    box = getattr(explore, name)()
-    e = box.explorer
-    slider = next(s for s in e.sliders.values() if s.description == slider_label)
-    times = []
-    for value in sweep(slider, n):
+def timed(slider, value: float) -> float:
+    start, cpu = time.perf_counter(), time.process_time()
+    slider.value = float(value)  # the message from the browser: the frame is made at once
+    CPU.append(time.process_time() - cpu)
+    return time.perf_counter() - start
+
+
+async def rest() -> None:
+    await asyncio.sleep(engine.SETTLE + 0.05)  # a pause: the axes grow now
+
+
+async def sweep(e, name: str, n: int) -> list[tuple[str, float, float, bool]]:
+    """(slider, value, seconds, failed) for every slider over its whole range."""
+    out = []
+    for label, slider in e.sliders.items():
+        if slider.disabled:
+            continue
+        up = np.linspace(slider.min, slider.max, n)
+        for value in np.concatenate([up, up[::-1]]):
+            out.append((label, float(value), timed(slider, value), e.error is not None))
+            await asyncio.sleep(0)  # the next message from the browser
+        await rest()
+        e.reset()
+    return out
+
+
+async def corners(e, name: str) -> list[tuple[str, float, float, bool]]:
+    out = []
+    names = MAIN[name]
+    for combo in itertools.product(*[(e.sliders[n].min, e.sliders[n].max) for n in names]):
+        for label, value in zip(names, combo, strict=True):
+            out.append((label, value, timed(e.sliders[label], value), e.error is not None))
+            await asyncio.sleep(0)
+    await rest()
+    e.reset()
+    return out
+
+
+async def measure(name: str, n: int) -> tuple[list, list]:
+    e = getattr(explore, name)().explorer
+    settles = []
+    settle = e._settle
+
+    def timed_settle() -> None:
         start = time.perf_counter()
-        slider.value = float(value)  # the message from the browser
-        e.refresh()                  # the frame the browser then asks for
-        times.append(time.perf_counter() - start)
-    return np.array(times)
+        settle()
+        settles.append(time.perf_counter() - start)
+    e._settle = timed_settle  # the engine schedules self._settle after a pause
+    rows = await sweep(e, name, n) + await corners(e, name)
+    return rows, settles
 
 
-def naive_frame(solve, panels: int = 3) -> None:
-    """What interact + %matplotlib inline does per change: solve, new figure, PNG."""
-    curves = solve()
-    fig, axes = plt.subplots(1, panels, figsize=(9.6, 2.9))
-    for ax, (x, y) in zip(axes, curves, strict=False):
-        ax.plot(x, y)
+def naive(name: str, model, values: dict) -> float:
+    """One change of interact + %matplotlib inline: solve, new figure, PNG."""
+    start = time.perf_counter()
+    result = model.solve(values)
+    fig, axes = plt.subplots(1, 3, figsize=(9.6, 3.0), dpi=72)
+    for ax, key in zip(axes, [*model.study, model.study[0]], strict=True):
+        ax.plot(result["t"], result[key])
         ax.grid(True)
     with io.BytesIO() as png:
-        fig.savefig(png, format="png", bbox_inches="tight")
+        fig.savefig(png, format="png")
     plt.close(fig)
-
-
-def naive_solvers():
-    def pendulum(L):
-        def solve():
-            t, Z = vdlab.ode45(lambda t, z: vdlab.pendulum_eom(t, z, 9.81, L, 1.0, 1.0),
-                               [0, 10], [np.pi / 6, 0])
-            x, y = vdlab.pendulum_xy(Z[:, 0], L)
-            return [(t, Z[:, 0]), (t, Z[:, 1]), (x, y)]
-        return solve
-
-    def quarter_car(K):
-        def solve():
-            def rhs(t, z):
-                return vdlab.quarter_2mass_eom(t, z, 9.81, 40, 400, K, 190000, 2800)
-
-            t, Z = vdlab.ode45(rhs, [0, 10], [0, 0, 0, 0], breakpoints=[2])
-            acc = vdlab.body_acceleration(t, Z, rhs)
-            return [(t, Z[:, 0]), (t, acc), (t, Z[:, 0] - Z[:, 2])]
-        return solve
-
-    def tyre(T):
-        def solve():
-            r = vdlab.brake_to_stop(T=T)
-            sx = vdlab.slip_ratio(r.Z[:, 1], r.Z[:, 2], 0.3)
-            return [(r.t, r.Z[:, 1]), (r.t, sx), (sx, vdlab.magic_formula(sx, 0.18, 1.5, 3000))]
-        return solve
-
-    return {
-        "pendulum": (pendulum, np.linspace(1.0, 4.0, 8)),
-        "quarter_car": (quarter_car, np.linspace(15000, 40000, 8)),
-        "tyre": (tyre, np.linspace(-250, -600, 8)),
-    }
-
-
-def time_naive(name: str, n: int) -> np.ndarray:
-    make, values = naive_solvers()[name]
-    times = []
-    for k in range(n):
-        start = time.perf_counter()
-        naive_frame(make(float(values[k % len(values)])))
-        times.append(time.perf_counter() - start)
-    return np.array(times)
+    return time.perf_counter() - start
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--moves", type=int, default=40, help="slider moves per explorer")
+    parser.add_argument("--values", type=int, default=21, help="values per slider and direction")
     args = parser.parse_args()
-    cases = [("pendulum", "L (m)"), ("quarter_car", "K (N/m)"), ("tyre", "T (N·m)")]
-    print(f"Server-side update time [ms] over {args.moves} slider moves (naive: 12 changes)")
-    print(f"{'explorer':12s} {'slider':10s} {'median':>8s} {'p95':>8s} {'naive med':>10s} "
-          f"{'naive p95':>10s} {'speed-up':>9s}")
-    for name, label in cases:
-        live = 1e3 * time_explorer(name, label, args.moves)
-        naive = 1e3 * time_naive(name, 12)
-        print(f"{name:12s} {label:10s} {np.median(live):8.1f} {np.percentile(live, 95):8.1f} "
-              f"{np.median(naive):10.1f} {np.percentile(naive, 95):10.1f} "
-              f"{np.median(naive) / np.median(live):8.1f}x")
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    print(f"{'explorer':12s} {'updates':>7s} {'median ms':>9s} {'p95 ms':>7s} {'max ms':>7s} "
+          f"{'slowest slider':>22s} {'failed':>6s} {'settle ms':>9s} {'naive med':>9s} "
+          f"{'CPU med/p95':>12s}")
+    for name, model in explore.MODELS.items():
+        CPU.clear()
+        rows, settles = asyncio.run(measure(name, args.values))
+        cpu = 1e3 * np.array(CPU)
+        ms = 1e3 * np.array([r[2] for r in rows])
+        slow = max(rows, key=lambda r: r[2])
+        values = {**model.parameters.defaults(), **{c.name: c.default for c in model.choices}}
+        naive_ms = 1e3 * np.median([naive(name, model, values) for _ in range(8)])
+        settle_ms = 1e3 * np.median(settles) if settles else float("nan")
+        print(f"{name:12s} {len(rows):7d} {np.median(ms):9.1f} {np.percentile(ms, 95):7.1f} "
+              f"{ms.max():7.0f} {f'{slow[0]} = {slow[1]:.3g}':>22s} "
+              f"{sum(r[3] for r in rows):6d} {settle_ms:9.0f} {naive_ms:9.1f} "
+              f"{np.median(cpu):5.1f}/{np.percentile(cpu, 95):5.1f}")
+        per_slider = {}
+        for label, _v, seconds, _f in rows:
+            per_slider.setdefault(label, []).append(1e3 * seconds)
+        print("    " + ", ".join(f"{k} {np.median(v):.0f}/{np.percentile(v, 95):.0f}"
+                                  for k, v in per_slider.items()) + "  (median/p95 ms)")
 
 
 if __name__ == "__main__":

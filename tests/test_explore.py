@@ -8,6 +8,7 @@ artists (``e.artists``); ``canvas_texts(e)`` is every string the browser is told
 
 from __future__ import annotations
 
+import asyncio
 import gc
 import math
 import weakref
@@ -195,6 +196,26 @@ def test_axes_do_not_jump_while_dragging_back_and_forth():
 STIFF_TYRE = pytest.mark.xfail(strict=True, reason="vdlab.solver.solve does not switch to LSODA "
                                "for the stiff tyre (B >= 5)")
 SLIDER_ENDS = [(name, slider) for name in NAMES for slider in explore.MODELS[name].sliders]
+
+
+def test_while_a_slider_moves_the_axes_wait_until_it_rests(monkeypatch):
+    """In a running kernel a growing limit waits for a pause: frames stay cheap while dragging."""
+    monkeypatch.setattr(engine, "SETTLE", 0.05)
+
+    async def drag():
+        e = explore.pendulum().explorer
+        background, limits = e.canvas.background, e.fig.axes[0].get_ylim()
+        for value in (60.0, 120.0, 170.0):  # theta0 in degrees: past the +-45 deg axis
+            e.sliders["theta0"].value = value
+            await asyncio.sleep(0)
+        moving = (e.canvas.background is background, e.fig.axes[0].get_ylim() == limits)
+        await asyncio.sleep(0.3)
+        return e, moving, background, limits
+
+    e, moving, background, limits = asyncio.run(drag())
+    assert moving == (True, True)  # still axes while the hand moved
+    assert e.canvas.background is not background  # then one new background
+    assert e.fig.axes[0].get_ylim()[1] >= 170 > limits[1]
 
 
 @pytest.mark.parametrize(("name", "slider"), [

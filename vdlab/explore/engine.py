@@ -14,6 +14,7 @@ figure (axes, ticks, labels, ghosts) drawn again.
 
 from __future__ import annotations
 
+import asyncio
 import base64
 import inspect
 import io
@@ -37,6 +38,8 @@ __all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits", "
 
 # A frame may take this long; then the figure says what was stopped (a student's endless loop).
 TIME_LIMIT = 2.0  # [s]
+# While a slider moves, the axes keep their limits; they grow this long after the last move.
+SETTLE = 0.25  # [s]
 GHOST = {"color": "0.6", "alpha": 0.5, "lw": 1.0}
 MESSAGE_STYLE = {"ha": "center", "va": "center", "fontsize": 11, "color": "C3", "wrap": True,
                  "bbox": {"fc": "white", "ec": "C3"}}
@@ -184,6 +187,7 @@ class Explorer:
         self.solves = self.frames = 0
         self._holding = False
         self._drawn_state: tuple = ()
+        self._settling: asyncio.TimerHandle | None = None
 
         self.fig = Figure(figsize=(9.6, model.height), dpi=72 * scale)
         widths = [p.width for p in model.panels]
@@ -248,10 +252,13 @@ class Explorer:
 
     def _on_change(self, _change=None) -> None:
         if not self._holding:
-            self.update()
+            self.update(moving=True)
 
-    def update(self) -> None:
-        """Solve for the current values and send the frame."""
+    def update(self, moving: bool = False) -> None:
+        """Solve for the current values and send the frame.
+
+        ``moving``: a slider is being dragged, so new limits wait until it rests.
+        """
         values = self.values()
         self._set_disabled(values)
         self.solves += 1
@@ -263,22 +270,44 @@ class Explorer:
         if self.model.summary is not None:
             self.summary.value = "" if self.result is None else \
                 self.model.summary(values, self.result)
-        self.redraw()
+        self.redraw(moving)
 
-    def redraw(self) -> None:
+    def redraw(self, moving: bool = False) -> None:
         """Draw the current result again (pins, autoscale, reset): no new solve."""
         for update in self._panels:
             update(self.result, self.autoscale)
         self.message.set_text("" if self.error is None else
                               f"Cannot show these values:\n{self.error}")
-        state = (tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes),
-                 len(self.ghosts), tuple(self.fig.bbox.size))
+        limits = tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes)
+        state = (limits, len(self.ghosts), tuple(self.fig.bbox.size))
         background = None
         if state != self._drawn_state:
-            background = _canvas.draw_background(self.fig)
-            self._drawn_state = state
+            if moving and state[1:] == self._drawn_state[1:] and self._settle_later():
+                # Drawing the axes again costs far more than a frame: while the hand
+                # moves the axes stay still (curves may leave them for a moment)
+                for ax, (xlim, ylim) in zip(self.fig.axes, self._drawn_state[0], strict=True):
+                    ax.set_xlim(*xlim)
+                    ax.set_ylim(*ylim)
+            else:
+                background = _canvas.draw_background(self.fig)
+                self._drawn_state = state
         _canvas.send_frame(self.canvas, self.fig, background)
         self.frames += 1
+
+    def _settle_later(self) -> bool:
+        """Grow the axes SETTLE s after the last move; False outside a running kernel."""
+        try:
+            loop = asyncio.get_running_loop()
+        except RuntimeError:  # no event loop (a script, the tests): grow at once
+            return False
+        if self._settling is not None:
+            self._settling.cancel()
+        self._settling = loop.call_later(SETTLE, self._settle)
+        return True
+
+    def _settle(self) -> None:
+        self._settling = None
+        self.redraw()
 
     def _set_disabled(self, values: dict) -> None:
         off = dict(self.model.disabled(values)) if self.model.disabled else {}
@@ -319,6 +348,8 @@ class Explorer:
 
     def close(self) -> None:
         """Close every widget of this explorer (the kernel then frees its figure)."""
+        if self._settling is not None:
+            self._settling.cancel()
         for w in [*self.controls.values(), self.summary, self.canvas]:
             w.close()
 
