@@ -193,6 +193,65 @@ class JupyterLab:
         return "\n".join(lines[-n:])
 
 
+class Voila:
+    """A private Voila server on one notebook (as `make present` runs it), stopped by PID."""
+
+    def __init__(self, notebook: Path, workdir: Path | None = None):
+        self.notebook = Path(notebook)
+        self.workdir = Path(workdir or tempfile.mkdtemp(prefix="vdlab-voila-"))
+        self.port = free_port()
+        self.url = f"http://127.0.0.1:{self.port}/"
+        self.proc: subprocess.Popen | None = None
+
+    def start(self, timeout: float = 60.0) -> Voila:
+        dirs = {n: self.workdir / n for n in ("config", "data", "runtime", "ipython")}
+        for d in dirs.values():
+            d.mkdir(parents=True, exist_ok=True)
+        env = dict(os.environ, JUPYTER_CONFIG_DIR=str(dirs["config"]),
+                   JUPYTER_DATA_DIR=str(dirs["data"]), JUPYTER_RUNTIME_DIR=str(dirs["runtime"]),
+                   IPYTHONDIR=str(dirs["ipython"]))
+        env.pop("MPLBACKEND", None)
+        cmd = [sys.executable, "-m", "voila", str(self.notebook), "--Voila.ip=127.0.0.1",
+               f"--port={self.port}", "--no-browser"]
+        self._log = open(self.workdir / "voila.log", "wb")  # noqa: SIM115 (closed in stop)
+        self.proc = subprocess.Popen(cmd, stdout=self._log, stderr=subprocess.STDOUT,
+                                     stdin=subprocess.DEVNULL, env=env, cwd=str(ROOT))
+        deadline = time.monotonic() + timeout
+        while True:
+            if self.proc.poll() is not None:
+                raise RuntimeError(f"Voila exited with {self.proc.returncode}: "
+                                   + self.log_tail())
+            try:  # the port accepts connections (a GET of "/" would start a kernel)
+                with socket.create_connection(("127.0.0.1", self.port), timeout=2):
+                    return self
+            except OSError:
+                if time.monotonic() > deadline:
+                    self.stop()
+                    raise RuntimeError(f"Voila did not start within {timeout:.0f} s") from None
+                time.sleep(0.25)
+
+    def stop(self, timeout: float = 15.0) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.terminate()  # by PID, never by name
+            try:
+                self.proc.wait(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(timeout=timeout)
+        if getattr(self, "_log", None):
+            self._log.close()
+            self._log = None
+
+    def log_tail(self, n: int = 2000) -> str:
+        return (self.workdir / "voila.log").read_text(errors="replace")[-n:]
+
+    def __enter__(self) -> Voila:
+        return self.start()
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
+
+
 def launch_chromium(playwright):
     return playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS,
                                       headless=True)

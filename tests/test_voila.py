@@ -8,12 +8,7 @@ readout and the figure's pixels must change. Voila is stopped by its PID.
 from __future__ import annotations
 
 import os
-import socket
-import subprocess
-import sys
-import tempfile
 import time
-from pathlib import Path
 
 import browser_support as bs
 import pytest
@@ -29,40 +24,15 @@ def voila_url():
         if os.environ.get("CI") == "true":
             pytest.fail(f"browser tests cannot run on CI: {reason}", pytrace=False)
         pytest.skip(f"browser tests skipped: {reason}")
-    port = bs.free_port()
-    work = Path(tempfile.mkdtemp(prefix="vdlab-voila-"))
-    env = dict(os.environ, JUPYTER_CONFIG_DIR=str(work / "config"),
-               JUPYTER_DATA_DIR=str(work / "data"), JUPYTER_RUNTIME_DIR=str(work / "runtime"),
-               IPYTHONDIR=str(work / "ipython"))
-    env.pop("MPLBACKEND", None)
-    cmd = [sys.executable, "-m", "voila", str(ROOT / "notebooks" / "lecture" / "explorers.ipynb"),
-           "--Voila.ip=127.0.0.1", f"--port={port}", "--no-browser"]
-    log = open(work / "voila.log", "wb")  # noqa: SIM115 (closed below)
-    proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                            env=env, cwd=str(ROOT))
-    url = f"http://127.0.0.1:{port}/"
+    server = bs.Voila(ROOT / "notebooks" / "lecture" / "explorers.ipynb")
     try:
-        deadline = time.monotonic() + 60
-        while True:
-            if proc.poll() is not None:
-                pytest.fail(f"Voila exited with {proc.returncode}: "
-                            + (work / "voila.log").read_text(errors="replace")[-2000:])
-            try:  # the port accepts connections (a GET of "/" would start a kernel)
-                with socket.create_connection(("127.0.0.1", port), timeout=2):
-                    break
-            except OSError:
-                if time.monotonic() > deadline:
-                    pytest.fail("Voila did not start within 60 s")
-                time.sleep(0.25)
-        yield url
+        server.start()
+    except RuntimeError as problem:
+        pytest.fail(str(problem))
+    try:
+        yield server.url
     finally:
-        proc.terminate()  # by PID, never by name
-        try:
-            proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait(timeout=15)
-        log.close()
+        server.stop()
 
 
 def _frames(canvas) -> int:
