@@ -22,7 +22,6 @@ import vdlab
 from vdlab import explore
 from vdlab._validate import ALIASING_MESSAGE
 from vdlab.explore import engine
-from vdlab.explore.tyre_model import slip_at_peak
 
 TIGHT = {"method": "DOP853", "rtol": 1e-10, "atol": 1e-12}
 NAMES = list(explore.MODELS)  # the registry: every built-in model has an explorer
@@ -140,10 +139,32 @@ def test_magic_formula_panel_shows_the_peak(B, C):
     e = explore.tyre(B=B, C=C).explorer
     ax = e.fig.axes[2]
     peak = math.tan(math.pi / (2 * C)) / B  # independent: d/ds sin(C atan(B s)) = 0
-    assert slip_at_peak(B, C) == pytest.approx(peak)
     assert ax.get_xlim()[1] > peak
     curve = ax.lines[0].get_ydata()
     assert np.max(np.abs(curve)) == pytest.approx(3.0, rel=1e-3)  # D = 3000 N in kN
+
+
+def test_slip_in_percent_moves_the_peak_into_reach():
+    """slip="percent": the formula takes 100 sx, so the peak sits at sx = tan(pi/3)/18."""
+    e = explore.tyre(slip="percent").explorer
+    ax = e.fig.axes[2]
+    peak = math.tan(math.pi / 3) / (0.18 * 100)
+    assert peak < ax.get_xlim()[1] < 10 * peak
+    assert e.error is None and e.result["slip"] == "percent"
+    # the tyre now balances |T| / R = 1 kN at a small slip: the wheel keeps rolling forwards
+    # (as a ratio it cannot, and the torque spins the wheel backwards), and car and wheel stop
+    # together at the invariant's t = V0 (m R + J / R) / |T| = 700/81 s
+    assert e.result["wR"].min() > -0.5 and e.result["t"][-1] == pytest.approx(700 / 81, rel=1e-3)
+    e.choices["slip"].value = "ratio"
+    assert e.result["wR"].min() < -1.0
+
+
+def test_a_students_tyre_function_without_slip_disables_the_toggle():
+    def mine(t, z, m, J, R, B, C, D, T):
+        return vdlab.tyre_forces_eom(t, z, m, J, R, B, C, D, T)
+
+    e = explore.tyre(eom=mine).explorer
+    assert e.choices["slip"].disabled and e.error is None
 
 
 # ----------------------------------------------------------------------------- controls

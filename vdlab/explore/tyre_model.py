@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import inspect
 import math
 from collections.abc import Callable
 
@@ -10,7 +11,7 @@ import numpy as np
 from vdlab import tyre as physics
 from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit, who_runs
 from vdlab.explore.solve import integrate
-from vdlab.explore.spec import Line, Model, Panel
+from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.solver import event
 
 __all__ = ["tyre", "tyre_model"]
@@ -20,9 +21,14 @@ SLIP_SHOWN = 3.0  # near a stop the slip grows like 1/Vx: the time plot clips it
 _STOPPED = event(lambda t, z: z[1], terminal=True, direction=-1)
 
 
-def slip_at_peak(B: float, C: float) -> float:
-    """Where the Magic Formula peaks: B sx = tan(pi / (2 C)); no peak for C <= 1."""
-    return math.tan(math.pi / (2 * C)) / B if C > 1 else 3.0 / B
+SLIP = Choice("slip", "slip", (("ratio", "ratio"), ("percent", "percent")), "ratio")
+
+
+def _takes_slip(eom: Callable) -> bool:
+    try:
+        return "slip" in inspect.signature(eom).parameters
+    except ValueError:
+        return False
 
 
 def _magic_formula_panel(ax) -> Callable[[dict, bool], None]:
@@ -36,21 +42,23 @@ def _magic_formula_panel(ax) -> Callable[[dict, bool], None]:
     ax.grid(True)
 
     def update(r: dict, _autoscale: bool) -> None:
-        B, C, D = r["B"], r["C"], r["D"]
-        peak = slip_at_peak(B, C)
+        B, C, D, slip = r["B"], r["C"], r["D"], r["slip"]
+        peak = physics.peak_slip(B, C, slip=slip)
+        if math.isinf(peak):  # C <= 1: no peak, the force keeps rising; show where it bends
+            peak = 3.0 / (B * (100 if slip == "percent" else 1))
         # the range moves in steps (1, 2, 2.5, 5 x 10^k), so a drag redraws the axes rarely
         s_max, f_max = nice_limit(1.6 * peak), nice_limit(1.15 * max(D, 1.0) / 1000)
         if ax.get_xlim() != (-s_max, s_max) or ax.get_ylim() != (-f_max, f_max):
             ax.set_xlim(-s_max, s_max)
             ax.set_ylim(-f_max, f_max)
         s = np.linspace(-s_max, s_max, 301)
-        curve.set_data(s, physics.magic_formula(s, B, C, D) / 1000)
+        curve.set_data(s, physics.magic_formula(s, B, C, D, slip=slip) / 1000)
         seen = np.clip(r["sx"], -s_max, s_max)
         lo, hi = float(seen.min()), float(seen.max())
         band = np.linspace(lo, hi, 60)
-        run.set_data(band, physics.magic_formula(band, B, C, D) / 1000)
+        run.set_data(band, physics.magic_formula(band, B, C, D, slip=slip) / 1000)
         now.set_data([seen[-1]], [r["fx"][-1]])
-        if C > 1:
+        if C > 1 and peak < s_max:
             peaks.set_data([-peak, peak], [D / 1000, -D / 1000])
         else:
             peaks.set_data([], [])
@@ -62,18 +70,27 @@ def tyre_model(eom: Callable | None = None) -> Model:
     rhs = physics.tyre_forces_eom if eom is None else check_function(
         eom, "eom", "tyre_forces_eom(t, z, m, J, R, B, C, D, T)", 9)
 
+    takes_slip = eom is None or _takes_slip(eom)
+
     def solve(v: dict) -> dict:
         m, J, R, B, C, D, T = (v[k] for k in ("m", "J", "R", "B", "C", "D", "T"))
+        slip = v["slip"] if takes_slip else "ratio"
+        stiffest = P["B"].maximum
+        if slip == "percent" and 100 * B > stiffest:
+            raise ValueError(f"B = {B:g} with slip in percent is B = {100 * B:g} per unit slip "
+                             f"ratio, stiffer than the {stiffest:g} the solves resolve: tyres "
+                             "fitted to slip in percent have B of about 0.05 to 0.3")
+        extra = {"slip": slip} if takes_slip else {}
         braking = T < 0 and v["V0"] > 0
         times = np.linspace(0.0, v["t_end"], 401)
-        sol = integrate(lambda t, z: rhs(t, z, m, J, R, B, C, D, T), times,
+        sol = integrate(lambda t, z: rhs(t, z, m, J, R, B, C, D, T, **extra), times,
                         [0.0, v["V0"], v["V0"] / R], events=_STOPPED if braking else None)
         t, Z = sol.t, sol.Z
         sx = physics.slip_ratio(Z[:, 1], Z[:, 2], R)
-        fx = physics.magic_formula(sx, B, C, D) / 1000
+        fx = physics.magic_formula(sx, B, C, D, slip=slip) / 1000
         return {"t": t, "x": Z[:, 0], "Vx": Z[:, 1], "wR": Z[:, 2] * R, "sx": sx, "fx": fx,
                 "sx_shown": np.clip(sx, -SLIP_SHOWN, SLIP_SHOWN), "B": B, "C": C, "D": D,
-                "stopped": braking and sol.status == 1, "braking": braking}
+                "stopped": braking and sol.status == 1, "braking": braking, "slip": slip}
 
     def summary(v: dict, r: dict) -> str:
         t, x, Vx = r["t"][-1], r["x"][-1], r["Vx"][-1]
@@ -84,6 +101,9 @@ def tyre_model(eom: Callable | None = None) -> Model:
                     f"x = {x:.1f} m)")
         return (f"<b>Driving:</b> after {t:.1f} s, x = <b>{x:.1f} m</b>, Vx = <b>{Vx:.2f} m/s</b>, "
                 f"ω = {r['wR'][-1] / v['R']:.0f} rad/s")
+
+    def disabled(_v: dict) -> dict[str, str]:
+        return {} if takes_slip else {"slip": "your function has no slip= argument"}
 
     return Model(
         "tyre", "Tyre explorer — Session 3", P, ("T", "V0", "B", "C", "D"), solve,
@@ -100,7 +120,8 @@ def tyre_model(eom: Callable | None = None) -> Model:
                   ylim=(-4, 4), symmetric=True, legend="upper right"),
             Panel("fx (kN)", custom=_magic_formula_panel),
         ),
-        study=("Vx", "wR"), summary=summary, what=who_runs(eom))
+        choices=(SLIP,), disabled=disabled, study=("Vx", "wR"), summary=summary,
+        what=who_runs(eom))
 
 
 def tyre(eom: Callable | None = None, *, scale: float = 1.0, t_end: float | None = None,
@@ -108,7 +129,8 @@ def tyre(eom: Callable | None = None, *, scale: float = 1.0, t_end: float | None
     """Explore the wheel (Session 3): speeds and distance, slip and fx, the Magic Formula.
 
     T < 0 brakes from V0 until the car stops (t_stop and x_stop shown live);
-    T >= 0 drives for t_end seconds. ``eom``: your
+    T >= 0 drives for t_end seconds. The slip toggle feeds the Magic Formula the
+    slip ratio (the handout) or the slip in percent. ``eom``: your
     ``tyre_forces_eom(t, z, m, J, R, B, C, D, T)``. ``values`` start the sliders
     or set m, J, R, in SI units as in ``vdlab.tyre.BRAKING`` (V0 in m/s).
     """
