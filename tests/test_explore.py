@@ -212,10 +212,6 @@ def test_axes_do_not_jump_while_dragging_back_and_forth():
     assert e.canvas.background is backgrounds  # the still part was not sent again
 
 
-# vdlab.solver.solve stays in ode45 for a stiff tyre (B >= about 5: thousands of tiny steps,
-# past the frame's time limit) instead of handing over to LSODA; until it does, these fail.
-STIFF_TYRE = pytest.mark.xfail(strict=True, reason="vdlab.solver.solve does not switch to LSODA "
-                               "for the stiff tyre (B >= 5)")
 SLIDER_ENDS = [(name, slider) for name in NAMES for slider in explore.MODELS[name].sliders]
 
 
@@ -239,9 +235,7 @@ def test_while_a_slider_moves_the_axes_wait_until_it_rests(monkeypatch):
     assert e.fig.axes[0].get_ylim()[1] >= 170 > limits[1]
 
 
-@pytest.mark.parametrize(("name", "slider"), [
-    pytest.param(n, s, marks=STIFF_TYRE) if (n, s) == ("tyre", "B") else (n, s)
-    for n, s in SLIDER_ENDS])
+@pytest.mark.parametrize(("name", "slider"), SLIDER_ENDS)
 def test_every_slider_at_its_ends_gives_curves(name, slider):
     """Each slider at its ends, with the others at the handout's values, draws curves."""
     e = build(name).explorer
