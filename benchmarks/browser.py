@@ -124,7 +124,9 @@ def find_root(page, text: str, timeout_ms: int = 120_000):
     loc.wait_for(state="attached", timeout=timeout_ms)
     loc.scroll_into_view_if_needed()
     deadline = time.monotonic() + 30
-    while page.evaluate(_JS_FRAMES, loc.element_handle()) == 0:
+    page.evaluate(_JS_FRAMES, loc.element_handle())  # start counting this root's <img> loads
+    while not page.evaluate("(r) => !!r.querySelector('img, canvas.vdlab-live-canvas, "
+                            ".jupyter-matplotlib-canvas-div canvas')", loc.element_handle()):
         if time.monotonic() > deadline:
             raise RuntimeError(f"{text}: no picture drawn")
         time.sleep(0.2)

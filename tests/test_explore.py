@@ -397,3 +397,44 @@ def test_an_endless_loop_is_stopped_and_the_figure_says_so(monkeypatch):
     text = canvas_texts(e)
     assert "Your function forever was stopped after" in text and "time limit" in text
     assert all(spec["n"] == 0 for spec in e.canvas.lines[:2])
+
+
+# ----------------------------------------------------------------------------- the exact solve
+@pytest.mark.parametrize("h", [1e-4, 0.0125, 0.5, 3.0, 10.0])
+def test_small_expm_matches_scipy(h):
+    from scipy.linalg import expm as scipy_expm
+
+    from vdlab.explore.solve import expm
+
+    for A in (vdlab.quarter_car.state_space_2mass(9.81, 40, 400, 22000, 190000, 2800).A,
+              vdlab.quarter_car.state_space_1mass(9.8, 440, 22000, 0.0).A):
+        ref = scipy_expm(A * h)
+        np.testing.assert_allclose(expm(A * h), ref, rtol=1e-10, atol=1e-12 * np.abs(ref).max())
+
+
+@pytest.mark.filterwarnings("ignore::vdlab.ImpulseDroppedWarning")  # the reference's ideal step
+@pytest.mark.parametrize("masses", [1, 2])
+@pytest.mark.parametrize(("road", "extra"), [("sine", {}), ("step", {}),
+                                             ("step", {"rise_time": 0.01})])
+def test_exact_quarter_car_matches_a_tight_solve(masses, road, extra):
+    """The matrix-exponential solve against DOP853 at rtol 1e-11 on vdlab's own EOMs."""
+    e = explore.quarter_car(masses=masses, road=road, **extra).explorer
+    t = e.result["t"]
+    r = vdlab.sine_road() if road == "sine" else vdlab.step_road(**extra)
+    if masses == 1:
+        def f(t, z):
+            return vdlab.quarter_1mass_eom(t, z, 9.8, 440, 22000, 2800, road=r)
+    else:
+        def f(t, z):
+            return vdlab.quarter_2mass_eom(t, z, 9.81, 40, 400, 22000, 190000, 2800, road=r)
+    edges = [0.0, *r.breakpoints, 10.0]
+    z, ref = np.zeros(2 * masses), np.empty((t.size, 2 * masses))
+    for a, b in zip(edges[:-1], edges[1:], strict=True):
+        inside = (t >= a) & (t <= b)
+        sol = solve_ivp(f, (np.nextafter(a, b), np.nextafter(b, a)), z, method="DOP853",
+                        rtol=1e-11, atol=1e-13, dense_output=True)
+        ref[inside] = sol.sol(np.clip(t[inside], sol.t[0], sol.t[-1])).T
+        z = sol.y[:, -1]
+    np.testing.assert_allclose(e.result["xs"], ref[:, 0], atol=1e-7)
+    if masses == 2:
+        np.testing.assert_allclose(e.result["xu"], ref[:, 2], atol=1e-7)

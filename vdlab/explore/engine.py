@@ -39,7 +39,7 @@ __all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits", "
 # A frame may take this long; then the figure says what was stopped (a student's endless loop).
 TIME_LIMIT = 2.0  # [s]
 # While a slider moves, the axes keep their limits; they grow this long after the last move.
-SETTLE = 0.25  # [s]
+SETTLE = 0.5  # [s]
 GHOST = {"color": "0.6", "alpha": 0.5, "lw": 1.0}
 MESSAGE_STYLE = {"ha": "center", "va": "center", "fontsize": 11, "color": "C3", "wrap": True,
                  "bbox": {"fc": "white", "ec": "C3"}}

@@ -13,7 +13,6 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 
 import numpy as np
-from scipy.linalg import expm
 
 from vdlab import solver
 from vdlab.roads import SineRoad, StepRoad
@@ -54,6 +53,26 @@ def road_pieces(road: SineRoad | StepRoad, t_end: float) -> list[RoadPiece]:
     # An ideal step's ydot is an impulse no function can carry: dropped, as the EOMs do.
     pieces.append((t0 + tau, max(t_end, t0 + tau), 0.0, 0.0, np.array([h, 0.0]), zero, zero))
     return [p for p in pieces if p[1] > p[0]]
+
+
+def expm(M: np.ndarray) -> np.ndarray:
+    """The matrix exponential of a small matrix: Taylor series with scaling and squaring.
+
+    Why not scipy.linalg.expm: for a 4x4 matrix it goes through SciPy's own BLAS,
+    whose threads cost 1-10 ms a call on a busy 2-core machine (0.05 ms alone),
+    and a quarter-car frame needs several. Halving M until its norm is below
+    1/2, 18 Taylor terms are exact to rounding; squaring undoes the halving.
+    """
+    norm = float(np.abs(M).sum(axis=1).max())
+    halvings = max(0, int(np.ceil(np.log2(norm / 0.5)))) if norm > 0.5 else 0
+    X = M / 2.0**halvings
+    term = result = np.eye(M.shape[0])
+    for k in range(1, 19):
+        term = term @ X / k
+        result = result + term
+    for _ in range(halvings):
+        result = result @ result
+    return result
 
 
 _BLOCK = 32  # output times per matrix product in linear_response
