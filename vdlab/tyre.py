@@ -114,6 +114,11 @@ _FORMULA = ParameterTable(
 )
 
 
+# The equation of motion's check, positional and fast: it runs at every step of a solve.
+_check_eom_fast = ParameterTable("", *_FORMULA.values(), BRAKING["E"]).checker(
+    "m", "J", "R", "B", "C", "D", "T", "E")
+
+
 def _check(formula: bool = False, **values: object) -> None:
     """Check tyre parameters against BRAKING; say why where the range is physics."""
     for name, value in values.items():
@@ -275,7 +280,11 @@ def tyre_forces_eom(
     """
     _x, Vx, omega = _validate.state("z", z, 3, "x, Vx, omega")
     _validate.finite("t", t)
-    _check(formula=True, m=m, J=J, R=R, B=B, C=C, D=D, T=T, E=E)
+    try:
+        _check_eom_fast(m, J, R, B, C, D, T, E)
+    except ValueError:  # say it again with the reason the range ends where it does
+        _check(formula=True, m=m, J=J, R=R, B=B, C=C, D=D, T=T, E=E)
+        raise
     fx = _fx(_slip_scalar(float(Vx), float(omega), R), B, C, D, E, _slip_scale(slip))
     return np.array([Vx, fx / m, T / J - (R / J) * fx])
 
