@@ -137,7 +137,7 @@ def _rounds_to(shown: str, secret: str) -> bool:
 def test_student_outputs_give_no_answers(name):
     """No stored output of a student copy shows a number from the solutions' answers.
 
-    The numbers of the solution regions and written answers (8.64 s, 125.3 m, zeta = 1.6, ...)
+    The numbers of the solution regions and written answers (125.3 m, zeta = 1.6, ...)
     are secrets, except those the student copy already shows in its own text (the handout's
     values, a derivation in the notes). Tag a check cell `answer` to keep its output out of
     the student copy.
@@ -148,7 +148,8 @@ def test_student_outputs_give_no_answers(name):
                if not any(_rounds_to(v, n) for v in visible)}
     for cell in stu.cells:
         if cell.cell_type == "code":
-            shown = _NUMBER.findall("".join(o.get("text", "") for o in cell.outputs))
+            shown = _NUMBER.findall("".join(o.get("text", "") + o.get("data", {}).get(
+                "text/plain", "") for o in cell.outputs))
             given_away = sorted({n for n in secrets if any(_rounds_to(v, n) for v in shown)})
             assert not given_away, f"the stored output of this cell gives away {given_away}:\n" \
                                    f"{cell.source[:300]}"
