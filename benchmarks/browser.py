@@ -171,6 +171,7 @@ def key_presses(page, root, presses: int) -> list[float]:
     """key -> frame [ms]: keydown in the page to the animation frame after the new frame."""
     element = root.element_handle()
     handle = root.locator(".noUi-handle").first
+    handle.click()  # keyboard focus on the handle, as a student gives it
     out = []
     for i in range(presses + WARMUP):
         if not page.evaluate(_JS_STILL, [element, 400]):
