@@ -335,7 +335,8 @@ def test_one_and_two_mass_functions_are_passed_separately():
 @pytest.mark.parametrize(("call", "kwargs", "words"), [
     ("pendulum", {"L": -1}, ["L must be", "L = -1"]),
     ("pendulum", {"L": 7.0}, ["L = 7.0", "slider range", "0.1 to 5"]),
-    ("tyre", {"T": 1e6}, ["T = 1000000.0", "slider range", "-1500 to 1500"]),
+    ("tyre", {"T": 1e6}, ["T must be", "T = 1000000.0"]),
+    ("tyre", {"T": 2000}, ["T = 2000", "slider range", "-1500 to 1500"]),
     ("tyre", {"m": 0}, ["m must be", "m = 0"]),
     ("pendulum", {"t_end": -1}, ["t_end must be", "t_end = -1"]),
     ("quarter_car", {"road": "smooth"}, ["road must be one of", "'smooth'"]),

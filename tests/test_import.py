@@ -57,7 +57,7 @@ def test_lazy_submodules_load_on_first_use():
         "        'brake_to_stop': vdlab.brake_to_stop.__module__,\n"
         "        'bound': [getattr(vdlab, n).__name__ for n in LAZY]})"
     )
-    assert state == {"before": False, "study": "vdlab.explore", "animate": "vdlab.animate",
+    assert state == {"before": False, "study": "vdlab.explore.study", "animate": "vdlab.animate",
                      "plots": "vdlab.plots", "check": "vdlab.exercises", "ode45": "vdlab.solver",
                      "brake_to_stop": "vdlab.braking", "bound": [f"vdlab.{n}" for n in LAZY]}
 
