@@ -102,25 +102,32 @@ def _fired(t_events, t_final: float) -> int | None:
     return None
 
 
-def _run(rhs, t0: float, z0, window: float, events: list, options: dict):
+def _run(rhs, t0: float, z0, window: float, events: list, options: dict,
+         wheel_rate: Callable):
     """Integrate from (t0, z0) until a terminal event fires, in windows that double.
 
     Returns t, Z (from t0, with the last point last), the last solution and the
     index of the event that fired: None if the car still moves at the longest
     stop t_end allows, -1 if the solver's step size collapsed. The one call to
     ``solve`` is ode45 that finishes with LSODA when the wheel gets stiff.
+    A restart (t0 > 0) begins with a step of 1 / wheel_rate(z0), inside ode45's
+    stability limit: the automatic first step can be far too long for a wheel
+    that is already stiff, and a step that long rings (omega dips below 0).
     """
     longest = BRAKING["t_end"].maximum
-    t_parts, Z_parts = [np.array([t0])], [np.asarray(z0, dtype=float)[None, :]]
+    t_start, z_start = float(t0), np.asarray(z0, dtype=float)
+    t_parts, Z_parts = [np.array([t_start])], [z_start[None, :]]
     fired = None
-    while fired is None and t_parts[-1][-1] < longest:
-        t_start, z_start = float(t_parts[-1][-1]), Z_parts[-1][-1]
+    while fired is None and t_start < longest:
+        t_bound = min(t_start + window, longest)
+        first = {} if t_start == 0 or "first_step" in options else {
+            "first_step": min(1 / wheel_rate(z_start), t_bound - t_start)}
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            sol = solve(rhs, [t_start, min(t_start + window, longest)], z_start,
-                        events=events, **options)
+            sol = solve(rhs, [t_start, t_bound], z_start, events=events, **options, **first)
         t_parts.append(sol.t[1:])
         Z_parts.append(sol.Z[1:])
+        t_start, z_start = float(sol.t[-1]), sol.Z[-1]
         if sol.status == -1:  # the caller decides: finish near rest, or explain
             fired = -1
             break
@@ -282,6 +289,12 @@ def brake_to_stop(
     events = [stop] if brake == "torque" else [stop, lock] if law is constant else [
         stop, lock, slow]
     fx_locked = _fx(1.0, B, C, D, E, scale)  # omega = 0 < Vx: sx = 1
+    # The wheel's fastest rate [1/s]: the Magic Formula's steepest slope, D B C (1 + |E|)
+    # per unit of s, over the speed that divides the slip, times 1/m + R^2/J.
+    slope = D * B * scale * C * (1 + abs(E))
+
+    def rate(z):
+        return slope * (1 / m + R**2 / J) / max(abs(z[1]), abs(z[2]) * R, 1e-300)
 
     # While the tyre can balance the brake, m R Vx + J omega reaches zero exactly
     # when the car stops, at P0 / |T|. Harder brakes spin the wheel backwards
@@ -292,7 +305,7 @@ def brake_to_stop(
     solvers, t_lock = [], None
     while True:
         rhs = _wheel_rhs(m, J, R, B, C, D, E, scale, law)
-        t_new, Z_new, sol, fired = _run(rhs, t[-1], Z[-1], window, events, options)
+        t_new, Z_new, sol, fired = _run(rhs, t[-1], Z[-1], window, events, options, rate)
         t, Z = np.concatenate([t, t_new[1:]]), np.concatenate([Z, Z_new[1:]])
         torque.append([law(Vx, w, _fx(_slip_scalar(Vx, w, R), B, C, D, E, scale))
                        for Vx, w in Z_new[1:, 1:]])
@@ -310,24 +323,13 @@ def brake_to_stop(
     near_rest = max(Z[-1, 1], abs(Z[-1, 2]) * R) <= 1e-3 * V0 and Z[-1, 2] >= 0
     if fired == -1 and not near_rest:
         raise RuntimeError(sol.message)
-    if fired == 1:  # omega reached 0 (the event put it there to the root finder's precision)
-        Z[-1, 2] = 0.0
-    if fired == 1 and R * abs(fx_locked) <= abs(T):
-        t_lock = float(t[-1])
-        t_end, Z_end = _skid(t_lock, Z[-1], -fx_locked / m)
-        how.append("the wheel locked and the car skidded to rest at |fx(sx=1)|/m")
-        torque[-1][-1] = R * fx_locked  # a locked wheel's brake holds the tyre's torque
-        torque.append(np.full(t_end.size, R * fx_locked))
-    elif fired != 0:
-        # Either the tyre would turn a locked wheel forwards again, so omega can reach 0
-        # only as car and wheel come to rest together, or the step size collapsed within
-        # 0.1 % of V0 of that rest: what is left is finished by the momentum invariant.
-        t_end, Z_end = _rest_together(t, Z, m, J, R, T)
-        how.append("car and wheel came to rest together"
-                   + (" (the last 0.1 % of V0 by the momentum invariant)" if fired == -1 else ""))
-        torque.append([T])
-    if fired != 0:
+    if fired != 0:  # the wheel reached omega = 0, or the step size collapsed near rest
+        t_lock, t_end, Z_end, torque_end, note = _end_of_stop(t, Z, fired, m, J, R, T,
+                                                              fx_locked)
+        torque[-1][-1] = torque_end[0]
         t, Z = np.concatenate([t, t_end]), np.concatenate([Z, Z_end])
+        torque.append(torque_end[1:])
+        how.append(note)
     events_on = "Vx = 0" if brake == "torque" else "Vx = 0 and omega = 0"
     method = "; ".join([f"{' then '.join(dict.fromkeys(solvers))}, events on {events_on}",
                         *how])
@@ -336,6 +338,29 @@ def brake_to_stop(
         t=t, Z=Z, solution=sol, method=method, t_lock=t_lock, brake=brake, slip=slip,
         torque=np.concatenate(torque),
     )
+
+
+def _end_of_stop(t, Z, fired: int, m, J, R, T, fx_locked: float):
+    """How a stop ends once omega reached 0 (fired = 1) or the solver gave up near rest (-1).
+
+    Returns t_lock, the times and states that finish the stop, the brake torque
+    at the last solved point and at each of those, and a note for the method.
+    """
+    if fired == 1:
+        Z[-1, 2] = 0.0  # the event put omega at 0 to the root finder's precision
+    if fired == 1 and R * abs(fx_locked) <= abs(T):
+        t_lock = float(t[-1])
+        t_end, Z_end = _skid(t_lock, Z[-1], -fx_locked / m)
+        # a locked wheel's brake holds exactly the tyre's torque, |R fx(1)| <= |T|
+        held = np.full(t_end.size + 1, R * fx_locked)
+        return t_lock, t_end, Z_end, held, (
+            "the wheel locked and the car skidded to rest at |fx(sx=1)|/m")
+    # Either the tyre would turn a locked wheel forwards again, so omega can reach 0
+    # only as car and wheel come to rest together, or the step size collapsed within
+    # 0.1 % of V0 of that rest: what is left is finished by the momentum invariant.
+    t_end, Z_end = _rest_together(t, Z, m, J, R, T)
+    note = " (the last 0.1 % of V0 by the momentum invariant)" if fired == -1 else ""
+    return None, t_end, Z_end, np.full(2, T), "car and wheel came to rest together" + note
 
 
 def _skid(t_lock: float, z_lock, a: float) -> tuple[np.ndarray, np.ndarray]:

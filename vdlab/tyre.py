@@ -28,7 +28,14 @@ Facts worth knowing (all follow from the equations):
   without limit (Task 3.1) or, with the handout's constant torque, drive it
   backwards (Task 3.2). With slip in percent the peak sits at sx = 9.6 %.
 * A real brake cannot turn a wheel backwards: ``brake_to_stop(brake="friction")``
-  locks it instead, and ``brake="abs"`` holds the slip near the peak.
+  (vdlab.braking) locks it instead, and ``brake="abs"`` holds the slip near the peak.
+
+Ranges: the equations (slip_ratio, magic_formula, tyre_forces_eom) take any
+positive parameters (the handout's check call has C = 4). The solves
+(accelerate, brake_to_stop) keep to the physical ranges of the BRAKING table
+and refuse what leaves them, with the reason: C above 1.95 (the force of a
+wheel spun to a large slip vanishes at C = 2 and changes sign above), a tyre
+stiffer than B = 100 per unit slip, a stop longer than an hour.
 """
 
 from __future__ import annotations
@@ -105,6 +112,11 @@ _FORMULA = ParameterTable(
     replace(BRAKING["D"], maximum=math.inf),
     replace(BRAKING["T"], minimum=-math.inf, maximum=math.inf),
 )
+
+
+# The equation of motion's check, positional and fast: it runs at every step of a solve.
+_check_eom_fast = ParameterTable("", *_FORMULA.values(), BRAKING["E"]).checker(
+    "m", "J", "R", "B", "C", "D", "T", "E")
 
 
 def _check(formula: bool = False, **values: object) -> None:
@@ -268,7 +280,11 @@ def tyre_forces_eom(
     """
     _x, Vx, omega = _validate.state("z", z, 3, "x, Vx, omega")
     _validate.finite("t", t)
-    _check(formula=True, m=m, J=J, R=R, B=B, C=C, D=D, T=T, E=E)
+    try:
+        _check_eom_fast(m, J, R, B, C, D, T, E)
+    except ValueError:  # say it again with the reason the range ends where it does
+        _check(formula=True, m=m, J=J, R=R, B=B, C=C, D=D, T=T, E=E)
+        raise
     fx = _fx(_slip_scalar(float(Vx), float(omega), R), B, C, D, E, _slip_scale(slip))
     return np.array([Vx, fx / m, T / J - (R / J) * fx])
 
