@@ -444,9 +444,6 @@ def split_at_breakpoints(ts: np.ndarray, breakpoints: object) -> list[Piece]:
     return pieces
 
 
-_segments = split_at_breakpoints  # the old private name, still imported by explore.py
-
-
 # ---------------------------------------------------------------- the public solvers
 
 
