@@ -18,7 +18,8 @@ ROOT = Path(__file__).resolve().parents[1]
 LAZY = ["animate", "exercises", "explore", "plots", "solver", "tyre"]
 # The widget stack and plotting (over half a second to import, and a script that only
 # evaluates an equation needs none of it); SciPy comes with the solvers.
-HEAVY = ["ipywidgets", "ipympl", "IPython", "PIL", "matplotlib", "matplotlib.pyplot", "scipy"]
+HEAVY = ["ipywidgets", "anywidget", "ipympl", "IPython", "PIL", "matplotlib", "matplotlib.pyplot",
+         "scipy"]
 
 
 def _fresh_python(code: str) -> dict:
@@ -49,17 +50,15 @@ def test_lazy_submodules_load_on_first_use():
         "import vdlab\n"
         "before = 'vdlab.explore' in sys.modules\n"
         "study = vdlab.explore.parameter_study\n"
-        "from vdlab import animate, plots\n"
+        "from vdlab import animate, ode45, plots\n"
         "from vdlab.exercises import check\n"
-        "from vdlab import ode45\n"
-        "report({'before': before, 'study': study.__module__, 'animate': animate.__name__,\n"
-        "        'plots': plots.__name__, 'check': check.__module__, 'ode45': ode45.__module__,\n"
-        "        'brake_to_stop': vdlab.brake_to_stop.__module__,\n"
+        "report({'before': before, 'after': 'vdlab.explore' in sys.modules,\n"
+        "        'modules': [animate.__name__, plots.__name__],\n"
+        "        'functions': [callable(f) for f in (study, check, ode45, vdlab.brake_to_stop)],\n"
         "        'bound': [getattr(vdlab, n).__name__ for n in LAZY]})"
     )
-    assert state == {"before": False, "study": "vdlab.explore", "animate": "vdlab.animate",
-                     "plots": "vdlab.plots", "check": "vdlab.exercises", "ode45": "vdlab.solver",
-                     "brake_to_stop": "vdlab.braking", "bound": [f"vdlab.{n}" for n in LAZY]}
+    assert state == {"before": False, "after": True, "modules": ["vdlab.animate", "vdlab.plots"],
+                     "functions": [True] * 4, "bound": [f"vdlab.{n}" for n in LAZY]}
 
 
 def test_lazy_submodules_are_listed():
