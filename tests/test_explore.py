@@ -266,7 +266,7 @@ def test_a_broken_eom_shows_its_error_in_the_figure():
 
     e = explore.pendulum(eom=broken).explorer
     assert "name 'k' is not defined" in canvas_texts(e)
-    assert all(spec["n"] == 0 for spec in e.canvas.lines[:2])  # no stale curves
+    assert all(spec["n"] == 0 for spec in e.canvas.lines)  # no stale curves, path included
 
 
 def test_an_eom_that_writes_into_z_gets_the_aliasing_message():

@@ -26,6 +26,7 @@ import ipywidgets as widgets
 import numpy as np
 from IPython import get_ipython
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 
 from vdlab import _validate
 from vdlab._timelimit import StudentCodeTimeout, time_limit
@@ -276,6 +277,10 @@ class Explorer:
         """Draw the current result again (pins, autoscale, reset): no new solve."""
         for update in self._panels:
             update(self.result, self.autoscale)
+        if self.result is None:  # no stale curves next to the message, custom panels' too
+            for artist in _canvas.live_artists(self.fig):
+                if isinstance(artist, Line2D):
+                    artist.set_data([], [])
         self.message.set_text("" if self.error is None else
                               f"Cannot show these values:\n{self.error}")
         limits = tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes)
