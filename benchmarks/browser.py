@@ -136,6 +136,7 @@ def find_root(page, text: str, timeout_ms: int = 120_000):
 def drag_rate(page, root, seconds: float) -> float:
     """Frames/s reaching the page while the mouse drags the first slider back and forth."""
     handle = root.locator(".noUi-handle").first
+    handle.scroll_into_view_if_needed()
     grip = handle.bounding_box()
     x, y = grip["x"] + grip["width"] / 2, grip["y"] + grip["height"] / 2
     element = root.element_handle()
@@ -225,6 +226,11 @@ def in_voila(browser, nb_dir: Path, tmp: Path, args) -> dict:
         context.add_init_script(INIT)
         page = context.new_page()
         page.goto(voila.url, timeout=180_000)
+        # Voila lays the page out as the widgets arrive: start when every output is there
+        page.wait_for_function("() => document.querySelectorAll('.widget-slider').length >= "
+                               f"{5 * len(NAMES) * (1 if args.no_naive else 2)}",
+                               timeout=180_000)
+        page.wait_for_timeout(3000)
         out = run_cases(page, args.seconds, args.keys, not args.no_naive)
         context.close()
         return out
