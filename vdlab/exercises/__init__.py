@@ -179,7 +179,7 @@ def use_or_reference(name: str, student_function: object) -> Callable:
         reason += f" (And {more} more problem{'s' if more > 1 else ''}: check() shows all.)"
     print(
         f"⚠ Using vdlab's reference {name}, because yours {why}: {reason} "
-        "Your plots below are NOT from your own code."
+        "What the notebook computes with it from here on is NOT from your own code."
     )
     return reference(name)
 
@@ -272,10 +272,10 @@ def _guarded(ex: Exercise, func: Callable) -> Callable:
     flat = "z" in ex.params
 
     @functools.wraps(func)
-    def guarded(*args):
+    def guarded(*args, **options):  # options such as road= pass straight through
         try:
             with time_limit(TIME_LIMIT, what):
-                out = func(*_run.read_only(args))
+                out = func(*_run.read_only(args), **options)
         except StudentCodeTimeout as error:
             if error.what != what:
                 raise
