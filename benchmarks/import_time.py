@@ -25,7 +25,7 @@ import statistics
 import subprocess
 import sys
 
-HEAVY = ["ipywidgets", "ipympl", "IPython", "PIL", "matplotlib", "matplotlib.pyplot",
+HEAVY = ["ipywidgets", "anywidget", "ipympl", "IPython", "PIL", "matplotlib", "matplotlib.pyplot",
          "scipy", "scipy.integrate", "scipy.optimize"]
 
 TIMED = """
