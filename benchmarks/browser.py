@@ -230,6 +230,10 @@ def in_voila(browser, nb_dir: Path, tmp: Path, args) -> dict:
         page.wait_for_function("() => document.querySelectorAll('.widget-slider').length >= "
                                f"{5 * len(NAMES) * (1 if args.no_naive else 2)}",
                                timeout=180_000)
+        if not args.no_naive:  # the naive figures arrive last and push the page down
+            page.wait_for_function("() => [...document.querySelectorAll('img')].filter("
+                                   "i => i.complete && i.naturalWidth > 0).length >= "
+                                   f"{len(NAMES)}", timeout=180_000)
         page.wait_for_timeout(3000)
         out = run_cases(page, args.seconds, args.keys, not args.no_naive)
         context.close()
