@@ -140,6 +140,14 @@ def drag_rate(page, root, seconds: float) -> float:
     grip = handle.bounding_box()
     x, y = grip["x"] + grip["width"] / 2, grip["y"] + grip["height"] / 2
     element = root.element_handle()
+    page.mouse.move(x, y)  # a short warm-up drag: the first one on a fresh page is not timed
+    page.mouse.down()
+    page.mouse.move(x - 10, y, steps=3)
+    page.mouse.move(x, y, steps=3)
+    page.mouse.up()
+    page.evaluate(_JS_STILL, [element, 400])
+    grip = handle.bounding_box()
+    x, y = grip["x"] + grip["width"] / 2, grip["y"] + grip["height"] / 2
     page.mouse.move(x, y)
     page.mouse.down()
     before, start = page.evaluate(_JS_FRAMES, element), time.perf_counter()
