@@ -140,6 +140,14 @@ def drag_rate(page, root, seconds: float) -> float:
     grip = handle.bounding_box()
     x, y = grip["x"] + grip["width"] / 2, grip["y"] + grip["height"] / 2
     element = root.element_handle()
+    page.mouse.move(x, y)  # a short warm-up drag: the first one on a fresh page is not timed
+    page.mouse.down()
+    page.mouse.move(x - 10, y, steps=3)
+    page.mouse.move(x, y, steps=3)
+    page.mouse.up()
+    page.evaluate(_JS_STILL, [element, 400])
+    grip = handle.bounding_box()
+    x, y = grip["x"] + grip["width"] / 2, grip["y"] + grip["height"] / 2
     page.mouse.move(x, y)
     page.mouse.down()
     before, start = page.evaluate(_JS_FRAMES, element), time.perf_counter()
@@ -230,6 +238,10 @@ def in_voila(browser, nb_dir: Path, tmp: Path, args) -> dict:
         page.wait_for_function("() => document.querySelectorAll('.widget-slider').length >= "
                                f"{5 * len(NAMES) * (1 if args.no_naive else 2)}",
                                timeout=180_000)
+        if not args.no_naive:  # the naive figures arrive last and push the page down
+            page.wait_for_function("() => [...document.querySelectorAll('img')].filter("
+                                   "i => i.complete && i.naturalWidth > 0).length >= "
+                                   f"{len(NAMES)}", timeout=180_000)
         page.wait_for_timeout(3000)
         out = run_cases(page, args.seconds, args.keys, not args.no_naive)
         context.close()
