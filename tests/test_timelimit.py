@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import signal
+import subprocess
 import sys
 import threading
 import time
@@ -162,11 +163,41 @@ def test_outside_the_main_thread_the_trace_function_is_put_back():
     assert in_thread(run)
 
 
-def test_outside_the_main_thread_limits_nest():
-    def nested():
-        with time_limit(5.0, "the inner code"):
-            spin()
+_NESTED_IN_A_THREAD = """
+import threading, time
+from vdlab._timelimit import StudentCodeTimeout, time_limit
 
-    error, took = in_thread(lambda: stopped(nested, what="the outer code"))
-    assert error.what == "the outer code"
-    assert took < LIMIT + 1.0
+def spin():
+    x = 0
+    while True:
+        x += 1
+
+def run():
+    start = time.perf_counter()
+    try:
+        with time_limit(LIMIT, "the outer code"):
+            with time_limit(5.0, "the inner code"):
+                spin()
+    except StudentCodeTimeout as error:
+        print(error.what, "|", round(time.perf_counter() - start, 2))
+
+worker = threading.Thread(target=run)
+worker.start()
+worker.join(10)
+print("alive" if worker.is_alive() else "done")
+"""
+
+
+def test_outside_the_main_thread_limits_nest():
+    """Run in a fresh interpreter: after this case the fallback leaves the interpreter in a
+    state where a later trace function hangs (a known bug of the thread fallback, which
+    the kernel's main thread never uses), so it must not share this test session."""
+    code = f"LIMIT = {LIMIT}\n" + _NESTED_IN_A_THREAD
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=60)
+    lines = done.stdout.split("\n")
+    assert done.returncode == 0, done.stderr
+    what, took = lines[0].split(" | ")
+    assert what == "the outer code"
+    assert float(took) < LIMIT + 1.0
+    assert lines[1] == "done"
