@@ -2,24 +2,39 @@
 
 from __future__ import annotations
 
+import importlib
+import pkgutil
 from collections.abc import Mapping
+from pathlib import Path
+from types import MappingProxyType
 
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
 from vdlab.explore.engine import check_t_end
-from vdlab.explore.pendulum_model import pendulum_model
-from vdlab.explore.quarter_car_model import quarter_car_model
 from vdlab.explore.spec import Model
-from vdlab.explore.tyre_model import tyre_model
 from vdlab.parameters import Parameter
 
 __all__ = ["MODELS", "parameter_study"]
 
+
+def _course_models() -> dict[str, Model]:
+    """Each ``<name>_model.py`` module here, through its ``<name>_model()`` function.
+
+    A new session's explorer is found by its file name: nothing else to register.
+    """
+    models = {}
+    for info in sorted(pkgutil.iter_modules([str(Path(__file__).parent)]), key=lambda i: i.name):
+        if info.name.endswith("_model"):
+            module = importlib.import_module(f"vdlab.explore.{info.name}")
+            model = getattr(module, info.name)()
+            models[model.name] = model
+    return models
+
+
 # The course's models, by the name parameter_study takes.
-MODELS: Mapping[str, Model] = {m.name: m for m in (pendulum_model(), quarter_car_model(),
-                                                   tyre_model())}
+MODELS: Mapping[str, Model] = MappingProxyType(_course_models())
 
 
 def _model(model: str | Model) -> Model:
