@@ -34,7 +34,7 @@ class Mutant:
 
 
 PHYSICS = ("tests/test_pendulum.py", "tests/test_quarter_car.py", "tests/test_tyre.py")
-EXPLORE = ("tests/test_explore.py",)
+EXPLORE = ("tests/test_explore.py", "tests/test_explore_study.py", "tests/test_explore_canvas.py")
 
 MUTANTS = [
     Mutant("pendulum: gravity sign flipped", "pendulum.py",
@@ -66,6 +66,31 @@ MUTANTS = [
            "fractions = np.arange(1, refine) / refine  # where",
            "fractions = np.arange(0, refine) / refine  # where",
            ("tests/test_solver.py",)),
+    Mutant("braking: locked skid decelerates at a/2", "braking.py",
+           "    x = x_lock + V * s - 0.5 * a * s**2\n    x[-1] = x_lock + V**2 / (2 * a)",
+           "    x = x_lock + V * s - 0.25 * a * s**2\n    x[-1] = x_lock + V**2 / (4 * a)",
+           ("tests/test_braking.py",)),
+    Mutant("modes: damping ratio off by a factor 2", "quarter_car.py",
+           "-(a + b).real / (2 * omega_n)", "-(a + b).real / omega_n",
+           ("tests/test_suspension.py",)),
+    Mutant("roads: ISO 8608 class step 2x instead of 4x", "roads.py",
+           "return 16 * 4.0**k * 1e-6", "return 16 * 2.0**k * 1e-6", ("tests/test_roads.py",)),
+    Mutant("explore: slider callback does nothing", "explore/engine.py",
+           "        if not self._holding:\n            self.update(moving=True)",
+           "        pass", EXPLORE),
+    Mutant("explore: the solve always raises", "explore/engine.py",
+           "self.result, self.error = self.model.solve(values), None",
+           "self.result, self.error = self.model.solve(values) * 0, None", EXPLORE),
+    Mutant("explore: in-figure message never shown", "explore/engine.py",
+           'self.message.set_text("" if self.error is None else',
+           'self.message.set_text("" if True else', EXPLORE),
+    Mutant("explore: display units ignored (km/h read as m/s)", "explore/engine.py",
+           "v[name] = self.model.parameters[name].from_display(slider.value)",
+           "v[name] = slider.value", EXPLORE),
+    Mutant("explore: exact quarter car, one Taylor term short", "explore/solve.py",
+           "for k in range(1, 19):", "for k in range(1, 3):", EXPLORE),
+    Mutant("explore: frames never sent", "explore/engine.py",
+           "_canvas.send_frame(self.canvas, self.fig, background)", "pass", EXPLORE),
 ]
 
 
