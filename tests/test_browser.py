@@ -26,9 +26,11 @@ import pytest
 
 ROOT = bs.ROOT
 ARTIFACTS = ROOT / "test-artifacts" / "browser"
-VERSIONS = ("solutions", "student")
-NOTEBOOKS = [f"{v}/{p.name}" for v in VERSIONS
-             for p in sorted((ROOT / "notebooks" / v).glob("*.ipynb"))]
+# The solution notebooks run in the real Lab. Their student copies are generated from
+# them with the same explorer and animation calls, and nbval executes every student
+# cell in a kernel; a second browser run of each (about 90 s) would add little.
+NOTEBOOKS = [f"solutions/{p.name}"
+             for p in sorted((ROOT / "notebooks" / "solutions").glob("*.ipynb"))]
 # The explorers are driven in the lecture notebook, which shows all three.
 LECTURE = "lecture/explorers.ipynb"
 EXPLORERS = ("pendulum", "quarter_car", "tyre")
