@@ -6,7 +6,7 @@ temporary folder, the edit applied, and the listed tests run against the copy
 (PYTHONPATH puts it first). A mutant is "caught" when those tests fail.
 
     python tools/mutate.py            # all mutants
-    python tools/mutate.py tyre       # only those whose name contains "tyre"
+    python tools/mutate.py tyre roads # only those whose names contain "tyre" or "roads"
 
 Run by hand (it takes minutes); the closing notes quote its table.
 """
@@ -40,9 +40,9 @@ MUTANTS = [
     Mutant("pendulum: gravity sign flipped", "pendulum.py",
            "z2dot = -(g / L) * math.sin(z1)", "z2dot = (g / L) * math.sin(z1)", PHYSICS),
     Mutant("pendulum: damping term dropped", "pendulum.py",
-           " - (b / (m * L**2)) * z2", "", PHYSICS),
+           "math.sin(z1) - (b / (m * L**2)) * z2", "math.sin(z1)", PHYSICS),
     Mutant("pendulum: damping scaled 1/(m L) instead of 1/(m L^2)", "pendulum.py",
-           "(b / (m * L**2)) * z2", "(b / (m * L)) * z2", PHYSICS),
+           "math.sin(z1) - (b / (m * L**2)) * z2", "math.sin(z1) - (b / (m * L)) * z2", PHYSICS),
     Mutant("1 mass: damper uses xdot only", "quarter_car.py",
            "- (c / m) * (z2 - ydot)", "- (c / m) * z2", PHYSICS),
     Mutant("1 mass: gravity dropped", "quarter_car.py",
@@ -52,19 +52,19 @@ MUTANTS = [
     Mutant("2 mass: tyre stiffness divided by ms", "quarter_car.py",
            "-g - (kt / mu) * (z3 - y)", "-g - (kt / ms) * (z3 - y)", PHYSICS),
     Mutant("tyre: Magic Formula sign", "tyre.py",
-           "return -D * np.sin(C * np.arctan(B * sx))", "return D * np.sin(C * np.arctan(B * sx))",
-           PHYSICS),
+           "    return -D * math.sin(C * math.atan(Bs))",
+           "    return D * math.sin(C * math.atan(Bs))", PHYSICS),
     Mutant("tyre: wheel torque R fx sign", "tyre.py",
            "T / J - (R / J) * fx", "T / J + (R / J) * fx", PHYSICS),
     Mutant("tyre: slip divides by the smaller speed", "tyre.py",
            "return (Vx - wR) / max(abs(Vx), abs(wR))", "return (Vx - wR) / min(abs(Vx), abs(wR))",
            PHYSICS),
     Mutant("roads: sine road's ydot drops omega", "roads.py",
-           "return a * math.sin(w * t), a * w * math.cos(w * t)",
-           "return a * math.sin(w * t), a * math.cos(w * t)", PHYSICS),
-    Mutant("solver: refine output off by one", "solver.py",
-           "fractions = np.arange(1, refine) / refine  # where",
-           "fractions = np.arange(0, refine) / refine  # where",
+           "checked quickly\n            return a * math.sin(w * t), a * w * math.cos(w * t)",
+           "checked quickly\n            return a * math.sin(w * t), a * math.cos(w * t)", PHYSICS),
+    Mutant("solver: refine points shifted by one", "_integrate.py",
+           'fractions = np.arange(1, opts["refine"]) / opts["refine"]',
+           'fractions = np.arange(0, opts["refine"]) / opts["refine"]',
            ("tests/test_solver.py",)),
     Mutant("braking: locked skid decelerates at a/2", "braking.py",
            "    x = x_lock + V * s - 0.5 * a * s**2\n    x[-1] = x_lock + V**2 / (2 * a)",
@@ -116,8 +116,8 @@ def run(mutant: Mutant | None, tests: tuple[str, ...] = ()) -> tuple[str, float]
     return ("caught" if done.returncode != 0 else "MISSED"), elapsed
 
 
-def main(selection: str = "") -> int:
-    chosen = [m for m in MUTANTS if selection in m.name]
+def main(*selections: str) -> int:
+    chosen = [m for m in MUTANTS if not selections or any(s in m.name for s in selections)]
     # The control: without an edit the same tests must pass, or "caught" means nothing.
     everything = tuple(sorted({t for m in chosen for t in m.tests}))
     result, elapsed = run(None, everything)
