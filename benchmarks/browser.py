@@ -289,7 +289,8 @@ def main() -> int:
         bs.write_notebook(nb_dir / "bench.ipynb", cells)
         browser = bs.launch_chromium(p)
         try:
-            for where in args.where.split(","):
+            places = ["lab", "voila"] if args.where.strip() == "both" else args.where.split(",")
+            for where in places:
                 run = {"lab": in_lab, "voila": in_voila}[where.strip()]
                 show({"lab": "JupyterLab", "voila": "Voila"}[where.strip()],
                      run(browser, nb_dir, tmp, args))
