@@ -7,20 +7,17 @@ import math
 
 import numpy as np
 import pytest
+import toy_session
 
 from vdlab.exercises import (
     EXERCISES,
     Exercise,
-    Output,
-    Property,
-    State,
     Term,
     check,
     register,
     unregister,
 )
 from vdlab.exercises._spec import samples_of
-from vdlab.parameters import Parameter, ParameterTable
 
 HANDOUT_EXERCISES = tuple(EXERCISES)
 TERMS = [(name, term) for name in HANDOUT_EXERCISES for term in EXERCISES[name].terms]
@@ -103,40 +100,10 @@ def test_a_spec_has_terms_or_says_why_not(name):
 # A new exercise from a spec: a mass on a spring
 # --------------------------------------------------------------------------------------
 
-SPRING = ParameterTable(
-    "Mass on a spring",
-    Parameter("k", 100.0, "N/m", "spring stiffness", minimum=0.0, strict=True,
-              slider=(10.0, 1000.0, 10.0)),
-    Parameter("m", 2.0, "kg", "mass", minimum=0.0, strict=True, slider=(0.5, 10.0, 0.1)),
-)
-
-
-def spring_mass_eom(t: float, z, k: float, m: float) -> np.ndarray:
-    """zdot for a mass m on a spring k: [xdot, -(k/m) x]."""
-    return np.array([z[1], -(k / m) * z[0]])
-
-
-def _energy_rate(args, out) -> float:
-    """d/dt (m v²/2 + k x²/2) = v (m vdot + k x) = 0: the spring stores what it takes."""
-    t, z, k, m = args
-    return z[1] * (m * out[1] + k * z[0])
-
-
-SPRING_MASS = Exercise(
-    name="spring_mass_eom",
-    reference=spring_mass_eom,
-    parameters=SPRING,
-    outputs=(Output("z1dot", "the velocity", "z1dot is the velocity, already in the state z."),
-             Output("z2dot", "the acceleration")),
-    result="zdot with 2 numbers, [z1dot, z2dot]",
-    states=(State("x", "the position x (z1)", -1.0, 1.0),
-            State("v", "the velocity v (z2)", -5.0, 5.0)),
-    terms=(Term("z2dot", "k", "the spring term (the one with k)", {"m": -1},
-                sign="the spring pulls the mass back towards x = 0.",
-                notes={"m": "The acceleration is the force divided by the mass m."}),),
-    properties=(Property(_energy_rate, entries=("z2dot",),
-                         message="Your spring does not conserve energy."),),
-)
+# The toy session's exercise (tests/toy_session.py): the same spec CONTRIBUTING.md shows.
+SPRING = toy_session.EXERCISE.parameters
+SPRING_MASS = toy_session.EXERCISE
+spring_mass_eom = toy_session.spring_mass_eom
 
 
 @pytest.fixture()
