@@ -146,15 +146,7 @@ class JupyterLab:
         if self.proc is not None and self.proc.poll() is None:
             with contextlib.suppress(Exception):
                 self.shutdown_kernels()
-            self.proc.terminate()  # SIGTERM: jupyter_server shuts down cleanly
-            try:
-                self.proc.wait(timeout=timeout)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait(timeout=timeout)
-        if getattr(self, "_log", None):
-            self._log.close()
-            self._log = None
+        _stop_process(self, timeout)  # SIGTERM first: jupyter_server shuts down cleanly
         if self._own_workdir:
             shutil.rmtree(self.workdir, ignore_errors=True)
 
@@ -231,16 +223,7 @@ class Voila:
                 time.sleep(0.25)
 
     def stop(self, timeout: float = 15.0) -> None:
-        if self.proc is not None and self.proc.poll() is None:
-            self.proc.terminate()  # by PID, never by name
-            try:
-                self.proc.wait(timeout=timeout)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait(timeout=timeout)
-        if getattr(self, "_log", None):
-            self._log.close()
-            self._log = None
+        _stop_process(self, timeout)
 
     def log_tail(self, n: int = 2000) -> str:
         return (self.workdir / "voila.log").read_text(errors="replace")[-n:]
@@ -250,6 +233,20 @@ class Voila:
 
     def __exit__(self, *exc) -> None:
         self.stop()
+
+
+def _stop_process(server, timeout: float) -> None:
+    """Stop a server we started, by its PID (never by name), then close its log."""
+    if server.proc is not None and server.proc.poll() is None:
+        server.proc.terminate()
+        try:
+            server.proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            server.proc.kill()
+            server.proc.wait(timeout=timeout)
+    if getattr(server, "_log", None):
+        server._log.close()
+        server._log = None
 
 
 def launch_chromium(playwright):
