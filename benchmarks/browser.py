@@ -12,8 +12,9 @@ JupyterLab and in Voila (as `make present` serves the lecture), in Debian's
 Chromium through Playwright.
 
 Per case, on the first slider:
-* drag: the mouse holds the handle and moves it back and forth (a 0.5 Hz sine,
-  +-80 px, a move every 16 ms) for --seconds; frames/s = frames that reached
+* drag: the mouse holds the handle and moves it back and forth (80 px each way
+  in 30 steps, as fast as the page takes the moves: about 60 moves/s, a mouse's
+  rate; the moves/s are printed) for --seconds; frames/s = frames that reached
   the page during the drag / its duration. A frame is counted where it lands: a
   live canvas counts its own draws (data-frames), an ipympl canvas (an older
   vdlab) its drawImage calls, the naive version its output <img> loads.
@@ -29,7 +30,6 @@ On a shared machine the numbers are pessimistic; the load average is printed.
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import statistics
 import sys
@@ -44,6 +44,7 @@ NAMES = ("pendulum", "quarter_car", "tyre")
 TITLES = {"pendulum": "Pendulum explorer", "quarter_car": "Quarter-car explorer",
           "tyre": "Tyre explorer"}
 WARMUP = 2
+STEPS = 30  # mouse moves per 80 px sweep of the drag
 
 SETUP = """\
 import vdlab
@@ -133,8 +134,9 @@ def find_root(page, text: str, timeout_ms: int = 120_000):
     return loc
 
 
-def drag_rate(page, root, seconds: float) -> float:
-    """Frames/s reaching the page while the mouse drags the first slider back and forth."""
+def drag_rate(page, root, seconds: float) -> tuple[float, float]:
+    """Frames/s reaching the page while the mouse drags the first slider back and forth,
+    and the mouse moves/s that the page was given."""
     handle = root.locator(".noUi-handle").first
     handle.scroll_into_view_if_needed()
     grip = handle.bounding_box()
@@ -151,14 +153,20 @@ def drag_rate(page, root, seconds: float) -> float:
     page.mouse.move(x, y)
     page.mouse.down()
     before, start = page.evaluate(_JS_FRAMES, element), time.perf_counter()
-    while (now := time.perf_counter() - start) < seconds:
-        page.mouse.move(x - 80 * abs(math.sin(math.pi * now)), y)
-        time.sleep(0.016)
+    moves = 0
+    while time.perf_counter() - start < seconds:
+        # Playwright's driver sends each step as soon as the page has taken the one
+        # before, about one move per 16 ms like a mouse: a move per call from here
+        # would cost a round trip each and feed the page too few moves to count 30
+        # frames/s.
+        for target in (x - 80, x):
+            page.mouse.move(target, y, steps=STEPS)
+            moves += STEPS
     frames = page.evaluate(_JS_FRAMES, element) - before
     elapsed = time.perf_counter() - start
     page.mouse.up()
     page.evaluate(_JS_STILL, [element, 400])
-    return frames / elapsed
+    return frames / elapsed, moves / elapsed
 
 
 def run_cases(page, seconds: float, presses: int, naive: bool) -> dict:
@@ -168,9 +176,9 @@ def run_cases(page, seconds: float, presses: int, naive: bool) -> dict:
                                                        else []):
             try:
                 root = find_root(page, title)
-                rate = drag_rate(page, root, seconds)
+                rate, moves = drag_rate(page, root, seconds)
                 keys = key_presses(page, root, presses)
-                results[(name, kind)] = (rate, keys)
+                results[(name, kind)] = (rate, moves, keys)
             except Exception as problem:  # report the case, go on with the others
                 results[(name, kind)] = str(problem).splitlines()[0][:120]
     return results
@@ -250,15 +258,16 @@ def in_voila(browser, nb_dir: Path, tmp: Path, args) -> dict:
 
 def show(where: str, results: dict) -> None:
     print(f"\n{where}")
-    print(f"{'explorer':12s} {'kind':6s} {'drag frames/s':>13s} {'key median ms':>14s} "
-          f"{'key p90 ms':>11s}")
+    print(f"{'explorer':12s} {'kind':6s} {'drag frames/s':>13s} {'mouse moves/s':>13s} "
+          f"{'key median ms':>14s} {'key p90 ms':>11s}")
     for (name, kind), r in results.items():
         if isinstance(r, str):
             print(f"{name:12s} {kind:6s} FAILED: {r}")
             continue
-        rate, keys = r
+        rate, moves, keys = r
         p90 = statistics.quantiles(keys, n=10, method="inclusive")[-1] if len(keys) > 1 else keys[0]
-        print(f"{name:12s} {kind:6s} {rate:13.1f} {statistics.median(keys):14.0f} {p90:11.0f}")
+        print(f"{name:12s} {kind:6s} {rate:13.1f} {moves:13.0f} {statistics.median(keys):14.0f} "
+              f"{p90:11.0f}")
 
 
 def main() -> int:

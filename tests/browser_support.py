@@ -70,6 +70,10 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
+# The server side of the live explorers (vdlab/server.py), as `make lab` and `make present` use it.
+NO_DELAY = "vdlab.server.NoDelayConnection"
+
+
 class JupyterLab:
     """A private JupyterLab server; use as a context manager or call start()/stop()."""
 
@@ -118,6 +122,8 @@ class JupyterLab:
             "--LabApp.expose_app_in_browser=True",
             # no PyPI look-ups from the extension manager (the machine may be offline)
             "--LabApp.extension_manager=readonly",
+            # as `make lab` runs it: frames reach the page without Nagle's delay
+            f"--ServerApp.kernel_websocket_connection_class={NO_DELAY}",
         ]
         if hasattr(os, "geteuid") and os.geteuid() == 0:  # containers and CI run as root
             cmd.append("--allow-root")
@@ -204,7 +210,8 @@ class Voila:
                    IPYTHONDIR=str(dirs["ipython"]))
         env.pop("MPLBACKEND", None)
         cmd = [sys.executable, "-m", "voila", str(self.notebook), "--Voila.ip=127.0.0.1",
-               f"--port={self.port}", "--no-browser"]
+               f"--port={self.port}", "--no-browser",
+               f"--Voila.kernel_websocket_connection_class={NO_DELAY}"]
         self._log = open(self.workdir / "voila.log", "wb")  # noqa: SIM115 (closed in stop)
         self.proc = subprocess.Popen(cmd, stdout=self._log, stderr=subprocess.STDOUT,
                                      stdin=subprocess.DEVNULL, env=env, cwd=str(ROOT))

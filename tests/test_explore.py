@@ -130,7 +130,7 @@ def test_tyre_explorer_reports_the_stop_matching_the_invariant():
     e.sliders["T"].value = -600.0
     t, _Vx = drawn(e, "Vx")
     assert t[-1] == pytest.approx((100 / 3.6) * (300 * 0.3 + 1 / 0.3) / 600, rel=1e-3)
-    assert f"{t[-1]:.2f} s" in e.summary.value
+    assert f"{t[-1]:.2f} s" in e.summary
 
 
 @pytest.mark.parametrize(("B", "C"), [(0.18, 1.5), (1.0, 1.2), (2.0, 1.9), (0.05, 1.5)])
@@ -306,7 +306,7 @@ def test_a_students_two_mass_function_without_road_disables_the_road_controls():
 
     e = explore.quarter_car(eom_2mass=own_road).explorer
     assert e.choices["road"].disabled and e.sliders["height"].disabled
-    assert "no <code>road=</code> argument" in e.summary.value
+    assert "no <code>road=</code> argument" in e.summary
     xs_rest, _ = vdlab.static_equilibrium_2mass(9.81, 40, 400, 22000, 190000, y=0.15)
     assert drawn(e, "xs")[1][-1] == pytest.approx(xs_rest, abs=2e-3)
 
@@ -328,7 +328,7 @@ def test_one_and_two_mass_functions_are_passed_separately():
     ref = explore.quarter_car(masses=1, road="sine").explorer
     np.testing.assert_allclose(drawn(e, "xs")[1], drawn(ref, "xs")[1], atol=2e-3)
     e.choices["masses"].value = 2  # no two-mass function given: vdlab's own
-    assert "vdlab's model" in e.summary.value and e.error is None
+    assert "vdlab's model" in e.summary and e.error is None
 
 
 # ----------------------------------------------------------------------------- bad input

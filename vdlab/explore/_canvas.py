@@ -27,6 +27,7 @@ from __future__ import annotations
 import io
 
 import anywidget
+import ipywidgets as widgets
 import matplotlib as mpl
 import numpy as np
 import traitlets
@@ -48,6 +49,9 @@ _VERTICAL = {"top": "top", "bottom": "bottom", "center": "middle", "center_basel
 
 _ESM = r"""
 function render({ model, el }) {
+  const summary = document.createElement("div");  // a line of results above the figure
+  summary.className = "vdlab-live-summary widget-html-content";
+  el.appendChild(summary);
   const canvas = document.createElement("canvas");
   canvas.className = "vdlab-live-canvas";
   canvas.dataset.frames = "0";
@@ -156,6 +160,36 @@ function render({ model, el }) {
     frames += 1;
     canvas.dataset.frames = String(frames);
   }
+  // The sliders drive the kernel directly: each move of a slider (drag, key, typed
+  // value) sends every slider's value as one custom message, and a new one goes as
+  // soon as a frame answers, at most IN_FLIGHT unanswered. ipywidgets' own sync keeps
+  // one message in flight and waits for the kernel to go idle; this does not.
+  const IN_FLIGHT = 2, PATIENCE = 1000;  // [ms] an unanswered request is given up after
+  let sent = 0, wanted = false, lastSend = 0, sliders = [];
+  function pump() {
+    const waiting = sent - model.get("answered");
+    if (!wanted || (waiting >= IN_FLIGHT && performance.now() - lastSend < PATIENCE)) return;
+    wanted = false; sent += 1; lastSend = performance.now();
+    const values = {};
+    for (const [name, m] of sliders) values[name] = m.get("value");
+    model.send({ type: "values", seq: sent, values });
+    canvas.dataset.requests = String(sent);
+  }
+  let moves = 0;
+  function want() { wanted = true; moves += 1; canvas.dataset.moves = String(moves); pump(); }
+  (async () => {
+    const refs = model.get("controls") || {};
+    for (const [name, ref] of Object.entries(refs)) {
+      const m = await model.widget_manager.get_model(String(ref).replace("IPY_MODEL_", ""));
+      sliders.push([name, m]);
+    }
+    sent = Math.max(sent, model.get("answered"));
+    for (const [, m] of sliders) m.on("change:value", want);
+  })();
+  model.on("change:answered", pump);
+  const showSummary = () => { summary.innerHTML = model.get("summary"); };
+  model.on("change:summary", showSummary);
+  showSummary();
   model.on("change:background", loadBackground);
   model.on("change:points", schedule);
   model.on("change:texts", schedule);
@@ -176,14 +210,19 @@ class LiveCanvas(anywidget.AnyWidget):
     lines = traitlets.List().tag(sync=True)           # style and length of each live line
     points = traitlets.Bytes(b"").tag(sync=True)      # their pixels: float32 x0, y0, x1, y1...
     texts = traitlets.List().tag(sync=True)           # live texts: string, place, style
+    # The sliders whose moves the page sends straight to the kernel, and the last request
+    # a frame answers (see the script: at most IN_FLIGHT requests wait for a frame).
+    controls = traitlets.Dict().tag(sync=True, **widgets.widget_serialization)
+    answered = traitlets.Int(0).tag(sync=True)
+    # One line of HTML above the figure (the model's summary): sent with the frame.
+    summary = traitlets.Unicode("").tag(sync=True)
 
 
 def attach(fig: Figure) -> LiveCanvas:
     """Give ``fig`` an Agg canvas for its backgrounds and return its live widget."""
     FigureCanvasAgg(fig)
     width, height = (int(round(v)) for v in fig.bbox.size)
-    return LiveCanvas(width=width, height=height,
-                      layout={"width": f"{width}px", "height": f"{height}px"})
+    return LiveCanvas(width=width, height=height, layout={"width": f"{width}px"})
 
 
 def live_artists(fig: Figure) -> list:
@@ -255,8 +294,13 @@ def _text(fig: Figure, text: Text, scale: float) -> dict:
             "wrap": 0.9 * fig.bbox.width if text.get_wrap() else 0, "box": box}
 
 
-def send_frame(canvas: LiveCanvas, fig: Figure, background: bytes | None) -> None:
-    """Send the live artists' current state (and a new background, if given) in one message."""
+def send_frame(canvas: LiveCanvas, fig: Figure, background: bytes | None,
+               answered: int | None = None, summary: str | None = None) -> None:
+    """Send the live artists' current state (and a new background, if given) in one message.
+
+    ``answered``: the number of the page's request this frame answers, if any;
+    ``summary``: new HTML for the line above the figure, if any.
+    """
     scale = fig.dpi / 72  # points -> pixels
     lines, pixels, texts = [], [], []
     for artist in live_artists(fig):
@@ -275,3 +319,7 @@ def send_frame(canvas: LiveCanvas, fig: Figure, background: bytes | None) -> Non
         canvas.lines = lines
         canvas.texts = texts
         canvas.points = points.tobytes()
+        if answered is not None:
+            canvas.answered = max(canvas.answered, answered)
+        if summary is not None:
+            canvas.summary = summary

@@ -1,10 +1,12 @@
 """The shared machinery: a Model (vdlab.explore.spec) -> sliders, figure, live frames.
 
 A frame is made as soon as a slider's value arrives: solve, set the curves'
-data, send the curves to the page (vdlab.explore._canvas). ipywidgets keeps at
-most one slider message in flight and sends the latest value when the kernel
-is free, so dragging fast never queues stale solves: the coalescing is done
-there, and each frame shows the hand's latest position.
+data, send the curves to the page (vdlab.explore._canvas). While a slider
+moves, the page itself sends the sliders' values to the kernel and the next
+request goes as soon as a frame comes back (at most two wait), so dragging fast
+never queues stale solves and each frame shows the hand's latest position.
+ipywidgets' own copy of the slider values arrives too, but later (it waits for
+the kernel to go idle): it is only checked once the slider rests.
 
 Axes limits stay still while you drag: they grow (never shrink) when a curve
 leaves them, in rare jumps to round numbers. Tick "autoscale" to fit every
@@ -19,6 +21,7 @@ import base64
 import inspect
 import io
 import math
+import time
 import weakref
 from collections.abc import Callable
 
@@ -179,7 +182,6 @@ class Explorer:
         self.sliders = {n: _slider(model.parameters[n], values[n]) for n in model.sliders}
         self.choices = {c.name: _choice(c, values[c.name]) for c in model.choices}
         self.defaults = {n: w.value for n, w in self.controls.items()}
-        self.summary = widgets.HTML()
         self.autoscale = False
         self.ghosts: list = []
         self.artists: dict = {}  # result key -> the Line2D of a standard panel
@@ -189,6 +191,8 @@ class Explorer:
         self._holding = False
         self._drawn_state: tuple = ()
         self._settling: asyncio.TimerHandle | None = None
+        self._solved: dict = {}  # the values of the current result
+        self._live_at = -math.inf  # when the page last sent slider values [time.monotonic]
 
         self.fig = Figure(figsize=(9.6, model.height), dpi=72 * scale)
         widths = [p.width for p in model.panels]
@@ -202,6 +206,8 @@ class Explorer:
         self.initial_limits = [(ax, ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes]
         self.message = self.fig.text(0.5, 0.5, "", animated=True, **MESSAGE_STYLE)
         self.canvas = _canvas.attach(self.fig)
+        self.canvas.controls = dict(self.sliders)
+        self.canvas.on_msg(self._on_live)
         for control in self.controls.values():
             control.observe(self._on_change, names="value")
 
@@ -243,24 +249,50 @@ class Explorer:
         return update
 
     # -- events -----------------------------------------------------------
-    def values(self) -> dict:
-        """Every value the model's solve receives: SI, by name."""
+    def values(self, shown: dict | None = None) -> dict:
+        """Every value the model's solve receives: SI, by name.
+
+        ``shown``: slider values as the page displays them, newer than the sliders' own.
+        """
         v = dict(self.fixed)
         for name, slider in self.sliders.items():
-            v[name] = self.model.parameters[name].from_display(slider.value)
+            value = slider.value if shown is None else shown.get(name, slider.value)
+            v[name] = self.model.parameters[name].from_display(value)
         v.update({name: w.value for name, w in self.choices.items()})
         return v
 
-    def _on_change(self, _change=None) -> None:
-        if not self._holding:
-            self.update(moving=True)
+    def _on_change(self, change=None) -> None:
+        if self._holding:
+            return
+        owner = None if change is None else change.get("owner")
+        if owner in self.sliders.values() and \
+                time.monotonic() - self._live_at < SETTLE and self._settle_later():
+            return  # the page is sending this slider's moves itself (_on_live)
+        self.update(moving=True)
 
-    def update(self, moving: bool = False) -> None:
+    def _on_live(self, _widget, content: object, _buffers=None) -> None:
+        """The page's request: the sliders' values during a move; a frame answers it."""
+        if not isinstance(content, dict) or content.get("type") != "values":
+            return
+        self._live_at = time.monotonic()
+        shown = {}
+        for name, value in dict(content.get("values") or {}).items():
+            slider = self.sliders.get(name)
+            if slider is not None and isinstance(value, int | float) and \
+                    slider.min <= value <= slider.max:
+                shown[name] = float(value)
+        seq = content.get("seq")
+        self.update(moving=True, shown=shown, answered=seq if isinstance(seq, int) else None)
+
+    def update(self, moving: bool = False, shown: dict | None = None,
+               answered: int | None = None) -> None:
         """Solve for the current values and send the frame.
 
         ``moving``: a slider is being dragged, so new limits wait until it rests.
+        ``shown`` and ``answered``: the page's request (_on_live).
         """
-        values = self.values()
+        values = self.values(shown)
+        self._solved = values
         self._set_disabled(values)
         self.solves += 1
         try:
@@ -268,12 +300,18 @@ class Explorer:
                 self.result, self.error = self.model.solve(values), None
         except (Exception, StudentCodeTimeout) as problem:  # a student's function: say it
             self.result, self.error = None, _explain(problem)
+        summary = None
         if self.model.summary is not None:
-            self.summary.value = "" if self.result is None else \
-                self.model.summary(values, self.result)
-        self.redraw(moving)
+            summary = "" if self.result is None else self.model.summary(values, self.result)
+        self.redraw(moving, answered, summary)
 
-    def redraw(self, moving: bool = False) -> None:
+    @property
+    def summary(self) -> str:
+        """The HTML line above the figure: the model's summary of the current result."""
+        return self.canvas.summary
+
+    def redraw(self, moving: bool = False, answered: int | None = None,
+               summary: str | None = None) -> None:
         """Draw the current result again (pins, autoscale, reset): no new solve."""
         for update in self._panels:
             update(self.result, self.autoscale)
@@ -296,7 +334,7 @@ class Explorer:
             else:
                 background = _canvas.draw_background(self.fig)
                 self._drawn_state = state
-        _canvas.send_frame(self.canvas, self.fig, background)
+        _canvas.send_frame(self.canvas, self.fig, background, answered, summary)
         self.frames += 1
 
     def _settle_later(self) -> bool:
@@ -311,8 +349,12 @@ class Explorer:
         return True
 
     def _settle(self) -> None:
+        """The slider rests: solve once more if its last value never came live, grow the axes."""
         self._settling = None
-        self.redraw()
+        if self.values() != self._solved:
+            self.update()
+        else:
+            self.redraw()
 
     def _set_disabled(self, values: dict) -> None:
         off = dict(self.model.disabled(values)) if self.model.disabled else {}
@@ -355,7 +397,7 @@ class Explorer:
         """Close every widget of this explorer (the kernel then frees its figure)."""
         if self._settling is not None:
             self._settling.cancel()
-        for w in [*self.controls.values(), self.summary, self.canvas]:
+        for w in [*self.controls.values(), self.canvas]:
             w.close()
 
 
@@ -416,7 +458,7 @@ def _layout(e: Explorer, title: str, scale: float) -> ExplorerBox:
     rows += [widgets.HBox(controls[i:i + 3]) for i in range(0, len(controls), 3)]
     if e.choices:
         rows.append(widgets.HBox(list(e.choices.values())))
-    rows += [buttons, e.summary, e.canvas]
+    rows += [buttons, e.canvas]
     if scale != 1:  # projector mode: larger text for the controls too
         rows.insert(0, widgets.HTML(
             f"<style>.vdlab-large .widget-label, .vdlab-large .widget-readout, "
