@@ -12,6 +12,9 @@ JupyterLab and in Voila (as `make present` serves the lecture), in Debian's
 Chromium through Playwright.
 
 Per case, on the first slider:
+* 60 Hz: the same drag played as pointer events from inside the page, 60 a
+  second on their own clock, as a real mouse reports them (it does not wait for
+  the page to take each move, as Playwright's does).
 * drag: the mouse holds the handle and moves it back and forth (80 px each way
   in 30 steps, as fast as the page takes the moves: about 60 moves/s, a mouse's
   rate; the moves/s are printed) for --seconds; frames/s = frames that reached
@@ -156,9 +159,8 @@ def drag_rate(page, root, seconds: float) -> tuple[float, float]:
     moves = 0
     while time.perf_counter() - start < seconds:
         # Playwright's driver sends each step as soon as the page has taken the one
-        # before, about one move per 16 ms like a mouse: a move per call from here
-        # would cost a round trip each and feed the page too few moves to count 30
-        # frames/s.
+        # before: a move per call from here would cost a round trip each and feed the
+        # page too few moves to count 30 frames/s.
         for target in (x - 80, x):
             page.mouse.move(target, y, steps=STEPS)
             moves += STEPS
@@ -169,6 +171,50 @@ def drag_rate(page, root, seconds: float) -> tuple[float, float]:
     return frames / elapsed, moves / elapsed
 
 
+# A mouse does not wait for the page: it reports its position 60 times a second or
+# more, and the browser hands the page the latest one when it is free. Playwright's
+# mouse waits for the page to take each move, so a busy page gets fewer moves and the
+# count above is the frame rate of a slower hand. This one plays the same drag as
+# pointer events at 60 Hz from inside the page, on a clock of their own.
+_JS_STREAM = """async ([root, handle, seconds, steps]) => {
+  const frames = FRAMES;
+  const box = handle.getBoundingClientRect();
+  const x = box.left + box.width / 2, y = box.top + box.height / 2;
+  // as a browser does for a mouse: a pointer event, then the mouse event (noUiSlider's)
+  const send = (target, type, cx, buttons) => {
+    const init = { bubbles: true, cancelable: true, composed: true, clientX: cx, clientY: y,
+                   screenX: cx, screenY: y, pointerId: 1, pointerType: "mouse",
+                   isPrimary: true, button: 0, buttons, view: window };
+    target.dispatchEvent(new PointerEvent("pointer" + type, init));
+    target.dispatchEvent(new MouseEvent("mouse" + type, init));
+  };
+  send(handle, "down", x, 1);
+  const before = frames(root), start = performance.now();
+  let moves = 0, cx = x;
+  while (performance.now() - start < 1000 * seconds) {
+    const phase = moves % (2 * steps);  // 80 px left in `steps` moves, then back
+    cx = x - 80 * (phase < steps ? phase + 1 : 2 * steps - phase - 1) / steps;
+    send(document.documentElement, "move", cx, 1);
+    moves += 1;
+    await new Promise((r) => setTimeout(r, start + 1000 * moves / 60 - performance.now()));
+  }
+  const elapsed = (performance.now() - start) / 1000, got = frames(root) - before;
+  send(document.documentElement, "up", cx, 0);
+  return [got / elapsed, moves / elapsed];
+}""".replace("FRAMES", _JS_FRAMES)
+
+
+def stream_rate(page, root, seconds: float) -> tuple[float, float]:
+    """Frames/s while pointer events drag the first slider at 60 Hz; and the moves/s."""
+    handle = root.locator(".noUi-handle").first
+    handle.scroll_into_view_if_needed()
+    element = root.element_handle()
+    page.evaluate(_JS_STILL, [element, 400])
+    rate, moves = page.evaluate(_JS_STREAM, [element, handle.element_handle(), seconds, STEPS])
+    page.evaluate(_JS_STILL, [element, 400])
+    return rate, moves
+
+
 def run_cases(page, seconds: float, presses: int, naive: bool) -> dict:
     results = {}
     for name in NAMES:
@@ -177,8 +223,9 @@ def run_cases(page, seconds: float, presses: int, naive: bool) -> dict:
             try:
                 root = find_root(page, title)
                 rate, moves = drag_rate(page, root, seconds)
+                stream, _ = stream_rate(page, root, seconds)
                 keys = key_presses(page, root, presses)
-                results[(name, kind)] = (rate, moves, keys)
+                results[(name, kind)] = (rate, moves, stream, keys)
             except Exception as problem:  # report the case, go on with the others
                 results[(name, kind)] = str(problem).splitlines()[0][:120]
     return results
@@ -259,14 +306,15 @@ def in_voila(browser, nb_dir: Path, tmp: Path, args) -> dict:
 def show(where: str, results: dict) -> None:
     print(f"\n{where}")
     print(f"{'explorer':12s} {'kind':6s} {'drag frames/s':>13s} {'mouse moves/s':>13s} "
-          f"{'key median ms':>14s} {'key p90 ms':>11s}")
+          f"{'60 Hz frames/s':>14s} {'key median ms':>14s} {'key p90 ms':>11s}")
     for (name, kind), r in results.items():
         if isinstance(r, str):
             print(f"{name:12s} {kind:6s} FAILED: {r}")
             continue
-        rate, moves, keys = r
+        rate, moves, stream, keys = r
         p90 = statistics.quantiles(keys, n=10, method="inclusive")[-1] if len(keys) > 1 else keys[0]
-        print(f"{name:12s} {kind:6s} {rate:13.1f} {moves:13.0f} {statistics.median(keys):14.0f} "
+        print(f"{name:12s} {kind:6s} {rate:13.1f} {moves:13.0f} {stream:14.1f} "
+              f"{statistics.median(keys):14.0f} "
               f"{p90:11.0f}")
 
 

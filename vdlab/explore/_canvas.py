@@ -160,31 +160,52 @@ function render({ model, el }) {
     frames += 1;
     canvas.dataset.frames = String(frames);
   }
-  // The sliders drive the kernel directly: each move of a slider (drag, key, typed
-  // value) sends every slider's value as one custom message, and a new one goes as
-  // soon as a frame answers, at most IN_FLIGHT unanswered. ipywidgets' own sync keeps
-  // one message in flight and waits for the kernel to go idle; this does not.
+  // The sliders drive the kernel directly. ipywidgets' own sync of a slider dragged
+  // with continuous_update costs the page about 20 ms per mouse move (a message, its
+  // echo, the view updated again: 25 moves/s at most on a 2-core machine), and keeps
+  // one message in flight until the kernel goes idle. So the explorers' sliders sync
+  // only when let go (or moved by a key), and this script follows the drag itself:
+  // noUiSlider's "slide" event gives the value under the hand, and every slider's
+  // value goes to the kernel as one custom message. The next goes as soon as a frame
+  // answers, with at most IN_FLIGHT unanswered.
   const IN_FLIGHT = 2, PATIENCE = 1000;  // [ms] an unanswered request is given up after
-  let sent = 0, wanted = false, lastSend = 0, sliders = [];
+  let sent = 0, wanted = false, lastSend = 0;
+  const sliders = new Map(), live = {}, hooked = new WeakSet();
   function pump() {
     const waiting = sent - model.get("answered");
     if (!wanted || (waiting >= IN_FLIGHT && performance.now() - lastSend < PATIENCE)) return;
     wanted = false; sent += 1; lastSend = performance.now();
     const values = {};
-    for (const [name, m] of sliders) values[name] = m.get("value");
+    for (const [name, m] of sliders) values[name] = name in live ? live[name] : m.get("value");
     model.send({ type: "values", seq: sent, values });
     canvas.dataset.requests = String(sent);
   }
-  let moves = 0;
-  function want() { wanted = true; moves += 1; canvas.dataset.moves = String(moves); pump(); }
+  function want() { wanted = true; pump(); }
+  // A slider's noUiSlider exists once its view is drawn (and again when redrawn):
+  // hook it when a hand or a key first reaches it.
+  function hook(event) {
+    const mine = model.get("slider_class");
+    const box = event.target.closest && event.target.closest("." + mine);
+    const target = box && box.querySelector(".noUi-target");
+    const api = target && target.noUiSlider;
+    // a slider's classes: slider_class, and slider_class + "--" + its parameter's name
+    const tag = box && [...box.classList].find((c) => c.startsWith(mine + "--"));
+    const name = tag && tag.slice(mine.length + 2);
+    if (!api || hooked.has(api) || !sliders.has(name)) return;
+    hooked.add(api);
+    api.on("slide.vdlab", (values, handle) => { live[name] = Number(values[handle]); want(); });
+  }
+  const reached = ["pointerdown", "mousedown", "touchstart", "focusin"];
+  for (const type of reached) document.addEventListener(type, hook, true);
   (async () => {
     const refs = model.get("controls") || {};
     for (const [name, ref] of Object.entries(refs)) {
       const m = await model.widget_manager.get_model(String(ref).replace("IPY_MODEL_", ""));
-      sliders.push([name, m]);
+      sliders.set(name, m);
+      // let go, a key, a typed value or Python: the slider's own value is the newest
+      m.on("change:value", () => { delete live[name]; want(); });
     }
     sent = Math.max(sent, model.get("answered"));
-    for (const [, m] of sliders) m.on("change:value", want);
   })();
   model.on("change:answered", pump);
   const showSummary = () => { summary.innerHTML = model.get("summary"); };
@@ -195,6 +216,9 @@ function render({ model, el }) {
   model.on("change:texts", schedule);
   model.on("change:lines", schedule);
   loadBackground();
+  return () => {
+    for (const type of reached) document.removeEventListener(type, hook, true);
+  };
 }
 export default { render };
 """
@@ -213,6 +237,8 @@ class LiveCanvas(anywidget.AnyWidget):
     # The sliders whose moves the page sends straight to the kernel, and the last request
     # a frame answers (see the script: at most IN_FLIGHT requests wait for a frame).
     controls = traitlets.Dict().tag(sync=True, **widgets.widget_serialization)
+    # The CSS class of those sliders; each also has the class slider_class + "--" + its name.
+    slider_class = traitlets.Unicode("").tag(sync=True)
     answered = traitlets.Int(0).tag(sync=True)
     # One line of HTML above the figure (the model's summary): sent with the frame.
     summary = traitlets.Unicode("").tag(sync=True)

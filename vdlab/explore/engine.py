@@ -22,6 +22,7 @@ import inspect
 import io
 import math
 import time
+import uuid
 import weakref
 from collections.abc import Callable
 
@@ -153,7 +154,9 @@ def _slider(p: Parameter, value: float) -> widgets.FloatSlider:
     low, high, step = (_round(p.to_display(v)) for v in p.slider)
     return widgets.FloatSlider(
         value=_round(p.to_display(value)), min=low, max=high, step=step,
-        description=_label(p), readout_format=f".{_decimals(step)}f", continuous_update=True,
+        # the value syncs when the slider is let go; the drag itself reaches the kernel
+        # through the live canvas (vdlab.explore._canvas), which is much cheaper
+        description=_label(p), readout_format=f".{_decimals(step)}f", continuous_update=False,
         tooltip=p.meaning, style={"description_width": "110px"},
         layout=widgets.Layout(width="330px"))
 
@@ -207,6 +210,10 @@ class Explorer:
         self.message = self.fig.text(0.5, 0.5, "", animated=True, **MESSAGE_STYLE)
         self.canvas = _canvas.attach(self.fig)
         self.canvas.controls = dict(self.sliders)
+        self.canvas.slider_class = f"vdlab-slider-{uuid.uuid4().hex[:12]}"
+        for name, slider in self.sliders.items():
+            slider.add_class(self.canvas.slider_class)
+            slider.add_class(f"{self.canvas.slider_class}--{name}")
         self.canvas.on_msg(self._on_live)
         for control in self.controls.values():
             control.observe(self._on_change, names="value")
