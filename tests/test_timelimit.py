@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import os
 import signal
 import subprocess
 import sys
 import threading
 import time
+from pathlib import Path
 
 import pytest
 
@@ -163,8 +165,44 @@ def test_outside_the_main_thread_the_trace_function_is_put_back():
     assert in_thread(run)
 
 
-_NESTED_IN_A_THREAD = """
-import threading, time
+def test_outside_the_main_thread_limits_nest():
+    def nested():
+        with time_limit(5.0, "the inner code"):
+            spin()
+
+    error, took = in_thread(lambda: stopped(nested, what="the outer code"))
+    assert error.what == "the outer code"
+    assert took < LIMIT + 1.0
+
+
+def test_outside_the_main_thread_nested_limits_leave_nothing_behind():
+    """The outer limit's exception leaves the inner block; the inner limit still cleans
+    up: its watchdog never fires later, and the trace function from before is back."""
+    def run():
+        def tracer(frame, event, arg):
+            return None
+
+        sys.settrace(tracer)
+        try:
+            with pytest.raises(StudentCodeTimeout) as caught, time_limit(LIMIT, "the outer"):
+                with time_limit(1.0, "the inner"):  # its watchdog would fire at 1.3 s
+                    spin()
+            put_back = sys.gettrace() is tracer
+        finally:
+            sys.settrace(None)
+        end = time.perf_counter() + 1.5
+        while time.perf_counter() < end:  # where a late exception would arrive
+            sum(range(10))
+        return caught.value.what, put_back
+
+    assert in_thread(run) == ("the outer", True)
+
+
+ROOT = Path(__file__).resolve().parents[1]
+
+_AFTER_NESTED_LIMITS_IN_THREADS = """
+import sys, threading, time
+import vdlab._timelimit
 from vdlab._timelimit import StudentCodeTimeout, time_limit
 
 def spin():
@@ -172,32 +210,56 @@ def spin():
     while True:
         x += 1
 
-def run():
-    start = time.perf_counter()
+def nested():
     try:
         with time_limit(LIMIT, "the outer code"):
             with time_limit(5.0, "the inner code"):
                 spin()
     except StudentCodeTimeout as error:
-        print(error.what, "|", round(time.perf_counter() - start, 2))
+        print("stopped:", error.what, flush=True)
 
-worker = threading.Thread(target=run)
-worker.start()
-worker.join(10)
-print("alive" if worker.is_alive() else "done")
+for _ in range(ROUNDS):
+    worker = threading.Thread(target=nested)
+    worker.start()
+    worker.join()
+print("then in the main thread:", flush=True)
+start = time.perf_counter()
+if AFTERWARDS == "settrace":
+    sys.settrace(lambda frame, event, arg: None)
+    result = sum([i * i for i in range(10)])  # (a list comprehension is a call: traced)
+    sys.settrace(None)
+else:  # a limit as on Windows, where the main thread has the fallback of the threads
+    vdlab._timelimit._uses_signals = lambda: False
+    try:
+        with time_limit(2.0, "the fast code"):
+            result = sum([i * i for i in range(10)])
+    except StudentCodeTimeout as error:
+        result = error
+print(f"{result} | {time.perf_counter() - start:.2f}", flush=True)
 """
 
 
-def test_outside_the_main_thread_limits_nest():
-    """Run in a fresh interpreter: after this case the fallback leaves the interpreter in a
-    state where a later trace function hangs (a known bug of the thread fallback, which
-    the kernel's main thread never uses), so it must not share this test session."""
-    code = f"LIMIT = {LIMIT}\n" + _NESTED_IN_A_THREAD
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          timeout=60)
-    lines = done.stdout.split("\n")
+@pytest.mark.parametrize(("rounds", "afterwards"), [(1, "settrace"), (3, "limit")])
+def test_after_nested_limits_in_threads_python_still_runs(rounds, afterwards):
+    """A regression test for a hang: the fallback once cancelled its watchdog's exception
+    with PyThreadState_SetAsyncExc(id, NULL), which on CPython 3.11 leaves a flag set that
+    makes each later traced call loop until some thread receives such an exception; with
+    none to come the whole interpreter hung. So this runs in a new interpreter: then a
+    regression fails the test instead of hanging the test session."""
+    code = f"LIMIT, ROUNDS, AFTERWARDS = {LIMIT}, {rounds}, {afterwards!r}\n"
+    try:
+        done = subprocess.run([sys.executable, "-c", code + _AFTER_NESTED_LIMITS_IN_THREADS],
+                              capture_output=True, text=True, cwd=ROOT, timeout=60,
+                              env={**os.environ, "PYTHONPATH": str(ROOT)})
+    except subprocess.TimeoutExpired as hung:
+        output = hung.stdout.decode() if isinstance(hung.stdout, bytes) else hung.stdout
+        pytest.fail(f"Python hung (killed after 60 s) after {rounds} nested time limit(s) "
+                    f"had stopped code in other threads. It printed:\n{output}", pytrace=False)
     assert done.returncode == 0, done.stderr
-    what, took = lines[0].split(" | ")
-    assert what == "the outer code"
-    assert float(took) < LIMIT + 1.0
-    assert lines[1] == "done"
+    lines = done.stdout.splitlines()
+    assert lines[:-1] == ["stopped: the outer code"] * rounds + ["then in the main thread:"]
+    result, took = lines[-1].split(" | ")
+    what_ran = "a trace function and a list comprehension" if afterwards == "settrace" else \
+        "fast code under a time limit (the fallback, as on Windows)"
+    assert result == "285", f"{what_ran} in the main thread gave: {result}"
+    assert float(took) < 1.0, f"{what_ran} in the main thread took {took} s"

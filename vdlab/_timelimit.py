@@ -12,7 +12,8 @@ How it stops the code
       allows no signal handlers): a trace function that checks the clock before
       every line of Python code, plus a watchdog thread that raises the
       exception in this thread a moment later for loops the trace function
-      cannot see (``while True: pass`` on one line).
+      cannot see (``while True: pass`` on one line). Neither may stop the limits'
+      own bookkeeping halfway: see _TracedLimit.
 
 What it cannot stop
     Python can only raise an exception between two steps of Python code. A
@@ -137,69 +138,156 @@ class _SignalLimit:
             signal.setitimer(signal.ITIMER_REAL, max(left, 1e-6), self.outer_interval)
 
 
-class _Stop(BaseException):
-    """Raised in the checked thread by the watchdog (CPython raises it uninstantiated)."""
+class _Stop(StudentCodeTimeout):
+    """The StudentCodeTimeout of one _TracedLimit, which sets ``limiter`` on its own subclass.
+
+    Its own class, because the watchdog can only raise a class (CPython calls it without
+    arguments) and because nested limits must tell their exceptions apart.
+    """
+
+    limiter: _TracedLimit
+
+    def __init__(self) -> None:
+        limiter = type(self).limiter
+        super().__init__(limiter.what, limiter.seconds, time.perf_counter() - limiter.start,
+                         limiter=limiter)
 
 
-def _raise_in_thread(thread_id: int, exception: type[BaseException] | None) -> bool:
-    """Make ``exception`` happen in thread ``thread_id`` at its next bytecode (None: cancel)."""
+def _raise_in_thread(thread_id: int, exception: type[BaseException]) -> bool:
+    """Make ``exception`` happen in thread ``thread_id`` when it next checks for one
+    (CPython checks at calls and loops), by PyThreadState_SetAsyncExc.
+
+    Never cancel one with PyThreadState_SetAsyncExc(id, NULL): CPython 3.11 then sets its
+    interpreter-wide "an exception is waiting" flag all the same, and only a thread that
+    receives one clears it. Until then every traced call, in any thread, loops on it: with
+    no exception to come, the whole interpreter hangs.
+    """
     try:
         set_async_exc = ctypes.pythonapi.PyThreadState_SetAsyncExc
     except AttributeError:  # not CPython: the trace function does alone
         return False
-    target = ctypes.py_object(exception) if exception is not None else None
-    return set_async_exc(ctypes.c_ulong(thread_id), target) == 1
+    return set_async_exc(ctypes.c_ulong(thread_id), ctypes.py_object(exception)) == 1
+
+
+class _Open(threading.local):
+    def __init__(self) -> None:
+        self.limits: list[_TracedLimit] = []  # whose block runs in this thread, innermost last
+
+
+_open = _Open()
+_HERE = globals()  # this module's functions are the limits' own bookkeeping
+
+
+def _in_bookkeeping(thread_id: int) -> bool:
+    """Whether that thread is in a limit's bookkeeping now, where an exception raised now
+    would arrive. (It stays there while the caller runs on: a waiting thread may ask for
+    its turn only after sys.getswitchinterval(), 5 ms, much longer than a check and raise.)
+    """
+    frame = sys._current_frames().get(thread_id)
+    while frame is not None and frame.f_globals is not _HERE:
+        frame = frame.f_back
+    return frame is not None
 
 
 class _TracedLimit:
-    """The limit as a trace function plus a watchdog thread, where signals are unavailable."""
+    """The limit as a trace function plus a watchdog thread, where signals are unavailable.
+
+    Their exceptions must arrive in the ``with`` block only, never in the limits' own
+    bookkeeping (this limit's, or a nested one's), which must always run to the end:
+      * The trace function ignores this module's functions, and __enter__ and __exit__
+        turn tracing off while they work.
+      * The watchdog raises only while ``inside`` is True, under ``lock``, and not while
+        the thread is in such bookkeeping. __exit__ sets ``inside`` False under the lock,
+        then waits for an exception raised just before (_disarm): none comes after it.
+      * Whatever still arrives in them (an outer limit's exception, KeyboardInterrupt) is
+        caught, the work is done again, and it is raised at the end (_end).
+    """
 
     def __init__(self, seconds: float, what: str) -> None:
         self.seconds, self.what = seconds, what
-        self.stop = type("_Stop", (_Stop,), {})  # its own class: nested limits tell theirs apart
+        self.stop = type("StudentCodeTimeout", (_Stop,), {"limiter": self})
         self.lock = threading.Lock()
         self.inside = False
 
     def __enter__(self) -> None:
-        self.start = time.perf_counter()
-        self.deadline = self.start + self.seconds
-        self.thread_id = threading.get_ident()
-        self.inside, self.fired = True, False
-        self.watchdog = threading.Timer(self.seconds + _GRACE, self._fire)
-        self.watchdog.daemon = True
-        with contextlib.suppress(RuntimeError):  # no threads (e.g. Pyodide): the tracer alone
-            self.watchdog.start()
-        self.previous = sys.gettrace()
-        sys.settrace(self._tracer)
+        self.previous, self.stack = sys.gettrace(), _open.limits
+        try:
+            sys.settrace(None)
+            self.start = time.perf_counter()
+            self.deadline = self.start + self.seconds
+            self.thread_id = threading.get_ident()
+            self.fired = False
+            self.watchdog = threading.Timer(self.seconds + _GRACE, self._fire)
+            self.watchdog.daemon = True
+            self.stack.append(self)
+            self.inside = True
+            with contextlib.suppress(RuntimeError):  # no threads (e.g. Pyodide): the tracer alone
+                self.watchdog.start()
+            sys.settrace(self._tracer)
+        except BaseException:  # (an outer limit's exception, say): the block will not run
+            self._end()
+            raise
 
     @property
     def running(self) -> bool:
         return self.inside
 
     def _tracer(self, frame, event, arg):
+        if not self.inside or frame.f_globals is _HERE:
+            return None  # over (a frame that outlived the block), or a limit's bookkeeping
         # (not on "exception" events: that would replace the watchdog's exception)
         if event in ("call", "line") and time.perf_counter() > self.deadline:
-            raise StudentCodeTimeout(self.what, self.seconds, time.perf_counter() - self.start,
-                                     limiter=self)
+            raise self.stop()
         return self._tracer
 
     def _fire(self) -> None:
-        with self.lock:
-            if self.inside:
-                self.fired = _raise_in_thread(self.thread_id, self.stop)
+        while True:
+            with self.lock:
+                if not self.inside:
+                    return
+                if not _in_bookkeeping(self.thread_id):
+                    self.fired = _raise_in_thread(self.thread_id, self.stop)
+                    return
+            time.sleep(0.001)  # (the exception would arrive in there: a moment later)
 
-    def __exit__(self, kind, error, traceback) -> None:
-        while True:  # the watchdog's exception may land in here: then clean up again
+    def __exit__(self, *exc) -> None:
+        self._end()
+
+    def _end(self) -> None:
+        """End this limit, and any still open inside it, then put the trace function back.
+
+        (An inner limit is still open if an outer one's exception arrived just as the
+        inner __exit__ was called: that stops a function before its first line, where
+        nothing can catch it. Its watchdog would fire later, outside any block.)
+        """
+        late = None
+        while True:
             try:
+                sys.settrace(None)
+                while self in self.stack:
+                    self.stack[-1]._disarm()
+                    self.stack.pop()
                 sys.settrace(self.previous)
-                self.watchdog.cancel()
-                with self.lock:
-                    self.inside = False
-                    if self.fired:  # fired, but perhaps not arrived yet: cancel it
-                        _raise_in_thread(self.thread_id, None)
                 break
+            except (_Stop, KeyboardInterrupt) as error:  # then do it all again
+                # (drop this limit's exception, or an ended one's: its block is over)
+                if not (isinstance(error, _Stop) and (error.limiter is self
+                                                      or not error.limiter.inside)):
+                    late = late or error
+        if late is not None:
+            raise late
+
+    def _disarm(self) -> None:
+        """Stop the watchdog; if it has raised its exception, that has arrived on return."""
+        with self.lock:
+            self.inside = False  # the watchdog raises nothing from now on
+            fired = self.fired
+        self.watchdog.cancel()
+        if fired:  # its exception may not have arrived yet: raise it again, and wait for it
+            try:  # (it replaces the first, if that still waits: one arrives, right here)
+                _raise_in_thread(self.thread_id, self.stop)
+                give_up = time.perf_counter() + 1.0  # (it comes at once; a hang would be worse)
+                while time.perf_counter() < give_up:
+                    pass
             except self.stop:
                 pass
-        if kind is not None and issubclass(kind, self.stop):
-            elapsed = time.perf_counter() - self.start
-            raise StudentCodeTimeout(self.what, self.seconds, elapsed, limiter=self) from None
