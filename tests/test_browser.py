@@ -15,6 +15,7 @@ downloaded browser): without them the tests are skipped, or fail when CI=true.
 from __future__ import annotations
 
 import contextlib
+import functools
 import json
 import os
 import re
@@ -321,6 +322,10 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
             for step in range(1, 21):  # 1 s of dragging, 3 px at a time
                 page.mouse.move(x - 3 * step, y)
                 time.sleep(0.05)
+            # The sliders sync only when let go: frames that come while the hand still
+            # holds the slider came by the canvas's own path (vdlab.explore._canvas)
+            _wait_changed(functools.partial(_frames, canvas), frames, FRAME_S,
+                          f"{name}: frames while the slider is held")
             page.mouse.up()
             new_value = _wait_changed(readout.inner_text, value, 3.0, f"{name}'s readout (drag)")
             _wait_new_pixels(canvas, shot, f"{name}: a drag moved {value} -> {new_value}")

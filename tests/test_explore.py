@@ -439,3 +439,77 @@ def test_exact_quarter_car_matches_a_tight_solve(masses, road, extra):
     np.testing.assert_allclose(e.result["xs"], ref[:, 0], atol=1e-7)
     if masses == 2:
         np.testing.assert_allclose(e.result["xu"], ref[:, 2], atol=1e-7)
+
+
+# ----------------------------------------------------------------------------- the page drives
+def _request(e, seq: int, **shown) -> None:
+    """What the page sends while a slider is dragged: every slider's displayed value."""
+    values = {name: s.value for name, s in e.sliders.items()}
+    values.update(shown)
+    e._on_live(e.canvas, {"type": "values", "seq": seq, "values": values})
+
+
+def test_a_live_request_is_solved_for_the_page_values_and_answered():
+    """The frame is the pendulum at the hand's L (independent solve); the slider is left alone,
+    so nothing is echoed back under the hand, and the frame names the request it answers."""
+    e = explore.pendulum().explorer
+    L_before = e.sliders["L"].value
+    _request(e, 7, L=2.5)
+    assert e.canvas.answered == 7
+    assert e.sliders["L"].value == L_before != 2.5  # the page's value is not echoed back
+    t, theta = drawn(e, "theta")
+    g, b, m = (e.model.parameters[k].default for k in ("g", "b", "m"))
+    theta0 = e.model.parameters["theta0"].default
+    ref = solve_ivp(lambda _t, z: [z[1], -g / 2.5 * np.sin(z[0]) - b / (m * 2.5**2) * z[1]],
+                    (0, t[-1]), [theta0, 0.0], t_eval=t, **TIGHT)
+    assert np.max(np.abs(theta - np.degrees(ref.y[0]))) < 0.5  # degrees, at rtol 1e-3
+    _request(e, 3, L=1.5)  # a late answer never moves the count back
+    assert e.canvas.answered == 7
+
+
+@pytest.mark.parametrize("content", [
+    None, "L=2", {"type": "other"}, {"type": "values", "seq": 1, "values": {"L": "2"}},
+    {"type": "values", "seq": 1, "values": {"L": 1e9}},  # beyond the slider's range
+    {"type": "values", "seq": 1, "values": {"nope": 2.0}},
+])
+def test_a_malformed_request_never_gives_a_wrong_frame(content):
+    """Anything but slider values inside their ranges is ignored: the frame stays the handout's."""
+    e = explore.pendulum().explorer
+    before = drawn(e, "theta")[1].copy()
+    e._on_live(e.canvas, content)
+    assert e.error is None
+    assert drawn(e, "theta")[1] == pytest.approx(before)
+
+
+def test_while_the_page_drives_the_late_slider_sync_is_only_checked_when_it_rests(monkeypatch):
+    """ipywidgets' copy of the value arrives after the page's request: it starts no solve
+    while the hand moves; once the slider rests, a value the page never sent is solved."""
+    monkeypatch.setattr(engine, "SETTLE", 0.05)
+
+    async def drag():
+        e = explore.quarter_car().explorer
+        _request(e, 1, K=30000.0)
+        solves = e.solves
+        e.sliders["K"].value = 30000.0  # the sync of what was already drawn
+        skipped = e.solves == solves
+        await asyncio.sleep(0.2)
+        settled_same = e.solves == solves  # nothing new to solve
+        _request(e, 2, K=40000.0)
+        e.sliders["K"].value = 50000.0  # let go at a value the page never sent
+        await asyncio.sleep(0.2)
+        return e, skipped, settled_same
+
+    e, skipped, settled_same = asyncio.run(drag())
+    assert skipped and settled_same
+    xs_rest, _xu = vdlab.static_equilibrium_2mass(9.81, 40, 400, 50000, 190000, y=0.15)
+    assert drawn(e, "xs")[1][-1] == pytest.approx(xs_rest, abs=2e-3)
+
+
+def test_the_sliders_sync_when_let_go_and_the_canvas_knows_them(box):
+    """The drag reaches the kernel through the canvas: it names each slider and its class."""
+    e = box.explorer
+    assert e.canvas.controls == e.sliders
+    for name, slider in e.sliders.items():
+        assert not slider.continuous_update
+        mine = e.canvas.slider_class
+        assert {mine, f"{mine}--{name}"} <= set(slider._dom_classes)

@@ -21,7 +21,8 @@ from PIL import Image
 from vdlab.explore import _canvas
 
 ROOT = Path(__file__).resolve().parents[1]
-SYNCED = ("width", "height", "background", "lines", "points", "texts")
+SYNCED = ("width", "height", "background", "lines", "points", "texts", "controls", "slider_class",
+          "answered", "summary")
 
 
 def _bound(package: str) -> tuple[str, str]:
