@@ -15,12 +15,13 @@ Per case, on the first slider:
 * 60 Hz: the same drag played as pointer events from inside the page, 60 a
   second on their own clock, as a real mouse reports them (it does not wait for
   the page to take each move, as Playwright's does).
-* drag: the mouse holds the handle and moves it back and forth (80 px each way
-  in 30 steps, as fast as the page takes the moves: about 60 moves/s, a mouse's
-  rate; the moves/s are printed) for --seconds; frames/s = frames that reached
-  the page during the drag / its duration. A frame is counted where it lands: a
-  live canvas counts its own draws (data-frames), an ipympl canvas (an older
-  vdlab) its drawImage calls, the naive version its output <img> loads.
+* drag: the mouse holds the handle and moves it back and forth (80 px, or less
+  where the track ends sooner, in 30 steps, as fast as the page takes the moves:
+  about 60 moves/s on a quiet page; the moves/s are printed) for --seconds;
+  frames/s = frames that reached the page during the drag / its duration. A
+  frame is counted where it lands: a live canvas counts its own draws
+  (data-frames), an ipympl canvas (an older vdlab) its drawImage calls, the
+  naive version its output <img> loads.
 * key: focus the handle, press ArrowRight, time from the keydown to the
   animation frame after the next frame landed (performance.now() in the page).
   Between presses the page waits until the picture has been still for 400 ms.
@@ -47,7 +48,7 @@ NAMES = ("pendulum", "quarter_car", "tyre")
 TITLES = {"pendulum": "Pendulum explorer", "quarter_car": "Quarter-car explorer",
           "tyre": "Tyre explorer"}
 WARMUP = 2
-STEPS = 30  # mouse moves per 80 px sweep of the drag
+STEPS = 30  # mouse moves per sweep of the drag (one way)
 
 SETUP = """\
 import vdlab
@@ -137,6 +138,16 @@ def find_root(page, text: str, timeout_ms: int = 120_000):
     return loc
 
 
+def sweep(root) -> float:
+    """How far the drag goes, in px: up to 80 px towards the side of the track with more
+    room (negative: to the left), so the handle never stops at the end of the slider."""
+    grip = root.locator(".noUi-handle").first.bounding_box()
+    track = root.locator(".noUi-target").first.bounding_box()
+    x = grip["x"] + grip["width"] / 2
+    left, right = x - track["x"], track["x"] + track["width"] - x
+    return -min(80.0, 0.8 * left) if left >= right else min(80.0, 0.8 * right)
+
+
 def drag_rate(page, root, seconds: float) -> tuple[float, float]:
     """Frames/s reaching the page while the mouse drags the first slider back and forth,
     and the mouse moves/s that the page was given."""
@@ -155,13 +166,14 @@ def drag_rate(page, root, seconds: float) -> tuple[float, float]:
     x, y = grip["x"] + grip["width"] / 2, grip["y"] + grip["height"] / 2
     page.mouse.move(x, y)
     page.mouse.down()
+    reach = sweep(root)
     before, start = page.evaluate(_JS_FRAMES, element), time.perf_counter()
     moves = 0
     while time.perf_counter() - start < seconds:
         # Playwright's driver sends each step as soon as the page has taken the one
         # before: a move per call from here would cost a round trip each and feed the
         # page too few moves to count 30 frames/s.
-        for target in (x - 80, x):
+        for target in (x + reach, x):
             page.mouse.move(target, y, steps=STEPS)
             moves += STEPS
     frames = page.evaluate(_JS_FRAMES, element) - before
@@ -176,7 +188,7 @@ def drag_rate(page, root, seconds: float) -> tuple[float, float]:
 # mouse waits for the page to take each move, so a busy page gets fewer moves and the
 # count above is the frame rate of a slower hand. This one plays the same drag as
 # pointer events at 60 Hz from inside the page, on a clock of their own.
-_JS_STREAM = """async ([root, handle, seconds, steps]) => {
+_JS_STREAM = """async ([root, handle, seconds, steps, reach]) => {
   const frames = FRAMES;
   const box = handle.getBoundingClientRect();
   const x = box.left + box.width / 2, y = box.top + box.height / 2;
@@ -192,8 +204,8 @@ _JS_STREAM = """async ([root, handle, seconds, steps]) => {
   const before = frames(root), start = performance.now();
   let moves = 0, cx = x;
   while (performance.now() - start < 1000 * seconds) {
-    const phase = moves % (2 * steps);  // 80 px left in `steps` moves, then back
-    cx = x - 80 * (phase < steps ? phase + 1 : 2 * steps - phase - 1) / steps;
+    const phase = moves % (2 * steps);  // `reach` px in `steps` moves, then back
+    cx = x + reach * (phase < steps ? phase + 1 : 2 * steps - phase - 1) / steps;
     send(document.documentElement, "move", cx, 1);
     moves += 1;
     await new Promise((r) => setTimeout(r, start + 1000 * moves / 60 - performance.now()));
@@ -210,7 +222,8 @@ def stream_rate(page, root, seconds: float) -> tuple[float, float]:
     handle.scroll_into_view_if_needed()
     element = root.element_handle()
     page.evaluate(_JS_STILL, [element, 400])
-    rate, moves = page.evaluate(_JS_STREAM, [element, handle.element_handle(), seconds, STEPS])
+    rate, moves = page.evaluate(_JS_STREAM, [element, handle.element_handle(), seconds, STEPS,
+                                             sweep(root)])
     page.evaluate(_JS_STILL, [element, 400])
     return rate, moves
 

@@ -58,7 +58,6 @@ def test_explorer_is_a_widget_whose_sliders_come_from_the_parameter_table(box):
         assert slider.min == pytest.approx(p.to_display(low))
         assert slider.max == pytest.approx(p.to_display(high))
         assert slider.value == pytest.approx(p.to_display(p.default))
-        assert slider.continuous_update
 
 
 def test_first_frame_is_sent_with_data_and_no_message(box):
@@ -513,3 +512,20 @@ def test_the_sliders_sync_when_let_go_and_the_canvas_knows_them(box):
         assert not slider.continuous_update
         mine = e.canvas.slider_class
         assert {mine, f"{mine}--{name}"} <= set(slider._dom_classes)
+
+
+def test_a_slider_held_still_keeps_the_page_value_when_the_axes_settle(monkeypatch):
+    """The hand stops but does not let go: the settled frame is still the hand's value,
+    never the slider's older synced one."""
+    monkeypatch.setattr(engine, "SETTLE", 0.05)
+
+    async def hold():
+        e = explore.quarter_car().explorer
+        _request(e, 1, K=60000.0)
+        await asyncio.sleep(0.3)  # the settle timer has run
+        return e
+
+    e = asyncio.run(hold())
+    assert e.sliders["K"].value != 60000.0  # not synced: the slider is still held
+    xs_rest, _xu = vdlab.static_equilibrium_2mass(9.81, 40, 400, 60000, 190000, y=0.15)
+    assert drawn(e, "xs")[1][-1] == pytest.approx(xs_rest, abs=2e-3)

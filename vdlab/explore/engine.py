@@ -195,7 +195,10 @@ class Explorer:
         self._drawn_state: tuple = ()
         self._settling: asyncio.TimerHandle | None = None
         self._solved: dict = {}  # the values of the current result
-        self._live_at = -math.inf  # when the page last sent slider values [time.monotonic]
+        # Slider values the page sent that are newer than the sliders' own (which sync
+        # only when let go), in display units; and when it last sent some [time.monotonic].
+        self._page: dict[str, float] = {}
+        self._live_at = -math.inf
 
         self.fig = Figure(figsize=(9.6, model.height), dpi=72 * scale)
         widths = [p.width for p in model.panels]
@@ -256,49 +259,53 @@ class Explorer:
         return update
 
     # -- events -----------------------------------------------------------
-    def values(self, shown: dict | None = None) -> dict:
-        """Every value the model's solve receives: SI, by name.
-
-        ``shown``: slider values as the page displays them, newer than the sliders' own.
-        """
+    def values(self) -> dict:
+        """Every value the model's solve receives: SI, by name (a slider being dragged: the
+        value the page sent last)."""
         v = dict(self.fixed)
         for name, slider in self.sliders.items():
-            value = slider.value if shown is None else shown.get(name, slider.value)
+            value = self._page.get(name, slider.value)
             v[name] = self.model.parameters[name].from_display(value)
         v.update({name: w.value for name, w in self.choices.items()})
         return v
 
     def _on_change(self, change=None) -> None:
+        owner = None if change is None else change.get("owner")
+        for name, slider in self.sliders.items():
+            if slider is owner:  # let go, a key, or Python: the slider's value is the newest
+                self._page.pop(name, None)
         if self._holding:
             return
-        owner = None if change is None else change.get("owner")
-        if owner in self.sliders.values() and \
-                time.monotonic() - self._live_at < SETTLE and self._settle_later():
-            return  # the page is sending this slider's moves itself (_on_live)
+        if owner in self.sliders.values() and self._page_moving() and self._settle_later():
+            return  # the page sent this move already (_on_live); checked when it rests
         self.update(moving=True)
+
+    def _page_moving(self) -> bool:
+        return time.monotonic() - self._live_at < SETTLE
 
     def _on_live(self, _widget, content: object, _buffers=None) -> None:
         """The page's request: the sliders' values during a move; a frame answers it."""
         if not isinstance(content, dict) or content.get("type") != "values":
             return
         self._live_at = time.monotonic()
-        shown = {}
+        page = {}
         for name, value in dict(content.get("values") or {}).items():
             slider = self.sliders.get(name)
             if slider is not None and isinstance(value, int | float) and \
-                    slider.min <= value <= slider.max:
-                shown[name] = float(value)
+                    not isinstance(value, bool) and slider.min <= value <= slider.max:
+                if value != slider.value:
+                    page[name] = float(value)
+        self._page = page
         seq = content.get("seq")
-        self.update(moving=True, shown=shown, answered=seq if isinstance(seq, int) else None)
+        self.update(moving=True, answered=seq if isinstance(seq, int) else None)
 
-    def update(self, moving: bool = False, shown: dict | None = None,
-               answered: int | None = None) -> None:
+    def update(self, moving: bool = False, answered: int | None = None) -> None:
         """Solve for the current values and send the frame.
 
         ``moving``: a slider is being dragged, so new limits wait until it rests.
-        ``shown`` and ``answered``: the page's request (_on_live).
+        ``answered``: the number of the page's request (_on_live) this frame answers.
         """
-        values = self.values(shown)
+        values = self.values()
         self._solved = values
         self._set_disabled(values)
         self.solves += 1
@@ -358,6 +365,8 @@ class Explorer:
     def _settle(self) -> None:
         """The slider rests: solve once more if its last value never came live, grow the axes."""
         self._settling = None
+        if self._page_moving() and self._settle_later():
+            return  # the hand still moves the slider: the axes wait
         if self.values() != self._solved:
             self.update()
         else:
@@ -372,6 +381,7 @@ class Explorer:
 
     # -- buttons ----------------------------------------------------------
     def reset(self) -> None:
+        self._page = {}
         self._holding = True  # one solve for all the controls put back
         try:
             for name, value in self.defaults.items():
