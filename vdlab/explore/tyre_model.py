@@ -19,6 +19,7 @@ __all__ = ["tyre", "tyre_model"]
 P = physics.BRAKING
 SLIP_SHOWN = 3.0  # near a stop the slip grows like 1/Vx: the time plot clips it here
 _STOPPED = event(lambda t, z: z[1], terminal=True, direction=-1)
+_E = P["E"].default  # the explorer has no E slider: the handout's fx, as tyre_forces_eom's default
 
 
 SLIP = Choice("slip", "slip", (("ratio", "ratio"), ("percent", "percent")), "ratio")
@@ -80,11 +81,23 @@ def tyre_model(eom: Callable | None = None) -> Model:
             raise ValueError(f"B = {B:g} with slip in percent is B = {100 * B:g} per unit slip "
                              f"ratio, stiffer than the {stiffest:g} the solves resolve: tyres "
                              "fitted to slip in percent have B of about 0.05 to 0.3")
-        extra = {"slip": slip} if takes_slip else {}
         braking = T < 0 and v["V0"] > 0
         times = np.linspace(0.0, v["t_end"], 401)
-        sol = integrate(lambda t, z: rhs(t, z, m, J, R, B, C, D, T, **extra), times,
-                        [0.0, v["V0"], v["V0"] / R], events=_STOPPED if braking else None)
+        z0, stop = [0.0, v["V0"], v["V0"] / R], _STOPPED if braking else None
+        if eom is None:  # vdlab's own equations, parameters checked by the sliders
+            fast = physics._wheel_rhs(m, J, R, B, C, D, _E, physics._slip_scale(slip),
+                                      lambda _Vx, _omega, _fx: T)
+            # Rolling, the slip relaxes with time constant J Vx / (R^2 dfx/dsx), which is
+            # tiny at large B and small J and vanishes as Vx -> 0 at a stop: stiff, so
+            # LSODA from the start. From rest the slip is 0/0 and chatters for the first
+            # microseconds: ode45 steps across that within atol, where LSODA, starting
+            # in its non-stiff mode, can take thousands of steps; vdlab.solve hands
+            # over to LSODA itself once the car moves.
+            sol = integrate(fast, times, z0, events=stop, stiff=v["V0"] > 0)
+        else:
+            extra = {"slip": slip} if takes_slip else {}
+            sol = integrate(lambda t, z: rhs(t, z, m, J, R, B, C, D, T, **extra), times, z0,
+                            events=stop)
         t, Z = sol.t, sol.Z
         sx = physics.slip_ratio(Z[:, 1], Z[:, 2], R)
         fx = physics.magic_formula(sx, B, C, D, slip=slip) / 1000
