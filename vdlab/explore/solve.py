@@ -1,10 +1,10 @@
 """The explorers' solve paths: one per kind of problem.
 
-* Nonlinear models (the pendulum, the wheel) and every student function:
-  ``integrate``, the course's ODE solver (vdlab.solver).
-* vdlab's own right-hand sides known to be (or become) stiff, the wheel's:
-  ``integrate(..., stiff=True)``, LSODA from the first step (no ode45 steps
-  spent finding out), with the same output rules.
+* Nonlinear models (the pendulum, the wheel from rest) and every student
+  function: ``integrate``, the course's ODE solver (vdlab.solver).
+* vdlab's own right-hand sides known to be (or become) stiff, the rolling
+  wheel's: ``integrate(..., stiff=True)``, LSODA from the first step (no
+  ode45 steps spent finding out), with the same output rules.
 * The quarter car, linear between the road's breakpoints: ``linear_response``,
   exact on the output grid (no step-size control, no tolerance): each piece of
   the road is a constant plus a sinusoid, for which zdot = A z + B u(t) + d has

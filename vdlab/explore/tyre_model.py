@@ -68,8 +68,8 @@ def _magic_formula_panel(ax) -> Callable[[dict, bool], None]:
 
 def tyre_model(eom: Callable | None = None) -> Model:
     """The wheel as a Model: braking (T < 0) until the car stops, else driving."""
-    rhs = physics.tyre_forces_eom if eom is None else check_function(
-        eom, "eom", "tyre_forces_eom(t, z, m, J, R, B, C, D, T)", 9)
+    if eom is not None:
+        eom = check_function(eom, "eom", "tyre_forces_eom(t, z, m, J, R, B, C, D, T)", 9)
 
     takes_slip = eom is None or _takes_slip(eom)
 
@@ -92,11 +92,11 @@ def tyre_model(eom: Callable | None = None) -> Model:
             # LSODA from the start. From rest the slip is 0/0 and chatters for the first
             # microseconds: ode45 steps across that within atol, where LSODA, starting
             # in its non-stiff mode, can take thousands of steps; vdlab.solve hands
-            # over to LSODA itself once the car moves.
+            # over to LSODA itself if what follows is stiff.
             sol = integrate(fast, times, z0, events=stop, stiff=v["V0"] > 0)
         else:
             extra = {"slip": slip} if takes_slip else {}
-            sol = integrate(lambda t, z: rhs(t, z, m, J, R, B, C, D, T, **extra), times, z0,
+            sol = integrate(lambda t, z: eom(t, z, m, J, R, B, C, D, T, **extra), times, z0,
                             events=stop)
         t, Z = sol.t, sol.Z
         sx = physics.slip_ratio(Z[:, 1], Z[:, 2], R)
