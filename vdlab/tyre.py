@@ -325,7 +325,7 @@ def _wheel_rhs(m, J, R, B, C, D, E, scale, torque: Callable) -> Callable:
     """The EOM with the parameters checked once, and a brake torque(Vx, omega, fx)."""
 
     def rhs(t, z):
-        Vx, omega = z[1], z[2]
+        _x, Vx, omega = z.tolist()  # Python floats: their arithmetic is twice numpy's speed
         fx = _fx(_slip_scalar(Vx, omega, R), B, C, D, E, scale)
         return np.array([Vx, fx / m, torque(Vx, omega, fx) / J - (R / J) * fx])
 
