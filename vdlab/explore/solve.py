@@ -24,9 +24,10 @@ from vdlab.roads import SineRoad, StepRoad
 
 __all__ = ["RoadPiece", "integrate", "linear_response", "road_pieces"]
 
-# The stiff path's tolerances: ten times tighter than ode45's defaults (1e-3, 1e-6), which
-# costs LSODA few steps and keeps the curves' error far below a pixel (tests measure it).
-STIFF_RTOL, STIFF_ATOL = 1e-4, 1e-7
+# The stiff path's tolerances: rtol ten times tighter than ode45's default 1e-3, which
+# costs LSODA few steps and keeps the curves' error far below a pixel (tests measure it);
+# atol ode45's 1e-6 (1e-7 took 8 % more steps, for errors no plot can show).
+STIFF_RTOL, STIFF_ATOL = 1e-4, 1e-6
 
 
 def integrate(fun: Callable, times: np.ndarray, z0: Sequence[float], *,
