@@ -143,7 +143,7 @@ def test_the_explorer_shows_the_stiff_corner_solve():
     assert e.error is None and e.result["stopped"]
     x, y = e.artists["Vx"].get_data()
     assert np.array_equal(x, e.result["t"]) and np.array_equal(y, e.result["Vx"])
-    assert f"{e.result['t'][-1]:.2f} s" in e.summary.value
+    assert f"{e.result['t'][-1]:.2f} s" in e.summary
 
 
 # ------------------------------------------------------------------------ integrate(stiff=True)
