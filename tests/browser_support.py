@@ -294,6 +294,26 @@ _JS_RUN_ALL = """async (ms) => {
       window.jupyterapp.commands.execute('notebook:run-all-cells'), timer]);
 }""".replace("PANEL", _JS_PANEL)
 
+# Open a notebook in the JupyterLab already loaded in the page, as File > Open does.
+_JS_OPEN_IN_APP = """async (path) => {
+  const app = window.jupyterapp;
+  const w = await app.commands.execute('docmanager:open', {path, factory: 'Notebook'});
+  app.shell.activateById(w.id);
+  await w.context.ready;
+  await w.sessionContext.ready;
+  return true;
+}"""
+
+# Close every document and dialog (nothing is saved): the page is ready for the next one.
+JS_CLOSE_ALL = """() => {
+  for (const w of [...window.jupyterapp.shell.widgets('main')]) {
+    if (w.context) w.context.model.dirty = false;
+    w.dispose();
+  }
+  document.querySelectorAll('.jp-Dialog').forEach(d => d.remove());
+  return window.jupyterapp.shell.currentWidget === null;
+}"""
+
 # Settled: the kernel is idle and no cell is queued or running ("[*]").
 _JS_SETTLED = """() => {
   const w = (PANEL)();
@@ -382,6 +402,13 @@ class Notebook:
         self.page.goto(self.lab.lab_url(self.path), wait_until="domcontentloaded",
                        timeout=timeout_ms)
         self.page.wait_for_function("() => !!window.jupyterapp", timeout=timeout_ms)
+        self.page.wait_for_function(_JS_READY, timeout=timeout_ms, polling=200)
+        return self
+
+    def open_in_app(self, timeout_ms: int = 90_000) -> Notebook:
+        """Open the notebook in the JupyterLab this page has already loaded (as File > Open
+        does): loading the app itself costs Chromium several seconds of CPU."""
+        self.page.evaluate(_JS_OPEN_IN_APP, self.path)
         self.page.wait_for_function(_JS_READY, timeout=timeout_ms, polling=200)
         return self
 

@@ -7,6 +7,10 @@ and the explorers' live canvases drawn, the animation players alive; then it dri
 each explorer's slider with the keyboard and with a mouse drag and checks that new
 frames reach the canvas and its pixels change.
 
+The Lab app is loaded once per module in one page (loading it costs Chromium about 7 s
+of CPU), and each test opens its notebook there as File > Open does; afterwards every
+document is closed and every kernel shut down.
+
 Screenshots go to test-artifacts/browser/ (git-ignored), one per notebook and
 explorer, also when a test fails. Needs /usr/bin/chromium and Python playwright (no
 downloaded browser): without them the tests are skipped, or fail when CI=true.
@@ -85,9 +89,9 @@ def browser(lab):
             chromium.close()
 
 
-@pytest.fixture
-def page(browser, lab):
-    """A fresh browser context per test; its kernels are shut down afterwards."""
+@pytest.fixture(scope="module")
+def lab_page(browser, lab):
+    """One page with the JupyterLab app loaded (started and restored), for the module."""
     context = browser.new_context(viewport={"width": 1400, "height": 900})
     context.set_default_timeout(30_000)
     page = context.new_page()
@@ -95,11 +99,35 @@ def page(browser, lab):
     page.on("console", lambda m: m.type == "error" and page.console_errors.append(m.text))
     page.on("pageerror", lambda e: page.console_errors.append(f"page error: {e}"))
     try:
+        _load_lab(page, lab)
         yield page
     finally:
         context.close()
+
+
+def _load_lab(page, lab) -> None:
+    page.goto(f"{lab.base}/lab?reset&token={lab.token}", timeout=OPEN_MS)
+    page.wait_for_function("() => window.jupyterapp && window.jupyterapp.started !== undefined",
+                           timeout=OPEN_MS)
+    page.evaluate("async () => { await window.jupyterapp.started; "
+                  "await window.jupyterapp.restored; }")
+
+
+@pytest.fixture
+def page(lab_page, lab):
+    """The Lab page with no document open; afterwards its documents are closed (unsaved)
+    and the kernels shut down. If that fails, the app is loaded again for the next test."""
+    lab_page.console_errors.clear()
+    try:
+        yield lab_page
+    finally:
+        closed = False
+        with contextlib.suppress(Exception):
+            closed = lab_page.evaluate(bs.JS_CLOSE_ALL)
         with contextlib.suppress(Exception):
             lab.shutdown_kernels()
+        if not closed:
+            _load_lab(lab_page, lab)
 
 
 # ------------------------------------------------------------------------------ helpers
@@ -134,7 +162,7 @@ def _code_sources(lab: bs.JupyterLab, path: str) -> list[str]:
 
 def _open_and_run(nb: bs.Notebook) -> None:
     """Open the notebook, Run All Cells; no error output, every code cell counted."""
-    nb.open(timeout_ms=OPEN_MS)
+    nb.open_in_app(timeout_ms=OPEN_MS)
     nb.run_all(timeout_ms=RUN_MS)
     errors = nb.errors()
     assert not errors, "error output after Run All Cells:\n" + "\n".join(errors)
@@ -222,14 +250,9 @@ def _wait_changed(read, before, timeout_s: float, what: str):
 WIDGET_PLUGINS = ["@jupyter-widgets/jupyterlab-manager:plugin", "anywidget:plugin"]
 
 
-def test_lab_loads_the_widget_extensions(page, lab):
+def test_lab_loads_the_widget_extensions(page):
     """With private JUPYTER_DATA_DIR etc., the venv's ipywidgets and anywidget labextensions
     (sys.prefix/share/jupyter/labextensions) are still found and activated."""
-    page.goto(f"{lab.base}/lab?reset&token={lab.token}", timeout=OPEN_MS)
-    page.wait_for_function("() => window.jupyterapp && window.jupyterapp.started !== undefined",
-                           timeout=OPEN_MS)
-    page.evaluate("async () => { await window.jupyterapp.started; "
-                  "await window.jupyterapp.restored; }")
     state = page.evaluate("(ids) => ids.map(id => [id, window.jupyterapp.hasPlugin(id), "
                           "window.jupyterapp.isPluginActivated(id)])", WIDGET_PLUGINS)
     missing = [s for s in state if not (s[1] and s[2])]
@@ -238,7 +261,7 @@ def test_lab_loads_the_widget_extensions(page, lab):
 
 def test_error_outputs_are_detected(page, lab):
     """The error check is not vacuous: a cell that raises is found, by model and DOM."""
-    nb = bs.Notebook(page, lab, "canary.ipynb").open(timeout_ms=OPEN_MS)
+    nb = bs.Notebook(page, lab, "canary.ipynb").open_in_app(timeout_ms=OPEN_MS)
     with _screenshot_on_failure(nb, "canary"):
         assert nb.run_all(timeout_ms=RUN_MS) is False  # JupyterLab stops at the error
         errors = nb.errors()
