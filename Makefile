@@ -13,6 +13,12 @@ ROOT_OK := $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
 # solution notebook's cells a second time in the same kernel ("Run All" twice) and reads the
 # key answers from every notebook's kernel: keep `tests` on the same pytest command line.
 NBVAL  := --nbval-lax --nbval-current-env --nbval-cell-timeout=300
+# pytest-xdist: JOBS worker processes (2 cores here and on CI; JOBS=0 runs in one process).
+# --dist loadfile keeps each file on one worker, in order (a notebook's cells and its second
+# run in one kernel, a browser module's JupyterLab); tests/conftest.py hands out the heaviest
+# files first, and --no-loadscope-reorder keeps that order.
+JOBS   ?= 2
+XDIST  := -n $(JOBS) --dist loadfile --no-loadscope-reorder
 
 .PHONY: lab lab-solutions present html test lint bench bench-browser student notebooks clean
 
@@ -43,7 +49,7 @@ html: $(STAMP)
 
 test: $(STAMP)
 	$(PY) -m ruff check .
-	MPLBACKEND=Agg timeout 1800 $(PY) -m pytest $(NBVAL) tests notebooks/solutions notebooks/student notebooks/lecture
+	MPLBACKEND=Agg timeout 1800 $(PY) -m pytest $(NBVAL) $(XDIST) tests notebooks/solutions notebooks/student notebooks/lecture
 
 lint: $(STAMP)
 	$(PY) -m ruff check .

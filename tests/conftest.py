@@ -25,6 +25,14 @@ This works only when pytest is given the notebooks, as `make test` does
 (`pytest --nbval-lax tests notebooks/...`); test_notebooks.py fails if the
 items below are missing from such a run. It relies on nbval's IPyNbFile and
 IPyNbCell (tested with nbval 0.11).
+
+In parallel (`make test` runs pytest-xdist, `-n 2 --dist loadfile
+--no-loadscope-reorder`), each file goes whole to one worker, its items in order: a
+notebook's two runs and probe share one kernel, a browser module its JupyterLab.
+Each worker collects everything, so the items above exist in every worker. The
+files are handed out in collection order, which under xdist is made heaviest
+first (the browser tests, then the notebooks by number of items), so that no
+worker is left alone with a long file at the end.
 """
 
 from __future__ import annotations
@@ -42,6 +50,8 @@ ROOT = Path(__file__).resolve().parents[1]
 SCREENED = {ROOT / "notebooks" / "solutions", ROOT / "notebooks" / "student"}
 RUN_TWICE = {ROOT / "notebooks" / "solutions"}
 FORBIDDEN = {"Traceback": "a traceback", "More than 20 figures": "too many open figures"}
+# The slowest files (real browsers and servers), handed out first under pytest-xdist.
+BROWSER_MODULES = {"test_browser.py", "test_voila.py"}
 
 
 def _text(outputs) -> str:
@@ -84,7 +94,7 @@ def _probe(name: str):
 
 
 @pytest.hookimpl(tryfirst=True)  # before -k and --deselect, which then see the new items
-def pytest_collection_modifyitems(items):
+def pytest_collection_modifyitems(config, items):
     new_items, done = [], set()
     for item in items:
         parent = item.parent
@@ -107,3 +117,23 @@ def pytest_collection_modifyitems(items):
                                                 cell=_probe(parent.path.name),
                                                 options=defaultdict(bool)))
     items[:] = new_items
+    if hasattr(config, "workerinput"):  # a pytest-xdist worker
+        _heaviest_files_first(items)
+
+
+def _heaviest_files_first(items) -> None:
+    """Reorder whole files, each keeping its own order: browser modules, then notebooks
+    (most items first), then the rest as collected. The same in every worker."""
+    first, count = {}, defaultdict(int)
+    for item in items:
+        first.setdefault(item.path, len(first))
+        count[item.path] += 1
+
+    def rank(path: Path):
+        if path.name in BROWSER_MODULES:
+            return (0, first[path])
+        if path.suffix == ".ipynb":
+            return (1, -count[path], first[path])
+        return (2, first[path])
+
+    items.sort(key=lambda item: rank(item.path))  # stable: a file's items keep their order
