@@ -11,10 +11,10 @@ from __future__ import annotations
 import contextlib
 import inspect
 import io
+import linecache
 import os
 import re
 import time
-import traceback
 import warnings
 from collections.abc import Callable
 from pathlib import Path
@@ -234,11 +234,22 @@ _LIBRARIES = (str(Path(np.__file__).parent) + os.sep,
 
 
 def student_line(error: BaseException) -> str | None:
-    """The line of the student's code where the error happened (also in a notebook cell)."""
-    for frame in reversed(traceback.extract_tb(error.__traceback__)):
-        if frame.filename.startswith(_LIBRARIES):
+    """The line of the student's code where the error happened (also in a notebook cell).
+
+    Only that one line is looked up: a RecursionError's traceback has a thousand frames,
+    and reading the source of every one (traceback.extract_tb) took 15 ms per call.
+    """
+    entries = []
+    tb = error.__traceback__
+    while tb is not None:
+        entries.append(tb)
+        tb = tb.tb_next
+    for tb in reversed(entries):
+        filename = tb.tb_frame.f_code.co_filename
+        if filename.startswith(_LIBRARIES):
             continue
-        line = (frame.line or "").strip()
+        linecache.lazycache(filename, tb.tb_frame.f_globals)  # as traceback does
+        line = linecache.getline(filename, tb.tb_lineno or 0).strip()
         return short(line, 100) if line else None
     return None
 
