@@ -345,6 +345,9 @@ def main() -> int:
         return 2
     if args.vdlab:
         os.environ["PYTHONPATH"] = str(args.vdlab.resolve())
+        if not (args.vdlab / "vdlab" / "server.py").exists():  # an older vdlab: Jupyter's own
+            bs.NO_DELAY = ("jupyter_server.services.kernels.connection.channels."
+                           "ZMQChannelsWebsocketConnection")
     from playwright.sync_api import sync_playwright
 
     cells = [SETUP + ("" if args.no_naive else NAIVE)] + [f"explore.{n}()" for n in NAMES]
