@@ -93,6 +93,15 @@ def _probe(name: str):
     return nbformat.v4.new_code_cell(source)
 
 
+def pytest_configure(config):
+    """pytest-xdist's default (--dist load) would send a notebook's cells to different
+    workers, that is to different kernels, where each cell finds nothing defined."""
+    dist = config.getoption("dist", default="no")
+    if dist not in ("no", "loadfile", "loadscope"):
+        raise pytest.UsageError(f"--dist {dist} spreads a file's tests over several workers: "
+                                "use --dist loadfile (as `make test` does) or no -n at all")
+
+
 @pytest.hookimpl(tryfirst=True)  # before -k and --deselect, which then see the new items
 def pytest_collection_modifyitems(config, items):
     new_items, done = [], set()
