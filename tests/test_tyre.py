@@ -347,11 +347,17 @@ def test_hard_brake_stops_later_than_stop_together_time(accurate, rtol):
 @settings(max_examples=15, deadline=None)
 @example(T=-50.0, V0=1.0)
 @example(T=-600.0, V0=50.0)
+# where the default tolerance is least accurate (found by Hypothesis: 5e-5 and 3.8e-6)
+@example(T=-600.0, V0=49.0)
+@example(T=-587.3185923244032, V0=1.1802455190367356)
 @given(T=st.floats(-600.0, -50.0), V0=st.floats(1.0, 50.0))
 def test_brake_to_stop_time_matches_invariant_for_random_torques(T, V0):
-    """For |T| <= 600 N*m (within tyre capacity) t_stop = V0 (m R + J/R) / |T| to 1e-6."""
-    result = brake_to_stop(T=T, V0=V0)
-    assert result.t_stop == pytest.approx(stop_together_time(T, V0), rel=1e-6)
+    """For |T| <= 600 N*m (within tyre capacity) t_stop = V0 (m R + J/R) / |T|: to 1e-9
+    with accurate=True, and to the solver's tolerance (as documented) by default; at
+    default tolerance the worst seen is 5e-5."""
+    exact = stop_together_time(T, V0)
+    assert brake_to_stop(T=T, V0=V0, accurate=True).t_stop == pytest.approx(exact, rel=1e-9)
+    assert brake_to_stop(T=T, V0=V0).t_stop == pytest.approx(exact, rel=1e-4)
 
 
 @settings(max_examples=15, deadline=None)
