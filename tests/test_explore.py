@@ -470,6 +470,7 @@ def test_a_live_request_is_solved_for_the_page_values_and_answered():
     None, "L=2", {"type": "other"}, {"type": "values", "seq": 1, "values": {"L": "2"}},
     {"type": "values", "seq": 1, "values": {"L": 1e9}},  # beyond the slider's range
     {"type": "values", "seq": 1, "values": {"nope": 2.0}},
+    {"type": "values", "seq": 1, "values": [2.0]},
 ])
 def test_a_malformed_request_never_gives_a_wrong_frame(content):
     """Anything but slider values inside their ranges is ignored: the frame stays the handout's."""

@@ -178,7 +178,6 @@ function render({ model, el }) {
     const values = {};
     for (const [name, m] of sliders) values[name] = name in live ? live[name] : m.get("value");
     model.send({ type: "values", seq: sent, values });
-    canvas.dataset.requests = String(sent);
   }
   function want() { wanted = true; pump(); }
   // A slider's noUiSlider exists once its view is drawn (and again when redrawn):

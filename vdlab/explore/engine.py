@@ -271,12 +271,12 @@ class Explorer:
 
     def _on_change(self, change=None) -> None:
         owner = None if change is None else change.get("owner")
-        for name, slider in self.sliders.items():
-            if slider is owner:  # let go, a key, or Python: the slider's value is the newest
-                self._page.pop(name, None)
+        slider = next((n for n, s in self.sliders.items() if s is owner), None)
+        if slider is not None:  # let go, a key, or Python: the slider's value is the newest
+            self._page.pop(slider, None)
         if self._holding:
             return
-        if owner in self.sliders.values() and self._page_moving() and self._settle_later():
+        if slider is not None and self._page_moving() and self._settle_later():
             return  # the page sent this move already (_on_live); checked when it rests
         self.update(moving=True)
 
@@ -288,8 +288,9 @@ class Explorer:
         if not isinstance(content, dict) or content.get("type") != "values":
             return
         self._live_at = time.monotonic()
+        sent = content.get("values")
         page = {}
-        for name, value in dict(content.get("values") or {}).items():
+        for name, value in (sent.items() if isinstance(sent, dict) else ()):
             slider = self.sliders.get(name)
             if slider is not None and isinstance(value, int | float) and \
                     not isinstance(value, bool) and slider.min <= value <= slider.max:
