@@ -22,6 +22,12 @@ Per case, on the first slider:
   frame is counted where it lands: a live canvas counts its own draws
   (data-frames), an ipympl canvas (an older vdlab) its drawImage calls, the
   naive version its output <img> loads.
+* cold: a key press on the second slider first (so no frame of the first slider's
+  values at the new setting has been made yet, and the kernel's frames ahead must
+  keep up with the hand), then 1 s of the 60 Hz drag.
+* kept: the share of those frames the page drew from the frames the kernel sent
+  ahead (or earlier), with no message to the kernel (data-kept of the live canvas).
+  --no-ahead turns the frames ahead off, to measure the request path alone.
 * key: focus the handle, press ArrowRight, time from the keydown to the
   animation frame after the next frame landed (performance.now() in the page).
   Between presses the page waits until the picture has been still for 400 ms.
@@ -52,11 +58,15 @@ STEPS = 30  # mouse moves per sweep of the drag (one way)
 
 SETUP = """\
 import vdlab
+import vdlab.explore.engine
 %matplotlib inline
 import ipywidgets as widgets
 import matplotlib.pyplot as plt
 from IPython.display import display
 from vdlab import explore
+"""
+NO_AHEAD = """\
+vdlab.explore.engine.AHEAD_STEPS = vdlab.explore.engine.AHEAD_OTHERS = 0
 """
 NAIVE = """\
 from vdlab.explore import MODELS
@@ -108,6 +118,10 @@ _JS_FRAMES = """(root) => {
   if (mpl) return window.__vdDraws.get(mpl) || 0;
   return root.__vdLoads;
 }"""
+_JS_KEPT = """(root) => {
+  const live = root.querySelector('canvas.vdlab-live-canvas');
+  return live ? +(live.dataset.kept || 0) : 0;
+}"""
 _JS_STILL = """async ([root, ms]) => {
   const frames = FRAMES;
   let last = frames(root), since = performance.now();
@@ -148,9 +162,10 @@ def sweep(root) -> float:
     return -min(80.0, 0.8 * left) if left >= right else min(80.0, 0.8 * right)
 
 
-def drag_rate(page, root, seconds: float) -> tuple[float, float]:
+def drag_rate(page, root, seconds: float) -> tuple[float, float, float]:
     """Frames/s reaching the page while the mouse drags the first slider back and forth,
-    and the mouse moves/s that the page was given."""
+    the mouse moves/s that the page was given, and the share of frames drawn from those
+    kept in the page."""
     handle = root.locator(".noUi-handle").first
     handle.scroll_into_view_if_needed()
     grip = handle.bounding_box()
@@ -167,6 +182,7 @@ def drag_rate(page, root, seconds: float) -> tuple[float, float]:
     page.mouse.move(x, y)
     page.mouse.down()
     reach = sweep(root)
+    kept = page.evaluate(_JS_KEPT, element)
     before, start = page.evaluate(_JS_FRAMES, element), time.perf_counter()
     moves = 0
     while time.perf_counter() - start < seconds:
@@ -178,9 +194,10 @@ def drag_rate(page, root, seconds: float) -> tuple[float, float]:
             moves += STEPS
     frames = page.evaluate(_JS_FRAMES, element) - before
     elapsed = time.perf_counter() - start
+    kept = page.evaluate(_JS_KEPT, element) - kept
     page.mouse.up()
     page.evaluate(_JS_STILL, [element, 400])
-    return frames / elapsed, moves / elapsed
+    return frames / elapsed, moves / elapsed, kept / max(frames, 1)
 
 
 # A mouse does not wait for the page: it reports its position 60 times a second or
@@ -217,15 +234,27 @@ _JS_STREAM = """async ([root, handle, seconds, steps, reach]) => {
 
 
 def stream_rate(page, root, seconds: float) -> tuple[float, float]:
-    """Frames/s while pointer events drag the first slider at 60 Hz; and the moves/s."""
+    """Frames/s while pointer events drag the first slider at 60 Hz; and the share of
+    them drawn from frames kept in the page."""
     handle = root.locator(".noUi-handle").first
     handle.scroll_into_view_if_needed()
     element = root.element_handle()
     page.evaluate(_JS_STILL, [element, 400])
-    rate, moves = page.evaluate(_JS_STREAM, [element, handle.element_handle(), seconds, STEPS,
-                                             sweep(root)])
+    kept = page.evaluate(_JS_KEPT, element)
+    rate, _moves = page.evaluate(_JS_STREAM, [element, handle.element_handle(), seconds, STEPS,
+                                              sweep(root)])
+    kept = page.evaluate(_JS_KEPT, element) - kept
     page.evaluate(_JS_STILL, [element, 400])
-    return rate, moves
+    return rate, kept / max(rate * seconds, 1)
+
+
+def cold_rate(page, root) -> tuple[float, float]:
+    """stream_rate for 1 s, just after a key press on the second slider."""
+    second = root.locator(".noUi-handle").nth(1)
+    second.scroll_into_view_if_needed()
+    second.click()
+    page.keyboard.press("ArrowRight")
+    return stream_rate(page, root, 1.0)
 
 
 def run_cases(page, seconds: float, presses: int, naive: bool) -> dict:
@@ -235,10 +264,11 @@ def run_cases(page, seconds: float, presses: int, naive: bool) -> dict:
                                                        else []):
             try:
                 root = find_root(page, title)
-                rate, moves = drag_rate(page, root, seconds)
-                stream, _ = stream_rate(page, root, seconds)
+                drag = drag_rate(page, root, seconds)
+                stream = stream_rate(page, root, seconds)
+                cold = cold_rate(page, root)
                 keys = key_presses(page, root, presses)
-                results[(name, kind)] = (rate, moves, stream, keys)
+                results[(name, kind)] = (drag, stream, cold, keys)
             except Exception as problem:  # report the case, go on with the others
                 results[(name, kind)] = str(problem).splitlines()[0][:120]
     return results
@@ -318,27 +348,35 @@ def in_voila(browser, nb_dir: Path, tmp: Path, args) -> dict:
 
 def show(where: str, results: dict) -> None:
     print(f"\n{where}")
-    print(f"{'explorer':12s} {'kind':6s} {'drag frames/s':>13s} {'mouse moves/s':>13s} "
-          f"{'60 Hz frames/s':>14s} {'key median ms':>14s} {'key p90 ms':>11s}")
+    print(f"{'explorer':12s} {'kind':6s} {'drag f/s':>8s} {'moves/s':>7s} {'kept':>5s} "
+          f"{'60 Hz f/s':>9s} {'kept':>5s} {'cold f/s':>8s} {'kept':>5s} "
+          f"{'key median ms':>13s} {'key p90 ms':>10s}")
     for (name, kind), r in results.items():
         if isinstance(r, str):
             print(f"{name:12s} {kind:6s} FAILED: {r}")
             continue
-        rate, moves, stream, keys = r
+        (rate, moves, kept), (stream, stream_kept), (cold, cold_kept), keys = r
         p90 = statistics.quantiles(keys, n=10, method="inclusive")[-1] if len(keys) > 1 else keys[0]
-        print(f"{name:12s} {kind:6s} {rate:13.1f} {moves:13.0f} {stream:14.1f} "
-              f"{statistics.median(keys):14.0f} "
-              f"{p90:11.0f}")
+        print(f"{name:12s} {kind:6s} {rate:8.1f} {moves:7.0f} {kept:5.0%} "
+              f"{stream:9.1f} {stream_kept:5.0%} {cold:8.1f} {cold_kept:5.0%} "
+              f"{statistics.median(keys):13.0f} {p90:10.0f}")
 
 
 def main() -> int:
+    global NAMES
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seconds", type=float, default=4.0, help="drag time per case")
     parser.add_argument("--keys", type=int, default=10, help="timed key presses per case")
     parser.add_argument("--where", default="lab,voila", help="lab, voila or both")
     parser.add_argument("--no-naive", action="store_true", help="the explorers only")
+    parser.add_argument("--no-ahead", action="store_true",
+                        help="no frames sent ahead: every frame is asked for")
+    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                        help="set a constant of vdlab.explore.engine first, e.g. AHEAD_STEPS=40")
+    parser.add_argument("--only", default=",".join(NAMES), help="explorers to measure")
     parser.add_argument("--vdlab", type=Path, help="run another vdlab checkout (PYTHONPATH)")
     args = parser.parse_args()
+    NAMES = tuple(args.only.split(","))
     reason = bs.browser_unavailable()
     if reason:
         print(f"cannot run: {reason}", file=sys.stderr)
@@ -350,7 +388,10 @@ def main() -> int:
                            "ZMQChannelsWebsocketConnection")
     from playwright.sync_api import sync_playwright
 
-    cells = [SETUP + ("" if args.no_naive else NAIVE)] + [f"explore.{n}()" for n in NAMES]
+    setup = SETUP + (NO_AHEAD if args.no_ahead else "") + "".join(
+        f"vdlab.explore.engine.{item.split('=')[0]} = {item.split('=')[1]}\n"
+        for item in args.set)
+    cells = [setup + ("" if args.no_naive else NAIVE)] + [f"explore.{n}()" for n in NAMES]
     if not args.no_naive:
         cells += [f"naive({n!r})" for n in NAMES]
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; "

@@ -13,6 +13,11 @@ an asyncio event loop, as in a kernel: while a slider moves, axes that must
 grow wait until it rests (engine.SETTLE); those redraws of the still background
 are timed apart ("settle", once per pause).
 
+Frames ahead: once a hand touches a slider, the kernel sends the frames of its
+neighbouring values, one per turn of the event loop (engine._send_ahead). Each
+slider in turn is touched at the handout's values and its frames ahead are timed
+("ahead"): a message from the page waits for at most one of them.
+
 The naive version of the same explorer is what ``interact`` with an inline figure
 does per change: solve with vdlab.ode45, build a new three-panel figure, render
 it to PNG.
@@ -99,6 +104,26 @@ async def measure(name: str, n: int) -> tuple[list, list]:
     return rows, settles
 
 
+async def ahead(name: str) -> list[float]:
+    """Seconds per frame sent ahead, touching each slider in turn."""
+    e = getattr(explore, name)().explorer
+    out = []
+    send = e._send_ahead
+
+    def timed_send() -> None:
+        start = time.perf_counter()
+        send()
+        out.append(time.perf_counter() - start)
+    e._send_ahead = timed_send  # the engine schedules self._send_ahead itself
+    for label, slider in e.sliders.items():
+        if slider.disabled:
+            continue
+        e._on_live(e.canvas, {"type": "touch", "name": label})
+        while e._ahead or e._ahead_next is not None:
+            await asyncio.sleep(0)
+    return out
+
+
 def naive(name: str, model, values: dict) -> float:
     """One change of interact + %matplotlib inline: solve, new figure, PNG."""
     start = time.perf_counter()
@@ -120,7 +145,7 @@ def main() -> None:
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     print(f"{'explorer':12s} {'updates':>7s} {'median ms':>9s} {'p95 ms':>7s} {'max ms':>7s} "
           f"{'slowest slider':>22s} {'failed':>6s} {'settle ms':>9s} {'naive med':>9s} "
-          f"{'CPU med/p95':>12s}")
+          f"{'CPU med/p95':>12s} {'ahead n':>7s} {'ahead med/p95':>13s}")
     for name, model in explore.MODELS.items():
         CPU.clear()
         rows, settles = asyncio.run(measure(name, args.values))
@@ -130,10 +155,12 @@ def main() -> None:
         values = {**model.parameters.defaults(), **{c.name: c.default for c in model.choices}}
         naive_ms = 1e3 * np.median([naive(name, model, values) for _ in range(8)])
         settle_ms = 1e3 * np.median(settles) if settles else float("nan")
+        sent = 1e3 * np.array(asyncio.run(ahead(name)))
         print(f"{name:12s} {len(rows):7d} {np.median(ms):9.1f} {np.percentile(ms, 95):7.1f} "
               f"{ms.max():7.0f} {f'{slow[0]} = {slow[1]:.3g}':>22s} "
               f"{sum(r[3] for r in rows):6d} {settle_ms:9.0f} {naive_ms:9.1f} "
-              f"{np.median(cpu):5.1f}/{np.percentile(cpu, 95):5.1f}")
+              f"{np.median(cpu):5.1f}/{np.percentile(cpu, 95):5.1f} {len(sent):7d} "
+              f"{np.median(sent):6.1f}/{np.percentile(sent, 95):5.1f}")
         per_slider = {}
         for label, _v, seconds, _f in rows:
             per_slider.setdefault(label, []).append(1e3 * seconds)

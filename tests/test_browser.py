@@ -292,6 +292,28 @@ def _frames(canvas) -> int:
     return int(canvas.evaluate("c => +c.dataset.frames"))
 
 
+def _step_key(name: str, readout: str) -> str:
+    """The page's name for the first slider's value in a frame, "L:23": its step number
+    (vdlab.explore.engine.Explorer._key), from the slider's readout."""
+    from vdlab.explore import MODELS
+
+    model = MODELS[name]
+    first = model.sliders[0]
+    p = model.parameters[first]
+    low, _high, step = (p.to_display(v) for v in p.slider)
+    return f"{first}:{round((_number(readout) - low) / step)}"
+
+
+def _wait_shown(canvas, key: str, what: str) -> None:
+    """Wait until the frame drawn is the one for ``key`` (its data-key names it)."""
+    deadline = time.monotonic() + FRAME_S
+    while key not in canvas.evaluate("c => c.dataset.key || ''").split(","):
+        if time.monotonic() > deadline:
+            shown = canvas.evaluate("c => c.dataset.key")
+            raise AssertionError(f"{what}: the frame drawn is for {shown}, not {key}")
+        time.sleep(0.05)
+
+
 def _settled_shot(canvas) -> bytes:
     """A screenshot of the canvas once two in a row agree (no frame on its way)."""
     shot = canvas.screenshot()
@@ -349,11 +371,22 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
             # holds the slider came by the canvas's own path (vdlab.explore._canvas)
             _wait_changed(functools.partial(_frames, canvas), frames, FRAME_S,
                           f"{name}: frames while the slider is held")
+            # and the frame drawn is the one for the value under the hand (sent ahead
+            # or asked for), not an older one
+            held = readout.inner_text()
+            _wait_shown(canvas, _step_key(name, held), f"{name} held at {held}")
             page.mouse.up()
             new_value = _wait_changed(readout.inner_text, value, 3.0, f"{name}'s readout (drag)")
             _wait_new_pixels(canvas, shot, f"{name}: a drag moved {value} -> {new_value}")
             nb.wait_settled()
             assert _frames(canvas) > frames + 1, "a drag should bring several frames"
+            _wait_shown(canvas, _step_key(name, new_value), f"{name} let go at {new_value}")
+            ahead = int(canvas.evaluate("c => +(c.dataset.ahead || 0)"))
+            assert ahead > 0, f"{name}: no frame was drawn from those the kernel sent ahead"
+            if name == "quarter_car":  # a choice: the same slider values, a new picture
+                shot = _settled_shot(canvas)
+                box.get_by_role("button", name="sine", exact=True).click()
+                _wait_new_pixels(canvas, shot, "quarter car: the sine road was chosen")
             box.screenshot(path=str(_shot_path(f"explorer-{name}")))
         nb.wait_settled()
         assert not nb.errors(), nb.errors()

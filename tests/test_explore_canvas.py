@@ -22,7 +22,7 @@ from vdlab.explore import _canvas
 
 ROOT = Path(__file__).resolve().parents[1]
 SYNCED = ("width", "height", "background", "lines", "points", "texts", "controls", "slider_class",
-          "answered", "summary")
+          "answered", "summary", "key", "gen")
 
 
 def _bound(package: str) -> tuple[str, str]:

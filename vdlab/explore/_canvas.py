@@ -15,6 +15,12 @@ background and draws the lines and texts over it on a <canvas>. A slider move
 then costs the solve plus a few kilobytes of float32, and the browser draws in
 well under a millisecond.
 
+The page keeps the frames it has (up to a thousand, by the sliders' step
+numbers and the background they belong to), and the kernel sends it, unasked,
+the frames for the values next to the slider in hand (``send_ahead``; see
+vdlab.explore.engine). A slider moved onto one of those is drawn at once, with
+no message to the kernel; only the values the page does not have are asked for.
+
 The widget is an ``anywidget.AnyWidget`` (public API only: ``_esm`` and traits
 tagged ``sync=True``). It works in JupyterLab, Notebook 7 and Voila. Every
 frame's data lives in synced traits, so a page that connects late (Voila, a
@@ -57,7 +63,7 @@ function render({ model, el }) {
   canvas.dataset.frames = "0";
   el.appendChild(canvas);
   const ctx = canvas.getContext("2d");
-  let background = null, loading = false, queued = false, frames = 0;
+  let background = null, loading = false, queued = false, frames = 0, fresh = true;
 
   const view = (name) => {
     const v = model.get(name);
@@ -139,26 +145,62 @@ function render({ model, el }) {
     lines.forEach((l, i) => ctx.fillText(l, t.x, top + step * (i + 0.5)));
     ctx.restore();
   }
+  const floats = (v) => v && v.byteLength
+    ? new Float32Array(v.buffer.slice(v.byteOffset, v.byteOffset + v.byteLength))
+    : new Float32Array(0);
+  // Frames by the sliders' step numbers: the synced one, and those the kernel sends
+  // ahead (the values next to the slider in hand). Each belongs to one background
+  // ("gen"); a newer background makes them all stale.
+  const LIMIT = 1000;  // frames kept (12-32 kB each); the oldest go first
+  let gen = -1, synced = null, shown = null;
+  const drawn = { frame: {}, background: null };
+  const kept = new Map();  // in the order they came
+  function keep(key, g, frame) {
+    if (g > gen) { gen = g; kept.clear(); }
+    if (g < gen || !key) return;
+    kept.delete(key);
+    if (kept.size >= LIMIT) kept.delete(kept.keys().next().value);
+    kept.set(key, frame);
+  }
   function draw() {
     queued = false;
-    if (loading || !background) return;
+    if (fresh) {  // the synced frame changed
+      fresh = false;
+      synced = { key: model.get("key"), gen: model.get("gen"), lines: model.get("lines"),
+                 texts: model.get("texts"), summary: model.get("summary"),
+                 xy: floats(view("points")) };
+      keep(synced.key, synced.gen, synced);
+    }
+    if (loading || !background || !synced) return;
+    const frame = (model.get("gen") === gen && kept.get(handKey())) || synced;
     const width = model.get("width"), height = model.get("height");
     const ratio = window.devicePixelRatio || 1;
     const w = Math.round(width * ratio), h = Math.round(height * ratio);
+    // the same values, choices and background: the same picture (the synced copy of a
+    // frame drawn from the store, say), not a new frame
+    const same = frame === drawn.frame ||
+      (frame.key && frame.key === drawn.frame.key && frame.gen === drawn.frame.gen);
+    if (same && background === drawn.background && w === canvas.width && h === canvas.height) {
+      return;
+    }
+    drawn.frame = frame; drawn.background = background;
     if (canvas.width !== w || canvas.height !== h) {
       canvas.width = w; canvas.height = h;
       canvas.style.width = width + "px"; canvas.style.height = height + "px";
     }
     ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
     ctx.drawImage(background, 0, 0, width, height);
-    const v = view("points");
-    const xy = v ? new Float32Array(v.buffer.slice(v.byteOffset, v.byteOffset + v.byteLength))
-                 : new Float32Array(0);
     let start = 0;
-    for (const c of model.get("lines")) { drawLine(c, xy, start); start += 2 * c.n; }
-    for (const t of model.get("texts")) drawText(t);
+    for (const c of frame.lines) { drawLine(c, frame.xy, start); start += 2 * c.n; }
+    for (const t of frame.texts) drawText(t);
+    if (frame.summary !== shown) { shown = frame.summary; summary.innerHTML = shown; }
+    // for tests and benchmarks: frames drawn, the values shown, frames drawn from the
+    // store (not the synced frame), and of those the frames that were sent ahead
     frames += 1;
     canvas.dataset.frames = String(frames);
+    canvas.dataset.key = frame.key;
+    if (frame !== synced) canvas.dataset.kept = String(+(canvas.dataset.kept || 0) + 1);
+    if (frame.ahead) canvas.dataset.ahead = String(+(canvas.dataset.ahead || 0) + 1);
   }
   // The sliders drive the kernel directly. ipywidgets' own sync of a slider dragged
   // with continuous_update costs the page about 20 ms per mouse move (a message, its
@@ -168,20 +210,34 @@ function render({ model, el }) {
   // noUiSlider's "slide" event gives the value under the hand, and every slider's
   // value goes to the kernel as one custom message. The next goes as soon as a frame
   // answers, with at most IN_FLIGHT unanswered.
+  // The kernel also sends, unasked, the frames for the values next to the slider in
+  // hand (send_ahead): a move onto one of them is drawn at once, with no message.
   const IN_FLIGHT = 2, PATIENCE = 1000;  // [ms] an unanswered request is given up after
-  let sent = 0, wanted = false, lastSend = 0;
+  let sent = 0, wanted = false, lastSend = 0, touched = null;
   const sliders = new Map(), live = {}, hooked = new WeakSet();
+  function handValues() {
+    const values = {};
+    for (const [name, m] of sliders) values[name] = name in live ? live[name] : m.get("value");
+    return values;
+  }
+  function handKey() {  // as the kernel writes it: "name:step number", in the sliders' order
+    const values = handValues();
+    return [...sliders].map(([name, m]) =>
+      name + ":" + Math.round((values[name] - m.get("min")) / m.get("step"))).join(",");
+  }
   function pump() {
+    if (wanted && kept.has(handKey())) wanted = false;  // arrived ahead meanwhile
     const waiting = sent - model.get("answered");
     if (!wanted || (waiting >= IN_FLIGHT && performance.now() - lastSend < PATIENCE)) return;
     wanted = false; sent += 1; lastSend = performance.now();
-    const values = {};
-    for (const [name, m] of sliders) values[name] = name in live ? live[name] : m.get("value");
-    model.send({ type: "values", seq: sent, values });
+    model.send({ type: "values", seq: sent, values: handValues() });
   }
-  function want() { wanted = true; pump(); }
+  function want() {
+    schedule();
+    if (!kept.has(handKey())) { wanted = true; pump(); }
+  }
   // A slider's noUiSlider exists once its view is drawn (and again when redrawn):
-  // hook it when a hand or a key first reaches it.
+  // hook it when a pointer, a hand or a key first reaches it.
   function hook(event) {
     const mine = model.get("slider_class");
     const box = event.target.closest && event.target.closest("." + mine);
@@ -190,11 +246,17 @@ function render({ model, el }) {
     // a slider's classes: slider_class, and slider_class + "--" + its parameter's name
     const tag = box && [...box.classList].find((c) => c.startsWith(mine + "--"));
     const name = tag && tag.slice(mine.length + 2);
-    if (!api || hooked.has(api) || !sliders.has(name)) return;
+    if (!api || !sliders.has(name)) return;
+    if (name !== touched) {  // the kernel sends frames ahead for this slider from now on
+      touched = name;
+      model.send({ type: "touch", name });
+    }
+    if (hooked.has(api)) return;
     hooked.add(api);
     api.on("slide.vdlab", (values, handle) => { live[name] = Number(values[handle]); want(); });
   }
-  const reached = ["pointerdown", "mousedown", "touchstart", "focusin"];
+  // a pointer over a slider is a hand about to take it: the frames ahead start then
+  const reached = ["pointerover", "pointerdown", "mousedown", "touchstart", "focusin"];
   for (const type of reached) document.addEventListener(type, hook, true);
   (async () => {
     const refs = model.get("controls") || {};
@@ -207,13 +269,18 @@ function render({ model, el }) {
     sent = Math.max(sent, model.get("answered"));
   })();
   model.on("change:answered", pump);
-  const showSummary = () => { summary.innerHTML = model.get("summary"); };
-  model.on("change:summary", showSummary);
-  showSummary();
+  model.on("msg:custom", (msg, buffers) => {
+    if (!msg || msg.type !== "frame") return;
+    keep(msg.key, msg.gen, { key: msg.key, gen: msg.gen, lines: msg.lines, texts: msg.texts,
+                             summary: msg.summary, xy: floats(buffers && buffers[0]),
+                             ahead: true });
+    if (msg.key === handKey()) schedule();
+  });
+  const changed = () => { fresh = true; schedule(); };
+  for (const name of ["points", "lines", "texts", "summary", "key", "gen"]) {
+    model.on("change:" + name, changed);
+  }
   model.on("change:background", loadBackground);
-  model.on("change:points", schedule);
-  model.on("change:texts", schedule);
-  model.on("change:lines", schedule);
   loadBackground();
   return () => {
     for (const type of reached) document.removeEventListener(type, hook, true);
@@ -241,6 +308,10 @@ class LiveCanvas(anywidget.AnyWidget):
     answered = traitlets.Int(0).tag(sync=True)
     # One line of HTML above the figure (the model's summary): sent with the frame.
     summary = traitlets.Unicode("").tag(sync=True)
+    # The sliders' step numbers this frame shows ("L:12,b:3"), and the number of the
+    # background it is drawn on: the page keeps frames by them (send_ahead).
+    key = traitlets.Unicode("").tag(sync=True)
+    gen = traitlets.Int(0).tag(sync=True)
 
 
 def attach(fig: Figure) -> LiveCanvas:
@@ -319,13 +390,8 @@ def _text(fig: Figure, text: Text, scale: float) -> dict:
             "wrap": 0.9 * fig.bbox.width if text.get_wrap() else 0, "box": box}
 
 
-def send_frame(canvas: LiveCanvas, fig: Figure, background: bytes | None,
-               answered: int | None = None, summary: str | None = None) -> None:
-    """Send the live artists' current state (and a new background, if given) in one message.
-
-    ``answered``: the number of the page's request this frame answers, if any;
-    ``summary``: new HTML for the line above the figure, if any.
-    """
+def frame_data(fig: Figure) -> tuple[list, list, bytes]:
+    """The live artists' current state: line styles, texts, and the lines' pixels (float32)."""
     scale = fig.dpi / 72  # points -> pixels
     lines, pixels, texts = [], [], []
     for artist in live_artists(fig):
@@ -338,13 +404,40 @@ def send_frame(canvas: LiveCanvas, fig: Figure, background: bytes | None,
         else:
             texts.append(_text(fig, artist, scale))
     points = np.concatenate(pixels).astype(np.float32) if pixels else np.zeros((0, 2), np.float32)
+    return lines, texts, points.tobytes()
+
+
+def send_frame(canvas: LiveCanvas, fig: Figure, background: bytes | None,
+               answered: int | None = None, summary: str | None = None,
+               key: str = "", gen: int = 0) -> None:
+    """Send the live artists' current state (and a new background, if given) in one message.
+
+    ``answered``: the number of the page's request this frame answers, if any;
+    ``summary``: new HTML for the line above the figure, if any; ``key`` and
+    ``gen``: the sliders' steps this frame shows and the background it belongs to
+    (see send_ahead).
+    """
+    lines, texts, points = frame_data(fig)
     with canvas.hold_sync():  # background and curves arrive together
         if background is not None:
             canvas.background = background
         canvas.lines = lines
         canvas.texts = texts
-        canvas.points = points.tobytes()
+        canvas.points = points
+        canvas.key = key
+        canvas.gen = gen
         if answered is not None:
             canvas.answered = max(canvas.answered, answered)
         if summary is not None:
             canvas.summary = summary
+
+
+def send_ahead(canvas: LiveCanvas, fig: Figure, key: str, gen: int, summary: str) -> None:
+    """Send a frame the page keeps for later: the live artists as they are now, shown
+    when the sliders reach ``key`` while the background is still number ``gen``.
+
+    Unlike send_frame this changes no trait: what the page shows now stays as it is.
+    """
+    lines, texts, points = frame_data(fig)
+    canvas.send({"type": "frame", "key": key, "gen": gen, "lines": lines, "texts": texts,
+                 "summary": summary}, [points])

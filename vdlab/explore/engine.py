@@ -8,6 +8,12 @@ never queues stale solves and each frame shows the hand's latest position.
 ipywidgets' own copy of the slider values arrives too, but later (it waits for
 the kernel to go idle): it is only checked once the slider rests.
 
+Once a hand has touched a slider, the kernel also uses its idle time to send
+frames ahead: for the values next to that slider's (and one or two steps of
+every other slider), nearest first. The page keeps them and draws one the
+moment the slider reaches its value, with no message at all; a value it does
+not have goes to the kernel as above.
+
 Axes limits stay still while you drag: they grow (never shrink) when a curve
 leaves them, in rare jumps to round numbers. Tick "autoscale" to fit every
 frame instead. Only when limits, pins or size change is the still part of the
@@ -18,6 +24,7 @@ from __future__ import annotations
 
 import asyncio
 import base64
+import collections
 import inspect
 import io
 import math
@@ -45,6 +52,11 @@ __all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits", "
 TIME_LIMIT = 2.0  # [s]
 # While a slider moves, the axes keep their limits; they grow this long after the last move.
 SETTLE = 0.5  # [s]
+# Frames sent ahead: this many steps each side of the slider in hand, and of each other
+# slider (a key press); none if a solve takes longer than AHEAD_SLOW (a slow function).
+AHEAD_STEPS = 150
+AHEAD_OTHERS = 2
+AHEAD_SLOW = 0.05  # [s]
 GHOST = {"color": "0.6", "alpha": 0.5, "lw": 1.0}
 MESSAGE_STYLE = {"ha": "center", "va": "center", "fontsize": 11, "color": "C3", "wrap": True,
                  "bbox": {"fc": "white", "ec": "C3"}}
@@ -195,10 +207,21 @@ class Explorer:
         self._drawn_state: tuple = ()
         self._settling: asyncio.TimerHandle | None = None
         self._solved: dict = {}  # the values of the current result
+        self._solved_key = ""     # and the page's name for them (_key)
         # Slider values the page sent that are newer than the sliders' own (which sync
         # only when let go), in display units; and when it last sent some [time.monotonic].
         self._page: dict[str, float] = {}
         self._live_at = -math.inf
+        # Frames ahead: the slider in hand, the direction it last moved, the values still
+        # to send (display units), the keys the page has for this background (gen).
+        self._touched: str | None = None
+        self._direction = 1
+        self._ahead: collections.deque[dict] = collections.deque()
+        self._ahead_sent: set[str] = set()
+        self._ahead_next: asyncio.Handle | None = None
+        self._gen = 0
+        self._solve_time = 0.0  # [s] the last solve's
+        self.ahead = 0  # frames sent ahead
 
         self.fig = Figure(figsize=(9.6, model.height), dpi=72 * scale)
         widths = [p.width for p in model.panels]
@@ -262,18 +285,31 @@ class Explorer:
     def values(self) -> dict:
         """Every value the model's solve receives: SI, by name (a slider being dragged: the
         value the page sent last)."""
+        return self._si(self._display())
+
+    def _display(self) -> dict:
+        """The sliders' values as shown (display units); a dragged one's as the page sent it."""
+        return {name: self._page.get(name, s.value) for name, s in self.sliders.items()}
+
+    def _si(self, display: dict) -> dict:
         v = dict(self.fixed)
-        for name, slider in self.sliders.items():
-            value = self._page.get(name, slider.value)
+        for name, value in display.items():
             v[name] = self.model.parameters[name].from_display(value)
         v.update({name: w.value for name, w in self.choices.items()})
         return v
+
+    def _key(self, display: dict) -> str:
+        """The page's name for a frame: each slider's step number, "L:12,b:3" (as the
+        page's script writes it, rounding half up)."""
+        return ",".join(f"{name}:{_step(s, display[name])}" for name, s in self.sliders.items())
 
     def _on_change(self, change=None) -> None:
         owner = None if change is None else change.get("owner")
         slider = next((n for n, s in self.sliders.items() if s is owner), None)
         if slider is not None:  # let go, a key, or Python: the slider's value is the newest
             self._page.pop(slider, None)
+        elif owner is not None:  # a choice: frames sent ahead show the old one
+            self._new_gen()
         if self._holding:
             return
         if slider is not None and self._page_moving() and self._settle_later():
@@ -285,11 +321,18 @@ class Explorer:
 
     def _on_live(self, _widget, content: object, _buffers=None) -> None:
         """The page's request: the sliders' values during a move; a frame answers it."""
-        if not isinstance(content, dict) or content.get("type") != "values":
+        if not isinstance(content, dict):
+            return
+        if content.get("type") == "touch":  # a pointer, a hand or a key reached a slider
+            if content.get("name") in self.sliders:
+                self._touched = content["name"]
+                self._plan_ahead()
+            return
+        if content.get("type") != "values":
             return
         self._live_at = time.monotonic()
         sent = content.get("values")
-        page = {}
+        before, page = self._display(), {}
         for name, value in (sent.items() if isinstance(sent, dict) else ()):
             slider = self.sliders.get(name)
             if slider is not None and isinstance(value, int | float) and \
@@ -297,6 +340,11 @@ class Explorer:
                 if value != slider.value:
                     page[name] = float(value)
         self._page = page
+        now = self._display()
+        moved = [n for n in self.sliders if now[n] != before[n]]
+        if moved:  # frames ahead follow the hand, in the direction it moves
+            self._touched = moved[0]
+            self._direction = 1 if now[moved[0]] > before[moved[0]] else -1
         seq = content.get("seq")
         self.update(moving=True, answered=seq if isinstance(seq, int) else None)
 
@@ -306,19 +354,27 @@ class Explorer:
         ``moving``: a slider is being dragged, so new limits wait until it rests.
         ``answered``: the number of the page's request (_on_live) this frame answers.
         """
-        values = self.values()
-        self._solved = values
+        display = self._display()
+        values = self._si(display)
+        self._solved, self._solved_key = values, self._key(display)
         self._set_disabled(values)
         self.solves += 1
+        start = time.perf_counter()
+        self.result, self.error, summary = self._solve(values)
+        self._solve_time = time.perf_counter() - start
+        self.redraw(moving, answered, summary)
+
+    def _solve(self, values: dict) -> tuple[dict | None, str | None, str]:
+        """The model's result for ``values`` (or the error that stopped it) and its summary."""
         try:
             with time_limit(TIME_LIMIT, self.model.what):
-                self.result, self.error = self.model.solve(values), None
+                result, error = self.model.solve(values), None
         except (Exception, StudentCodeTimeout) as problem:  # a student's function: say it
-            self.result, self.error = None, _explain(problem)
-        summary = None
-        if self.model.summary is not None:
-            summary = "" if self.result is None else self.model.summary(values, self.result)
-        self.redraw(moving, answered, summary)
+            result, error = None, _explain(problem)
+        summary = ""
+        if self.model.summary is not None and result is not None:
+            summary = self.model.summary(values, result)
+        return result, error, summary
 
     @property
     def summary(self) -> str:
@@ -328,14 +384,7 @@ class Explorer:
     def redraw(self, moving: bool = False, answered: int | None = None,
                summary: str | None = None) -> None:
         """Draw the current result again (pins, autoscale, reset): no new solve."""
-        for update in self._panels:
-            update(self.result, self.autoscale)
-        if self.result is None:  # no stale curves next to the message, custom panels' too
-            for artist in _canvas.live_artists(self.fig):
-                if isinstance(artist, Line2D):
-                    artist.set_data([], [])
-        self.message.set_text("" if self.error is None else
-                              f"Cannot show these values:\n{self.error}")
+        self._show(self.result, self.error)
         limits = tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes)
         state = (limits, len(self.ghosts), tuple(self.fig.bbox.size))
         background = None
@@ -349,8 +398,90 @@ class Explorer:
             else:
                 background = _canvas.draw_background(self.fig)
                 self._drawn_state = state
-        _canvas.send_frame(self.canvas, self.fig, background, answered, summary)
+                self._new_gen()
+        _canvas.send_frame(self.canvas, self.fig, background, answered, summary,
+                           self._solved_key, self._gen)
+        self._ahead_sent.add(self._solved_key)
         self.frames += 1
+        self._plan_ahead()
+
+    def _show(self, result: dict | None, error: str | None) -> None:
+        """Put a result (or the error that stopped it) into the live artists."""
+        for update in self._panels:
+            update(result, self.autoscale)
+        if result is None:  # no stale curves next to the message, custom panels' too
+            for artist in _canvas.live_artists(self.fig):
+                if isinstance(artist, Line2D):
+                    artist.set_data([], [])
+        self.message.set_text("" if error is None else f"Cannot show these values:\n{error}")
+
+    # -- frames ahead -------------------------------------------------------
+    def _new_gen(self) -> None:
+        """The page's frames are stale (a new background or choice): start again."""
+        self._gen += 1
+        self._ahead_sent = set()
+
+    def _plan_ahead(self) -> None:
+        """Queue the values next to the current ones: the slider in hand first (its
+        direction of motion first), nearest first; then send them one per loop turn."""
+        self._ahead.clear()
+        if self._touched is None or self._solve_time > AHEAD_SLOW:
+            return
+        try:
+            loop = asyncio.get_running_loop()
+        except RuntimeError:  # a script or a test: nothing is waiting for frames
+            return
+        base = self._display()
+        off = dict(self.model.disabled(self._solved)) if self.model.disabled else {}
+        steps = {name: (AHEAD_STEPS if name == self._touched else AHEAD_OTHERS)
+                 for name in self.sliders if name not in off}
+        for d in range(1, max(steps.values(), default=0) + 1):
+            for name, reach in steps.items():
+                if d > reach:
+                    continue
+                s = self.sliders[name]
+                here = _step(s, base[name])
+                sign = self._direction if name == self._touched else 1
+                for k in (here + sign * d, here - sign * d):
+                    if 0 <= k <= _step(s, s.max):
+                        self._ahead.append({**base, name: _round(s.min + k * s.step)})
+        if self._ahead and self._ahead_next is None:
+            self._ahead_next = loop.call_soon(self._send_ahead)
+
+    def _send_ahead(self) -> None:
+        """Send the next frame ahead that the page does not have; one per loop turn, so a
+        message from the page waits for at most one solve."""
+        self._ahead_next = None
+        while self._ahead:
+            display = self._ahead.popleft()
+            key = self._key(display)
+            if key in self._ahead_sent:
+                continue
+            values = self._si(display)
+            result, error, summary = self._solve(values)
+            shown = [(a, a.get_data() if isinstance(a, Line2D) else
+                      (a.get_text(), a.get_position())) for a in _canvas.live_artists(self.fig)]
+            limits = [(ax, ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes]
+            try:
+                self._show(result, error)
+                for ax, xlim, ylim in limits:  # drawn on the axes the page has
+                    if ax.get_xlim() != xlim:
+                        ax.set_xlim(*xlim)
+                    if ax.get_ylim() != ylim:
+                        ax.set_ylim(*ylim)
+                _canvas.send_ahead(self.canvas, self.fig, key, self._gen, summary)
+            finally:  # what the figure shows is the current result again
+                for artist, state in shown:
+                    if isinstance(artist, Line2D):
+                        artist.set_data(*state)
+                    else:
+                        artist.set_text(state[0])
+                        artist.set_position(state[1])
+            self._ahead_sent.add(key)
+            self.ahead += 1
+            break
+        if self._ahead:
+            self._ahead_next = asyncio.get_running_loop().call_soon(self._send_ahead)
 
     def _settle_later(self) -> bool:
         """Grow the axes SETTLE s after the last move; False outside a running kernel."""
@@ -413,10 +544,18 @@ class Explorer:
 
     def close(self) -> None:
         """Close every widget of this explorer (the kernel then frees its figure)."""
-        if self._settling is not None:
-            self._settling.cancel()
+        self._ahead.clear()
+        for timer in (self._settling, self._ahead_next):
+            if timer is not None:
+                timer.cancel()
         for w in [*self.controls.values(), self.canvas]:
             w.close()
+
+
+def _step(slider: widgets.FloatSlider, value: float) -> int:
+    """A slider value's step number from the slider's minimum (rounding half up, as the
+    page's script does)."""
+    return math.floor((value - slider.min) / slider.step + 0.5)
 
 
 def _line_data(result: dict | None, line: Line) -> tuple:
