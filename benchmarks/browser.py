@@ -229,7 +229,7 @@ _JS_STREAM = """async ([root, handle, seconds, steps, reach]) => {
   }
   const elapsed = (performance.now() - start) / 1000, got = frames(root) - before;
   send(document.documentElement, "up", cx, 0);
-  return [got / elapsed, moves / elapsed];
+  return [got / elapsed, moves / elapsed, got];
 }""".replace("FRAMES", _JS_FRAMES)
 
 
@@ -241,11 +241,11 @@ def stream_rate(page, root, seconds: float) -> tuple[float, float]:
     element = root.element_handle()
     page.evaluate(_JS_STILL, [element, 400])
     kept = page.evaluate(_JS_KEPT, element)
-    rate, _moves = page.evaluate(_JS_STREAM, [element, handle.element_handle(), seconds, STEPS,
-                                              sweep(root)])
+    rate, _moves, frames = page.evaluate(_JS_STREAM, [element, handle.element_handle(),
+                                                      seconds, STEPS, sweep(root)])
     kept = page.evaluate(_JS_KEPT, element) - kept
     page.evaluate(_JS_STILL, [element, 400])
-    return rate, kept / max(rate * seconds, 1)
+    return rate, min(kept / max(frames, 1), 1.0)
 
 
 def cold_rate(page, root) -> tuple[float, float]:

@@ -25,10 +25,19 @@ NAMES = list(explore.MODELS)
 
 
 class Sent(list):
-    """Stands in for the canvas's custom messages: records (content, buffers)."""
+    """Stands in for the canvas's custom messages: records each frame ahead as
+    (its content with the message's gen, number n and ack, [its points])."""
+
+    told = 0  # the last frame ahead the page has said it has had
+    messages = 0
 
     def __call__(self, content, buffers=None):
-        self.append((content, [bytes(b) for b in buffers or ()]))
+        assert content["type"] == "frames" and len(buffers) == len(content["frames"])
+        self.messages += 1
+        first = content["n"] - len(content["frames"]) + 1
+        for i, (frame, points) in enumerate(zip(content["frames"], buffers, strict=True)):
+            self.append(({**frame, "gen": content["gen"], "n": first + i,
+                          "ack": content["ack"]}, [bytes(points)]))
 
 
 def _build(make, **kwargs):
@@ -37,9 +46,15 @@ def _build(make, **kwargs):
     return e, sent
 
 
-async def _drain(e) -> None:
-    """Let the event loop run until the explorer has nothing left to send ahead."""
+async def _drain(e, acks: bool = True) -> None:
+    """Let the event loop run until the explorer has nothing left to send ahead; the page
+    says what it has had as the page's script does (every "ack" frames), unless not acks."""
+    sent = e.canvas.send
     for _ in range(100_000):
+        last = sent[-1][0] if sent else None
+        if acks and last is not None and last["n"] - sent.told >= last["ack"]:
+            sent.told = last["n"]
+            e._on_live(e.canvas, {"type": "ack", "seen": last["n"]})
         if not e._ahead and e._ahead_next is None:
             return
         await asyncio.sleep(0)
@@ -101,7 +116,6 @@ def test_a_frame_sent_ahead_is_the_frame_the_page_would_get_by_asking(name):
         return checked
 
     for content, buffers, key, gen, points, lines, texts, summary in asyncio.run(run()):
-        assert content["type"] == "frame"
         assert (key, gen) == (content["key"], content["gen"])
         assert buffers == [points], f"{name} at {key}: the curves differ from the asked frame"
         assert (lines, texts, summary) == (content["lines"], content["texts"],
@@ -132,9 +146,10 @@ def test_a_pendulum_frame_sent_ahead_shows_the_pendulum_at_its_own_length():
     assert np.abs(theta - np.degrees(here.y[0])).max() > 5, "the hand's own L, not L + 5 steps"
 
 
-def test_frames_ahead_go_nearest_first_in_the_direction_the_hand_moves():
-    """L dragged up one step: L + 1 step first, every other slider's +-1 before L's +-2,
-    and the distance from the hand never shrinks along the way."""
+def test_frames_ahead_go_nearest_first_two_the_way_the_hand_moves_for_one_back():
+    """L dragged up one step: L + 1, L + 2, then L - 1 (the hand came from there: the page
+    has it), ...; every other slider's +-1 after the hand's nearest three and +-2 after
+    six; only L goes further than that."""
     async def run():
         e, sent = _build(explore.pendulum)
         s = e.sliders["L"]
@@ -148,15 +163,26 @@ def test_frames_ahead_go_nearest_first_in_the_direction_the_hand_moves():
     for content, _b in sent:
         (changed,) = [n for n, k in _steps(e, content["key"]).items() if k != here[n]]
         moves.append((changed, _steps(e, content["key"])[changed] - here[changed]))
-    assert moves[0] == ("L", 1)
-    distances = [abs(d) for _n, d in moves]
-    assert max(distances) <= engine.AHEAD_STEPS
-    assert distances == sorted(distances)
+    top = round((e.sliders["L"].max - e.sliders["L"].min) / e.sliders["L"].step)
+    expected = [d for d in engine._forward_first(engine.AHEAD_STEPS)
+                if d != -1 and 0 <= here["L"] + d <= top]
+    assert [d for n, d in moves if n == "L"] == expected
+    assert moves[:2] == [("L", 1), ("L", 2)]
     others = [n for n in e.sliders if n != "L"]
-    assert {(n, d) for n in others for d in (-1, 1)} <= set(moves[:2 * len(e.sliders)])
+    first = {(n, d) for n in others for d in (1, -1)}
+    second = {(n, d) for n in others for d in (2, -2)}
+    assert set(moves[2:2 + len(first)]) == first
+    assert set(moves[2 + len(first) + 3:2 + len(first) + 3 + len(second)]) == second
     assert all(n == "L" for n, d in moves if abs(d) > engine.AHEAD_OTHERS)
-    assert ("L", -1) not in moves  # the hand came from there: the page has that frame
     assert len(moves) == len(set(moves))
+
+
+def test_forward_first_takes_every_step_each_way_once_two_forward_per_one_back():
+    for reach in (0, 1, 2, 5, 150):
+        out = engine._forward_first(reach)
+        assert sorted(out) == [*range(-reach, 0), *range(1, reach + 1)]
+        for k in range(1, reach // 2 + 1):  # while both ways last
+            assert sum(d > 0 for d in out[:3 * k]) == 2 * k
 
 
 def test_nothing_is_sent_ahead_before_a_hand_touches_a_slider():
@@ -255,7 +281,7 @@ def test_closing_the_explorer_stops_the_frames_ahead():
         return count, sent
 
     count, sent = asyncio.run(run())
-    assert len(sent) == count < 2 * engine.AHEAD_STEPS
+    assert len(sent) == count < engine.AHEAD_WINDOW
 
 
 def test_the_key_names_each_slider_step_as_the_page_does():
@@ -268,3 +294,39 @@ def test_the_key_names_each_slider_step_as_the_page_does():
             nudged = value + 0.49 * s.step
             assert f"{name}:{k}" in e._key({**e._display(), name: nudged}).split(","), \
                 (name, value, math.floor((nudged - s.min) / s.step + 0.5))
+
+
+def test_at_most_a_window_of_frames_ahead_is_on_its_way():
+    """Over a slow link the asked-for frames must not queue behind the frames ahead: with no
+    word from the page the kernel stops after AHEAD_WINDOW; what the page says has come (an
+    ack, or "seen" in a request) lets as many more go; a new touch opens a fresh window."""
+    async def run():
+        e, sent = _build(explore.quarter_car)
+        _touch(e, "K")
+        counts = []
+        for say in ({"type": "ack", "seen": 10}, {"type": "values", "seq": 1, "seen": 20,
+                                                   "values": {}}, {"type": "touch", "name": "c"}):
+            for _ in range(300):
+                await asyncio.sleep(0)
+            counts.append(len(sent))
+            e._on_live(e.canvas, say)
+        for _ in range(300):
+            await asyncio.sleep(0)
+        counts.append(len(sent))
+        return e, sent, counts
+
+    e, sent, counts = asyncio.run(run())
+    w = engine.AHEAD_WINDOW
+    assert counts == [w, w + 10, w + 20, 2 * w + 20], counts
+    assert [c["n"] for c, _b in sent] == list(range(1, len(sent) + 1))
+    assert all(c["ack"] == w // 2 for c, _b in sent)
+
+
+@pytest.mark.parametrize("batch", [0.0, 60.0])
+def test_frames_ahead_made_within_the_batch_time_travel_in_one_message(monkeypatch, batch):
+    """AHEAD_BATCH 0: a message per frame; a whole minute: a window of frames per message."""
+    monkeypatch.setattr(engine, "AHEAD_BATCH", batch)
+    _e, sent = _sent_ahead(explore.pendulum, "m")
+    per_message = 1 if batch == 0 else engine.AHEAD_WINDOW
+    assert len(sent) > engine.AHEAD_WINDOW
+    assert sent.messages == math.ceil(len(sent) / per_message)

@@ -214,6 +214,7 @@ function render({ model, el }) {
   // hand (send_ahead): a move onto one of them is drawn at once, with no message.
   const IN_FLIGHT = 2, PATIENCE = 1000;  // [ms] an unanswered request is given up after
   let sent = 0, wanted = false, lastSend = 0, touched = null;
+  let seen = 0, acked = 0;  // the last frame ahead that came, and the last one told
   const sliders = new Map(), live = {}, hooked = new WeakSet();
   function handValues() {
     const values = {};
@@ -229,8 +230,8 @@ function render({ model, el }) {
     if (wanted && kept.has(handKey())) wanted = false;  // arrived ahead meanwhile
     const waiting = sent - model.get("answered");
     if (!wanted || (waiting >= IN_FLIGHT && performance.now() - lastSend < PATIENCE)) return;
-    wanted = false; sent += 1; lastSend = performance.now();
-    model.send({ type: "values", seq: sent, values: handValues() });
+    wanted = false; sent += 1; lastSend = performance.now(); acked = seen;
+    model.send({ type: "values", seq: sent, values: handValues(), seen });
   }
   function want() {
     schedule();
@@ -270,11 +271,19 @@ function render({ model, el }) {
   })();
   model.on("change:answered", pump);
   model.on("msg:custom", (msg, buffers) => {
-    if (!msg || msg.type !== "frame") return;
-    keep(msg.key, msg.gen, { key: msg.key, gen: msg.gen, lines: msg.lines, texts: msg.texts,
-                             summary: msg.summary, xy: floats(buffers && buffers[0]),
+    if (!msg || msg.type !== "frames") return;
+    seen = Math.max(seen, msg.n);
+    if (seen - acked >= msg.ack) {  // the kernel sends a few frames ahead, then waits
+      acked = seen;
+      model.send({ type: "ack", seen });
+    }
+    const hand = handKey();
+    msg.frames.forEach((f, i) => {
+      keep(f.key, msg.gen, { key: f.key, gen: msg.gen, lines: f.lines, texts: f.texts,
+                             summary: f.summary, xy: floats(buffers && buffers[i]),
                              ahead: true });
-    if (msg.key === handKey()) schedule();
+      if (f.key === hand) schedule();
+    });
   });
   const changed = () => { fresh = true; schedule(); };
   for (const name of ["points", "lines", "texts", "summary", "key", "gen"]) {
@@ -432,12 +441,20 @@ def send_frame(canvas: LiveCanvas, fig: Figure, background: bytes | None,
             canvas.summary = summary
 
 
-def send_ahead(canvas: LiveCanvas, fig: Figure, key: str, gen: int, summary: str) -> None:
-    """Send a frame the page keeps for later: the live artists as they are now, shown
-    when the sliders reach ``key`` while the background is still number ``gen``.
-
-    Unlike send_frame this changes no trait: what the page shows now stays as it is.
-    """
+def frame_ahead(fig: Figure, key: str, summary: str) -> tuple[dict, bytes]:
+    """A frame the page keeps for later: the live artists as they are now, shown when
+    the sliders reach ``key`` (send_ahead sends it)."""
     lines, texts, points = frame_data(fig)
-    canvas.send({"type": "frame", "key": key, "gen": gen, "lines": lines, "texts": texts,
-                 "summary": summary}, [points])
+    return {"key": key, "lines": lines, "texts": texts, "summary": summary}, points
+
+
+def send_ahead(canvas: LiveCanvas, frames: list[tuple[dict, bytes]], gen: int, number: int,
+               ack_every: int) -> None:
+    """Send frames the page keeps for later (frame_ahead), drawn on background ``gen``.
+
+    ``number`` counts the frames sent ahead so far; the page tells the kernel the last
+    it has had ("seen") in each request, and every ``ack_every`` frames. Unlike
+    send_frame this changes no trait: what the page shows now stays as it is.
+    """
+    canvas.send({"type": "frames", "frames": [f for f, _points in frames], "gen": gen,
+                 "n": number, "ack": ack_every}, [points for _f, points in frames])

@@ -25,6 +25,7 @@ from __future__ import annotations
 import asyncio
 import base64
 import collections
+import contextlib
 import inspect
 import io
 import math
@@ -57,6 +58,13 @@ SETTLE = 0.5  # [s]
 AHEAD_STEPS = 150
 AHEAD_OTHERS = 2
 AHEAD_SLOW = 0.05  # [s]
+# At most this many frames ahead on their way: over a slow link (a JupyterHub from home)
+# the frames the page asks for must not queue behind megabytes of frames ahead. The page
+# says how many it has had every AHEAD_WINDOW // 2 frames and in each request.
+AHEAD_WINDOW = 64
+# Frames ahead made within this time travel in one message (each message costs the
+# Jupyter server and the page about as much as drawing a frame).
+AHEAD_BATCH = 0.01  # [s]
 GHOST = {"color": "0.6", "alpha": 0.5, "lw": 1.0}
 MESSAGE_STYLE = {"ha": "center", "va": "center", "fontsize": 11, "color": "C3", "wrap": True,
                  "bbox": {"fc": "white", "ec": "C3"}}
@@ -222,6 +230,7 @@ class Explorer:
         self._gen = 0
         self._solve_time = 0.0  # [s] the last solve's
         self.ahead = 0  # frames sent ahead
+        self._ahead_seen = 0  # of those, how many the page said it has had
 
         self.fig = Figure(figsize=(9.6, model.height), dpi=72 * scale)
         widths = [p.width for p in model.panels]
@@ -323,9 +332,14 @@ class Explorer:
         """The page's request: the sliders' values during a move; a frame answers it."""
         if not isinstance(content, dict):
             return
+        seen = content.get("seen")
+        if isinstance(seen, int) and not isinstance(seen, bool):  # frames ahead it has had
+            self._ahead_seen = max(self._ahead_seen, min(seen, self.ahead))
+            self._resume_ahead()
         if content.get("type") == "touch":  # a pointer, a hand or a key reached a slider
             if content.get("name") in self.sliders:
                 self._touched = content["name"]
+                self._ahead_seen = self.ahead  # a page is there now: a fresh window
                 self._plan_ahead()
             return
         if content.get("type") != "values":
@@ -422,8 +436,9 @@ class Explorer:
         self._ahead_sent = set()
 
     def _plan_ahead(self) -> None:
-        """Queue the values next to the current ones: the slider in hand first (its
-        direction of motion first), nearest first; then send them one per loop turn."""
+        """Queue the values next to the current ones, nearest first: the slider in hand
+        two steps the way it last moved for each step back, every other slider one and
+        two steps each way (a key press); then send them a batch per loop turn."""
         self._ahead.clear()
         if self._touched is None or self._solve_time > AHEAD_SLOW:
             return
@@ -433,26 +448,39 @@ class Explorer:
             return
         base = self._display()
         off = dict(self.model.disabled(self._solved)) if self.model.disabled else {}
-        steps = {name: (AHEAD_STEPS if name == self._touched else AHEAD_OTHERS)
-                 for name in self.sliders if name not in off}
-        for d in range(1, max(steps.values(), default=0) + 1):
-            for name, reach in steps.items():
-                if d > reach:
-                    continue
-                s = self.sliders[name]
-                here = _step(s, base[name])
-                sign = self._direction if name == self._touched else 1
-                for k in (here + sign * d, here - sign * d):
-                    if 0 <= k <= _step(s, s.max):
-                        self._ahead.append({**base, name: _round(s.min + k * s.step)})
+
+        def queue(name: str, offset: int) -> None:
+            s = self.sliders[name]
+            k = _step(s, base[name]) + offset
+            if name not in off and 0 <= k <= _step(s, s.max):
+                self._ahead.append({**base, name: _round(s.min + k * s.step)})
+
+        others = [name for name in self.sliders if name != self._touched]
+        for i, offset in enumerate(_forward_first(AHEAD_STEPS)):
+            queue(self._touched, self._direction * offset)
+            if i in (2, 5):  # after the hand's nearest three and six
+                for name in others:
+                    for step in (1, -1) if i == 2 else (2, -2):
+                        if abs(step) <= AHEAD_OTHERS:
+                            queue(name, step)
         if self._ahead and self._ahead_next is None:
             self._ahead_next = loop.call_soon(self._send_ahead)
 
+    def _resume_ahead(self) -> None:
+        """The page has had more frames: go on if the window had stopped the frames ahead."""
+        if self._ahead and self._ahead_next is None:
+            with contextlib.suppress(RuntimeError):  # no event loop: nothing to resume
+                self._ahead_next = asyncio.get_running_loop().call_soon(self._send_ahead)
+
     def _send_ahead(self) -> None:
-        """Send the next frame ahead that the page does not have; one per loop turn, so a
-        message from the page waits for at most one solve."""
+        """Send the next frames ahead that the page does not have, those made within
+        AHEAD_BATCH in one message; then let the event loop turn, so a message from the
+        page waits for at most that long. Stops while AHEAD_WINDOW frames are on their
+        way (_resume_ahead goes on)."""
         self._ahead_next = None
-        while self._ahead:
+        start, batch = time.perf_counter(), []
+        while self._ahead and self.ahead - self._ahead_seen < AHEAD_WINDOW and \
+                (not batch or time.perf_counter() - start < AHEAD_BATCH):
             display = self._ahead.popleft()
             key = self._key(display)
             if key in self._ahead_sent:
@@ -469,7 +497,7 @@ class Explorer:
                         ax.set_xlim(*xlim)
                     if ax.get_ylim() != ylim:
                         ax.set_ylim(*ylim)
-                _canvas.send_ahead(self.canvas, self.fig, key, self._gen, summary)
+                batch.append(_canvas.frame_ahead(self.fig, key, summary))
             finally:  # what the figure shows is the current result again
                 for artist, state in shown:
                     if isinstance(artist, Line2D):
@@ -479,9 +507,11 @@ class Explorer:
                         artist.set_position(state[1])
             self._ahead_sent.add(key)
             self.ahead += 1
-            break
-        if self._ahead:
-            self._ahead_next = asyncio.get_running_loop().call_soon(self._send_ahead)
+        if batch:
+            _canvas.send_ahead(self.canvas, batch, self._gen, number=self.ahead,
+                               ack_every=AHEAD_WINDOW // 2)
+        if self.ahead - self._ahead_seen < AHEAD_WINDOW:
+            self._resume_ahead()
 
     def _settle_later(self) -> bool:
         """Grow the axes SETTLE s after the last move; False outside a running kernel."""
@@ -550,6 +580,16 @@ class Explorer:
                 timer.cancel()
         for w in [*self.controls.values(), self.canvas]:
             w.close()
+
+
+def _forward_first(reach: int) -> list[int]:
+    """Step offsets 1..reach each way, two forward for each one back: 1, 2, -1, 3, 4, -2..."""
+    forward, back = list(range(1, reach + 1)), list(range(-1, -reach - 1, -1))
+    out = []
+    while forward or back:
+        out += forward[:2] + back[:1]
+        forward, back = forward[2:], back[1:]
+    return out
 
 
 def _step(slider: widgets.FloatSlider, value: float) -> int:
