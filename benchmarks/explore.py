@@ -118,7 +118,7 @@ async def ahead(name: str) -> list[float]:
     for label, slider in e.sliders.items():
         if slider.disabled:
             continue
-        e._on_live(e.canvas, {"type": "touch", "name": label})
+        e._on_live(e.canvas, {"type": "touch", "name": label, "hold": True})
         while e._ahead or e._ahead_next is not None:
             await asyncio.sleep(0)
     return out

@@ -61,8 +61,9 @@ async def _drain(e, acks: bool = True) -> None:
     raise AssertionError("the frames ahead never ended")
 
 
-def _touch(e, name: str) -> None:
-    e._on_live(e.canvas, {"type": "touch", "name": name})
+def _touch(e, name: str, hold: bool = True) -> None:
+    """What the page sends when a pointer comes over a slider (hold False) or takes it."""
+    e._on_live(e.canvas, {"type": "touch", "name": name, "hold": hold})
 
 
 def _sent_ahead(make, slider: str, **kwargs):
@@ -304,8 +305,10 @@ def test_at_most_a_window_of_frames_ahead_is_on_its_way():
         e, sent = _build(explore.quarter_car)
         _touch(e, "K")
         counts = []
-        for say in ({"type": "ack", "seen": 10}, {"type": "values", "seq": 1, "seen": 20,
-                                                   "values": {}}, {"type": "touch", "name": "c"}):
+        says = ({"type": "ack", "seen": 10},
+                {"type": "values", "seq": 1, "seen": 20, "values": {}},
+                {"type": "touch", "name": "c", "hold": True})
+        for say in says:
             for _ in range(300):
                 await asyncio.sleep(0)
             counts.append(len(sent))
@@ -330,3 +333,22 @@ def test_frames_ahead_made_within_the_batch_time_travel_in_one_message(monkeypat
     per_message = 1 if batch == 0 else engine.AHEAD_WINDOW
     assert len(sent) > engine.AHEAD_WINDOW
     assert sent.messages == math.ceil(len(sent) / per_message)
+
+
+def test_a_pointer_over_a_slider_brings_its_near_values_and_a_hand_on_it_the_rest():
+    """Hovering is a maybe: AHEAD_NEAR steps each way; taking the slider: AHEAD_STEPS."""
+    async def run():
+        e, sent = _build(explore.tyre)
+        _touch(e, "T", hold=False)
+        await _drain(e)
+        near = list(sent)
+        _touch(e, "T", hold=True)
+        await _drain(e)
+        return e, near, sent[len(near):]
+
+    e, near, more = asyncio.run(run())
+    here = _steps(e, e._solved_key)["T"]
+    reach = [abs(_steps(e, c["key"])["T"] - here) for c, _b in near]
+    assert max(reach) == engine.AHEAD_NEAR
+    assert max(abs(_steps(e, c["key"])["T"] - here) for c, _b in more) > engine.AHEAD_NEAR
+    assert not {c["key"] for c, _b in near} & {c["key"] for c, _b in more}  # none twice

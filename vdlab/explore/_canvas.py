@@ -213,7 +213,7 @@ function render({ model, el }) {
   // The kernel also sends, unasked, the frames for the values next to the slider in
   // hand (send_ahead): a move onto one of them is drawn at once, with no message.
   const IN_FLIGHT = 2, PATIENCE = 1000;  // [ms] an unanswered request is given up after
-  let sent = 0, wanted = false, lastSend = 0, touched = null;
+  let sent = 0, wanted = false, lastSend = 0, touched = null, held = false;
   let seen = 0, acked = 0;  // the last frame ahead that came, and the last one told
   const sliders = new Map(), live = {}, hooked = new WeakSet();
   function handValues() {
@@ -248,9 +248,12 @@ function render({ model, el }) {
     const tag = box && [...box.classList].find((c) => c.startsWith(mine + "--"));
     const name = tag && tag.slice(mine.length + 2);
     if (!api || !sliders.has(name)) return;
-    if (name !== touched) {  // the kernel sends frames ahead for this slider from now on
-      touched = name;
-      model.send({ type: "touch", name });
+    // the kernel sends frames ahead for this slider from now on: a few while a pointer is
+    // over it (or a key has focus), many once a hand holds it
+    const hold = event.type !== "pointerover" && event.type !== "focusin";
+    if (name !== touched || (hold && !held)) {
+      touched = name; held = hold;
+      model.send({ type: "touch", name, hold });
     }
     if (hooked.has(api)) return;
     hooked.add(api);

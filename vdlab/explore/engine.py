@@ -53,9 +53,11 @@ __all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits", "
 TIME_LIMIT = 2.0  # [s]
 # While a slider moves, the axes keep their limits; they grow this long after the last move.
 SETTLE = 0.5  # [s]
-# Frames sent ahead: this many steps each side of the slider in hand, and of each other
-# slider (a key press); none if a solve takes longer than AHEAD_SLOW (a slow function).
+# Frames sent ahead: this many steps each side of the slider in hand (AHEAD_NEAR while a
+# pointer is only over it or a key has focus on it), and of each other slider (a key
+# press); none if a solve takes longer than AHEAD_SLOW (a slow function of a student's).
 AHEAD_STEPS = 150
+AHEAD_NEAR = 20
 AHEAD_OTHERS = 2
 AHEAD_SLOW = 0.05  # [s]
 # At most this many frames ahead on their way: over a slow link (a JupyterHub from home)
@@ -223,6 +225,7 @@ class Explorer:
         # Frames ahead: the slider in hand, the direction it last moved, the values still
         # to send (display units), the keys the page has for this background (gen).
         self._touched: str | None = None
+        self._reach = AHEAD_NEAR  # steps each side of it
         self._direction = 1
         self._ahead: collections.deque[dict] = collections.deque()
         self._ahead_sent: set[str] = set()
@@ -339,6 +342,7 @@ class Explorer:
         if content.get("type") == "touch":  # a pointer, a hand or a key reached a slider
             if content.get("name") in self.sliders:
                 self._touched = content["name"]
+                self._reach = AHEAD_STEPS if content.get("hold") is True else AHEAD_NEAR
                 self._ahead_seen = self.ahead  # a page is there now: a fresh window
                 self._plan_ahead()
             return
@@ -357,7 +361,7 @@ class Explorer:
         now = self._display()
         moved = [n for n in self.sliders if now[n] != before[n]]
         if moved:  # frames ahead follow the hand, in the direction it moves
-            self._touched = moved[0]
+            self._touched, self._reach = moved[0], AHEAD_STEPS
             self._direction = 1 if now[moved[0]] > before[moved[0]] else -1
         seq = content.get("seq")
         self.update(moving=True, answered=seq if isinstance(seq, int) else None)
@@ -456,7 +460,7 @@ class Explorer:
                 self._ahead.append({**base, name: _round(s.min + k * s.step)})
 
         others = [name for name in self.sliders if name != self._touched]
-        for i, offset in enumerate(_forward_first(AHEAD_STEPS)):
+        for i, offset in enumerate(_forward_first(min(self._reach, AHEAD_STEPS))):
             queue(self._touched, self._direction * offset)
             if i in (2, 5):  # after the hand's nearest three and six
                 for name in others:
