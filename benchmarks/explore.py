@@ -118,8 +118,10 @@ async def ahead(name: str) -> list[float]:
     for label, slider in e.sliders.items():
         if slider.disabled:
             continue
-        e._on_live(e.canvas, {"type": "touch", "name": label, "hold": True})
+        e._on_live(e.canvas, {"type": "touch", "name": label})
         while e._ahead or e._ahead_next is not None:
+            # the page says it has had every frame (a fast link): the window never stops them
+            e._on_live(e.canvas, {"type": "ack", "seen": e.ahead})
             await asyncio.sleep(0)
     return out
 

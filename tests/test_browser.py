@@ -292,6 +292,12 @@ def _frames(canvas) -> int:
     return int(canvas.evaluate("c => +c.dataset.frames"))
 
 
+def _count(canvas, what: str) -> int:
+    """A counter the live canvas keeps (vdlab.explore._canvas): "received" frames sent
+    ahead, frames drawn from them ("ahead")."""
+    return int(canvas.evaluate(f"c => +(c.dataset.{what} || 0)"))
+
+
 def _step_key(name: str, readout: str) -> str:
     """The page's name for the first slider's value in a frame, "L:23": its step number
     (vdlab.explore.engine.Explorer._key), from the slider's readout."""
@@ -352,12 +358,18 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
             shot, value, frames = _settled_shot(canvas), readout.inner_text(), _frames(canvas)
 
             handle.click()
+            # a hand on the slider: the kernel sends the frames of the values next to it,
+            # and a key press is then drawn from one of them, with no message
+            _wait_changed(functools.partial(_count, canvas, "received"), 0, FRAME_S,
+                          f"{name}: frames sent ahead")
             for _ in range(3):
                 page.keyboard.press("ArrowRight")
             new_value = _wait_changed(readout.inner_text, value, 3.0, f"{name}'s readout")
             assert _number(new_value) > _number(value), (value, new_value)
             _wait_new_pixels(canvas, shot, f"{name}: key presses moved {value} -> {new_value}")
             assert _frames(canvas) > frames
+            _wait_shown(canvas, _step_key(name, new_value), f"{name} after the keys")
+            assert _count(canvas, "ahead") > 0, f"{name}: no key press drawn from a frame ahead"
 
             shot, value, frames = _settled_shot(canvas), readout.inner_text(), _frames(canvas)
             grip = handle.bounding_box()
@@ -381,8 +393,6 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
             nb.wait_settled()
             assert _frames(canvas) > frames + 1, "a drag should bring several frames"
             _wait_shown(canvas, _step_key(name, new_value), f"{name} let go at {new_value}")
-            ahead = int(canvas.evaluate("c => +(c.dataset.ahead || 0)"))
-            assert ahead > 0, f"{name}: no frame was drawn from those the kernel sent ahead"
             if name == "quarter_car":  # a choice: the same slider values, a new picture
                 shot = _settled_shot(canvas)
                 box.get_by_role("button", name="sine", exact=True).click()

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import asyncio
 import math
+import time
 
 import numpy as np
 import pytest
@@ -47,23 +48,26 @@ def _build(make, **kwargs):
 
 
 async def _drain(e, acks: bool = True) -> None:
-    """Let the event loop run until the explorer has nothing left to send ahead; the page
-    says what it has had as the page's script does (every "ack" frames), unless not acks."""
+    """Let the event loop run until the explorer has nothing left to send ahead (also
+    waiting for a plan put off while a hand drags); the page says what it has had as
+    the page's script does (every "ack" frames), unless not acks."""
     sent = e.canvas.send
-    for _ in range(100_000):
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline:
         last = sent[-1][0] if sent else None
         if acks and last is not None and last["n"] - sent.told >= last["ack"]:
             sent.told = last["n"]
             e._on_live(e.canvas, {"type": "ack", "seen": last["n"]})
         if not e._ahead and e._ahead_next is None:
             return
-        await asyncio.sleep(0)
+        await asyncio.sleep(0 if isinstance(e._ahead_next, asyncio.Handle) and
+                            not isinstance(e._ahead_next, asyncio.TimerHandle) else 0.01)
     raise AssertionError("the frames ahead never ended")
 
 
-def _touch(e, name: str, hold: bool = True) -> None:
-    """What the page sends when a pointer comes over a slider (hold False) or takes it."""
-    e._on_live(e.canvas, {"type": "touch", "name": name, "hold": hold})
+def _touch(e, name: str) -> None:
+    """What the page sends when a pointer, a hand or a key first reaches a slider."""
+    e._on_live(e.canvas, {"type": "touch", "name": name})
 
 
 def _sent_ahead(make, slider: str, **kwargs):
@@ -297,17 +301,20 @@ def test_the_key_names_each_slider_step_as_the_page_does():
                 (name, value, math.floor((nudged - s.min) / s.step + 0.5))
 
 
-def test_at_most_a_window_of_frames_ahead_is_on_its_way():
+def test_at_most_a_window_of_frames_ahead_is_on_its_way(monkeypatch):
     """Over a slow link the asked-for frames must not queue behind the frames ahead: with no
     word from the page the kernel stops after AHEAD_WINDOW; what the page says has come (an
     ack, or "seen" in a request) lets as many more go; a new touch opens a fresh window."""
+    monkeypatch.setattr(engine, "AHEAD_STEPS", 150)  # more than two windows
+    monkeypatch.setattr(engine, "SETTLE", 0.0)  # the request below is no drag
+
     async def run():
         e, sent = _build(explore.quarter_car)
         _touch(e, "K")
         counts = []
         says = ({"type": "ack", "seen": 10},
                 {"type": "values", "seq": 1, "seen": 20, "values": {}},
-                {"type": "touch", "name": "c", "hold": True})
+                {"type": "touch", "name": "c"})
         for say in says:
             for _ in range(300):
                 await asyncio.sleep(0)
@@ -329,26 +336,29 @@ def test_at_most_a_window_of_frames_ahead_is_on_its_way():
 def test_frames_ahead_made_within_the_batch_time_travel_in_one_message(monkeypatch, batch):
     """AHEAD_BATCH 0: a message per frame; a whole minute: a window of frames per message."""
     monkeypatch.setattr(engine, "AHEAD_BATCH", batch)
+    monkeypatch.setattr(engine, "AHEAD_STEPS", 150)  # more than a window
     _e, sent = _sent_ahead(explore.pendulum, "m")
     per_message = 1 if batch == 0 else engine.AHEAD_WINDOW
     assert len(sent) > engine.AHEAD_WINDOW
     assert sent.messages == math.ceil(len(sent) / per_message)
 
 
-def test_a_pointer_over_a_slider_brings_its_near_values_and_a_hand_on_it_the_rest():
-    """Hovering is a maybe: AHEAD_NEAR steps each way; taking the slider: AHEAD_STEPS."""
-    async def run():
-        e, sent = _build(explore.tyre)
-        _touch(e, "T", hold=False)
-        await _drain(e)
-        near = list(sent)
-        _touch(e, "T", hold=True)
-        await _drain(e)
-        return e, near, sent[len(near):]
+def test_no_frames_ahead_while_a_hand_drags_and_they_come_when_it_rests(monkeypatch):
+    """A drag's requests leave the CPU to the browser; SETTLE after the last one the
+    frames around where the hand stopped come."""
+    monkeypatch.setattr(engine, "SETTLE", 0.2)
 
-    e, near, more = asyncio.run(run())
-    here = _steps(e, e._solved_key)["T"]
-    reach = [abs(_steps(e, c["key"])["T"] - here) for c, _b in near]
-    assert max(reach) == engine.AHEAD_NEAR
-    assert max(abs(_steps(e, c["key"])["T"] - here) for c, _b in more) > engine.AHEAD_NEAR
-    assert not {c["key"] for c, _b in near} & {c["key"] for c, _b in more}  # none twice
+    async def run():
+        e, sent = _build(explore.pendulum)
+        s = e.sliders["L"]
+        for i in range(1, 6):  # five moves, 20 ms apart
+            _request(e, i, L=engine._round(s.value + i * s.step))
+            await asyncio.sleep(0.02)
+        during = len(sent)
+        await _drain(e)
+        return e, during, sent
+
+    e, during, sent = asyncio.run(run())
+    assert during == 0
+    here = _steps(e, e._solved_key)
+    assert sent and _steps(e, sent[0][0]["key"])["L"] == here["L"] + 1

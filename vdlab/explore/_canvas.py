@@ -17,7 +17,7 @@ well under a millisecond.
 
 The page keeps the frames it has (up to a thousand, by the sliders' step
 numbers and the background they belong to), and the kernel sends it, unasked,
-the frames for the values next to the slider in hand (``send_ahead``; see
+the frames for the values next to the slider last reached (``send_ahead``; see
 vdlab.explore.engine). A slider moved onto one of those is drawn at once, with
 no message to the kernel; only the values the page does not have are asked for.
 
@@ -213,7 +213,7 @@ function render({ model, el }) {
   // The kernel also sends, unasked, the frames for the values next to the slider in
   // hand (send_ahead): a move onto one of them is drawn at once, with no message.
   const IN_FLIGHT = 2, PATIENCE = 1000;  // [ms] an unanswered request is given up after
-  let sent = 0, wanted = false, lastSend = 0, touched = null, held = false;
+  let sent = 0, wanted = false, lastSend = 0, touched = null;
   let seen = 0, acked = 0;  // the last frame ahead that came, and the last one told
   const sliders = new Map(), live = {}, hooked = new WeakSet();
   function handValues() {
@@ -248,12 +248,9 @@ function render({ model, el }) {
     const tag = box && [...box.classList].find((c) => c.startsWith(mine + "--"));
     const name = tag && tag.slice(mine.length + 2);
     if (!api || !sliders.has(name)) return;
-    // the kernel sends frames ahead for this slider from now on: a few while a pointer is
-    // over it (or a key has focus), many once a hand holds it
-    const hold = event.type !== "pointerover" && event.type !== "focusin";
-    if (name !== touched || (hold && !held)) {
-      touched = name; held = hold;
-      model.send({ type: "touch", name, hold });
+    if (name !== touched) {  // the kernel sends frames ahead for this slider from now on
+      touched = name;
+      model.send({ type: "touch", name });
     }
     if (hooked.has(api)) return;
     hooked.add(api);
@@ -280,6 +277,7 @@ function render({ model, el }) {
       acked = seen;
       model.send({ type: "ack", seen });
     }
+    canvas.dataset.received = String(+(canvas.dataset.received || 0) + msg.frames.length);
     const hand = handKey();
     msg.frames.forEach((f, i) => {
       keep(f.key, msg.gen, { key: f.key, gen: msg.gen, lines: f.lines, texts: f.texts,

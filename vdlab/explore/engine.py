@@ -8,11 +8,12 @@ never queues stale solves and each frame shows the hand's latest position.
 ipywidgets' own copy of the slider values arrives too, but later (it waits for
 the kernel to go idle): it is only checked once the slider rests.
 
-Once a hand has touched a slider, the kernel also uses its idle time to send
-frames ahead: for the values next to that slider's (and one or two steps of
-every other slider), nearest first. The page keeps them and draws one the
-moment the slider reaches its value, with no message at all; a value it does
-not have goes to the kernel as above.
+The page keeps every frame it has had, by the sliders' step numbers. Once a
+pointer, a hand or a key has reached a slider, the kernel also uses its idle
+time (never while a hand drags) to send frames ahead: for the values next to
+that slider's, and one or two steps of every other slider, nearest first. The
+page draws a frame it has the moment the sliders reach its values, with no
+message at all; a value it does not have goes to the kernel as above.
 
 Axes limits stay still while you drag: they grow (never shrink) when a curve
 leaves them, in rare jumps to round numbers. Tick "autoscale" to fit every
@@ -53,11 +54,12 @@ __all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits", "
 TIME_LIMIT = 2.0  # [s]
 # While a slider moves, the axes keep their limits; they grow this long after the last move.
 SETTLE = 0.5  # [s]
-# Frames sent ahead: this many steps each side of the slider in hand (AHEAD_NEAR while a
-# pointer is only over it or a key has focus on it), and of each other slider (a key
-# press); none if a solve takes longer than AHEAD_SLOW (a slow function of a student's).
-AHEAD_STEPS = 150
-AHEAD_NEAR = 20
+# Frames sent ahead while the sliders rest: this many steps each side of the slider a
+# pointer, a hand or a key last reached, and of each other slider (a key press); none if
+# a solve takes longer than AHEAD_SLOW (a slow function of a student's). None while a
+# hand drags: on a 2-core machine they took the CPU the browser needed (measured: fewer
+# frames per second, not more); the page then asks for what it does not have.
+AHEAD_STEPS = 20
 AHEAD_OTHERS = 2
 AHEAD_SLOW = 0.05  # [s]
 # At most this many frames ahead on their way: over a slow link (a JupyterHub from home)
@@ -225,7 +227,6 @@ class Explorer:
         # Frames ahead: the slider in hand, the direction it last moved, the values still
         # to send (display units), the keys the page has for this background (gen).
         self._touched: str | None = None
-        self._reach = AHEAD_NEAR  # steps each side of it
         self._direction = 1
         self._ahead: collections.deque[dict] = collections.deque()
         self._ahead_sent: set[str] = set()
@@ -342,7 +343,6 @@ class Explorer:
         if content.get("type") == "touch":  # a pointer, a hand or a key reached a slider
             if content.get("name") in self.sliders:
                 self._touched = content["name"]
-                self._reach = AHEAD_STEPS if content.get("hold") is True else AHEAD_NEAR
                 self._ahead_seen = self.ahead  # a page is there now: a fresh window
                 self._plan_ahead()
             return
@@ -361,7 +361,7 @@ class Explorer:
         now = self._display()
         moved = [n for n in self.sliders if now[n] != before[n]]
         if moved:  # frames ahead follow the hand, in the direction it moves
-            self._touched, self._reach = moved[0], AHEAD_STEPS
+            self._touched = moved[0]
             self._direction = 1 if now[moved[0]] > before[moved[0]] else -1
         seq = content.get("seq")
         self.update(moving=True, answered=seq if isinstance(seq, int) else None)
@@ -450,6 +450,13 @@ class Explorer:
             loop = asyncio.get_running_loop()
         except RuntimeError:  # a script or a test: nothing is waiting for frames
             return
+        if self._ahead_next is not None:
+            self._ahead_next.cancel()
+            self._ahead_next = None
+        wait = SETTLE - (time.monotonic() - self._live_at)
+        if wait > 0:  # a hand drags: plan when it rests
+            self._ahead_next = loop.call_later(wait, self._plan_ahead)
+            return
         base = self._display()
         off = dict(self.model.disabled(self._solved)) if self.model.disabled else {}
 
@@ -460,7 +467,7 @@ class Explorer:
                 self._ahead.append({**base, name: _round(s.min + k * s.step)})
 
         others = [name for name in self.sliders if name != self._touched]
-        for i, offset in enumerate(_forward_first(min(self._reach, AHEAD_STEPS))):
+        for i, offset in enumerate(_forward_first(AHEAD_STEPS)):
             queue(self._touched, self._direction * offset)
             if i in (2, 5):  # after the hand's nearest three and six
                 for name in others:
@@ -482,6 +489,9 @@ class Explorer:
         page waits for at most that long. Stops while AHEAD_WINDOW frames are on their
         way (_resume_ahead goes on)."""
         self._ahead_next = None
+        if self._page_moving():
+            self._plan_ahead()  # a hand drags: plan again when it rests
+            return
         start, batch = time.perf_counter(), []
         while self._ahead and self.ahead - self._ahead_seen < AHEAD_WINDOW and \
                 (not batch or time.perf_counter() - start < AHEAD_BATCH):
