@@ -27,7 +27,8 @@ Per case, on the first slider:
   keep up with the hand), then 1 s of the 60 Hz drag.
 * kept: the share of those frames the page drew from the frames the kernel sent
   ahead (or earlier), with no message to the kernel (data-kept of the live canvas).
-  --no-ahead turns the frames ahead off, to measure the request path alone.
+  --no-ahead turns the frames ahead off (the page still keeps the frames it has
+  asked for); --vdlab with an older checkout measures one that keeps none.
 * key: focus the handle, press ArrowRight, time from the keydown to the
   animation frame after the next frame landed (performance.now() in the page).
   Between presses the page waits until the picture has been still for 400 ms.
@@ -370,7 +371,7 @@ def main() -> int:
     parser.add_argument("--where", default="lab,voila", help="lab, voila or both")
     parser.add_argument("--no-naive", action="store_true", help="the explorers only")
     parser.add_argument("--no-ahead", action="store_true",
-                        help="no frames sent ahead: every frame is asked for")
+                        help="no frames sent ahead (the page still keeps those it asked for)")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                         help="set a constant of vdlab.explore.engine first, e.g. AHEAD_STEPS=40")
     parser.add_argument("--only", default=",".join(NAMES), help="explorers to measure")
