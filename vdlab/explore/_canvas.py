@@ -149,7 +149,7 @@ function render({ model, el }) {
     ? new Float32Array(v.buffer.slice(v.byteOffset, v.byteOffset + v.byteLength))
     : new Float32Array(0);
   // Frames by the sliders' step numbers: the synced one, and those the kernel sends
-  // ahead (the values next to the slider in hand). Each belongs to one background
+  // ahead (the values next to the slider last reached). Each belongs to one background
   // ("gen"); a newer background makes them all stale.
   const LIMIT = 1000;  // frames kept (12-32 kB each); the oldest go first
   let gen = -1, synced = null, shown = null;

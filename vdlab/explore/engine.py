@@ -224,7 +224,7 @@ class Explorer:
         # only when let go), in display units; and when it last sent some [time.monotonic].
         self._page: dict[str, float] = {}
         self._live_at = -math.inf
-        # Frames ahead: the slider in hand, the direction it last moved, the values still
+        # Frames ahead: the slider last reached, the direction it last moved, the values still
         # to send (display units), the keys the page has for this background (gen).
         self._touched: str | None = None
         self._direction = 1
