@@ -362,3 +362,25 @@ def test_no_frames_ahead_while_a_hand_drags_and_they_come_when_it_rests(monkeypa
     assert during == 0
     here = _steps(e, e._solved_key)
     assert sent and _steps(e, sent[0][0]["key"])["L"] == here["L"] + 1
+
+
+def test_a_page_with_no_frames_ahead_gets_them_again():
+    """A reloaded page (or a second view) touches with an empty store ("fresh"): the
+    kernel sends the frames ahead again; a page that has them does not get them twice."""
+    async def run():
+        e, sent = _build(explore.pendulum)
+        _touch(e, "L")
+        await _drain(e)
+        first = len(sent)
+        _touch(e, "b")
+        _touch(e, "L")  # the same page again: nothing new to send for L
+        await _drain(e)
+        again = len(sent)
+        e._on_live(e.canvas, {"type": "touch", "name": "L", "fresh": True})
+        await _drain(e)
+        return first, again, sent
+
+    first, again, sent = asyncio.run(run())
+    keys = [c["key"] for c, _b in sent]
+    assert set(keys[:first]) <= set(keys[again:])  # all of L's frames came once more
+    assert len(set(keys[:again])) == again  # but never twice to a page that had them

@@ -250,7 +250,8 @@ function render({ model, el }) {
     if (!api || !sliders.has(name)) return;
     if (name !== touched) {  // the kernel sends frames ahead for this slider from now on
       touched = name;
-      model.send({ type: "touch", name });
+      // a page that has only the synced frame (reloaded, or a second view) needs them all
+      model.send({ type: "touch", name, fresh: kept.size <= 1 });
     }
     if (hooked.has(api)) return;
     hooked.add(api);

@@ -344,6 +344,8 @@ class Explorer:
             if content.get("name") in self.sliders:
                 self._touched = content["name"]
                 self._ahead_seen = self.ahead  # a page is there now: a fresh window
+                if content.get("fresh") is True:  # a page that has none of the frames ahead
+                    self._ahead_sent = {self._solved_key}
                 self._plan_ahead()
             return
         if content.get("type") != "values":
