@@ -1,0 +1,85 @@
+"""Where does JupyterLab's page spend a drag? A Chrome CPU profile of one explorer (run by hand).
+
+    .venv/bin/python benchmarks/lab_profile.py tyre          # or pendulum, quarter_car
+
+Opens a private JupyterLab with one explorer, runs benchmarks/browser.py's drag
+(3 s back and forth) under Chrome's sampling profiler (CDP Profiler, 200 us),
+and prints the busiest functions, by self time and including what they call.
+"(program)" is the browser's native work (style, layout, paint); "(idle)" is
+time the page had to spare.
+"""
+
+from __future__ import annotations
+
+import collections
+import sys
+import tempfile
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(HERE.parent / "tests"))
+import browser as bench  # noqa: E402
+import browser_support as bs  # noqa: E402
+
+
+def top(profile: dict, n: int = 25) -> None:
+    nodes = {node["id"]: node for node in profile["nodes"]}
+    parent = {child: node["id"] for node in profile["nodes"] for child in node.get("children", ())}
+
+    def name(node_id: int) -> str:
+        frame = nodes[node_id]["callFrame"]
+        return f"{frame['functionName'] or '(anonymous)'} {frame['url'].split('/')[-1][:30]}"
+
+    own, total = collections.Counter(), collections.Counter()
+    for sample, dt in zip(profile["samples"], profile["timeDeltas"], strict=True):
+        own[name(sample)] += dt
+        seen, node = set(), sample
+        while node is not None:  # every function on the stack, once
+            if name(node) not in seen:
+                seen.add(name(node))
+                total[name(node)] += dt
+            node = parent.get(node)
+    for title, counts in (("self time", own), ("including callees", total)):
+        print(f"--- {title} (ms)")
+        for what, us in counts.most_common(n):
+            print(f"{us / 1000:9.1f}  {what}")
+
+
+def main() -> int:
+    name = sys.argv[1] if len(sys.argv) > 1 else "tyre"
+    reason = bs.browser_unavailable()
+    if reason:
+        print(f"cannot run: {reason}", file=sys.stderr)
+        return 2
+    from playwright.sync_api import sync_playwright
+
+    with tempfile.TemporaryDirectory(prefix="vdlab-profile-") as tmp, sync_playwright() as p:
+        tmp = Path(tmp)
+        (tmp / "nb").mkdir()
+        bs.write_notebook(tmp / "nb" / "bench.ipynb", [bench.SETUP, f"explore.{name}()"])
+        browser = bs.launch_chromium(p)
+        try:
+            with bs.JupyterLab(tmp / "nb", tmp / "lab") as lab:
+                context = browser.new_context(viewport={"width": 1400, "height": 1000})
+                context.add_init_script(bench.INIT)
+                page = context.new_page()
+                nb = bs.Notebook(page, lab, "bench.ipynb").open()
+                nb.run_all()
+                root = bench.find_root(page, bench.TITLES[name])
+                cdp = context.new_cdp_session(page)
+                cdp.send("Profiler.enable")
+                cdp.send("Profiler.setSamplingInterval", {"interval": 200})
+                cdp.send("Profiler.start")
+                rate, moves, kept = bench.drag_rate(page, root, 3.0)
+                profile = cdp.send("Profiler.stop")["profile"]
+                print(f"{name}: {rate:.1f} frames/s, {moves:.0f} mouse moves/s, {kept:.0%} kept")
+                top(profile)
+                context.close()
+        finally:
+            browser.close()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
