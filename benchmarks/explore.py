@@ -14,9 +14,9 @@ grow wait until it rests (engine.SETTLE); those redraws of the still background
 are timed apart ("settle", once per pause).
 
 Frames ahead: once a hand touches a slider, the kernel sends the frames of its
-neighbouring values, one per turn of the event loop (engine._send_ahead). Each
-slider in turn is touched at the handout's values and its frames ahead are timed
-("ahead"): a message from the page waits for at most one of them.
+neighbouring values, a batch per turn of the event loop (engine._send_ahead).
+Each slider in turn is touched at the handout's values and each batch is timed
+("ahead"): a message from the page waits for at most one batch.
 
 The naive version of the same explorer is what ``interact`` with an inline figure
 does per change: solve with vdlab.ode45, build a new three-panel figure, render
@@ -35,6 +35,7 @@ import io
 import itertools
 import os
 import time
+from collections.abc import Callable
 
 import matplotlib
 
@@ -57,6 +58,15 @@ def timed(slider, value: float) -> float:
     slider.value = float(value)  # the message from the browser: the frame is made at once
     CPU.append(time.process_time() - cpu)
     return time.perf_counter() - start
+
+
+def stopwatch(method: Callable[[], None], seconds: list[float]) -> Callable[[], None]:
+    """``method``, appending how long each call took to ``seconds``."""
+    def run() -> None:
+        start = time.perf_counter()
+        method()
+        seconds.append(time.perf_counter() - start)
+    return run
 
 
 async def rest() -> None:
@@ -93,28 +103,16 @@ async def corners(e, name: str) -> list[tuple[str, float, float, bool]]:
 async def measure(name: str, n: int) -> tuple[list, list]:
     e = getattr(explore, name)().explorer
     settles = []
-    settle = e._settle
-
-    def timed_settle() -> None:
-        start = time.perf_counter()
-        settle()
-        settles.append(time.perf_counter() - start)
-    e._settle = timed_settle  # the engine schedules self._settle after a pause
+    e._settle = stopwatch(e._settle, settles)  # the engine schedules self._settle after a pause
     rows = await sweep(e, name, n) + await corners(e, name)
     return rows, settles
 
 
 async def ahead(name: str) -> list[float]:
-    """Seconds per frame sent ahead, touching each slider in turn."""
+    """Seconds per batch of frames sent ahead, touching each slider in turn."""
     e = getattr(explore, name)().explorer
     out = []
-    send = e._send_ahead
-
-    def timed_send() -> None:
-        start = time.perf_counter()
-        send()
-        out.append(time.perf_counter() - start)
-    e._send_ahead = timed_send  # the engine schedules self._send_ahead itself
+    e._send_ahead = stopwatch(e._send_ahead, out)  # the engine schedules self._send_ahead itself
     for label, slider in e.sliders.items():
         if slider.disabled:
             continue

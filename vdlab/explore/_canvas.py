@@ -210,8 +210,8 @@ function render({ model, el }) {
   // noUiSlider's "slide" event gives the value under the hand, and every slider's
   // value goes to the kernel as one custom message. The next goes as soon as a frame
   // answers, with at most IN_FLIGHT unanswered.
-  // The kernel also sends, unasked, the frames for the values next to the slider in
-  // hand (send_ahead): a move onto one of them is drawn at once, with no message.
+  // The kernel also sends, unasked, the frames for the values next to the slider last
+  // reached (send_ahead): a move onto one of them is drawn at once, with no message.
   const IN_FLIGHT = 2, PATIENCE = 1000;  // [ms] an unanswered request is given up after
   let sent = 0, wanted = false, lastSend = 0, touched = null;
   let seen = 0, acked = 0;  // the last frame ahead that came, and the last one told

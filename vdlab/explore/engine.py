@@ -501,26 +501,7 @@ class Explorer:
             key = self._key(display)
             if key in self._ahead_sent:
                 continue
-            values = self._si(display)
-            result, error, summary = self._solve(values)
-            shown = [(a, a.get_data() if isinstance(a, Line2D) else
-                      (a.get_text(), a.get_position())) for a in _canvas.live_artists(self.fig)]
-            limits = [(ax, ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes]
-            try:
-                self._show(result, error)
-                for ax, xlim, ylim in limits:  # drawn on the axes the page has
-                    if ax.get_xlim() != xlim:
-                        ax.set_xlim(*xlim)
-                    if ax.get_ylim() != ylim:
-                        ax.set_ylim(*ylim)
-                batch.append(_canvas.frame_ahead(self.fig, key, summary))
-            finally:  # what the figure shows is the current result again
-                for artist, state in shown:
-                    if isinstance(artist, Line2D):
-                        artist.set_data(*state)
-                    else:
-                        artist.set_text(state[0])
-                        artist.set_position(state[1])
+            batch.append(self._frame_ahead(display, key))
             self._ahead_sent.add(key)
             self.ahead += 1
         if batch:
@@ -528,6 +509,29 @@ class Explorer:
                                ack_every=AHEAD_WINDOW // 2)
         if self.ahead - self._ahead_seen < AHEAD_WINDOW:
             self._resume_ahead()
+
+    def _frame_ahead(self, display: dict, key: str) -> tuple[dict, bytes]:
+        """The frame for other slider values, on the axes the page has; the figure shows
+        the current result again afterwards."""
+        result, error, summary = self._solve(self._si(display))
+        shown = [(a, a.get_data() if isinstance(a, Line2D) else
+                  (a.get_text(), a.get_position())) for a in _canvas.live_artists(self.fig)]
+        limits = [(ax, ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes]
+        try:
+            self._show(result, error)
+            for ax, xlim, ylim in limits:
+                if ax.get_xlim() != xlim:
+                    ax.set_xlim(*xlim)
+                if ax.get_ylim() != ylim:
+                    ax.set_ylim(*ylim)
+            return _canvas.frame_ahead(self.fig, key, summary)
+        finally:
+            for artist, state in shown:
+                if isinstance(artist, Line2D):
+                    artist.set_data(*state)
+                else:
+                    artist.set_text(state[0])
+                    artist.set_position(state[1])
 
     def _settle_later(self) -> bool:
         """Grow the axes SETTLE s after the last move; False outside a running kernel."""
