@@ -13,8 +13,9 @@ ROOT_OK := $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
 # solution notebook's cells a second time in the same kernel ("Run All" twice) and reads the
 # key answers from every notebook's kernel: keep `tests` on the same pytest command line.
 NBVAL  := --nbval-lax --nbval-current-env --nbval-cell-timeout=300
-# The explorers' frames reach the page without Nagle's 40 ms delay (vdlab/server.py).
-NODELAY := vdlab.server.NoDelayConnection
+# Jupyter settings for the live explorers (jupyter-config/README.md): the kernel's websocket
+# without Nagle's 40 ms delay, and JupyterLab's kernel indicator left alone by widget messages.
+JUPYTER_CONFIG := JUPYTER_CONFIG_PATH="$(CURDIR)/jupyter-config$(if $(JUPYTER_CONFIG_PATH),:$(JUPYTER_CONFIG_PATH))"
 # pytest-xdist: JOBS worker processes (2 cores here and on CI; JOBS=0 runs in one process).
 # --dist loadfile keeps each file on one worker, in order (a notebook's cells and its second
 # run in one kernel, a browser module's JupyterLab); tests/conftest.py hands out the heaviest
@@ -31,19 +32,17 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 lab: $(STAMP)
-	$(PY) -m jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks/student $(ROOT_OK) \
-	    --ServerApp.kernel_websocket_connection_class=$(NODELAY)
+	$(JUPYTER_CONFIG) $(PY) -m jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks/student $(ROOT_OK)
 
 lab-solutions: $(STAMP)
-	$(PY) -m jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks/solutions $(ROOT_OK) \
-	    --ServerApp.kernel_websocket_connection_class=$(NODELAY)
+	$(JUPYTER_CONFIG) $(PY) -m jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks/solutions $(ROOT_OK)
 
 # Lecture mode: the explorers with Voila (outputs and widgets, no code) on 127.0.0.1.
 # `make present LARGE=1` enlarges figures and text for a projector.
 present: $(STAMP)
-	VDLAB_SCALE=$(if $(LARGE),1.6,1) $(PY) -m voila notebooks/lecture/explorers.ipynb \
-	    --Voila.ip=127.0.0.1 --port=8866 --no-browser --strip_sources=True \
-	    --Voila.kernel_websocket_connection_class=$(NODELAY)
+	VDLAB_SCALE=$(if $(LARGE),1.6,1) $(JUPYTER_CONFIG) $(PY) -m voila \
+	    notebooks/lecture/explorers.ipynb --Voila.ip=127.0.0.1 --port=8866 --no-browser \
+	    --strip_sources=True
 
 # Static pages for instructors to post: the executed solution notebooks as HTML, in
 # build/html/. Animations play there (no kernel needed); each explorer shows its

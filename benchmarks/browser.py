@@ -376,6 +376,9 @@ def main() -> int:
                         help="set a constant of vdlab.explore.engine first, e.g. AHEAD_STEPS=40")
     parser.add_argument("--only", default=",".join(NAMES), help="explorers to measure")
     parser.add_argument("--vdlab", type=Path, help="run another vdlab checkout (PYTHONPATH)")
+    parser.add_argument("--lab-tracks-comms", action="store_true",
+                        help="without jupyter-config/labconfig: JupyterLab's kernel indicator "
+                             "turns busy and idle for every frame the page asks for")
     args = parser.parse_args()
     NAMES = tuple(args.only.split(","))
     reason = bs.browser_unavailable()
@@ -384,9 +387,17 @@ def main() -> int:
         return 2
     if args.vdlab:
         os.environ["PYTHONPATH"] = str(args.vdlab.resolve())
-        if not (args.vdlab / "vdlab" / "server.py").exists():  # an older vdlab: Jupyter's own
-            bs.NO_DELAY = ("jupyter_server.services.kernels.connection.channels."
-                           "ZMQChannelsWebsocketConnection")
+        config = args.vdlab / "jupyter-config"
+        if config.is_dir():  # the servers as that checkout's `make lab` starts them
+            bs.JUPYTER_CONFIG = config.resolve()
+        elif (args.vdlab / "vdlab" / "server.py").exists():  # before jupyter-config/
+            bs.JUPYTER_CONFIG, bs.NO_DELAY = None, "vdlab.server.NoDelayConnection"
+        else:  # before vdlab.server: Jupyter's own websocket
+            bs.JUPYTER_CONFIG, bs.NO_DELAY = None, (
+                "jupyter_server.services.kernels.connection.channels."
+                "ZMQChannelsWebsocketConnection")
+    if args.lab_tracks_comms:
+        bs.JUPYTER_CONFIG, bs.NO_DELAY = None, "vdlab.server.NoDelayConnection"
     from playwright.sync_api import sync_playwright
 
     setup = SETUP + (NO_AHEAD if args.no_ahead else "") + "".join(

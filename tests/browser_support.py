@@ -70,8 +70,25 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
-# The server side of the live explorers (vdlab/server.py), as `make lab` and `make present` use it.
-NO_DELAY = "vdlab.server.NoDelayConnection"
+# The Jupyter settings that `make lab` and `make present` start with (jupyter-config/README.md):
+# the kernel's websocket without Nagle's delay (vdlab/server.py), and JupyterLab's kernel
+# indicator left alone by widget messages. An older checkout with no jupyter-config/
+# (benchmarks/browser.py --vdlab) sets JUPYTER_CONFIG = None and names its websocket class
+# in NO_DELAY, given on the command line as its Makefile did.
+JUPYTER_CONFIG: Path | None = ROOT / "jupyter-config"
+NO_DELAY: str | None = None
+
+
+def _config_env(env: dict) -> dict:
+    if JUPYTER_CONFIG is not None:
+        env["JUPYTER_CONFIG_PATH"] = str(JUPYTER_CONFIG)
+    else:
+        env.pop("JUPYTER_CONFIG_PATH", None)
+    return env
+
+
+def _no_delay(app: str) -> list[str]:
+    return [f"--{app}.kernel_websocket_connection_class={NO_DELAY}"] if NO_DELAY else []
 
 
 class JupyterLab:
@@ -111,7 +128,7 @@ class JupyterLab:
         # The notebooks choose their backend themselves (%matplotlib inline):
         # `make test` exports MPLBACKEND=Agg for the unit tests, a student has none.
         env.pop("MPLBACKEND", None)
-        return env
+        return _config_env(env)
 
     # -- lifecycle ---------------------------------------------------------------
     def start(self, timeout: float = 90.0) -> JupyterLab:
@@ -122,8 +139,7 @@ class JupyterLab:
             "--LabApp.expose_app_in_browser=True",
             # no PyPI look-ups from the extension manager (the machine may be offline)
             "--LabApp.extension_manager=readonly",
-            # as `make lab` runs it: frames reach the page without Nagle's delay
-            f"--ServerApp.kernel_websocket_connection_class={NO_DELAY}",
+            *_no_delay("ServerApp"),
         ]
         if hasattr(os, "geteuid") and os.geteuid() == 0:  # containers and CI run as root
             cmd.append("--allow-root")
@@ -210,11 +226,11 @@ class Voila:
                    IPYTHONDIR=str(dirs["ipython"]))
         env.pop("MPLBACKEND", None)
         cmd = [sys.executable, "-m", "voila", str(self.notebook), "--Voila.ip=127.0.0.1",
-               f"--port={self.port}", "--no-browser",
-               f"--Voila.kernel_websocket_connection_class={NO_DELAY}"]
+               f"--port={self.port}", "--no-browser", *_no_delay("Voila")]
         self._log = open(self.workdir / "voila.log", "wb")  # noqa: SIM115 (closed in stop)
         self.proc = subprocess.Popen(cmd, stdout=self._log, stderr=subprocess.STDOUT,
-                                     stdin=subprocess.DEVNULL, env=env, cwd=str(ROOT))
+                                     stdin=subprocess.DEVNULL, env=_config_env(env),
+                                     cwd=str(ROOT))
         deadline = time.monotonic() + timeout
         while True:
             if self.proc.poll() is not None:

@@ -298,6 +298,20 @@ def _count(canvas, what: str) -> int:
     return int(canvas.evaluate(f"c => +(c.dataset.{what} || 0)"))
 
 
+# JupyterLab's view of the kernel's state: every change of the notebook's kernel status
+# (busy, idle, ...), recorded from the kernel connection's own signal.
+_JS_WATCH_STATUS = """() => {
+  const w = window.jupyterapp.shell.currentWidget;
+  const kernel = w.sessionContext.session.kernel;
+  const seen = window.__vdStatus = [];
+  kernel.statusChanged.connect((_, status) => { seen.push(status); });
+}"""
+_JS_EXECUTE = """async () => {
+  const w = window.jupyterapp.shell.currentWidget;
+  await w.sessionContext.session.kernel.requestExecute({ code: "1 + 1" }).done;
+}"""
+
+
 def _step_key(name: str, readout: str) -> str:
     """The page's name for the first slider's value in a frame, "L:23": its step number
     (vdlab.explore.engine.Explorer._key), from the slider's readout."""
@@ -348,6 +362,7 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
     with _screenshot_on_failure(nb, "explorers"):
         _open_and_run(nb)
         _check_explorers_rendered(page, len(EXPLORERS))
+        any_asked = False
         for name in EXPLORERS:
             box = page.locator(EXPLORER_OUTPUT).filter(has_text=TITLES[name]).first
             slider = box.locator(".widget-slider").first
@@ -372,6 +387,8 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
             assert _count(canvas, "ahead") > 0, f"{name}: no key press drawn from a frame ahead"
 
             shot, value, frames = _settled_shot(canvas), readout.inner_text(), _frames(canvas)
+            asked = _count(canvas, "asked")
+            page.evaluate(_JS_WATCH_STATUS)
             grip = handle.bounding_box()
             x, y = grip["x"] + grip["width"] / 2, grip["y"] + grip["height"] / 2
             page.mouse.move(x, y)
@@ -387,6 +404,13 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
             # or asked for), not an older one
             held = readout.inner_text()
             _wait_shown(canvas, _step_key(name, held), f"{name} held at {held}")
+            # frames asked for (widget messages) leave JupyterLab's kernel indicator alone
+            # (jupyter-config/labconfig/page_config.json): it redraws for every change
+            statuses = page.evaluate("() => window.__vdStatus")
+            if _count(canvas, "asked") > asked:
+                any_asked = True
+                assert statuses == [], (f"{name}: the kernel indicator changed {statuses} while "
+                                        "the page asked for frames")
             page.mouse.up()
             new_value = _wait_changed(readout.inner_text, value, 3.0, f"{name}'s readout (drag)")
             _wait_new_pixels(canvas, shot, f"{name}: a drag moved {value} -> {new_value}")
@@ -400,3 +424,9 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
             box.screenshot(path=str(_shot_path(f"explorer-{name}")))
         nb.wait_settled()
         assert not nb.errors(), nb.errors()
+        # the page asked for some of the drags' frames (so the check above ran), and code
+        # run in the kernel still shows busy
+        assert any_asked, "no drag asked the kernel for a frame"
+        page.evaluate(_JS_WATCH_STATUS)
+        page.evaluate(_JS_EXECUTE)
+        assert "busy" in page.evaluate("() => window.__vdStatus"), "a cell ran without busy"

@@ -9,15 +9,14 @@ states), so every frame waited that long: 50 ms from kernel to page instead of
 a few. ``NoDelayConnection`` switches Nagle's algorithm off for the kernel's
 websocket, with tornado's public ``set_nodelay``.
 
-`make lab` and `make present` use it. Elsewhere (a JupyterHub, your own
-`jupyter lab`), pass it on the command line::
+`make lab` and `make present` use it: they put the repository's `jupyter-config/`
+folder on ``JUPYTER_CONFIG_PATH``, whose ``jupyter_server_config.json`` and
+``voila.json`` name this class (see jupyter-config/README.md and, for a JupyterHub or a
+server started by hand, environment.md). It can also be given on the command line::
 
     jupyter lab --ServerApp.kernel_websocket_connection_class=vdlab.server.NoDelayConnection
-    voila explorers.ipynb --Voila.kernel_websocket_connection_class=vdlab.server.NoDelayConnection
 
-or put ``c.ServerApp.kernel_websocket_connection_class =
-"vdlab.server.NoDelayConnection"`` in ``jupyter_server_config.py``. Without it
-everything works, the explorers just follow the hand less closely.
+Without it everything works, the explorers just follow the hand less closely.
 """
 
 from __future__ import annotations

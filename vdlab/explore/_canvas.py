@@ -232,6 +232,7 @@ function render({ model, el }) {
     if (!wanted || (waiting >= IN_FLIGHT && performance.now() - lastSend < PATIENCE)) return;
     wanted = false; sent += 1; lastSend = performance.now(); acked = seen;
     model.send({ type: "values", seq: sent, values: handValues(), seen });
+    canvas.dataset.asked = String(sent);
   }
   function want() {
     schedule();
