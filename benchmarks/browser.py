@@ -11,7 +11,8 @@ plots three panels with plt.subplots (%matplotlib inline). It runs in a private
 JupyterLab and in Voila (as `make present` serves the lecture), in Debian's
 Chromium through Playwright.
 
-Per case, on the first slider:
+Per case, on the first slider (--every-slider: on each slider in turn, except those
+the explorer's current choice leaves unused, which are disabled):
 * 60 Hz: the same drag played as pointer events from inside the page, 60 a
   second on their own clock, as a real mouse reports them (it does not wait for
   the page to take each move, as Playwright's does).
@@ -22,7 +23,7 @@ Per case, on the first slider:
   frame is counted where it lands: a live canvas counts its own draws
   (data-frames), an ipympl canvas (an older vdlab) its drawImage calls, the
   naive version its output <img> loads.
-* cold: a key press on the second slider first (so no frame of the first slider's
+* cold: a key press on another slider first (so no frame of the dragged slider's
   values at the new setting has been made yet, and the kernel's frames ahead must
   keep up with the hand), then 1 s of the 60 Hz drag.
 * kept: the share of those frames the page drew from the frames the kernel sent
@@ -153,21 +154,21 @@ def find_root(page, text: str, timeout_ms: int = 120_000):
     return loc
 
 
-def sweep(root) -> float:
+def sweep(root, slider: int = 0) -> float:
     """How far the drag goes, in px: up to 80 px towards the side of the track with more
     room (negative: to the left), so the handle never stops at the end of the slider."""
-    grip = root.locator(".noUi-handle").first.bounding_box()
-    track = root.locator(".noUi-target").first.bounding_box()
+    grip = root.locator(".noUi-handle").nth(slider).bounding_box()
+    track = root.locator(".noUi-target").nth(slider).bounding_box()
     x = grip["x"] + grip["width"] / 2
     left, right = x - track["x"], track["x"] + track["width"] - x
     return -min(80.0, 0.8 * left) if left >= right else min(80.0, 0.8 * right)
 
 
-def drag_rate(page, root, seconds: float) -> tuple[float, float, float]:
-    """Frames/s reaching the page while the mouse drags the first slider back and forth,
-    the mouse moves/s that the page was given, and the share of frames drawn from those
-    kept in the page."""
-    handle = root.locator(".noUi-handle").first
+def drag_rate(page, root, seconds: float, slider: int = 0) -> tuple[float, float, float]:
+    """Frames/s reaching the page while the mouse drags a slider (the first one unless
+    told) back and forth, the mouse moves/s that the page was given, and the share of
+    frames drawn from those kept in the page."""
+    handle = root.locator(".noUi-handle").nth(slider)
     handle.scroll_into_view_if_needed()
     grip = handle.bounding_box()
     x, y = grip["x"] + grip["width"] / 2, grip["y"] + grip["height"] / 2
@@ -182,7 +183,7 @@ def drag_rate(page, root, seconds: float) -> tuple[float, float, float]:
     x, y = grip["x"] + grip["width"] / 2, grip["y"] + grip["height"] / 2
     page.mouse.move(x, y)
     page.mouse.down()
-    reach = sweep(root)
+    reach = sweep(root, slider)
     kept = page.evaluate(_JS_KEPT, element)
     before, start = page.evaluate(_JS_FRAMES, element), time.perf_counter()
     moves = 0
@@ -234,51 +235,58 @@ _JS_STREAM = """async ([root, handle, seconds, steps, reach]) => {
 }""".replace("FRAMES", _JS_FRAMES)
 
 
-def stream_rate(page, root, seconds: float) -> tuple[float, float]:
-    """Frames/s while pointer events drag the first slider at 60 Hz; and the share of
-    them drawn from frames kept in the page."""
-    handle = root.locator(".noUi-handle").first
+def stream_rate(page, root, seconds: float, slider: int = 0) -> tuple[float, float]:
+    """Frames/s while pointer events drag a slider at 60 Hz; and the share of them drawn
+    from frames kept in the page."""
+    handle = root.locator(".noUi-handle").nth(slider)
     handle.scroll_into_view_if_needed()
     element = root.element_handle()
     page.evaluate(_JS_STILL, [element, 400])
     kept = page.evaluate(_JS_KEPT, element)
     rate, _moves, frames = page.evaluate(_JS_STREAM, [element, handle.element_handle(),
-                                                      seconds, STEPS, sweep(root)])
+                                                      seconds, STEPS, sweep(root, slider)])
     kept = page.evaluate(_JS_KEPT, element) - kept
     page.evaluate(_JS_STILL, [element, 400])
     return rate, min(kept / max(frames, 1), 1.0)
 
 
-def cold_rate(page, root) -> tuple[float, float]:
-    """stream_rate for 1 s, just after a key press on the second slider."""
-    second = root.locator(".noUi-handle").nth(1)
-    second.scroll_into_view_if_needed()
-    second.click()
+def cold_rate(page, root, slider: int = 0) -> tuple[float, float]:
+    """stream_rate for 1 s, just after a key press on another slider."""
+    other = root.locator(".noUi-handle").nth(1 if slider == 0 else 0)
+    other.scroll_into_view_if_needed()
+    other.click()
     page.keyboard.press("ArrowRight")
-    return stream_rate(page, root, 1.0)
+    return stream_rate(page, root, 1.0, slider)
 
 
-def run_cases(page, seconds: float, presses: int, naive: bool) -> dict:
+def run_cases(page, seconds: float, presses: int, naive: bool, every_slider: bool) -> dict:
     results = {}
     for name in NAMES:
         for kind, title in [("live", TITLES[name])] + ([("naive", f"naive {name}")] if naive
                                                        else []):
-            try:
-                root = find_root(page, title)
-                drag = drag_rate(page, root, seconds)
-                stream = stream_rate(page, root, seconds)
-                cold = cold_rate(page, root)
-                keys = key_presses(page, root, presses)
-                results[(name, kind)] = (drag, stream, cold, keys)
-            except Exception as problem:  # report the case, go on with the others
-                results[(name, kind)] = str(problem).splitlines()[0][:120]
+            root = find_root(page, title)
+            count = root.locator(".noUi-handle").count() if every_slider else 1
+            for slider in range(count):
+                label = root.locator(".widget-slider").nth(slider).locator(
+                    ".widget-label").inner_text().split(" (")[0].strip()
+                if root.locator(".noUi-target").nth(slider).get_attribute("disabled"):
+                    results[(name, kind, label)] = "disabled (not used by this choice)"
+                    continue
+                try:
+                    drag = drag_rate(page, root, seconds, slider)
+                    stream = stream_rate(page, root, seconds, slider)
+                    cold = cold_rate(page, root, slider)
+                    keys = key_presses(page, root, presses, slider)
+                    results[(name, kind, label)] = (drag, stream, cold, keys)
+                except Exception as problem:  # report the case, go on with the others
+                    results[(name, kind, label)] = "FAILED: " + str(problem).splitlines()[0][:120]
     return results
 
 
-def key_presses(page, root, presses: int) -> list[float]:
+def key_presses(page, root, presses: int, slider: int = 0) -> list[float]:
     """key -> frame [ms]: keydown in the page to the animation frame after the new frame."""
     element = root.element_handle()
-    handle = root.locator(".noUi-handle").first
+    handle = root.locator(".noUi-handle").nth(slider)
     handle.click()  # keyboard focus on the handle, as a student gives it
     out = []
     for i in range(presses + WARMUP):
@@ -322,7 +330,7 @@ def in_lab(browser, nb_dir: Path, tmp: Path, args) -> dict:
         errors = nb.errors()
         if errors:
             raise RuntimeError("the benchmark notebook failed:\n" + "\n".join(errors))
-        out = run_cases(page, args.seconds, args.keys, not args.no_naive)
+        out = run_cases(page, args.seconds, args.keys, not args.no_naive, args.every_slider)
         context.close()
         return out
 
@@ -342,23 +350,23 @@ def in_voila(browser, nb_dir: Path, tmp: Path, args) -> dict:
                                    "i => i.complete && i.naturalWidth > 0).length >= "
                                    f"{len(NAMES)}", timeout=180_000)
         page.wait_for_timeout(3000)
-        out = run_cases(page, args.seconds, args.keys, not args.no_naive)
+        out = run_cases(page, args.seconds, args.keys, not args.no_naive, args.every_slider)
         context.close()
         return out
 
 
 def show(where: str, results: dict) -> None:
     print(f"\n{where}")
-    print(f"{'explorer':12s} {'kind':6s} {'drag f/s':>8s} {'moves/s':>7s} {'kept':>5s} "
-          f"{'60 Hz f/s':>9s} {'kept':>5s} {'cold f/s':>8s} {'kept':>5s} "
+    print(f"{'explorer':12s} {'kind':6s} {'slider':8s} {'drag f/s':>8s} {'moves/s':>7s} "
+          f"{'kept':>5s} {'60 Hz f/s':>9s} {'kept':>5s} {'cold f/s':>8s} {'kept':>5s} "
           f"{'key median ms':>13s} {'key p90 ms':>10s}")
-    for (name, kind), r in results.items():
+    for (name, kind, label), r in results.items():
         if isinstance(r, str):
-            print(f"{name:12s} {kind:6s} FAILED: {r}")
+            print(f"{name:12s} {kind:6s} {label:8.8s} {r}")
             continue
         (rate, moves, kept), (stream, stream_kept), (cold, cold_kept), keys = r
         p90 = statistics.quantiles(keys, n=10, method="inclusive")[-1] if len(keys) > 1 else keys[0]
-        print(f"{name:12s} {kind:6s} {rate:8.1f} {moves:7.0f} {kept:5.0%} "
+        print(f"{name:12s} {kind:6s} {label:8.8s} {rate:8.1f} {moves:7.0f} {kept:5.0%} "
               f"{stream:9.1f} {stream_kept:5.0%} {cold:8.1f} {cold_kept:5.0%} "
               f"{statistics.median(keys):13.0f} {p90:10.0f}")
 
@@ -375,6 +383,8 @@ def main() -> int:
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                         help="set a constant of vdlab.explore.engine first, e.g. AHEAD_STEPS=40")
     parser.add_argument("--only", default=",".join(NAMES), help="explorers to measure")
+    parser.add_argument("--every-slider", action="store_true",
+                        help="every slider of each explorer, not only the first")
     parser.add_argument("--vdlab", type=Path, help="run another vdlab checkout (PYTHONPATH)")
     parser.add_argument("--lab-tracks-comms", action="store_true",
                         help="without jupyter-config/labconfig: JupyterLab's kernel indicator "
