@@ -1,17 +1,28 @@
 """Where does JupyterLab's page spend a drag? A Chrome CPU profile of one explorer (run by hand).
 
     .venv/bin/python benchmarks/lab_profile.py tyre          # or pendulum, quarter_car
+    .venv/bin/python benchmarks/lab_profile.py tyre --trace  # what the page restyles, and why
+    .venv/bin/python benchmarks/lab_profile.py tyre --trace --lab-tracks-comms
 
 Opens a private JupyterLab with one explorer, runs benchmarks/browser.py's drag
 (3 s back and forth) under Chrome's sampling profiler (CDP Profiler, 200 us),
 and prints the busiest functions, by self time and including what they call.
 "(program)" is the browser's native work (style, layout, paint); "(idle)" is
 time the page had to spare.
+
+--trace records Chrome's timeline instead, over three "cold" drags (browser.py's:
+values no frame exists for yet, so the page asks the kernel for each one), and
+prints the page's main-thread work by kind (script, style, layout, paint) and the
+elements whose style or layout was invalidated, with the script that did it. That
+is how JupyterLab's status bar and toolbar were found redrawing for every frame the
+page asked for (jupyter-config/labconfig/page_config.json now stops that;
+--lab-tracks-comms starts JupyterLab without it).
 """
 
 from __future__ import annotations
 
 import collections
+import json
 import sys
 import tempfile
 from pathlib import Path
@@ -46,8 +57,42 @@ def top(profile: dict, n: int = 25) -> None:
             print(f"{us / 1000:9.1f}  {what}")
 
 
+TRACE_CATEGORIES = ["devtools.timeline", "disabled-by-default-devtools.timeline",
+                    "disabled-by-default-devtools.timeline.invalidationTracking"]
+
+
+def timeline(trace: dict, n: int = 20) -> None:
+    """The renderer's main thread: time per kind of work, and what invalidated style/layout."""
+    events = trace["traceEvents"]
+    main = {(e["pid"], e["tid"]) for e in events
+            if e.get("name") == "thread_name" and e["args"].get("name") == "CrRendererMain"}
+    spent, count, why = collections.Counter(), collections.Counter(), collections.Counter()
+    for e in events:
+        if (e["pid"], e["tid"]) not in main:
+            continue
+        if e.get("ph") == "X":
+            spent[e["name"]] += e.get("dur", 0)
+            count[e["name"]] += 1
+        if e["name"].endswith("InvalidationTracking"):
+            data = e.get("args", {}).get("data", {})
+            stack = data.get("stackTrace") or [{}]
+            script = (f"{stack[0].get('functionName', '')} "
+                      f"{stack[0].get('url', '').split('/')[-1][:30]}").strip()
+            why[(data.get("reason", ""), data.get("nodeName", ""), script)] += 1
+    print("--- main thread (ms, events)")
+    for what, us in spent.most_common(n):
+        print(f"{us / 1000:9.1f} {count[what]:6d}  {what}")
+    print("--- style and layout invalidated (count: reason, element, script)")
+    for (reason, node, script), times in why.most_common(n):
+        print(f"{times:6d}  {reason}: {node[:60]}  {script}")
+
+
 def main() -> int:
-    name = sys.argv[1] if len(sys.argv) > 1 else "tyre"
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    name = args[0] if args else "tyre"
+    trace = "--trace" in sys.argv
+    if "--lab-tracks-comms" in sys.argv:
+        bs.JUPYTER_CONFIG, bs.NO_DELAY = None, "vdlab.server.NoDelayConnection"
     reason = bs.browser_unavailable()
     if reason:
         print(f"cannot run: {reason}", file=sys.stderr)
@@ -67,6 +112,16 @@ def main() -> int:
                 nb = bs.Notebook(page, lab, "bench.ipynb").open()
                 nb.run_all()
                 root = bench.find_root(page, bench.TITLES[name])
+                if trace:
+                    bench.stream_rate(page, root, 1.0)  # the first drag, not traced
+                    browser.start_tracing(page=page, categories=TRACE_CATEGORIES)
+                    rates = [bench.cold_rate(page, root)[0] for _ in range(3)]
+                    data = json.loads(browser.stop_tracing())
+                    print(f"{name}: cold drags at {', '.join(f'{r:.1f}' for r in rates)} "
+                          "frames/s (slower than untraced)")
+                    timeline(data)
+                    context.close()
+                    return 0
                 cdp = context.new_cdp_session(page)
                 cdp.send("Profiler.enable")
                 cdp.send("Profiler.setSamplingInterval", {"interval": 200})
