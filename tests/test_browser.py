@@ -48,6 +48,23 @@ ANIMATION_CALL = re.compile(r"\b(pendulum|quarter_car|wheel)_animation\(")
 LIVE_CANVAS = "canvas.vdlab-live-canvas"
 EXPLORER_OUTPUT = f".jp-OutputArea-output:has({LIVE_CANVAS}):has(.widget-slider)"
 
+# A student's pendulum_eom that takes 0.4 s per solve (it sleeps when a solve starts)
+SLOW_EXPLORER = """\
+%matplotlib inline
+import time
+import vdlab
+from vdlab import explore
+
+
+def slow_eom(t, z, g, L, b, m):
+    if t == 0:
+        time.sleep(0.2)
+    return vdlab.pendulum_eom(t, z, g, L, b, m)
+
+
+explore.pendulum(slow_eom)
+"""
+
 OPEN_MS = 90_000        # open a notebook and start its kernel
 RUN_MS = 240_000        # Run All Cells of one notebook
 RENDER_MS = 10_000      # widgets and figures drawn after the run
@@ -71,6 +88,7 @@ def lab(tmp_path_factory):
     notebook_dir = bs.copy_notebooks(tmp)
     bs.write_notebook(notebook_dir / "canary.ipynb",
                       ["print('before the error')", "1 / 0", "print('never reached')"])
+    bs.write_notebook(notebook_dir / "slow.ipynb", [SLOW_EXPLORER])
     server = bs.JupyterLab(notebook_dir, tmp / "lab").start()
     try:
         yield server
@@ -430,3 +448,49 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
         page.evaluate(_JS_WATCH_STATUS)
         page.evaluate(_JS_EXECUTE)
         assert "busy" in page.evaluate("() => window.__vdStatus"), "a cell ran without busy"
+
+
+# Every change of the first live canvas's "lagging" class, with its time in the page.
+_JS_WATCH_LAGGING = """(box) => {
+  const changes = window.__vdLagging = [];
+  let last = box.classList.contains('vdlab-live-lagging');
+  new MutationObserver(() => {
+    const now = box.classList.contains('vdlab-live-lagging');
+    if (now !== last) { last = now; changes.push([now, performance.now()]); }
+  }).observe(box, { attributes: true, attributeFilter: ['class'] });
+}"""
+
+
+def test_a_figure_waiting_for_a_slow_function_fades_until_its_frame_comes(page, lab):
+    """With a slow eom of the student's own, a key press leaves the figure behind its
+    slider for a while: it fades (JupyterLab's kernel indicator does not show the wait),
+    and comes back with the frame for the new value."""
+    nb = bs.Notebook(page, lab, "slow.ipynb")
+    with _screenshot_on_failure(nb, "slow-explorer"):
+        _open_and_run(nb)
+        _check_explorers_rendered(page, 1)
+        box = page.locator(EXPLORER_OUTPUT).first
+        canvas = box.locator(LIVE_CANVAS).first
+        slider = box.locator(".widget-slider").first
+        readout = slider.locator(".widget-readout")
+        widget = canvas.locator("xpath=..")  # the element the script marks
+        nb.wait_settled()
+        assert "vdlab-live-lagging" not in (widget.get_attribute("class") or "")
+        widget.evaluate(_JS_WATCH_LAGGING)
+        value = readout.inner_text()
+        slider.locator(".noUi-handle").click()
+        page.keyboard.press("ArrowRight")
+        new_value = _wait_changed(readout.inner_text, value, 3.0, "the readout")
+        # the frame for the new value takes a solve (0.4 s or more): the figure fades
+        # meanwhile, and is back once that frame is drawn
+        _wait_shown(canvas, _step_key("pendulum", new_value), "the slow pendulum")
+        deadline = time.monotonic() + FRAME_S
+        while page.evaluate("() => window.__vdLagging.length") < 2:
+            assert time.monotonic() < deadline, (
+                f"the lagging class changed {page.evaluate('() => window.__vdLagging')}: "
+                "the figure should fade while it waits for the kernel, then come back")
+            time.sleep(0.05)
+        (faded, _), (back, _) = page.evaluate("() => window.__vdLagging")[:2]
+        assert faded and not back, page.evaluate("() => window.__vdLagging")
+        assert "vdlab-live-lagging" not in (widget.get_attribute("class") or "")
+        assert not nb.errors(), nb.errors()

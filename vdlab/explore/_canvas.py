@@ -227,12 +227,30 @@ function render({ model, el }) {
       name + ":" + Math.round((values[name] - m.get("min")) / m.get("step"))).join(",");
   }
   function pump() {
+    lagging();
     if (wanted && kept.has(handKey())) wanted = false;  // arrived ahead meanwhile
     const waiting = sent - model.get("answered");
     if (!wanted || (waiting >= IN_FLIGHT && performance.now() - lastSend < PATIENCE)) return;
     wanted = false; sent += 1; lastSend = performance.now(); acked = seen;
     model.send({ type: "values", seq: sent, values: handValues(), seen });
     canvas.dataset.asked = String(sent);
+    lagging();
+  }
+  // A figure behind its sliders says so: it fades while a request has waited longer
+  // than LAG for its frame (a slow function of your own, a kernel busy with a cell).
+  // JupyterLab's kernel indicator does not show this (jupyter-config/labconfig).
+  const LAG = 300;  // [ms]
+  let lagTimer = null;
+  function lagging() {
+    if (sent <= model.get("answered")) {
+      clearTimeout(lagTimer); lagTimer = null;
+      el.classList.remove("vdlab-live-lagging");
+    } else if (lagTimer === null) {
+      lagTimer = setTimeout(() => {
+        lagTimer = null;
+        if (sent > model.get("answered")) el.classList.add("vdlab-live-lagging");
+      }, LAG);
+    }
   }
   function want() {
     schedule();
@@ -296,6 +314,7 @@ function render({ model, el }) {
   loadBackground();
   return () => {
     for (const type of reached) document.removeEventListener(type, hook, true);
+    clearTimeout(lagTimer);
   };
 }
 export default { render };
@@ -306,6 +325,12 @@ class LiveCanvas(anywidget.AnyWidget):
     """A figure drawn in the browser: a background picture plus live lines and texts."""
 
     _esm = _ESM
+    # faded while the figure waits for the kernel (the script's lagging()); the fade is
+    # slow so a short wait does not flicker, and the return is at once
+    _css = """
+    .vdlab-live-lagging .vdlab-live-canvas { opacity: 0.45; transition: opacity 0.3s; }
+    .vdlab-live-lagging { cursor: progress; }
+    """
     width = traitlets.Int(0).tag(sync=True)
     height = traitlets.Int(0).tag(sync=True)
     background = traitlets.Bytes(b"").tag(sync=True)  # PNG of everything that stands still
