@@ -43,6 +43,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import statistics
 import sys
 import tempfile
@@ -261,7 +262,8 @@ def cold_rate(page, root, slider: int = 0) -> tuple[float, float]:
 
 def run_cases(page, seconds: float, presses: int, naive: bool, every_slider: bool) -> dict:
     results = {}
-    for name in NAMES:
+    for call in NAMES:
+        name = call.split("(")[0]
         for kind, title in [("live", TITLES[name])] + ([("naive", f"naive {name}")] if naive
                                                        else []):
             root = find_root(page, title)
@@ -270,16 +272,16 @@ def run_cases(page, seconds: float, presses: int, naive: bool, every_slider: boo
                 label = root.locator(".widget-slider").nth(slider).locator(
                     ".widget-label").inner_text().split(" (")[0].strip()
                 if root.locator(".noUi-target").nth(slider).get_attribute("disabled"):
-                    results[(name, kind, label)] = "disabled (not used by this choice)"
+                    results[(call, kind, label)] = "disabled (not used by this choice)"
                     continue
                 try:
                     drag = drag_rate(page, root, seconds, slider)
                     stream = stream_rate(page, root, seconds, slider)
                     cold = cold_rate(page, root, slider)
                     keys = key_presses(page, root, presses, slider)
-                    results[(name, kind, label)] = (drag, stream, cold, keys)
+                    results[(call, kind, label)] = (drag, stream, cold, keys)
                 except Exception as problem:  # report the case, go on with the others
-                    results[(name, kind, label)] = "FAILED: " + str(problem).splitlines()[0][:120]
+                    results[(call, kind, label)] = "FAILED: " + str(problem).splitlines()[0][:120]
     return results
 
 
@@ -382,7 +384,9 @@ def main() -> int:
                         help="no frames sent ahead (the page still keeps those it asked for)")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                         help="set a constant of vdlab.explore.engine first, e.g. AHEAD_STEPS=40")
-    parser.add_argument("--only", default=",".join(NAMES), help="explorers to measure")
+    parser.add_argument("--only", default=",".join(NAMES),
+                        help="explorers to measure, by name or as a call with its choices, "
+                             "e.g. \"quarter_car(masses=1, road='sine')\"")
     parser.add_argument("--every-slider", action="store_true",
                         help="every slider of each explorer, not only the first")
     parser.add_argument("--vdlab", type=Path, help="run another vdlab checkout (PYTHONPATH)")
@@ -390,7 +394,7 @@ def main() -> int:
                         help="without jupyter-config/labconfig: JupyterLab's kernel indicator "
                              "turns busy and idle for every frame the page asks for")
     args = parser.parse_args()
-    NAMES = tuple(args.only.split(","))
+    NAMES = tuple(c.strip() for c in re.split(r",(?![^(]*\))", args.only))
     reason = bs.browser_unavailable()
     if reason:
         print(f"cannot run: {reason}", file=sys.stderr)
@@ -413,9 +417,10 @@ def main() -> int:
     setup = SETUP + (NO_AHEAD if args.no_ahead else "") + "".join(
         f"vdlab.explore.engine.{item.split('=')[0]} = {item.split('=')[1]}\n"
         for item in args.set)
-    cells = [setup + ("" if args.no_naive else NAIVE)] + [f"explore.{n}()" for n in NAMES]
+    cells = [setup + ("" if args.no_naive else NAIVE)] + [f"explore.{c if '(' in c else c + '()'}"
+                                                             for c in NAMES]
     if not args.no_naive:
-        cells += [f"naive({n!r})" for n in NAMES]
+        cells += [f"naive({c.split('(')[0]!r})" for c in NAMES]
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; "
           f"vdlab from {os.environ.get('PYTHONPATH') or 'the installed package'}")
     with tempfile.TemporaryDirectory(prefix="vdlab-bench-") as tmp, sync_playwright() as p:
