@@ -251,9 +251,16 @@ def stream_rate(page, root, seconds: float, slider: int = 0) -> tuple[float, flo
     return rate, min(kept / max(frames, 1), 1.0)
 
 
+def enabled(root, slider: int) -> bool:
+    """Is the slider in use? (The explorer disables those its choices leave unused.)"""
+    return root.locator(".noUi-target").nth(slider).get_attribute("disabled") is None
+
+
 def cold_rate(page, root, slider: int = 0) -> tuple[float, float]:
-    """stream_rate for 1 s, just after a key press on another slider."""
-    other = root.locator(".noUi-handle").nth(1 if slider == 0 else 0)
+    """stream_rate for 1 s, just after a key press on another slider (one in use)."""
+    others = [i for i in range(root.locator(".noUi-handle").count())
+              if i != slider and enabled(root, i)]
+    other = root.locator(".noUi-handle").nth(others[0])
     other.scroll_into_view_if_needed()
     other.click()
     page.keyboard.press("ArrowRight")
@@ -266,12 +273,16 @@ def run_cases(page, seconds: float, presses: int, naive: bool, every_slider: boo
         name = call.split("(")[0]
         for kind, title in [("live", TITLES[name])] + ([("naive", f"naive {name}")] if naive
                                                        else []):
-            root = find_root(page, title)
+            try:
+                root = find_root(page, title)
+            except Exception as problem:  # report the case, go on with the others
+                results[(call, kind, "-")] = "FAILED: " + str(problem).splitlines()[0][:120]
+                continue
             count = root.locator(".noUi-handle").count() if every_slider else 1
             for slider in range(count):
                 label = root.locator(".widget-slider").nth(slider).locator(
                     ".widget-label").inner_text().split(" (")[0].strip()
-                if root.locator(".noUi-target").nth(slider).get_attribute("disabled"):
+                if not enabled(root, slider):
                     results[(call, kind, label)] = "disabled (not used by this choice)"
                     continue
                 try:
@@ -410,7 +421,7 @@ def main() -> int:
             bs.JUPYTER_CONFIG, bs.NO_DELAY = None, (
                 "jupyter_server.services.kernels.connection.channels."
                 "ZMQChannelsWebsocketConnection")
-    if args.lab_tracks_comms:
+    if args.lab_tracks_comms and bs.JUPYTER_CONFIG is not None:  # the websocket class alone
         bs.JUPYTER_CONFIG, bs.NO_DELAY = None, "vdlab.server.NoDelayConnection"
     from playwright.sync_api import sync_playwright
 

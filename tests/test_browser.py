@@ -48,7 +48,7 @@ ANIMATION_CALL = re.compile(r"\b(pendulum|quarter_car|wheel)_animation\(")
 LIVE_CANVAS = "canvas.vdlab-live-canvas"
 EXPLORER_OUTPUT = f".jp-OutputArea-output:has({LIVE_CANVAS}):has(.widget-slider)"
 
-# A student's pendulum_eom that takes 0.4 s per solve (it sleeps when a solve starts)
+# A student's pendulum_eom that takes over 0.5 s per solve (it sleeps when a solve starts)
 SLOW_EXPLORER = """\
 %matplotlib inline
 import time
@@ -58,7 +58,7 @@ from vdlab import explore
 
 def slow_eom(t, z, g, L, b, m):
     if t == 0:
-        time.sleep(0.2)
+        time.sleep(0.5)
     return vdlab.pendulum_eom(t, z, g, L, b, m)
 
 
@@ -481,7 +481,7 @@ def test_a_figure_waiting_for_a_slow_function_fades_until_its_frame_comes(page, 
         slider.locator(".noUi-handle").click()
         page.keyboard.press("ArrowRight")
         new_value = _wait_changed(readout.inner_text, value, 3.0, "the readout")
-        # the frame for the new value takes a solve (0.4 s or more): the figure fades
+        # the frame for the new value takes a solve (0.5 s or more): the figure fades
         # meanwhile, and is back once that frame is drawn
         _wait_shown(canvas, _step_key("pendulum", new_value), "the slow pendulum")
         deadline = time.monotonic() + FRAME_S

@@ -466,6 +466,20 @@ def test_a_live_request_is_solved_for_the_page_values_and_answered():
     assert e.canvas.answered == 7
 
 
+def test_a_request_whose_solve_is_interrupted_is_still_answered():
+    """Interrupt (Ctrl+C, the kernel's stop button) during a slow solve: the request still
+    counts as answered, so the page stops waiting (its figure would stay faded)."""
+    def interrupted(t, z, g, L, b, m):
+        if L == 2.5:  # the student presses stop while the explorer solves for L = 2.5 m
+            raise KeyboardInterrupt
+        return vdlab.pendulum_eom(t, z, g, L, b, m)
+
+    e = explore.pendulum(interrupted).explorer
+    with pytest.raises(KeyboardInterrupt):
+        _request(e, 4, L=2.5)
+    assert e.canvas.answered == 4
+
+
 @pytest.mark.parametrize("content", [
     None, "L=2", {"type": "other"}, {"type": "values", "seq": 1, "values": {"L": "2"}},
     {"type": "values", "seq": 1, "values": {"L": 1e9}},  # beyond the slider's range

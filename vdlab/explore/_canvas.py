@@ -194,6 +194,7 @@ function render({ model, el }) {
     for (const c of frame.lines) { drawLine(c, frame.xy, start); start += 2 * c.n; }
     for (const t of frame.texts) drawText(t);
     if (frame.summary !== shown) { shown = frame.summary; summary.innerHTML = shown; }
+    if (frame.key === handKey()) el.classList.remove("vdlab-live-lagging");  // caught up
     // for tests and benchmarks: frames drawn, the values shown, frames drawn from the
     // store (not the synced frame), and of those the frames that were sent ahead
     frames += 1;
@@ -213,7 +214,7 @@ function render({ model, el }) {
   // The kernel also sends, unasked, the frames for the values next to the slider last
   // reached (send_ahead): a move onto one of them is drawn at once, with no message.
   const IN_FLIGHT = 2, PATIENCE = 1000;  // [ms] an unanswered request is given up after
-  let sent = 0, wanted = false, lastSend = 0, touched = null;
+  let sent = 0, wanted = false, lastSend = 0, touched = null, asked = null;
   let seen = 0, acked = 0;  // the last frame ahead that came, and the last one told
   const sliders = new Map(), live = {}, hooked = new WeakSet();
   function handValues() {
@@ -227,34 +228,41 @@ function render({ model, el }) {
       name + ":" + Math.round((values[name] - m.get("min")) / m.get("step"))).join(",");
   }
   function pump() {
-    lagging();
     if (wanted && kept.has(handKey())) wanted = false;  // arrived ahead meanwhile
     const waiting = sent - model.get("answered");
     if (!wanted || (waiting >= IN_FLIGHT && performance.now() - lastSend < PATIENCE)) return;
     wanted = false; sent += 1; lastSend = performance.now(); acked = seen;
+    asked = handKey();
     model.send({ type: "values", seq: sent, values: handValues(), seen });
     canvas.dataset.asked = String(sent);
-    lagging();
-  }
-  // A figure behind its sliders says so: it fades while a request has waited longer
-  // than LAG for its frame (a slow function of your own, a kernel busy with a cell).
-  // JupyterLab's kernel indicator does not show this (jupyter-config/labconfig).
-  const LAG = 300;  // [ms]
-  let lagTimer = null;
-  function lagging() {
-    if (sent <= model.get("answered")) {
-      clearTimeout(lagTimer); lagTimer = null;
-      el.classList.remove("vdlab-live-lagging");
-    } else if (lagTimer === null) {
-      lagTimer = setTimeout(() => {
-        lagTimer = null;
-        if (sent > model.get("answered")) el.classList.add("vdlab-live-lagging");
-      }, LAG);
-    }
+    lagging(false);
   }
   function want() {
     schedule();
-    if (!kept.has(handKey())) { wanted = true; pump(); }
+    const key = handKey();
+    // a key press moves the slider, then syncs its value: the same values twice, asked once
+    const onItsWay = key === asked && sent > model.get("answered");
+    if (!kept.has(key) && !onItsWay) { wanted = true; pump(); }
+  }
+  // A figure behind its sliders says so: it fades when a request waits, the figure is
+  // not for the sliders' values, and no answer has come for LAG (a slow function of your
+  // own, a kernel busy with a cell). JupyterLab's kernel indicator does not show such
+  // waits (jupyter-config/labconfig).
+  const LAG = 300;  // [ms]
+  let lagTimer = null;
+  function lagging(answer) {
+    const waiting = sent > model.get("answered");
+    if (answer || !waiting) {
+      clearTimeout(lagTimer); lagTimer = null;
+      el.classList.remove("vdlab-live-lagging");
+    }
+    if (waiting && lagTimer === null) {
+      lagTimer = setTimeout(() => {
+        lagTimer = null;
+        const behind = drawn.frame.key !== handKey();
+        if (sent > model.get("answered") && behind) el.classList.add("vdlab-live-lagging");
+      }, LAG);
+    }
   }
   // A slider's noUiSlider exists once its view is drawn (and again when redrawn):
   // hook it when a pointer, a hand or a key first reaches it.
@@ -289,7 +297,7 @@ function render({ model, el }) {
     }
     sent = Math.max(sent, model.get("answered"));
   })();
-  model.on("change:answered", pump);
+  model.on("change:answered", () => { lagging(true); pump(); });
   model.on("msg:custom", (msg, buffers) => {
     if (!msg || msg.type !== "frames") return;
     seen = Math.max(seen, msg.n);

@@ -366,7 +366,12 @@ class Explorer:
             self._touched = moved[0]
             self._direction = 1 if now[moved[0]] > before[moved[0]] else -1
         seq = content.get("seq")
-        self.update(moving=True, answered=seq if isinstance(seq, int) else None)
+        seq = seq if isinstance(seq, int) and not isinstance(seq, bool) else None
+        try:
+            self.update(moving=True, answered=seq)
+        finally:  # answered even if the solve was interrupted: the page stops waiting
+            if seq is not None and seq > self.canvas.answered:
+                self.canvas.answered = seq
 
     def update(self, moving: bool = False, answered: int | None = None) -> None:
         """Solve for the current values and send the frame.
