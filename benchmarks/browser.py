@@ -412,17 +412,9 @@ def main() -> int:
         return 2
     if args.vdlab:
         os.environ["PYTHONPATH"] = str(args.vdlab.resolve())
-        config = args.vdlab / "jupyter-config"
-        if config.is_dir():  # the servers as that checkout's `make lab` starts them
-            bs.JUPYTER_CONFIG = config.resolve()
-        elif (args.vdlab / "vdlab" / "server.py").exists():  # before jupyter-config/
-            bs.JUPYTER_CONFIG, bs.NO_DELAY = None, "vdlab.server.NoDelayConnection"
-        else:  # before vdlab.server: Jupyter's own websocket
-            bs.JUPYTER_CONFIG, bs.NO_DELAY = None, (
-                "jupyter_server.services.kernels.connection.channels."
-                "ZMQChannelsWebsocketConnection")
+        bs.serve_like(args.vdlab)
     if args.lab_tracks_comms and bs.JUPYTER_CONFIG is not None:  # the websocket class alone
-        bs.JUPYTER_CONFIG, bs.NO_DELAY = None, "vdlab.server.NoDelayConnection"
+        bs.without_jupyter_config()
     from playwright.sync_api import sync_playwright
 
     setup = SETUP + (NO_AHEAD if args.no_ahead else "") + "".join(

@@ -92,7 +92,7 @@ def main() -> int:
     name = args[0] if args else "tyre"
     trace = "--trace" in sys.argv
     if "--lab-tracks-comms" in sys.argv:
-        bs.JUPYTER_CONFIG, bs.NO_DELAY = None, "vdlab.server.NoDelayConnection"
+        bs.without_jupyter_config()
     reason = bs.browser_unavailable()
     if reason:
         print(f"cannot run: {reason}", file=sys.stderr)

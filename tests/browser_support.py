@@ -91,6 +91,27 @@ def _no_delay(app: str) -> list[str]:
     return [f"--{app}.kernel_websocket_connection_class={NO_DELAY}"] if NO_DELAY else []
 
 
+def without_jupyter_config() -> None:
+    """Start the servers as before jupyter-config/: the no-delay websocket on the command
+    line, and JupyterLab's kernel indicator following widget messages too."""
+    global JUPYTER_CONFIG, NO_DELAY
+    JUPYTER_CONFIG, NO_DELAY = None, "vdlab.server.NoDelayConnection"
+
+
+def serve_like(checkout: Path) -> None:
+    """Start the servers as another vdlab checkout's Makefile does (its jupyter-config/,
+    or the command-line option of a checkout from before it, or Jupyter's own websocket
+    from before vdlab.server)."""
+    global JUPYTER_CONFIG, NO_DELAY
+    if (checkout / "jupyter-config").is_dir():
+        JUPYTER_CONFIG, NO_DELAY = (checkout / "jupyter-config").resolve(), None
+    elif (checkout / "vdlab" / "server.py").exists():
+        without_jupyter_config()
+    else:
+        JUPYTER_CONFIG, NO_DELAY = None, ("jupyter_server.services.kernels.connection."
+                                          "channels.ZMQChannelsWebsocketConnection")
+
+
 class JupyterLab:
     """A private JupyterLab server; use as a context manager or call start()/stop()."""
 
@@ -337,6 +358,21 @@ JS_CLOSE_ALL = """() => {
   return window.jupyterapp.shell.currentWidget === null;
 }"""
 
+# Every change of the current notebook's kernel status from now on (busy, idle, ...), as
+# JupyterLab's kernel connection reports it; a new watch replaces the one before.
+_JS_WATCH_STATUS = """() => {
+  const old = window.__vdStatus;
+  if (old) old.kernel.statusChanged.disconnect(old.slot);
+  const kernel = (PANEL)().sessionContext.session.kernel, seen = [];
+  const slot = (_, status) => { seen.push(status); };
+  kernel.statusChanged.connect(slot);
+  window.__vdStatus = { kernel, slot, seen };
+}""".replace("PANEL", _JS_PANEL)
+
+_JS_EXECUTE = """async (code) => {
+  await (PANEL)().sessionContext.session.kernel.requestExecute({ code }).done;
+}""".replace("PANEL", _JS_PANEL)
+
 # Settled: the kernel is idle and no cell is queued or running ("[*]").
 _JS_SETTLED = """() => {
   const w = (PANEL)();
@@ -444,6 +480,17 @@ class Notebook:
 
     def wait_settled(self, timeout_ms: int = 60_000) -> None:
         self.page.wait_for_function(_JS_SETTLED, timeout=timeout_ms, polling=200)
+
+    def watch_kernel_status(self) -> None:
+        """Record the kernel status changes JupyterLab sees from now on (kernel_statuses)."""
+        self.page.evaluate(_JS_WATCH_STATUS)
+
+    def kernel_statuses(self) -> list[str]:
+        return self.page.evaluate("() => window.__vdStatus.seen")
+
+    def execute(self, code: str) -> None:
+        """Run code in the notebook's kernel as JupyterLab sends it, without a cell."""
+        self.page.evaluate(_JS_EXECUTE, code)
 
     def errors(self) -> list[str]:
         return self.page.evaluate(_JS_ERRORS)

@@ -316,20 +316,6 @@ def _count(canvas, what: str) -> int:
     return int(canvas.evaluate(f"c => +(c.dataset.{what} || 0)"))
 
 
-# JupyterLab's view of the kernel's state: every change of the notebook's kernel status
-# (busy, idle, ...), recorded from the kernel connection's own signal.
-_JS_WATCH_STATUS = """() => {
-  const w = window.jupyterapp.shell.currentWidget;
-  const kernel = w.sessionContext.session.kernel;
-  const seen = window.__vdStatus = [];
-  kernel.statusChanged.connect((_, status) => { seen.push(status); });
-}"""
-_JS_EXECUTE = """async () => {
-  const w = window.jupyterapp.shell.currentWidget;
-  await w.sessionContext.session.kernel.requestExecute({ code: "1 + 1" }).done;
-}"""
-
-
 def _step_key(name: str, readout: str) -> str:
     """The page's name for the first slider's value in a frame, "L:23": its step number
     (vdlab.explore.engine.Explorer._key), from the slider's readout."""
@@ -406,7 +392,7 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
 
             shot, value, frames = _settled_shot(canvas), readout.inner_text(), _frames(canvas)
             asked = _count(canvas, "asked")
-            page.evaluate(_JS_WATCH_STATUS)
+            nb.watch_kernel_status()
             grip = handle.bounding_box()
             x, y = grip["x"] + grip["width"] / 2, grip["y"] + grip["height"] / 2
             page.mouse.move(x, y)
@@ -424,7 +410,7 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
             _wait_shown(canvas, _step_key(name, held), f"{name} held at {held}")
             # frames asked for (widget messages) leave JupyterLab's kernel indicator alone
             # (jupyter-config/labconfig/page_config.json): it redraws for every change
-            statuses = page.evaluate("() => window.__vdStatus")
+            statuses = nb.kernel_statuses()
             if _count(canvas, "asked") > asked:
                 any_asked = True
                 assert statuses == [], (f"{name}: the kernel indicator changed {statuses} while "
@@ -445,9 +431,9 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
         # the page asked for some of the drags' frames (so the check above ran), and code
         # run in the kernel still shows busy
         assert any_asked, "no drag asked the kernel for a frame"
-        page.evaluate(_JS_WATCH_STATUS)
-        page.evaluate(_JS_EXECUTE)
-        assert "busy" in page.evaluate("() => window.__vdStatus"), "a cell ran without busy"
+        nb.watch_kernel_status()
+        nb.execute("1 + 1")
+        assert "busy" in nb.kernel_statuses(), "code ran without busy"
 
 
 # Every change of the first live canvas's "lagging" class, with its time in the page.
