@@ -282,33 +282,32 @@ def endless_one_line(t, z, g, L, b, m):
     while True: pass  # noqa: E701  (no line events in CPython 3.11: the watchdog stops it)
 
 
+@pytest.mark.timeout(60)  # a check that never returns fails here, however busy the machine
 def test_endless_loop_is_stopped():
-    start = time.perf_counter()
     result = check("pendulum_eom", endless)
-    elapsed = time.perf_counter() - start
     assert not result.passed
     assert "did not finish within the check's time limit of 2 s" in result.message
     assert "loop that never ends" in result.message
-    assert elapsed < 10  # a safety check, not a benchmark (the limit is 2 s)
 
 
 def test_a_sleep_is_stopped_at_the_limit_and_the_message_says_when(monkeypatch):
+    slept = []
+
     def sleeps(t, z, g, L, b, m):
         time.sleep(10)
+        slept.append(t)  # only if the limit did not interrupt the sleep
 
     monkeypatch.setattr(exercises, "TIME_LIMIT", 0.3)
-    start = time.perf_counter()
     result = check("pendulum_eom", sleeps)
-    assert time.perf_counter() - start < 2  # not 10 s
+    assert slept == []  # stopped inside the sleep, not after 10 s
     assert "Your function was stopped after 0.3 s" in result.message
 
 
+@pytest.mark.timeout(60)
 def test_endless_loop_on_one_line(monkeypatch):
     monkeypatch.setattr(exercises, "TIME_LIMIT", 0.3)
-    start = time.perf_counter()
     result = check("pendulum_eom", endless_one_line)
     assert "did not finish" in result.message
-    assert time.perf_counter() - start < 10
     assert check("pendulum_eom", pendulum_ok).passed  # and the next check works normally
 
 
@@ -590,10 +589,8 @@ def test_your_function_from_use_or_reference_gets_a_read_only_z_and_a_time_limit
     with pytest.raises(ValueError, match="Your function wrote into its input z"):
         function(200.0, z, 9.81, 3.0, 1.0, 1.0)
     assert z[0] == 0.5  # the caller's state is untouched
-    start = time.perf_counter()
     with pytest.raises(StudentCodeTimeout, match=r"Your pendulum_eom \(called at t = -200"):
-        function(-200.0, z, 9.81, 3.0, 1.0, 1.0)
-    assert time.perf_counter() - start < 2
+        function(-200.0, z, 9.81, 3.0, 1.0, 1.0)  # the endless loop is stopped
 
 
 def test_use_or_reference_flattens_a_column_result_for_the_solver(capsys):

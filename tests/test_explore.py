@@ -221,9 +221,10 @@ def test_while_a_slider_moves_the_axes_wait_until_it_rests(monkeypatch):
     async def drag():
         e = explore.pendulum().explorer
         background, limits = e.canvas.background, e.fig.axes[0].get_ylim()
-        for value in (60.0, 120.0, 170.0):  # theta0 in degrees: past the +-45 deg axis
+        # theta0 in degrees: past the +-45 deg axis; no loop turn between the moves, so
+        # no settle timer can run during the drag however slow a solve is
+        for value in (60.0, 120.0, 170.0):
             e.sliders["theta0"].value = value
-            await asyncio.sleep(0)
         moving = (e.canvas.background is background, e.fig.axes[0].get_ylim() == limits)
         await asyncio.sleep(0.3)
         return e, moving, background, limits
@@ -502,14 +503,18 @@ def test_while_the_page_drives_the_late_slider_sync_is_only_checked_when_it_rest
 
     async def drag():
         e = explore.quarter_car().explorer
+        now = [0.0]  # the clock that says a hand drags: the sync comes at once, however
+        e.clock = lambda: now[0]  # long the solve took
         _request(e, 1, K=30000.0)
         solves = e.solves
         e.sliders["K"].value = 30000.0  # the sync of what was already drawn
         skipped = e.solves == solves
+        now[0] += 1.0  # the hand rests
         await asyncio.sleep(0.2)
         settled_same = e.solves == solves  # nothing new to solve
         _request(e, 2, K=40000.0)
         e.sliders["K"].value = 50000.0  # let go at a value the page never sent
+        now[0] += 1.0
         await asyncio.sleep(0.2)
         return e, skipped, settled_same
 

@@ -6,13 +6,17 @@ its value. So a frame sent ahead must be exactly the frame the page would get by
 asking (a live request, as in test_explore.py): the same curves, texts and
 summary for the same slider values, on the same background ("gen"). These tests
 touch a slider as the page does, let the event loop run, and compare.
+
+No assertion here depends on how fast the machine is: a solve counts as quick
+(AHEAD_SLOW) however long it takes under load, unless a test says otherwise, and a
+test that needs a hand to be dragging gives the explorer a clock it moves itself.
+Each test has a time limit instead (pytest-timeout).
 """
 
 from __future__ import annotations
 
 import asyncio
 import math
-import time
 
 import numpy as np
 import pytest
@@ -23,6 +27,25 @@ from vdlab import explore
 from vdlab.explore import engine
 
 NAMES = list(explore.MODELS)
+pytestmark = pytest.mark.timeout(120)
+
+
+@pytest.fixture(autouse=True)
+def _every_solve_is_quick(monkeypatch):
+    """The pendulum's solve takes a few ms on a quiet machine and more than AHEAD_SLOW on
+    a busy one, which would send nothing ahead: whether a solve is slow is a threshold, so
+    the tests set it (test_a_slow_solve_sends_nothing_ahead sets it to 0)."""
+    monkeypatch.setattr(engine, "AHEAD_SLOW", math.inf)
+
+
+class Clock:
+    """A clock for Explorer.clock that only moves when the test says so."""
+
+    def __init__(self) -> None:
+        self.now = 0.0
+
+    def __call__(self) -> float:
+        return self.now
 
 
 class Sent(list):
@@ -50,10 +73,10 @@ def _build(make, **kwargs):
 async def _drain(e, acks: bool = True) -> None:
     """Let the event loop run until the explorer has nothing left to send ahead (also
     waiting for a plan put off while a hand drags); the page says what it has had as
-    the page's script does (every "ack" frames), unless not acks."""
+    the page's script does (every "ack" frames), unless not acks. The test's time
+    limit stops a drain that never ends."""
     sent = e.canvas.send
-    deadline = time.monotonic() + 30
-    while time.monotonic() < deadline:
+    while True:
         last = sent[-1][0] if sent else None
         if acks and last is not None and last["n"] - sent.told >= last["ack"]:
             sent.told = last["n"]
@@ -62,7 +85,6 @@ async def _drain(e, acks: bool = True) -> None:
             return
         await asyncio.sleep(0 if isinstance(e._ahead_next, asyncio.Handle) and
                             not isinstance(e._ahead_next, asyncio.TimerHandle) else 0.01)
-    raise AssertionError("the frames ahead never ended")
 
 
 def _touch(e, name: str) -> None:
@@ -273,7 +295,9 @@ def test_pins_after_frames_ahead_are_the_current_curves():
     assert np.array_equal(ghost.get_xdata(), x) and np.array_equal(ghost.get_ydata(), y)
 
 
-def test_closing_the_explorer_stops_the_frames_ahead():
+def test_closing_the_explorer_stops_the_frames_ahead(monkeypatch):
+    monkeypatch.setattr(engine, "AHEAD_BATCH", 0.0)  # a frame per loop turn, however fast
+
     async def run():
         e, sent = _build(explore.tyre)
         _touch(e, "T")
@@ -332,9 +356,9 @@ def test_at_most_a_window_of_frames_ahead_is_on_its_way(monkeypatch):
     assert all(c["ack"] == w // 2 for c, _b in sent)
 
 
-@pytest.mark.parametrize("batch", [0.0, 60.0])
+@pytest.mark.parametrize("batch", [0.0, math.inf])
 def test_frames_ahead_made_within_the_batch_time_travel_in_one_message(monkeypatch, batch):
-    """AHEAD_BATCH 0: a message per frame; a whole minute: a window of frames per message."""
+    """AHEAD_BATCH 0: a message per frame; no end: a window of frames per message."""
     monkeypatch.setattr(engine, "AHEAD_BATCH", batch)
     monkeypatch.setattr(engine, "AHEAD_STEPS", 150)  # more than a window
     _e, sent = _sent_ahead(explore.pendulum, "m")
@@ -350,11 +374,14 @@ def test_no_frames_ahead_while_a_hand_drags_and_they_come_when_it_rests(monkeypa
 
     async def run():
         e, sent = _build(explore.pendulum)
+        e.clock = clock = Clock()  # the hand's 20 ms between moves, however slow the solves
         s = e.sliders["L"]
         for i in range(1, 6):  # five moves, 20 ms apart
             _request(e, i, L=engine._round(s.value + i * s.step))
-            await asyncio.sleep(0.02)
+            clock.now += 0.02
+            await asyncio.sleep(0.25)  # a put-off plan comes back, sees the hand drag
         during = len(sent)
+        clock.now += engine.SETTLE  # the hand rests
         await _drain(e)
         return e, during, sent
 

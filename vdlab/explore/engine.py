@@ -203,6 +203,10 @@ def _button(description: str, on_click: Callable[[], None], **kwargs) -> widgets
 class Explorer:
     """Sliders and choices -> model.solve -> the curves' data -> a live frame."""
 
+    # The clock that tells whether a hand still drags (SETTLE); tests give their own, so
+    # nothing they check depends on how fast the machine is.
+    clock = staticmethod(time.monotonic)
+
     def __init__(self, model: Model, values: dict, scale: float):
         self.model = model
         self.fixed = values  # every SI value; the sliders' and choices' are read live
@@ -221,7 +225,7 @@ class Explorer:
         self._solved: dict = {}  # the values of the current result
         self._solved_key = ""     # and the page's name for them (_key)
         # Slider values the page sent that are newer than the sliders' own (which sync
-        # only when let go), in display units; and when it last sent some [time.monotonic].
+        # only when let go), in display units; and when it last sent some [self.clock].
         self._page: dict[str, float] = {}
         self._live_at = -math.inf
         # Frames ahead: the slider last reached, the direction it last moved, the values still
@@ -330,7 +334,7 @@ class Explorer:
         self.update(moving=True)
 
     def _page_moving(self) -> bool:
-        return time.monotonic() - self._live_at < SETTLE
+        return self.clock() - self._live_at < SETTLE
 
     def _on_live(self, _widget, content: object, _buffers=None) -> None:
         """The page's request: the sliders' values during a move; a frame answers it."""
@@ -350,7 +354,7 @@ class Explorer:
             return
         if content.get("type") != "values":
             return
-        self._live_at = time.monotonic()
+        self._live_at = self.clock()
         sent = content.get("values")
         before, page = self._display(), {}
         for name, value in (sent.items() if isinstance(sent, dict) else ()):
@@ -460,7 +464,7 @@ class Explorer:
         if self._ahead_next is not None:
             self._ahead_next.cancel()
             self._ahead_next = None
-        wait = SETTLE - (time.monotonic() - self._live_at)
+        wait = SETTLE - (self.clock() - self._live_at)
         if wait > 0:  # a hand drags: plan when it rests
             self._ahead_next = loop.call_later(wait, self._plan_ahead)
             return
