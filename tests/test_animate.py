@@ -13,8 +13,10 @@ from vdlab.animate import pendulum_animation, quarter_car_animation, wheel_anima
 
 
 def _data(html: str) -> dict:
-    """The frame data embedded in the player's script."""
-    return json.loads(re.search(r"D = (\{.*?\});", html).group(1))
+    """The frame data embedded beside the player's script."""
+    found = re.search(r'<script type="application/json" class="vdlab-anim-data">(.*?)</script>',
+                      html)
+    return json.loads(found.group(1))["data"]
 
 
 @pytest.fixture(scope="module")

@@ -22,7 +22,7 @@ from vdlab.explore import _canvas
 
 ROOT = Path(__file__).resolve().parents[1]
 SYNCED = ("width", "height", "background", "lines", "points", "texts", "controls", "slider_class",
-          "answered", "summary", "key", "gen")
+          "answered", "summary", "key", "gen", "key_steps")
 
 
 def _bound(package: str) -> tuple[str, str]:
@@ -49,7 +49,7 @@ def test_the_widget_is_an_anywidget_with_its_script_and_synced_traits():
     assert "export default" in state["_esm"] and "function render" in state["_esm"]
     for name in SYNCED:
         assert canvas.trait_metadata(name, "sync"), name
-        assert f'"{name}"' in _canvas._ESM, f"the script never reads {name}"
+        assert f'"{name}"' in _canvas.PAGE_SCRIPT, f"the script never reads {name}"
     assert (canvas.width, canvas.height) == (100, 50)
     bundle, _metadata = canvas._repr_mimebundle_()
     assert "application/vnd.jupyter.widget-view+json" in bundle

@@ -17,46 +17,22 @@ artists" (the ``draw(k)`` JavaScript that moves them to frame k).
 
 from __future__ import annotations
 
+import html
 import json
 import uuid
+from importlib.resources import files
 
 import numpy as np
 from IPython.display import HTML
 
 from vdlab import _validate
 
-__all__ = ["pendulum_animation", "quarter_car_animation", "wheel_animation"]
+__all__ = ["Animation", "pendulum_animation", "quarter_car_animation", "wheel_animation"]
 
-# The player: play/pause, a scrubber, a time readout and a real-time clock.
-_PLAYER_JS = """
-(function () {
-  const P = "%(id)s", N = %(n)d, FPS = %(fps)s, D = %(data)s;
-  const el = (name) => document.getElementById(P + "-" + name);
-  const fmt = (v, d) => (Math.abs(v) < 0.5 * Math.pow(10, -d) ? 0 : v).toFixed(d);
-  function draw(k) {
-%(draw)s
-    el("time").textContent = "t = " + fmt(D.t[k], 2) + " s";
-    el("scrub").value = k;
-  }
-  let playing = false, start = 0, k0 = 0, raf = null;
-  function stop() {
-    playing = false; cancelAnimationFrame(raf); el("play").textContent = "\u25B6 play";
-  }
-  function tick(now) {
-    const k = k0 + Math.floor((now - start) / 1000 * FPS);
-    if (k >= N) { draw(N - 1); stop(); return; }
-    draw(k); raf = requestAnimationFrame(tick);
-  }
-  el("play").onclick = function () {
-    if (playing) { stop(); return; }
-    k0 = (+el("scrub").value >= N - 1) ? 0 : +el("scrub").value;
-    start = performance.now(); playing = true;
-    el("play").textContent = "\u275A\u275A pause"; raf = requestAnimationFrame(tick);
-  };
-  el("scrub").oninput = function () { if (playing) stop(); draw(+el("scrub").value); };
-  draw(0);
-})();
-"""
+# The player (play/pause, a time scrub, a readout, a real-time clock) and each animation's
+# "update the artists" function are in animate.js; the page's style in animate.css.
+_PLAYER = (files("vdlab") / "animate.js").read_text(encoding="utf-8")
+_STYLE = (files("vdlab") / "animate.css").read_text(encoding="utf-8")
 
 
 def _frames(t: np.ndarray, fps: float) -> np.ndarray:
@@ -64,20 +40,57 @@ def _frames(t: np.ndarray, fps: float) -> np.ndarray:
     return np.arange(t[0], t[-1] + 0.5 / fps, 1.0 / fps)
 
 
-def _html(svg: str, draw_js: str, data: dict, fps: float, width: int) -> HTML:
+class Animation(HTML):
+    """An animation for a notebook output (IPython's HTML) that can also be a web page."""
+
+    def __init__(self, data: str, title: str):
+        super().__init__(data)
+        self.title = title
+
+    def page(self) -> str:
+        """The animation as a standalone web page (a language and a title, as WCAG asks)."""
+        return (f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+                f"<title>{html.escape(self.title)}</title></head>"
+                f"<body><main><h1>{html.escape(self.title)}</h1>{self.data}</main></body>"
+                "</html>\n")
+
+    def save(self, path) -> None:
+        """Write the animation as a standalone web page (page()) to ``path``."""
+        with open(path, "w", encoding="utf-8") as out:
+            out.write(self.page())
+
+
+def _html(kind: str, svg: str, data: dict, fps: float, width: int,
+          geometry: dict | None = None) -> Animation:
+    """The animation's HTML: its drawing, the controls, its frames as JSON and the player.
+
+    ``kind`` names the draw function in animate.js; ``geometry`` gives it the drawing's
+    fixed sizes (pixels), so each number has one home: here, where the SVG is built.
+    """
     pid = "vd" + uuid.uuid4().hex[:10]
     rounded = {k: np.round(np.asarray(v, dtype=float), 3).tolist() for k, v in data.items()}
-    script = _PLAYER_JS % {"id": pid, "n": len(rounded["t"]), "fps": repr(float(fps)),
-                           "data": json.dumps(rounded, separators=(",", ":")), "draw": draw_js}
+    config = {"kind": kind, "fps": float(fps), "geometry": geometry or {}, "data": rounded}
+    # "</" cannot end the script early: JSON allows "<\/" for "</"
+    frames = json.dumps(config, separators=(",", ":")).replace("</", "<\\/")
     controls = (
-        f'<div style="font:13px sans-serif;display:flex;gap:8px;align-items:center">'
-        f'<button id="{pid}-play" style="width:90px">&#9654; play</button>'
-        f'<input id="{pid}-scrub" type="range" min="0" max="{len(rounded["t"]) - 1}" value="0" '
-        f'style="width:{width - 190}px"><span id="{pid}-time">t = 0.00 s</span></div>'
+        '<div class="vdlab-anim-controls">'
+        f'<button type="button" id="{pid}-play" data-part="play">&#9654; play</button>'
+        f'<input id="{pid}-scrub" data-part="scrub" type="range" min="0" '
+        f'max="{len(rounded["t"]) - 1}" value="0" step="1" style="width:{width - 190}px">'
+        f'<span id="{pid}-time" data-part="time">t = 0.00 s</span></div>'
     )
-    body = svg.replace("PID", pid)
-    return HTML(f'<div id="{pid}">{body}{controls}<script>{script.replace("PID", pid)}</script>'
-                "</div>")
+    return Animation(f'<div id="{pid}" class="vdlab-anim"><style>{_STYLE}</style>{svg}{controls}'
+                f'<script type="application/json" class="vdlab-anim-data">{frames}</script>'
+                f"<script>{_PLAYER}</script></div>", _TITLES[kind])
+
+
+_TITLES = {"pendulum": "Pendulum animation", "quarter_car": "Quarter car animation",
+           "wheel": "Wheel animation"}
+
+
+def _described(svg: str, about: str) -> str:
+    """The drawing as one image for a screen reader, described in words."""
+    return svg.replace("<svg ", f'<svg role="img" aria-label="{html.escape(about)}" ', 1)
 
 
 def _check_fps(fps: float) -> float:
@@ -103,7 +116,7 @@ def _series(t, names_values: dict) -> tuple[np.ndarray, dict]:
 
 
 # ----------------------------------------------------------------------------- pendulum
-def pendulum_animation(theta, dot_theta, t, x, y, *, fps: float = 25) -> HTML:
+def pendulum_animation(theta, dot_theta, t, x, y, *, fps: float = 25) -> Animation:
     """Animate the pendulum, with the handout's arguments and order.
 
     ``pendulum_animation(theta, dot_theta, t, x, y)``: theta [rad], dot_theta
@@ -121,39 +134,25 @@ def pendulum_animation(theta, dot_theta, t, x, y, *, fps: float = 25) -> HTML:
             "om": np.degrees(np.interp(frames, t, s["dot_theta"]))}
 
     # Build the artists (drawn at frame 0).
-    svg = f"""<svg width="340" height="200" viewBox="0 0 340 200" style="background:#fff">
+    svg = f"""<svg width="340" height="200" viewBox="0 0 340 200">
   <line x1="120" y1="30" x2="220" y2="30" stroke="#333" stroke-width="5"/>
   <line x1="170" y1="30" x2="170" y2="185" stroke="#bbb" stroke-dasharray="4 4"/>
-  <polyline id="PID-trail" fill="none" stroke="#1f77b4" stroke-opacity="0.4" points=""/>
-  <line id="PID-rod" x1="170" y1="30" x2="{px[0]:.1f}" y2="{py[0]:.1f}" stroke="#222"
+  <polyline data-part="trail" fill="none" stroke="#1f77b4" stroke-opacity="0.4" points=""/>
+  <line data-part="rod" x1="170" y1="30" x2="{px[0]:.1f}" y2="{py[0]:.1f}" stroke="#222"
         stroke-width="2"/>
-  <circle id="PID-bob" cx="{px[0]:.1f}" cy="{py[0]:.1f}" r="10" fill="#d62728"/>
-  <text id="PID-label" x="8" y="190" font-size="12" font-family="sans-serif"></text>
+  <circle data-part="bob" cx="{px[0]:.1f}" cy="{py[0]:.1f}" r="10" fill="#d62728"/>
+  <text data-part="label" x="8" y="190" font-size="12" font-family="sans-serif"></text>
 </svg>"""
-    # Update the artists for frame k.
-    draw = """
-    el("rod").setAttribute("x2", D.px[k]); el("rod").setAttribute("y2", D.py[k]);
-    el("bob").setAttribute("cx", D.px[k]); el("bob").setAttribute("cy", D.py[k]);
-    const pts = [];
-    for (let j = Math.max(0, k - 2 * FPS); j <= k; j++) pts.push(D.px[j] + "," + D.py[j]);
-    el("trail").setAttribute("points", pts.join(" "));
-    el("label").textContent = "\u03B8 = " + fmt(D.th[k], 1) + "\u00B0   d\u03B8/dt = "
-      + fmt(D.om[k], 0) + "\u00B0/s";"""
-    return _html(svg, draw, data, fps, 340)
+    # Update the artists for frame k: animate.js, VDLAB_DRAW.pendulum.
+    about = (f"Pendulum animation, {frames[-1] - frames[0]:.1f} s: the bob swings from "
+             f"theta = {data['th'][0]:.1f} degrees; the largest angle in the last second is "
+             f"{np.max(np.abs(data['th'][frames >= frames[-1] - 1])):.1f} degrees.")
+    return _html("pendulum", _described(svg, about), data, fps, 340,
+                 geometry={"trail": int(round(2 * fps))})
 
 
 # ----------------------------------------------------------------------------- quarter car
-def _zigzag_js(name: str, x: float, top: str, bottom: str, width: float = 16) -> str:
-    """JavaScript that redraws a spring between two moving heights."""
-    return f"""
-    {{ const a = {top}, b = {bottom}, n = 10, pts = [[{x}, a]];
-      for (let i = 1; i < n; i++) pts.push([{x} + (i % 2 ? -{width / 2} : {width / 2}),
-                                            a + (b - a) * (i - 0.5) / (n - 1)]);
-      pts.push([{x}, b]);
-      el("{name}").setAttribute("points", pts.map(p => p.join(",")).join(" ")); }}"""
-
-
-def quarter_car_animation(t, Z, road, *, fps: float = 25, exaggerate: float = 1.0) -> HTML:
+def quarter_car_animation(t, Z, road, *, fps: float = 25, exaggerate: float = 1.0) -> Animation:
     """Animate the quarter car riding over its road.
 
     ``t`` [s] and ``Z`` from ode45: 2 columns [x, xdot] (one mass) or 4
@@ -184,40 +183,35 @@ def quarter_car_animation(t, Z, road, *, fps: float = 25, exaggerate: float = 1.
             "ground": 225 - k_px * np.asarray(road(frames)[0], dtype=float)}
     if two:
         data["wheel"] = wheel
-    lower = 'D.wheel[k] - 15' if two else 'D.ground[k]'
 
     # Build the artists.
-    wheel_svg = """<rect id="PID-wheel" x="150" y="0" width="40" height="30" rx="6"
+    wheel_svg = """<rect data-part="wheel" x="150" y="0" width="40" height="30" rx="6"
         fill="#ff7f0e" stroke="#333"/>
-  <polyline id="PID-tyre" fill="none" stroke="#333" stroke-width="2" points=""/>""" if two else ""
-    svg = f"""<svg width="340" height="260" viewBox="0 0 340 260" style="background:#fff">
-  <g id="PID-road"><polyline fill="none" stroke="#555" stroke-width="3"
+  <polyline data-part="tyre" fill="none" stroke="#333" stroke-width="2"
+        points=""/>""" if two else ""
+    svg = f"""<svg width="340" height="260" viewBox="0 0 340 260">
+  <g data-part="road"><polyline fill="none" stroke="#555" stroke-width="3"
         points="{road_path}"/></g>
-  <polyline id="PID-spring" fill="none" stroke="#333" stroke-width="2" points=""/>
-  <line id="PID-rod" x1="200" x2="200" stroke="#333" stroke-width="2"/>
-  <rect id="PID-pot" x="192" width="16" height="26" fill="none" stroke="#333" stroke-width="2"/>
+  <polyline data-part="spring" fill="none" stroke="#333" stroke-width="2" points=""/>
+  <line data-part="rod" x1="200" x2="200" stroke="#333" stroke-width="2"/>
+  <rect data-part="pot" x="192" width="16" height="26" fill="none" stroke="#333" stroke-width="2"/>
   {wheel_svg}
-  <rect id="PID-body" x="120" y="{body[0] - 40:.1f}" width="100" height="40" rx="4"
+  <rect data-part="body" x="120" y="{body[0] - 40:.1f}" width="100" height="40" rx="4"
         fill="#1f77b4" stroke="#333"/>
   <text x="8" y="18" font-size="12" font-family="sans-serif">vertical motion x{exaggerate:g}</text>
 </svg>"""
-    # Update the artists.
-    draw = f"""
-    el("road").setAttribute("transform", "translate(" + D.shift[k] + ",0)");
-    el("body").setAttribute("y", D.body[k] - 40);
-    const low = {lower};
-    {_zigzag_js("spring", 145, "D.body[k]", "low")}
-    el("rod").setAttribute("y1", D.body[k]); el("rod").setAttribute("y2", (D.body[k] + low) / 2);
-    el("pot").setAttribute("y", (D.body[k] + low) / 2 - 6);"""
-    if two:
-        draw += f"""
-    el("wheel").setAttribute("y", D.wheel[k] - 15);
-    {_zigzag_js("tyre", 170, "D.wheel[k] + 15", "D.ground[k]", 10)}"""
-    return _html(svg, draw, data, fps, 340)
+    # Update the artists: animate.js, VDLAB_DRAW.quarter_car, with the drawing's sizes.
+    geometry = {"body_height": 40, "wheel_half": 15, "spring_x": 145, "spring_width": 16,
+                "tyre_x": 170, "tyre_width": 10}
+    travel = 1000 * (Z[:, 0].max() - Z[:, 0].min())
+    about = (f"Quarter car animation with {'two masses' if two else 'one mass'}, "
+             f"{frames[-1] - frames[0]:.1f} s: the body moves over {travel:.0f} mm "
+             f"(drawn x{exaggerate:g}) as the road scrolls past.")
+    return _html("quarter_car", _described(svg, about), data, fps, 340, geometry)
 
 
 # ----------------------------------------------------------------------------- wheel
-def wheel_animation(t, Z, R: float, *, fps: float = 25) -> HTML:
+def wheel_animation(t, Z, R: float, *, fps: float = 25) -> Animation:
     """Animate the wheel of Session 3: rotation against translation.
 
     ``t`` [s], ``Z`` = [x, Vx, omega] from ode45, R [m]. The camera follows the
@@ -246,17 +240,16 @@ def wheel_animation(t, Z, R: float, *, fps: float = 25) -> HTML:
         for i, a in enumerate(np.linspace(0, 2 * np.pi, 6, endpoint=False)))
 
     # Build the artists.
-    svg = f"""<svg width="340" height="200" viewBox="0 0 340 200" style="background:#fff">
+    svg = f"""<svg width="340" height="200" viewBox="0 0 340 200">
   <line x1="0" y1="170" x2="340" y2="170" stroke="#333" stroke-width="2"/>
-  <g id="PID-ground">{marks}</g>
+  <g data-part="ground">{marks}</g>
   <g transform="translate(170,{170 - r_px})"><circle r="{r_px}" fill="#ddd" stroke="#333"
-        stroke-width="3"/><g id="PID-spokes">{spokes}</g></g>
-  <text id="PID-label" x="8" y="18" font-size="12" font-family="sans-serif"></text>
+        stroke-width="3"/><g data-part="spokes">{spokes}</g></g>
+  <text data-part="label" x="8" y="18" font-size="12" font-family="sans-serif"></text>
 </svg>"""
-    # Update the artists: spokes turn with the wheel, ground marks slide with the car.
-    draw = """
-    el("spokes").setAttribute("transform", "rotate(" + D.ang[k] + ")");
-    el("ground").setAttribute("transform", "translate(" + D.shift[k] + ",0)");
-    el("label").textContent = "Vx = " + fmt(D.vx[k], 2) + " m/s   \u03C9R = "
-      + fmt(D.wr[k], 2) + " m/s";"""
-    return _html(svg, draw, data, fps, 340)
+    # Update the artists: spokes turn with the wheel, ground marks slide with the car
+    # (animate.js, VDLAB_DRAW.wheel).
+    about = (f"Wheel animation, {frames[-1] - frames[0]:.1f} s: car speed Vx from "
+             f"{data['vx'][0]:.2f} to {data['vx'][-1]:.2f} m/s, wheel speed omega R from "
+             f"{data['wr'][0]:.2f} to {data['wr'][-1]:.2f} m/s.")
+    return _html("wheel", _described(svg, about), data, fps, 340)

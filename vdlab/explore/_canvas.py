@@ -31,6 +31,7 @@ checks what this module relies on, in anywidget and in matplotlib.
 from __future__ import annotations
 
 import io
+from importlib.resources import files
 
 import anywidget
 import ipywidgets as widgets
@@ -44,6 +45,10 @@ from matplotlib.lines import Line2D
 from matplotlib.text import Text
 from PIL import Image
 
+# The page's half: the script that draws the frames and follows the sliders, and its style.
+PAGE_SCRIPT = (files("vdlab.explore") / "canvas.js").read_text(encoding="utf-8")
+PAGE_STYLE = (files("vdlab.explore") / "canvas.css").read_text(encoding="utf-8")
+
 # Pixels beyond this are off every canvas; clamping keeps float32 and canvas paths sane.
 _FAR = 1e6
 
@@ -53,292 +58,13 @@ _DASHES = {"--": "lines.dashed_pattern", ":": "lines.dotted_pattern",
 _VERTICAL = {"top": "top", "bottom": "bottom", "center": "middle", "center_baseline": "middle",
              "baseline": "alphabetic"}
 
-_ESM = r"""
-function render({ model, el }) {
-  const summary = document.createElement("div");  // a line of results above the figure
-  summary.className = "vdlab-live-summary widget-html-content";
-  el.appendChild(summary);
-  const canvas = document.createElement("canvas");
-  canvas.className = "vdlab-live-canvas";
-  canvas.dataset.frames = "0";
-  el.appendChild(canvas);
-  const ctx = canvas.getContext("2d");
-  let background = null, loading = false, queued = false, frames = 0, fresh = true;
-
-  const view = (name) => {
-    const v = model.get(name);
-    return v && v.byteLength ? v : null;
-  };
-  function loadBackground() {
-    const v = view("background");
-    if (!v) return;
-    const bytes = new Uint8Array(v.buffer, v.byteOffset, v.byteLength);
-    const url = URL.createObjectURL(new Blob([bytes], { type: "image/png" }));
-    const next = new Image();
-    loading = true;  // never draw new curves on the old axes
-    next.onload = () => {
-      URL.revokeObjectURL(url); background = next; loading = false; schedule();
-    };
-    next.onerror = () => { URL.revokeObjectURL(url); loading = false; };
-    next.src = url;
-  }
-  function schedule() {
-    if (!queued) { queued = true; requestAnimationFrame(draw); }
-  }
-  function drawLine(c, xy, start) {
-    ctx.save();
-    if (c.clip) { ctx.beginPath(); ctx.rect(...c.clip); ctx.clip(); }
-    ctx.globalAlpha = c.alpha;
-    if (c.lw > 0) {
-      ctx.strokeStyle = c.color; ctx.lineWidth = c.lw; ctx.setLineDash(c.dash);
-      ctx.lineJoin = "round"; ctx.lineCap = c.dash.length ? "butt" : "round";
-      ctx.beginPath();
-      let pen = false;
-      for (let i = 0; i < c.n; i++) {
-        const x = xy[start + 2 * i], y = xy[start + 2 * i + 1];
-        if (!Number.isFinite(x) || !Number.isFinite(y)) { pen = false; continue; }
-        if (pen) ctx.lineTo(x, y); else { ctx.moveTo(x, y); pen = true; }
-      }
-      ctx.stroke();
-    }
-    if (c.marker) {
-      ctx.setLineDash([]); ctx.fillStyle = c.mfc; ctx.strokeStyle = c.mec; ctx.lineWidth = 1;
-      for (let i = 0; i < c.n; i++) {
-        const x = xy[start + 2 * i], y = xy[start + 2 * i + 1];
-        if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
-        ctx.beginPath(); ctx.arc(x, y, c.ms, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
-      }
-    }
-    ctx.restore();
-  }
-  function wrap(text, width) {
-    const out = [];
-    for (const para of text.split("\n")) {
-      let line = "";
-      for (const word of para.split(" ")) {
-        const trial = line ? line + " " + word : word;
-        if (width > 0 && line && ctx.measureText(trial).width > width) {
-          out.push(line); line = word;
-        } else line = trial;
-      }
-      out.push(line);
-    }
-    return out;
-  }
-  function drawText(t) {
-    if (!t.s) return;
-    ctx.save();
-    ctx.font = `${t.weight} ${t.size}px "DejaVu Sans", Verdana, sans-serif`;
-    ctx.fillStyle = t.color; ctx.textAlign = t.ha; ctx.textBaseline = "middle";
-    const lines = wrap(t.s, t.wrap), step = 1.25 * t.size, height = step * lines.length;
-    const top = t.va === "top" ? t.y : t.va === "bottom" || t.va === "alphabetic" ? t.y - height
-                : t.y - height / 2;
-    if (t.box) {
-      const width = Math.max(...lines.map((l) => ctx.measureText(l).width));
-      const left = t.ha === "left" ? t.x : t.ha === "right" ? t.x - width : t.x - width / 2;
-      const pad = 0.4 * t.size;
-      ctx.fillStyle = t.box.fc; ctx.strokeStyle = t.box.ec; ctx.lineWidth = 1;
-      ctx.fillRect(left - pad, top - pad, width + 2 * pad, height + 2 * pad);
-      ctx.strokeRect(left - pad, top - pad, width + 2 * pad, height + 2 * pad);
-      ctx.fillStyle = t.color;
-    }
-    lines.forEach((l, i) => ctx.fillText(l, t.x, top + step * (i + 0.5)));
-    ctx.restore();
-  }
-  const floats = (v) => v && v.byteLength
-    ? new Float32Array(v.buffer.slice(v.byteOffset, v.byteOffset + v.byteLength))
-    : new Float32Array(0);
-  // Frames by the sliders' step numbers: the synced one, and those the kernel sends
-  // ahead (the values next to the slider last reached). Each belongs to one background
-  // ("gen"); a newer background makes them all stale.
-  const LIMIT = 1000;  // frames kept (12-32 kB each); the oldest go first
-  let gen = -1, synced = null, shown = null;
-  const drawn = { frame: {}, background: null };
-  const kept = new Map();  // in the order they came
-  function keep(key, g, frame) {
-    if (g > gen) { gen = g; kept.clear(); }
-    if (g < gen || !key) return;
-    kept.delete(key);
-    if (kept.size >= LIMIT) kept.delete(kept.keys().next().value);
-    kept.set(key, frame);
-  }
-  function draw() {
-    queued = false;
-    if (fresh) {  // the synced frame changed
-      fresh = false;
-      synced = { key: model.get("key"), gen: model.get("gen"), lines: model.get("lines"),
-                 texts: model.get("texts"), summary: model.get("summary"),
-                 xy: floats(view("points")) };
-      keep(synced.key, synced.gen, synced);
-    }
-    if (loading || !background || !synced) return;
-    const frame = (model.get("gen") === gen && kept.get(handKey())) || synced;
-    const width = model.get("width"), height = model.get("height");
-    const ratio = window.devicePixelRatio || 1;
-    const w = Math.round(width * ratio), h = Math.round(height * ratio);
-    // the same values, choices and background: the same picture (the synced copy of a
-    // frame drawn from the store, say), not a new frame
-    const same = frame === drawn.frame ||
-      (frame.key && frame.key === drawn.frame.key && frame.gen === drawn.frame.gen);
-    if (same && background === drawn.background && w === canvas.width && h === canvas.height) {
-      return;
-    }
-    drawn.frame = frame; drawn.background = background;
-    if (canvas.width !== w || canvas.height !== h) {
-      canvas.width = w; canvas.height = h;
-      canvas.style.width = width + "px"; canvas.style.height = height + "px";
-    }
-    ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
-    ctx.drawImage(background, 0, 0, width, height);
-    let start = 0;
-    for (const c of frame.lines) { drawLine(c, frame.xy, start); start += 2 * c.n; }
-    for (const t of frame.texts) drawText(t);
-    if (frame.summary !== shown) { shown = frame.summary; summary.innerHTML = shown; }
-    if (frame.key === handKey()) el.classList.remove("vdlab-live-lagging");  // caught up
-    // for tests and benchmarks: frames drawn, the values shown, frames drawn from the
-    // store (not the synced frame), and of those the frames that were sent ahead
-    frames += 1;
-    canvas.dataset.frames = String(frames);
-    canvas.dataset.key = frame.key;
-    if (frame !== synced) canvas.dataset.kept = String(+(canvas.dataset.kept || 0) + 1);
-    if (frame.ahead) canvas.dataset.ahead = String(+(canvas.dataset.ahead || 0) + 1);
-  }
-  // The sliders drive the kernel directly. ipywidgets' own sync of a slider dragged
-  // with continuous_update costs the page about 20 ms per mouse move (a message, its
-  // echo, the view updated again: 25 moves/s at most on a 2-core machine), and keeps
-  // one message in flight until the kernel goes idle. So the explorers' sliders sync
-  // only when let go (or moved by a key), and this script follows the drag itself:
-  // noUiSlider's "slide" event gives the value under the hand, and every slider's
-  // value goes to the kernel as one custom message. The next goes as soon as a frame
-  // answers, with at most IN_FLIGHT unanswered.
-  // The kernel also sends, unasked, the frames for the values next to the slider last
-  // reached (send_ahead): a move onto one of them is drawn at once, with no message.
-  const IN_FLIGHT = 2, PATIENCE = 1000;  // [ms] an unanswered request is given up after
-  let sent = 0, wanted = false, lastSend = 0, touched = null, asked = null;
-  let seen = 0, acked = 0;  // the last frame ahead that came, and the last one told
-  const sliders = new Map(), live = {}, hooked = new WeakSet();
-  function handValues() {
-    const values = {};
-    for (const [name, m] of sliders) values[name] = name in live ? live[name] : m.get("value");
-    return values;
-  }
-  function handKey() {  // as the kernel writes it: "name:step number", in the sliders' order
-    const values = handValues();
-    return [...sliders].map(([name, m]) =>
-      name + ":" + Math.round((values[name] - m.get("min")) / m.get("step"))).join(",");
-  }
-  function pump() {
-    if (wanted && kept.has(handKey())) wanted = false;  // arrived ahead meanwhile
-    const waiting = sent - model.get("answered");
-    if (!wanted || (waiting >= IN_FLIGHT && performance.now() - lastSend < PATIENCE)) return;
-    wanted = false; sent += 1; lastSend = performance.now(); acked = seen;
-    asked = handKey();
-    model.send({ type: "values", seq: sent, values: handValues(), seen });
-    canvas.dataset.asked = String(sent);
-    lagging(false);
-  }
-  function want() {
-    schedule();
-    const key = handKey();
-    // a key press moves the slider, then syncs its value: the same values twice, asked once
-    const onItsWay = key === asked && sent > model.get("answered");
-    if (!kept.has(key) && !onItsWay) { wanted = true; pump(); }
-  }
-  // A figure behind its sliders says so: it fades when a request waits, the figure is
-  // not for the sliders' values, and no answer has come for LAG (a slow function of your
-  // own, a kernel busy with a cell). JupyterLab's kernel indicator does not show such
-  // waits (jupyter-config/labconfig).
-  const LAG = 300;  // [ms]
-  let lagTimer = null;
-  function lagging(answer) {
-    const waiting = sent > model.get("answered");
-    if (answer || !waiting) {
-      clearTimeout(lagTimer); lagTimer = null;
-      el.classList.remove("vdlab-live-lagging");
-    }
-    if (waiting && lagTimer === null) {
-      lagTimer = setTimeout(() => {
-        lagTimer = null;
-        const behind = drawn.frame.key !== handKey();
-        if (sent > model.get("answered") && behind) el.classList.add("vdlab-live-lagging");
-      }, LAG);
-    }
-  }
-  // A slider's noUiSlider exists once its view is drawn (and again when redrawn):
-  // hook it when a pointer, a hand or a key first reaches it.
-  function hook(event) {
-    const mine = model.get("slider_class");
-    const box = event.target.closest && event.target.closest("." + mine);
-    const target = box && box.querySelector(".noUi-target");
-    const api = target && target.noUiSlider;
-    // a slider's classes: slider_class, and slider_class + "--" + its parameter's name
-    const tag = box && [...box.classList].find((c) => c.startsWith(mine + "--"));
-    const name = tag && tag.slice(mine.length + 2);
-    if (!api || !sliders.has(name)) return;
-    if (name !== touched) {  // the kernel sends frames ahead for this slider from now on
-      touched = name;
-      // a page that has only the synced frame (reloaded, or a second view) needs them all
-      model.send({ type: "touch", name, fresh: kept.size <= 1 });
-    }
-    if (hooked.has(api)) return;
-    hooked.add(api);
-    api.on("slide.vdlab", (values, handle) => { live[name] = Number(values[handle]); want(); });
-  }
-  // a pointer over a slider is a hand about to take it: the frames ahead start then
-  const reached = ["pointerover", "pointerdown", "mousedown", "touchstart", "focusin"];
-  for (const type of reached) document.addEventListener(type, hook, true);
-  (async () => {
-    const refs = model.get("controls") || {};
-    for (const [name, ref] of Object.entries(refs)) {
-      const m = await model.widget_manager.get_model(String(ref).replace("IPY_MODEL_", ""));
-      sliders.set(name, m);
-      // let go, a key, a typed value or Python: the slider's own value is the newest
-      m.on("change:value", () => { delete live[name]; want(); });
-    }
-    sent = Math.max(sent, model.get("answered"));
-  })();
-  model.on("change:answered", () => { lagging(true); pump(); });
-  model.on("msg:custom", (msg, buffers) => {
-    if (!msg || msg.type !== "frames") return;
-    seen = Math.max(seen, msg.n);
-    if (seen - acked >= msg.ack) {  // the kernel sends a few frames ahead, then waits
-      acked = seen;
-      model.send({ type: "ack", seen });
-    }
-    canvas.dataset.received = String(+(canvas.dataset.received || 0) + msg.frames.length);
-    const hand = handKey();
-    msg.frames.forEach((f, i) => {
-      keep(f.key, msg.gen, { key: f.key, gen: msg.gen, lines: f.lines, texts: f.texts,
-                             summary: f.summary, xy: floats(buffers && buffers[i]),
-                             ahead: true });
-      if (f.key === hand) schedule();
-    });
-  });
-  const changed = () => { fresh = true; schedule(); };
-  for (const name of ["points", "lines", "texts", "summary", "key", "gen"]) {
-    model.on("change:" + name, changed);
-  }
-  model.on("change:background", loadBackground);
-  loadBackground();
-  return () => {
-    for (const type of reached) document.removeEventListener(type, hook, true);
-    clearTimeout(lagTimer);
-  };
-}
-export default { render };
-"""
 
 
 class LiveCanvas(anywidget.AnyWidget):
     """A figure drawn in the browser: a background picture plus live lines and texts."""
 
-    _esm = _ESM
-    # faded while the figure waits for the kernel (the script's lagging()); the fade is
-    # slow so a short wait does not flicker, and the return is at once
-    _css = """
-    .vdlab-live-lagging .vdlab-live-canvas { opacity: 0.45; transition: opacity 0.3s; }
-    .vdlab-live-lagging { cursor: progress; }
-    """
+    _esm = PAGE_SCRIPT
+    _css = PAGE_STYLE
     width = traitlets.Int(0).tag(sync=True)
     height = traitlets.Int(0).tag(sync=True)
     background = traitlets.Bytes(b"").tag(sync=True)  # PNG of everything that stands still
@@ -348,6 +74,10 @@ class LiveCanvas(anywidget.AnyWidget):
     # The sliders whose moves the page sends straight to the kernel, and the last request
     # a frame answers (see the script: at most IN_FLIGHT requests wait for a frame).
     controls = traitlets.Dict().tag(sync=True, **widgets.widget_serialization)
+    # What the page needs to name a frame by the sliders' values as the kernel does
+    # (engine._key): each slider's name, minimum and step, in the sliders' order. Set from
+    # `controls`, so the page never reads them from ipywidgets' own slider models.
+    key_steps = traitlets.List().tag(sync=True)
     # The CSS class of those sliders; each also has the class slider_class + "--" + its name.
     slider_class = traitlets.Unicode("").tag(sync=True)
     answered = traitlets.Int(0).tag(sync=True)
@@ -357,6 +87,10 @@ class LiveCanvas(anywidget.AnyWidget):
     # background it is drawn on: the page keeps frames by them (send_ahead).
     key = traitlets.Unicode("").tag(sync=True)
     gen = traitlets.Int(0).tag(sync=True)
+
+    @traitlets.observe("controls")
+    def _controls_changed(self, change) -> None:
+        self.key_steps = [[name, s.min, s.step] for name, s in change["new"].items()]
 
 
 def attach(fig: Figure) -> LiveCanvas:
