@@ -298,6 +298,19 @@ def launch_chromium(playwright):
                                       headless=True)
 
 
+@contextlib.contextmanager
+def chromium():
+    """Playwright's headless /usr/bin/chromium, closed afterwards."""
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as playwright:
+        browser = launch_chromium(playwright)
+        try:
+            yield browser
+        finally:
+            browser.close()
+
+
 def copy_notebooks(dest: Path) -> Path:
     """A throw-away copy of notebooks/ (solutions and student), without checkpoints."""
     target = Path(dest) / "notebooks"

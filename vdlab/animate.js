@@ -69,19 +69,23 @@
     part("time").textContent = "t = " + vdlabFormat(D.t[k], 2) + " s";
     scrub.value = k;
   }
-  let playing = false, start = 0, k0 = 0, raf = null;
+  // The clock starts at the first requestAnimationFrame's own timestamp: the frame
+  // times are all on that clock (a performance.now() taken at the click can be later
+  // than the first frame's stamp, which gave frame -1), and k stays within 0..N-1.
+  let playing = false, start = null, k0 = 0, raf = null;
   function stop() {
     playing = false; cancelAnimationFrame(raf); play.textContent = "\u25B6 play";
   }
   function tick(now) {
-    const k = k0 + Math.floor((now - start) / 1000 * FPS);
-    if (k >= N) { draw(N - 1); stop(); return; }
+    if (start === null) start = now;
+    const k = k0 + Math.max(0, Math.floor((now - start) / 1000 * FPS));
+    if (k >= N - 1) { draw(N - 1); stop(); return; }
     draw(k); raf = requestAnimationFrame(tick);
   }
   play.onclick = function () {
     if (playing) { stop(); return; }
     k0 = (+scrub.value >= N - 1) ? 0 : +scrub.value;
-    start = performance.now(); playing = true;
+    start = null; playing = true;
     play.textContent = "\u275A\u275A pause"; raf = requestAnimationFrame(tick);
   };
   scrub.oninput = function () { if (playing) stop(); draw(+scrub.value); };

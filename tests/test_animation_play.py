@@ -1,0 +1,85 @@
+"""Every animation plays on the first click of play, every time (issue 21).
+
+Each of the three animations is written as a standalone page (Animation.save) and
+loaded in headless Chromium, many times; each time play is clicked once and the frame
+must move on: the time readout past t = 0, the scrub slider past frame 0, and no page
+error. (Before the player clamped its frame number, a first requestAnimationFrame
+stamped before the click gave frame -1: "Cannot read properties of undefined (reading
+'toFixed')" and a frozen picture, in about 1 click in 3.)
+"""
+
+from __future__ import annotations
+
+import browser_support as bs
+import numpy as np
+import pytest
+
+import vdlab
+from vdlab.animate import Animation, pendulum_animation, quarter_car_animation, wheel_animation
+
+CLICKS = 50  # first clicks on play per animation, the page loaded again before each
+
+
+def _pendulum() -> Animation:
+    t, Z = vdlab.ode45(lambda t, z: vdlab.pendulum_eom(t, z, 9.81, 3.0, 1.0, 1.0), [0, 10],
+                       [np.pi / 6, 0])
+    x, y = vdlab.pendulum_xy(Z[:, 0], 3.0)
+    return pendulum_animation(Z[:, 0], Z[:, 1], t, x, y)
+
+
+def _quarter_car() -> Animation:
+    road = vdlab.step_road()
+    t, Z = vdlab.ode45(lambda t, z: vdlab.quarter_2mass_eom(t, z, 9.81, 40, 400, 22000, 190000,
+                                                             2800, road), [0, 5], [0, 0, 0, 0])
+    return quarter_car_animation(t, Z, road)
+
+
+def _wheel() -> Animation:
+    t = np.linspace(0, 4, 201)
+    Z = np.column_stack([10 * t - t**2, 10 - 2 * t, (10 - 4 * t) / 0.3])
+    return wheel_animation(t, Z, 0.3)
+
+
+ANIMATIONS = {"pendulum": _pendulum, "quarter_car": _quarter_car, "wheel": _wheel}
+
+
+@pytest.fixture(scope="module")
+def browser():
+    reason = bs.browser_unavailable()
+    if reason:
+        pytest.skip(f"browser tests skipped: {reason}")
+    with bs.chromium() as chromium:
+        yield chromium
+
+
+# After the click: the player has drawn a later frame, or it froze / broke.
+_JS_MOVED = """() => {
+  const scrub = document.querySelector('[data-part="scrub"]');
+  return +scrub.value >= 1;
+}"""
+
+
+@pytest.mark.timeout(240)
+@pytest.mark.parametrize("name", sorted(ANIMATIONS))
+def test_the_first_click_on_play_always_plays(browser, tmp_path, name):
+    path = tmp_path / f"{name}.html"
+    ANIMATIONS[name]().save(path)
+    page = browser.new_page()
+    errors: list[str] = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    frozen = []
+    try:
+        for click in range(CLICKS):
+            page.goto(path.as_uri(), wait_until="domcontentloaded")
+            play = page.locator('[data-part="play"]')
+            play.click()
+            try:
+                page.wait_for_function(_JS_MOVED, timeout=3000, polling="raf")
+            except Exception:
+                frozen.append((click, page.locator('[data-part="time"]').inner_text()))
+            if errors:
+                break
+    finally:
+        page.close()
+    assert not errors, f"{name}: page error after click {click + 1}: {errors}"
+    assert not frozen, f"{name}: {len(frozen)} of {CLICKS} first clicks froze: {frozen[:5]}"
