@@ -133,3 +133,31 @@ PENDULUM_WRONG = [
 
 
 CORPUS = {"pendulum_eom": ([pendulum_ok, pendulum_ok_math], PENDULUM_WRONG)}
+
+
+# --------------------------------------------------------------------------------------
+# Verdicts the student did not earn (issue 19): vdlab's work, nbgrader's blank
+# --------------------------------------------------------------------------------------
+
+
+def pendulum_wraps_vdlab(t, z, g, L, b, m):  # vdlab's reference under the student's name
+    import vdlab
+    return vdlab.pendulum_eom(t, z, g, L, b, m)
+
+
+def pendulum_wraps_reference(t, z, g, L, b, m):  # the same, through reference()
+    from vdlab.exercises import reference
+    eom = reference("pendulum_eom")
+    return list(eom(t, z, g, L, b, m))
+
+
+def pendulum_nbgrader_blank(t, z, g, L, b, m):
+    # YOUR CODE HERE
+    raise NotImplementedError()
+
+
+PENDULUM_WRONG += [
+    (pendulum_wraps_vdlab, "Your function calls vdlab's own pendulum_eom"),
+    (pendulum_wraps_reference, "is vdlab's work, not yours"),
+    (pendulum_nbgrader_blank, "Not done yet: replace `raise NotImplementedError()`"),
+]

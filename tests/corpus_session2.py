@@ -410,3 +410,83 @@ CORPUS = {
     "static_equilibrium_1mass": ([rest_ok, rest_ok_balance], REST_WRONG),
     "quarter_2mass_eom": ([quarter2_ok, quarter2_ok_strict_step], QUARTER2_WRONG),
 }
+
+
+# --------------------------------------------------------------------------------------
+# Verdicts the student did not earn (issue 19): Exercise 2.3's road input, 180 for π
+# --------------------------------------------------------------------------------------
+
+
+def road_sine(t):  # the notebook's roads of Task 2.3
+    return 0.1 * np.sin(np.pi * t), 0.1 * np.pi * np.cos(np.pi * t)
+
+
+def road_step(t):
+    return (0.15 if t > 2 else 0.0), 0.0
+
+
+def quarter1_ok_road(t, z, g, m, K, c, road=road_sine):
+    y, ydot = road(t)
+    return [z[1], -g - (K / m) * (z[0] - y) - (c / m) * (z[1] - ydot)]
+
+
+def quarter1_road_ignored(t, z, g, m, K, c, road=road_sine):  # 2.1's sine lines pasted in
+    y, ydot = road(t)
+    y = 0.1 * np.sin(np.pi * t)
+    ydot = 0.1 * np.pi * np.cos(np.pi * t)
+    return [z[1], -g - (K / m) * (z[0] - y) - (c / m) * (z[1] - ydot)]
+
+
+def quarter1_road_ydot_ignored(t, z, g, m, K, c, road=road_sine):
+    y, _ = road(t)
+    ydot = 0.1 * np.pi * np.cos(np.pi * t)
+    return [z[1], -g - (K / m) * (z[0] - y) - (c / m) * (z[1] - ydot)]
+
+
+def quarter_1mass_eom_road(t, z, g, m, K, c):  # Exercise 2.3 without the road input
+    y, ydot = road_sine(t)
+    return [z[1], -g - (K / m) * (z[0] - y) - (c / m) * (z[1] - ydot)]
+
+
+def quarter1_road_180(t, z, g, m, K, c):  # 180 typed for π
+    y = 0.1 * np.sin(180 * t)
+    ydot = 0.1 * 180 * np.cos(180 * t)
+    return [z[1], -g - (K / m) * (z[0] - y) - (c / m) * (z[1] - ydot)]
+
+
+def quarter1_wraps_vdlab(t, z, g, m, K, c):
+    from vdlab import quarter_1mass_eom as eom
+    return eom(t, z, g, m, K, c)
+
+
+def quarter2_ok_road(t, z, g, mu, ms, K, kt, c, road=road_step):
+    y, _ydot = road(t)
+    suspension = K * (z[0] - z[2]) + c * (z[1] - z[3])
+    return [z[1], -g - suspension / ms, z[3], -g + (suspension - kt * (z[2] - y)) / mu]
+
+
+def quarter2_road_ignored(t, z, g, mu, ms, K, kt, c, road=road_step):
+    y = 0.15 if t > 2 else 0.0
+    suspension = K * (z[0] - z[2]) + c * (z[1] - z[3])
+    return [z[1], -g - suspension / ms, z[3], -g + (suspension - kt * (z[2] - y)) / mu]
+
+
+def quarter_2mass_eom_road(t, z, g, mu, ms, K, kt, c):
+    y = 0.15 if t > 2 else 0.0
+    suspension = K * (z[0] - z[2]) + c * (z[1] - z[3])
+    return [z[1], -g - suspension / ms, z[3], -g + (suspension - kt * (z[2] - y)) / mu]
+
+
+CORPUS["quarter_1mass_eom"][0].append(quarter1_ok_road)
+CORPUS["quarter_2mass_eom"][0].append(quarter2_ok_road)
+QUARTER1_WRONG += [
+    (quarter1_road_ignored, "Your function ignores its road input: on the step road"),
+    (quarter1_road_ydot_ignored, "ignores the road's velocity ydot that road(t) gives it"),
+    (quarter_1mass_eom_road, "Your quarter_1mass_eom_road has no road input"),
+    (quarter1_road_180, "The road uses 180 where π belongs"),
+    (quarter1_wraps_vdlab, "Your function calls vdlab's own quarter_1mass_eom"),
+]
+QUARTER2_WRONG += [
+    (quarter2_road_ignored, "Your function ignores its road input: on the sine road"),
+    (quarter_2mass_eom_road, "Your quarter_2mass_eom_road has no road input"),
+]

@@ -419,3 +419,76 @@ CORPUS = {
     "tyre_forces_eom": ([tyre_ok, tyre_ok_math], TYRE_WRONG),
     "handout_stop": ([stop_ok, stop_ok_loop], STOP_WRONG),
 }
+
+
+# --------------------------------------------------------------------------------------
+# Verdicts the student did not earn (issue 19): vdlab's work, hard-coded numbers, shapes
+# --------------------------------------------------------------------------------------
+
+
+def slip_forward_only(Vx, omega, R):  # the chain written for a car driving forwards
+    wR = omega * R
+    if Vx == wR:
+        return 0.0
+    elif Vx > wR:
+        return (Vx - wR) / Vx
+    else:
+        return (Vx - wR) / wR
+
+
+def slip_as_list(Vx, omega, R):  # MATLAB's [sx]
+    wR = omega * R
+    if Vx == wR:
+        return [0.0]
+    if Vx * omega < 0:
+        return [(Vx - wR) / abs(Vx)]
+    return [(Vx - wR) / max(abs(Vx), abs(wR))]
+
+
+def slip_wraps_vdlab(Vx, omega, R):
+    import vdlab
+    return float(vdlab.slip_ratio(Vx, omega, R))
+
+
+def tyre_fixed_D(t, z, m, J, R, B, C, D, T):  # the handout's D = 3000 typed in
+    x, Vx, omega = z
+    fx = -3000 * np.sin(C * np.arctan(B * slip_ok_short(Vx, omega, R)))
+    return [Vx, fx / m, T / J - R * fx / J]
+
+
+def tyre_fixed_B(t, z, m, J, R, B, C, D, T):  # the handout's B = 0.18 typed in
+    x, Vx, omega = z
+    fx = -D * np.sin(C * np.arctan(0.18 * slip_ok_short(Vx, omega, R)))
+    return [Vx, fx / m, T / J - R * fx / J]
+
+
+def tyre_fixed_C(t, z, m, J, R, B, C, D, T):
+    x, Vx, omega = z
+    fx = -D * np.sin(1.5 * np.arctan(B * slip_ok_short(Vx, omega, R)))
+    return [Vx, fx / m, T / J - R * fx / J]
+
+
+def tyre_wraps_vdlab(t, z, m, J, R, B, C, D, T):
+    from vdlab import tyre_forces_eom as eom
+    return eom(t, z, m, J, R, B, C, D, T)
+
+
+def stop_wraps_vdlab(t, x, Vx):
+    import vdlab
+    return vdlab.handout_stop(t, x, Vx)
+
+
+SLIP_WRONG += [
+    (slip_forward_only, "right while the car and the wheel move forwards"),
+    (slip_as_list, "not the number itself: write `return sx` without brackets"),
+    (slip_wraps_vdlab, "Your function calls vdlab's own slip_ratio"),
+]
+TYRE_WRONG += [
+    (tyre_fixed_D, "use the function's input D instead of fixed numbers (such as D = 3000)"),
+    (tyre_fixed_B, "use the function's input B instead of fixed numbers (such as B = 0.18)"),
+    (tyre_fixed_C, "use the function's input C instead of fixed numbers (such as C = 1.5)"),
+    (tyre_wraps_vdlab, "Your function calls vdlab's own tyre_forces_eom"),
+]
+STOP_WRONG += [
+    (stop_wraps_vdlab, "Your function calls vdlab's own handout_stop"),
+]

@@ -208,3 +208,83 @@ def test_a_new_answer_takes_a_few_lines():
         assert "a little too small" in check_answer("spring_period", 0.86).message
     finally:
         REGISTRY.pop("spring_period")
+
+
+# --------------------------------------------------------------------------------------
+# Verdicts the student did not earn (issue 19)
+# --------------------------------------------------------------------------------------
+
+
+@pytest.fixture
+def fallbacks():
+    """The session's record of fallbacks, emptied before and after the test."""
+    from vdlab.exercises import _provenance
+    _provenance.FALLBACKS.clear()
+    yield _provenance.FALLBACKS
+    _provenance.FALLBACKS.clear()
+
+
+@pytest.mark.timeout(60)
+def test_values_computed_with_vdlab_s_stop_are_not_checked(fallbacks, capsys):
+    from vdlab.exercises import use_or_reference
+
+    def handout_stop(t, x, Vx):  # Exercise C left blank
+        t_stop = ...
+        x_stop = ...
+        return t_stop, x_stop
+
+    use_or_reference("handout_stop", handout_stop)
+    assert "⚠ Using vdlab's reference handout_stop" in capsys.readouterr().out
+    result = check_answer("task3.2_stop", *_stop())  # the right values, but vdlab's
+    assert not result.passed
+    assert "Well done" not in result.message
+    assert "not checked" in result.message
+    assert "Exercise C (handout_stop) is not done yet" in result.message
+    assert "vdlab's stop" in result.message
+
+
+@pytest.mark.timeout(60)
+def test_values_are_checked_again_once_the_student_s_own_function_passes(fallbacks):
+    from corpus_session3 import stop_ok
+
+    from vdlab.exercises import use_or_reference
+
+    use_or_reference("handout_stop", None)
+    assert not check_answer("task3.2_stop", *_stop()).passed
+    use_or_reference("handout_stop", stop_ok)
+    assert check_answer("task3.2_stop", *_stop()).passed
+
+
+@pytest.mark.timeout(60)
+def test_task_3_1_with_vdlab_s_wheel_is_not_checked(fallbacks):
+    from corpus_session3 import tyre_wraps_vdlab
+
+    from vdlab.exercises import use_or_reference
+
+    use_or_reference("tyre_forces_eom", tyre_wraps_vdlab)
+    message = check_answer("task3.1_drive", *_drive()).message
+    assert "Exercise B (tyre_forces_eom) is not your own work" in message
+    assert "Well done" not in message
+
+
+@pytest.mark.timeout(30)
+def test_a_period_read_off_the_damped_plot_does_not_pass():
+    message = check_answer("pendulum_period", 3.5).message  # the issue's reading
+    assert "Well done" not in message
+    assert "read off the plot" in message and "compute T from L and g" in message
+
+
+@pytest.mark.timeout(30)
+def test_the_formula_with_g_rounded_passes():
+    L = PENDULUM["L"].default
+    assert check_answer("pendulum_period", 2 * math.pi * math.sqrt(L / 9.8)).passed
+
+
+@pytest.mark.timeout(60)
+def test_task_3_1_from_matlab_s_one_based_columns():
+    rhs, R = _wheel(DRIVING, DRIVING["T"].default)
+    sol = solve_ivp(rhs, [0, DRIVING["t_end"].default], [0, 0, 0], method="LSODA",
+                    rtol=1e-10, atol=1e-10)
+    message = check_answer("task3.1_drive", sol.y[1, -1], sol.y[2, -1]).message  # Z1[-1, 1:3]
+    assert "Python counts from 0" in message
+    assert "Z1[-1, 0]" in message

@@ -47,7 +47,7 @@ from types import MappingProxyType
 import numpy as np
 
 from vdlab._timelimit import StudentCodeTimeout, time_limit
-from vdlab.exercises import _answers, _diagnose, _run, _spec
+from vdlab.exercises import _answers, _diagnose, _own_work, _provenance, _run, _spec
 from vdlab.exercises._answers import Answer, Value, register_answer
 from vdlab.exercises._spec import (
     Exercise,
@@ -136,8 +136,10 @@ def check(name: str, student_function: object) -> CheckResult:
         )
     if message is None:
         count = len(_diagnose.table(ex).samples)
-        return CheckResult(name, True,
-                           f"{name} matches the reference at {count} {ex.tested}. Well done!")
+        note = _own_work.shape_note(ex, student_function, TIME_LIMIT)
+        return CheckResult(name, True, f"{name} matches the reference at {count} {ex.tested}"
+                                       f"{_own_work.road_words(ex, student_function)}. "
+                                       f"Well done!{note}")
     return CheckResult(name, False, message)
 
 
@@ -150,8 +152,25 @@ def check_answer(name: str, *values: object) -> CheckResult:
     if name not in _answers.REGISTRY:
         raise ValueError(_unknown("answer", name, tuple(_answers.REGISTRY)))
     answer = _answers.REGISTRY[name]
+    not_yours = _not_yours(answer)
+    if not_yours:
+        return CheckResult(name, False, not_yours)
     passed, message = _answers.check_values(answer, values)
     return CheckResult(name, passed, message)
+
+
+def _not_yours(answer: Answer) -> str | None:
+    """Why the answer's values are not the student's, if an exercise it uses fell back."""
+    fallen = [n for n in answer.uses if n in _provenance.FALLBACKS]
+    if not fallen:
+        return None
+    reasons = " ".join(
+        f"{_exercise(n).title} is {_provenance.FALLBACKS[n]}: the notebook used vdlab's "
+        f"{_exercise(n).what or n} in its place, so these values are vdlab's, not yours."
+        for n in fallen)
+    return (f"{answer.question}: not checked. {reasons} Make your "
+            f"{' and '.join(fallen)} pass check(), run the notebook from there again, and "
+            "check these values then.")
 
 
 def use_or_reference(name: str, student_function: object) -> Callable:
@@ -165,13 +184,16 @@ def use_or_reference(name: str, student_function: object) -> Callable:
     result = check(name, student_function)
     if result.passed:
         print(f"Using your {name}.")
+        _provenance.own_work(name)
         return _guarded(_exercise(name), student_function)
-    if _is_vdlab_function(student_function):
+    if _is_vdlab_function(student_function) or result.message.startswith(_own_work.WRAPPER):
         why = "is vdlab's own function, not yours"
     elif result.message.startswith(_run.NOT_DONE):
         why = "is not finished yet"
     else:
         why = "does not pass the check"
+    _provenance.fell_back(name, {"is not finished yet": "not done yet"}.get(
+        why, "not right yet" if why.startswith("does not") else "not your own work"))
     problems = result.message.split("\n• ")[1:] or [result.message]  # its bullet points
     reason = " ".join(problems[0].split())  # on one line
     if len(problems) > 1:
@@ -222,7 +244,9 @@ def _find_problem(ex: Exercise, func: object) -> str | None:
         return (f"This is vdlab's own {getattr(func, '__name__', 'function')}, not a function "
                 f"you wrote, so there is nothing of yours to check. Define your own {ex.name} "
                 "in a cell, run that cell, and check it.")
-    return _signature_problem(ex, func) or _diagnose.compare(ex, func, TIME_LIMIT)
+    return (_signature_problem(ex, func) or _own_work.road_signature_problem(ex, func)
+            or _diagnose.compare(ex, func, TIME_LIMIT)
+            or _own_work.problem(ex, func, TIME_LIMIT))
 
 
 def _not_callable(ex: Exercise, thing: object) -> str:

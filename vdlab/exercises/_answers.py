@@ -33,6 +33,8 @@ class Value:
     rtol   relative tolerance (0.005 = ±0.5 %)
     slips  ((wrong(right) -> value, message), ...): known wrong answers for this
            value, as functions of the right value
+    near   (rtol, message): a value this close but outside rtol gets this message
+           (a period read off a plot, where the question asks for the formula)
     """
 
     name: str
@@ -40,17 +42,30 @@ class Value:
     unit: str
     rtol: float
     slips: tuple[tuple[Callable[[float], float], str], ...] = ()
+    near: tuple[float, str] | None = None
 
 
 @dataclass(frozen=True, eq=False)
 class Answer:
     """A numeric answer: ``question`` in words, its ``values``, and ``solve() -> (v1, ...)``
-    that computes the right values with vdlab."""
+    that computes the right values with vdlab.
+
+    uses    the exercises whose functions the notebook computes the values with: if
+            one of them fell back to vdlab's reference, the values are not checked
+    together ((wrong() -> values, message), ...): known wrong answers for all the values
+            at once (MATLAB's columns one to the right)
+    points  what it is worth when graded; ``bonus`` answers (the going-further parts)
+            are extra points, not counted in the maximum
+    """
 
     name: str
     question: str
     values: tuple[Value, ...]
     solve: Callable[[], tuple[float, ...]]
+    uses: tuple[str, ...] = ()
+    together: tuple[tuple[Callable[[], tuple[float, ...]], str], ...] = ()
+    points: float = 1.0
+    bonus: bool = False
 
 
 REGISTRY: dict[str, Answer] = {}
@@ -143,6 +158,8 @@ def _verdict(value: float, right: float, spec: Value) -> str | None:
         return "has the wrong sign."
     if right == 0:
         return "should be 0."
+    if spec.near and _close(value, right, spec.near[0]):
+        return f"{_size(value, right)}: {spec.near[1]}"
     return _size(value, right) + "."
 
 
@@ -166,6 +183,10 @@ def check_values(answer: Answer, values: tuple) -> tuple[bool, str]:
     if len(numbers) > 1 and all(_close(a, b, s.rtol) for a, b, s in
                                 zip(numbers[::-1], right, answer.values, strict=True)):
         return False, f"Your values are in the wrong order: write {call}."
+    for wrong_values, message in answer.together:
+        if all(_close(a, b, s.rtol) for a, b, s in zip(numbers, wrong_values(), answer.values,
+                                                        strict=True)):
+            return False, f"{answer.question}: {message}"
     wrong = []
     for spec, v, r in zip(answer.values, numbers, right, strict=True):
         verdict = _verdict(v, r, spec)

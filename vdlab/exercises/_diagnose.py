@@ -54,6 +54,11 @@ def compare(ex: Exercise, func, seconds: float) -> str | None:
         if result is not None:
             values[k] = result
 
+    # 0. Right in part of the inputs only (an if/elif chain for forward motion alone).
+    message = _scope_message(ex, tab, values, problems)
+    if message:
+        return message
+
     # 1. Problems with what the function returns, in order of importance.
     for kind in _STRUCTURAL:
         found = [k for k, p in enumerate(problems) if p and p[0] == kind]
@@ -105,6 +110,20 @@ def compare(ex: Exercise, func, seconds: float) -> str | None:
     if len(messages) == 1:
         return messages[0]
     return f"{ex.name} is not right yet:\n" + "\n".join(f"• {m}" for m in messages)
+
+
+def _scope_message(ex: Exercise, tab: Table, values, problems) -> str | None:
+    student = bad_as_nan(values)
+    if any(agree(student, theirs, tab.scale).all() for theirs in tab.mistakes):
+        return None  # a hand-written mistake says it better
+    ok = agree(student, tab.reference, tab.scale).all(axis=1)
+    ok &= np.array([p is None for p in problems])
+    for scope in ex.scopes:
+        inside = np.array([bool(scope.inside(*args)) for args in tab.samples])
+        if inside.any() and ok[inside].all() and not ok[~inside].all():
+            k = int(np.flatnonzero(~inside & ~ok)[0])
+            return f"{scope.message} It goes wrong {where(ex, tab, k)}."
+    return None
 
 
 def _timeout_message(done: int, count: int, seconds: float, budget: Budget) -> str:
@@ -179,12 +198,16 @@ def _fixed_numbers(ex: Exercise, tab: Table, probe: Probe, right: np.ndarray) ->
         for k in handout[:5]:
             moved = list(tab.samples[k])
             moved[ex.params.index(p)] = default * 1.25
+            ref = run_trusted(ex, ex.reference, tuple(moved))
+            size = 1 + np.max(np.abs(ref))
+            if agree(ref, tab.reference[k], size).all() or (
+                    ex.case and ex.case(*moved) != tab.cases[k]):
+                continue  # p does not matter here (no slip), or another case: no evidence
             theirs = probe.call(tuple(moved))
             if theirs is None:
                 return None
-            ref = run_trusted(ex, ex.reference, tuple(moved))
-            wrong.append(not agree(theirs, ref, 1 + np.max(np.abs(ref))).all())
-        if all(wrong):
+            wrong.append(not agree(theirs, ref, size).all())
+        if wrong and all(wrong):
             fixed.append(p)
     if not fixed:
         return None

@@ -163,6 +163,13 @@ def as_values(ex: Exercise, out):
                               "remove the quotes.")
     if isinstance(out, np.ndarray) and out.dtype.kind == "c":
         return None, ("complex", COMPLEX)
+    if n == 1 and isinstance(out, list | tuple | np.ndarray) and np.ndim(out) > 0 and len(
+            _flatten(out)) == 1 and _entry_problem(ex, names[0], _flatten(out)[0]) is None:
+        return None, ("shape", f"Your function returns {kind_of(out)} holding one number "
+                               f"({short(repr(out))}), not the number itself: write "
+                               f"`{ex.returns}` without brackets. The code that uses "
+                               f"{names[0]} computes with a number, and a list in its place "
+                               "breaks it (numpy's 'inhomogeneous shape' error).")
     if isinstance(out, np.ndarray) and out.dtype.kind in "biuf":
         values = np.asarray(out, dtype=float)  # (a np.matrix becomes a plain array too)
     elif isinstance(out, list | tuple | np.ndarray | int | float | np.number):
@@ -271,6 +278,9 @@ def explain_error(ex: Exercise, error: BaseException, func: Callable) -> tuple[s
     if isinstance(error, TypeError) and "ellipsis" in text:
         return ("not_done", f"{NOT_DONE}: there is still a `...` in your code{where}. "
                             "Replace it with your expression.")
+    if isinstance(error, NotImplementedError):  # nbgrader's blank: raise NotImplementedError()
+        return ("not_done", f"{NOT_DONE}: replace `raise NotImplementedError()` with your "
+                            "code.")
     if isinstance(error, NameError) and _has_placeholder(func):
         return ("not_done", f"{NOT_DONE}: your function still has `...` placeholders "
                             f"({text}{where}). Replace them with your code.")

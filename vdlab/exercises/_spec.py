@@ -36,7 +36,7 @@ import numpy as np
 
 from vdlab.parameters import ParameterTable
 
-__all__ = ["Exercise", "Mistake", "Output", "Property", "State", "Term"]
+__all__ = ["Exercise", "Mistake", "Output", "Property", "Scope", "State", "Term"]
 
 
 @dataclass(frozen=True)
@@ -107,6 +107,16 @@ class Property:
 
 
 @dataclass(frozen=True)
+class Scope:
+    """A part of the inputs, ``inside(*args) -> bool``, with the ``message`` for an answer
+    that is right everywhere inside it and wrong (or fails) somewhere outside: an
+    if/elif chain written for forward motion only, say."""
+
+    inside: Callable[..., bool]
+    message: str
+
+
+@dataclass(frozen=True)
 class Mistake:
     """A hand-written wrong answer for a genuine misconception, and what to tell about it."""
 
@@ -130,6 +140,12 @@ class Exercise:
     terms, properties, mistakes   see Term, Property, Mistake
     samples     samples(rng, exercise) -> [args, ...], instead of the standard ones
     case        case(*args) -> words for the case an input is in, or None
+    label, what the notebook's name for it ("Exercise C") and what it computes in a
+                word or two ("stop"), for messages about values computed with it
+    points      what it is worth when graded (nbgrader's autograded test cell)
+    roads       [(words, road), ...]: other roads the function is checked on when it
+                takes the road as an input (road=...), besides its default one
+    scopes      [Scope(...)]: parts of the inputs where a partly right answer is right
     """
 
     name: str
@@ -151,6 +167,16 @@ class Exercise:
     linear: bool = False  # a linear model: say how an entry reacts wrongly to the state
     seed: int = 0
     count: int = 40
+    label: str = ""
+    what: str = ""
+    points: float = 1.0
+    roads: tuple[tuple[str, Callable], ...] = ()
+    scopes: tuple[Scope, ...] = ()
+
+    @property
+    def title(self) -> str:
+        """'Exercise C (handout_stop)', or the name alone."""
+        return f"{self.label} ({self.name})" if self.label else self.name
 
     @property
     def params(self) -> tuple[str, ...]:

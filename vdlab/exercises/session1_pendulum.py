@@ -70,6 +70,7 @@ PENDULUM_EOM = register(Exercise(
                 "ends up on top of the fraction. Put the whole denominator in brackets."),
     ),
     seed=101,
+    label="Exercise 1.1",
 ))
 
 
@@ -79,7 +80,11 @@ _L, _g, _theta0 = (PARAMETERS[p].default for p in ("L", "g", "theta0"))
 register_answer(Answer(
     name="pendulum_period",
     question="The small-angle period of Task 2's pendulum",
-    values=(Value("T", "the period of small swings", "s", 0.01, slips=(
+    values=(Value("T", "the period of small swings", "s", 0.002, near=(
+        0.05, "close, but not the small-angle formula's value: was it read off the "
+              "plot? The damped swing's period is a "
+              "little longer, and a plot can be read to a few per cent at best. The "
+              "question asks you to compute T from L and g."), slips=(
         (lambda T: T / (2 * math.pi),
          "is the period divided by 2π: that is 1/ω, the inverse of the angular frequency "
          "ω = √(g/L). One full swing takes 2π/ω."),

@@ -54,6 +54,23 @@ def _y(t):
     return _sine(t)[0]
 
 
+def _road_step(t):  # Exercise 2.3's step road, a plain function as in the notebook
+    return (_h if t > _t_step else 0.0), 0.0
+
+
+def _road_sine(t):
+    return _sine(t)
+
+
+def _road_ramp(t):  # a road whose ydot is never zero
+    return 0.02 * t, 0.02
+
+
+_PI_180 = ("The road uses 180 where π belongs: np.sin works in radians, so the handout's "
+           f"y = {_a:g} sin(πt) is `{_a:g} * np.sin(np.pi * t)` (180 would be degrees, and "
+           "np.sin does not take degrees).")
+
+
 def _ydot(t):
     return _sine(t)[1]
 
@@ -116,9 +133,18 @@ QUARTER_1MASS_EOM = register(Exercise(
                                              ydot=_a * np.cos(t)),
                 f"The road is not the handout's: y = {_a:g} sin(πt), with ydot its time "
                 "derivative."),
+        Mistake(lambda t, z, g, m, K, c: _q1(t, z, g, m, K, c, y=_a * np.sin(180 * t),
+                                             ydot=_a * 180 * np.cos(180 * t)), _PI_180),
+        Mistake(lambda t, z, g, m, K, c: _q1(t, z, g, m, K, c, y=_a * np.sin(180 * t)),
+                _PI_180),
+        Mistake(lambda t, z, g, m, K, c: _q1(t, z, g, m, K, c, y=_a * np.sin(180 * t),
+                                             ydot=_a * np.pi * np.cos(180 * t)), _PI_180),
     ),
     linear=True,
     seed=201,
+    label="Exercise 2.1",
+    roads=(("the step road (0.15 m at t = 2 s)", _road_step),
+           ("a ramp road (y = 0.02·t m, ydot = 0.02 m/s)", _road_ramp)),
 ))
 
 
@@ -144,6 +170,7 @@ STATIC_EQUILIBRIUM_1MASS = register(Exercise(
                       "sink below it."),),
     tested="masses, stiffnesses and values of g",
     seed=251,
+    label="Exercise 2.1b",
 ))
 
 
@@ -275,6 +302,9 @@ QUARTER_2MASS_EOM = register(Exercise(
     order_note=" (Note that the handout lists the wheel's mass mu before the body's ms.)",
     linear=True,
     seed=301,
+    label="Exercise 2.2",
+    roads=(("the sine road (0.1 sin(πt) m)", _road_sine),
+           ("a ramp road (y = 0.02·t m, ydot = 0.02 m/s)", _road_ramp)),
 ))
 
 

@@ -20,6 +20,7 @@ from vdlab.exercises._spec import (
     Mistake,
     Output,
     Property,
+    Scope,
     State,
     Term,
     check_call,
@@ -193,6 +194,13 @@ _SLIP_MISTAKES = (
 )
 
 
+_FORWARD_ONLY = (
+    "Your slip ratio is right while the car and the wheel move forwards (Vx ≥ 0 and "
+    "omega ≥ 0), but not otherwise: driving backwards, or the wheel turning the other way "
+    "to the car. The handout's chain works with sizes: it compares |Vx| with |omega·R| and "
+    "divides by the larger size (abs), and has a case for Vx and omega of opposite signs.")
+
+
 SLIP_RATIO = register(Exercise(
     name="slip_ratio",
     reference=slip_ratio,
@@ -209,6 +217,9 @@ SLIP_RATIO = register(Exercise(
     case_hint=" Check that case of your if/elif chain.",
     tested="speeds covering every case of the slip ratio",
     seed=401,
+    label="Exercise A",
+    what="slip ratio",
+    scopes=(Scope(lambda Vx, omega, R: Vx >= 0 and omega >= 0, _FORWARD_ONLY),),
 ))
 
 
@@ -313,6 +324,12 @@ TYRE_FORCES_EOM = register(Exercise(
     case=lambda t, z, *args: _slip_case(z[1], z[2], args[2]),
     case_hint=" Check that case of your slip ratio.",
     seed=501,
+    label="Exercise B",
+    what="wheel and car equations",
+    scopes=(Scope(lambda t, z, *args: z[1] >= 0 and z[2] >= 0,
+                  "The slip ratio inside your tyre_forces_eom handles forward motion only: "
+                  "the result is right while Vx ≥ 0 and omega ≥ 0, but not otherwise. " +
+                  _FORWARD_ONLY.split(": ", 1)[1]),),
 ))
 
 
@@ -461,6 +478,8 @@ HANDOUT_STOP = register(Exercise(
     case=_stop_case,
     tested="braking runs (crossings between samples, exact zeros, two dips)",
     seed=601,
+    label="Exercise C",
+    what="stop",
 ))
 
 
@@ -488,6 +507,11 @@ def _stop_from_100_m_per_s() -> tuple[float, float]:
 _KMH_AS_MS = ("is what you get when the car starts at 100 m/s: the handout's 100 is in km/h, "
               "and the solver needs m/s (divide by 3.6).")
 
+def _drive_one_based() -> tuple[float, float]:
+    run = accelerate(accurate=True)
+    return run.Vx_end, run.omega_end
+
+
 register_answer(Answer(
     name="task3.1_drive",
     question=f"Task 3.1 (driving from rest with T = {_T_DRIVE:g} N·m for {_T_END:g} s)",
@@ -500,6 +524,11 @@ register_answer(Answer(
         )),
     ),
     solve=_drive,
+    uses=("tyre_forces_eom",),
+    together=((_drive_one_based,
+               "your x is the speed Vx and your Vx is the wheel speed omega: the columns of "
+               "Z1 one to the right. Python counts from 0, so MATLAB's Z(end, 1) and "
+               "Z(end, 2) are Python's Z1[-1, 0] (x) and Z1[-1, 1] (Vx)."),),
 ))
 
 register_answer(Answer(
@@ -512,4 +541,5 @@ register_answer(Answer(
               slips=((lambda x: _stop_from_100_m_per_s()[1], _KMH_AS_MS),)),
     ),
     solve=_stop,
+    uses=("tyre_forces_eom", "handout_stop"),
 ))
