@@ -82,7 +82,8 @@ def test_wheel_animation_turns_the_wheel_by_the_integral_of_omega():
 
 @pytest.mark.parametrize(("call", "match"), [
     (lambda: pendulum_animation([0, 1], [0, 0], [0, 1], [0], [0, 0]), "x must have one entry"),
-    (lambda: pendulum_animation([0, 1], [0, 0], [1, 0], [0, 0], [0, 0]), "t must be an increasing"),
+    (lambda: pendulum_animation([0, 1, 2], [0] * 3, [0, 1, 0.5], [0] * 3, [0] * 3),
+     "t must run one way"),
     (lambda: pendulum_animation([0, 1], [0, 0], [0, 1], [0, 0], [0, 0], fps=0), "fps"),
     (lambda: quarter_car_animation([0, 1], np.zeros((2, 3)), vdlab.sine_road()), "2 or 4 columns"),
     (lambda: quarter_car_animation([0, 1], np.zeros((2, 2)), "sine"), "road must be a function"),

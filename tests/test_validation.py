@@ -174,7 +174,7 @@ ROWS = [
     bad(static_equilibrium_2mass, "y", -INF),
     bad(suspension_travel_1mass, "Z", [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]], shown="(2, 3)"),
     bad(suspension_travel_1mass, "Z", [[0.0, 0.0]], shown="(1, 2)"),
-    bad(suspension_travel_1mass, "t", [[0.0, 1.0]], name="t", shown="(1, 2)"),
+    bad(suspension_travel_1mass, "t", [[0.0, 1.0], [2.0, 3.0]], name="t", shown="(2, 2)"),
     bad(suspension_travel_1mass, "road", "sine", TypeError),
     bad(suspension_travel_1mass, "Z", [[NAN, 0.0], [0.0, 0.0]],
         marks=gap("NaN in Z passes through (result is NaN)")),
@@ -186,7 +186,7 @@ ROWS = [
         marks=gap("NaN in Z passes through (result is NaN)")),
     bad(suspension_travel_2mass, "Z", [["a", "b", "c", "d"]], TypeError, marks=NUMPY_STRING),
     bad(body_acceleration, "Z", [[0.0, 0.0]], shown="(1, 2)"),
-    bad(body_acceleration, "t", [[0.0, 1.0]], shown="(1, 2)"),
+    bad(body_acceleration, "t", [[0.0, 1.0], [2.0, 3.0]], shown="(2, 2)"),
     bad(body_acceleration, "Z", [[0.0, 0.0], [NAN, 0.0]], shown="nan"),
     bad(body_acceleration, "eom", "quarter_1mass_eom", TypeError,
         marks=gap("eom is not checked: TypeError \"'str' object is not callable\"")),
@@ -233,7 +233,7 @@ ROWS = [
     *scalar_rows(brake_to_stop, "C"),
     *scalar_rows(brake_to_stop, "D", positive=False),
     bad(brake_to_stop, "rtol", -1.0),
-    bad(brake_to_stop, "method", "RK45", TypeError, name="option", shown="['method']"),
+    bad(brake_to_stop, "method", "RK45", TypeError, name="option", shown="'method'"),
     *[bad(accelerate, "T", v) for v in (NAN, INF)],
     bad(accelerate, "T", "500", TypeError),
     *scalar_rows(accelerate, "t_end"),
@@ -244,7 +244,7 @@ ROWS = [
     *scalar_rows(accelerate, "D", positive=False),
     bad(accelerate, "atol", NAN),
     bad(handout_stop, "t", [0.0, 1.0], shown="(2,)"),
-    bad(handout_stop, "Vx", [[1.0, 0.5, -0.5]], shown="(1, 3)"),
+    bad(handout_stop, "Vx", [[1.0, 0.5, -0.5], [1.0, 0.5, -0.5]], shown="(2, 3)"),
     bad(handout_stop, "Vx", [1.0, NAN, -0.5],
         marks=gap("NaN in Vx is not checked: a stop is returned anyway")),
     bad(handout_stop, "t", [0.0, NAN, 2.0],
@@ -269,8 +269,8 @@ def test_slip_ratio_rejects_mismatched_array_shapes():
 
 
 def test_handout_stop_needs_at_least_two_samples():
-    """One sample cannot bracket a stop: refused with the shapes."""
-    with pytest.raises(ValueError, match=r"t, x and Vx.*\(1,\)"):
+    """One sample cannot bracket a stop: refused, saying how many there are."""
+    with pytest.raises(ValueError, match=r"t must hold at least 2 times, got 1"):
         handout_stop([0.0], [0.0], [0.0])
 
 

@@ -88,17 +88,31 @@ def _check_fps(fps: float) -> float:
 
 
 def _series(t, names_values: dict) -> tuple[np.ndarray, dict]:
-    t = _validate.array("t", t, "times in seconds")
-    if t.ndim != 1 or t.size < 2 or not (np.diff(t) > 0).all():
-        raise ValueError(f"t must be an increasing 1-D array of times, got shape {t.shape}")
+    """t and the series to animate, in increasing time.
+
+    t and a series of one value per time may be any vector (a list, a MATLAB column
+    (N, 1), a row, an np.matrix); a trajectory Z has one row per time. Times that
+    run backwards (ode45(f, [10, 0], z0)) are put in increasing order, all series
+    with them.
+    """
+    t = _validate.times("t", t)
     out = {}
     for name, value in names_values.items():
         arr = _validate.array(name, value)
+        if name != "Z":
+            arr = _validate.vector(name, arr)
         if arr.shape[:1] != t.shape:
             raise ValueError(
-                f"{name} must have one entry per time ({t.size}), got shape {arr.shape}"
+                f"{name} must have one entry per time in t (t has shape {t.shape}), "
+                f"got {name} of shape {arr.shape}"
             )
         out[name] = arr
+    if t[0] > t[-1]:
+        t, out = t[::-1], {name: arr[::-1] for name, arr in out.items()}
+    if not (np.diff(t) > 0).all():
+        k = int(np.flatnonzero(np.diff(t) <= 0)[0])
+        raise ValueError(f"t must not repeat a time: t[{k}] = t[{k + 1}] = {t[k]:g} s "
+                         "(an animation shows one state per time)")
     return t, out
 
 
@@ -163,8 +177,7 @@ def quarter_car_animation(t, Z, road, *, fps: float = 25, exaggerate: float = 1.
     """
     fps = _check_fps(fps)
     exaggerate = _validate.positive("exaggerate", exaggerate)
-    if not callable(road):
-        raise TypeError(f"road must be a function road(t) -> (y, ydot), got {road!r}")
+    _validate.check_road(road)
     t, s = _series(t, {"Z": Z})
     Z = s["Z"]
     if Z.ndim != 2 or Z.shape[1] not in (2, 4):
@@ -177,11 +190,11 @@ def quarter_car_animation(t, Z, road, *, fps: float = 25, exaggerate: float = 1.
     # The road as a long profile that scrolls left at `speed` pixels per second.
     speed = 80.0
     fine = np.linspace(t[0] - 2.5, t[-1] + 2.5, int((t[-1] - t[0] + 5) * 40) + 1)
-    road_y = 225 - k_px * np.asarray(road(fine)[0], dtype=float)
+    road_y = 225 - k_px * _validate.road_on_times(road, fine)[0]
     road_path = " ".join(f"{speed * (ti - t[0]):.1f},{yi:.1f}" for ti, yi in zip(fine, road_y,
                                                                                strict=True))
     data = {"t": frames, "body": body, "shift": 170 - speed * (frames - t[0]),
-            "ground": 225 - k_px * np.asarray(road(frames)[0], dtype=float)}
+            "ground": 225 - k_px * _validate.road_on_times(road, frames)[0]}
     if two:
         data["wheel"] = wheel
     lower = 'D.wheel[k] - 15' if two else 'D.ground[k]'

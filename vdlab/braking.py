@@ -247,7 +247,8 @@ def brake_to_stop(
     ``slip`` and ``E``: as in :func:`magic_formula`. The stop is located by a
     terminal event on Vx = 0 (and a lock by one on omega = 0), so ``t_stop`` is
     accurate to the solver's tolerance. ``accurate=True`` uses rtol = 1e-10,
-    atol = 1e-12; any ode45 option (rtol, atol, max_step, ...) can also be given.
+    atol = 1e-12; ode45's options rtol, atol, max_step, first_step and refine can also be
+    given, in MATLAB's spelling too (RelTol=1e-8).
     The result's ``torque`` is the brake torque at each output time.
 
     Near the stop the slip ratio becomes singular and the equations stiff;
@@ -269,7 +270,7 @@ def brake_to_stop(
                            or abs_speed != _ABS["abs_speed"]):
         raise ValueError(f"abs_slip, abs_tau and abs_speed set the ABS controller: give "
                          f"brake='abs' with them (got brake = {brake!r})")
-    options = _solver_options(accurate, solver_options)
+    options = _solver_options(accurate, solver_options, "brake_to_stop")
     _check_stop(T, V0, m, J, R, B, C, D, E, scale, brake, options.get("atol", 1e-6))
 
     def constant(Vx, omega, fx):
@@ -330,6 +331,8 @@ def brake_to_stop(
         t, Z = np.concatenate([t, t_end]), np.concatenate([Z, Z_end])
         torque.append(torque_end[1:])
         how.append(note)
+    else:  # the event on Vx = 0 put Vx there to the root finder's precision (about 1e-15)
+        Z[-1, 1] = 0.0  # the stop itself, so that the data say so (handout_stop looks for it)
     events_on = "Vx = 0" if brake == "torque" else "Vx = 0 and omega = 0"
     method = "; ".join([f"{' then '.join(dict.fromkeys(solvers))}, events on {events_on}",
                         *how])

@@ -129,8 +129,14 @@ def pendulum_linear_eom(t: float, z, g: float, L: float, b: float, m: float) -> 
     """
     z1, z2 = _validate.state("z", z, 2, "theta, thetadot")
     _validate.finite("t", t)
-    _check(g=g, L=L, b=b, m=m)
-    return np.array([z2, -(g / L) * z1 - (b / (m * L**2)) * z2])
+    _check_eom(g, L, b, m)
+    try:
+        z2dot = -(g / L) * z1 - (b / (m * L**2)) * z2
+    except (OverflowError, ZeroDivisionError):  # as in pendulum_eom: L**2 beyond 1e308, or 0
+        z2dot = math.nan
+    if not -math.inf < z2dot < math.inf:
+        raise _validate.not_finite("pendulum_linear_eom", "thetaddot", t, z, g=g, L=L, b=b, m=m)
+    return np.array([z2, z2dot])
 
 
 __all__ += ["pendulum_linear_eom", "pendulum_period"]

@@ -172,12 +172,14 @@ def quarter_2mass_eom(
     return np.array([z1dot, z2dot, z3dot, z4dot])
 
 
+@_validate.arguments()
 def static_equilibrium_1mass(g: float, m: float, K: float, y: float = 0.0) -> float:
     """Rest position of the one-mass body [m] on a road at height y: x = y - m g / K."""
     _check1(g=g, m=m, K=K)
     return _validate.finite("y", y) - m * g / K
 
 
+@_validate.arguments()
 def static_equilibrium_2mass(
     g: float, mu: float, ms: float, K: float, kt: float, y: float = 0.0
 ) -> tuple[float, float]:
@@ -191,15 +193,10 @@ def static_equilibrium_2mass(
     return xu - ms * g / K, xu
 
 
-def _trajectory(t, Z, n: int) -> tuple[np.ndarray, np.ndarray]:
-    t = _validate.array("t", t, "times in seconds")
-    Z = _validate.array("Z", Z)
-    if t.ndim != 1 or Z.shape != (t.size, n):
-        raise ValueError(
-            f"Z must have one row per time and {n} columns, shape ({t.size}, {n}); "
-            f"got t of shape {t.shape} and Z of shape {Z.shape}"
-        )
-    return t, Z
+def _trajectory(t, Z, n: int, labels: str, at_least: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    """t as 1-D output times (any vector shape) and Z with one row of n states per time."""
+    t = _validate.times("t", t, at_least=at_least)
+    return t, _validate.rows_per_time("Z", Z, t.size, n, labels)
 
 
 def body_acceleration(t, Z, eom: Callable) -> np.ndarray:
@@ -207,24 +204,24 @@ def body_acceleration(t, Z, eom: Callable) -> np.ndarray:
 
     ``eom`` is the same function that was given to ode45, e.g.
     ``lambda t, z: quarter_2mass_eom(t, z, g, mu, ms, K, kt, c)``. It includes
-    gravity, so the body at rest reads 0 and a free fall reads -g.
+    gravity, so the body at rest reads 0 and a free fall reads -g. t may be any
+    vector (row, column, list); the answer has one value per time.
     """
     if not callable(eom):
         raise TypeError(f"eom must be a function eom(t, z), got {eom!r}")
-    t = _validate.array("t", t, "times in seconds")
-    Z = _validate.array("Z", Z)
-    if t.ndim != 1 or Z.ndim != 2 or Z.shape[0] != t.size:
-        raise ValueError(
-            f"Z must have one row per time; got t of shape {t.shape} and Z of shape {Z.shape}"
-        )
+    _validate.time_first(eom, "eom")
+    t, Z = _trajectory(t, Z, (2, 4), "2 columns [x, xdot] or 4 [xs, xsdot, xu, xudot]")
     return np.array([eom(ti, zi)[1] for ti, zi in zip(t, Z, strict=True)])
 
 
 def suspension_travel_1mass(t, Z, road: Road = _SINE) -> np.ndarray:
-    """Spring deflection x - y [m] of the one-mass model (negative = compressed)."""
-    t, Z = _trajectory(t, Z, 2)
-    _check_road(road)
-    return Z[:, 0] - road(t)[0]
+    """Spring deflection x - y [m] of the one-mass model (negative = compressed).
+
+    ``road`` as given to the EOM; one written for one time at a time works too.
+    """
+    t, Z = _trajectory(t, Z, 2, "2 columns [x, xdot]")
+    y, _ydot = _validate.road_on_times(road, t)
+    return Z[:, 0] - y
 
 
 def suspension_travel_2mass(Z) -> np.ndarray:
@@ -263,12 +260,43 @@ class StateSpace:
         yield self.d
 
 
-def _frozen(*arrays: np.ndarray) -> tuple[np.ndarray, ...]:
-    for a in arrays:
-        a.setflags(write=False)  # a StateSpace is frozen: so are its matrices
-    return arrays
+class _ReadOnly(np.ndarray):
+    """A StateSpace matrix: numpy's read-only array, with a message that says what to do.
+
+    Writing into it (MATLAB's ``A(2, 2) = 0``) would otherwise give numpy's bare
+    "assignment destination is read-only". Arithmetic gives ordinary arrays.
+    """
+
+    def __setitem__(self, index, value) -> None:
+        if not self.flags.writeable:
+            name = getattr(self, "_name", "this matrix")
+            raise ValueError(
+                f"{name} of a StateSpace is read-only, so that the model cannot change by "
+                f"accident. To change an entry, work on a copy: {name} = ss.{name}.copy(), "
+                f"then {name}[...] = ... (or build a new StateSpace(A, B, d))."
+            )
+        super().__setitem__(index, value)
+
+    def __array_wrap__(self, obj, context=None, return_scalar=False):
+        return np.asarray(obj)[()] if return_scalar else np.asarray(obj)
+
+    def __array_finalize__(self, obj) -> None:
+        self._name = getattr(obj, "_name", "this matrix")
 
 
+def _frozen(A: np.ndarray, B: np.ndarray, d: np.ndarray, **parameters: float) -> tuple:
+    if not all(np.isfinite(a).all() for a in (A, B, d)):
+        raise _validate.too_extreme("the state space form could not be computed", **parameters)
+    out = []
+    for name, a in (("A", A), ("B", B), ("d", d)):
+        view = a.view(_ReadOnly)
+        view._name = name
+        view.setflags(write=False)  # a StateSpace is frozen: so are its matrices
+        out.append(view)
+    return tuple(out)
+
+
+@_validate.arguments()
 def state_space_1mass(g: float, m: float, K: float, c: float) -> StateSpace:
     """The one-mass model (Eq. 2.5) as zdot = A z + B u + d, z = [x, xdot], u = [y, ydot].
 
@@ -280,9 +308,10 @@ def state_space_1mass(g: float, m: float, K: float, c: float) -> StateSpace:
     A = np.array([[0.0, 1.0], [-K / m, -c / m]])
     B = np.array([[0.0, 0.0], [K / m, c / m]])
     d = np.array([0.0, -g])
-    return StateSpace(*_frozen(A, B, d))
+    return StateSpace(*_frozen(A, B, d, g=g, m=m, K=K, c=c))
 
 
+@_validate.arguments()
 def state_space_2mass(g: float, mu: float, ms: float, K: float, kt: float, c: float) -> StateSpace:
     """The two-mass model (Eq. 2.12) as zdot = A z + B u + d.
 
@@ -307,7 +336,7 @@ def state_space_2mass(g: float, mu: float, ms: float, K: float, kt: float, c: fl
     B = np.zeros((4, 2))
     B[3, 0] = kt / mu
     d = np.array([0.0, -g, 0.0, -g])
-    return StateSpace(*_frozen(A, B, d))
+    return StateSpace(*_frozen(A, B, d, g=g, mu=mu, ms=ms, K=K, kt=kt, c=c))
 
 
 __all__ += ["StateSpace", "state_space_1mass", "state_space_2mass"]
@@ -360,15 +389,21 @@ def _body_share(shape: np.ndarray) -> float:
 
 
 def _modes(A: np.ndarray, positions: list[int], f_undamped: np.ndarray,
-           undamped_shapes: np.ndarray) -> Modes:
+           undamped_shapes: np.ndarray, **parameters: float) -> Modes:
     values, vectors = np.linalg.eig(A)
     rows = []
     for a, b in _pair_up(values):
-        omega_n = math.sqrt((a * b).real)
+        omega_n = math.sqrt(max((a * b).real, 0.0))
+        if not 0 < omega_n < math.inf:  # rounding lost a root: the scales are too far apart
+            raise _validate.too_extreme(
+                "the modes could not be computed", "a root of the characteristic equation is "
+                "lost in rounding next to one about 1e16 times larger, or overflows",
+                **parameters)
         k = int(np.argmin(np.abs(values - a)))
         shape = vectors[positions, k]
         shape = shape / shape[np.argmax(np.abs(shape))]
-        rows.append((omega_n, -(a + b).real / (2 * omega_n), abs(a.imag), shape, (a, b)))
+        zeta = -(a + b).real / (2 * omega_n) + 0.0  # + 0.0: no -0.0 when undamped
+        rows.append((omega_n, zeta, abs(a.imag), shape, (a, b)))
     rows.sort(key=lambda row: -_body_share(row[3]))  # the body mode first
     order = np.argsort([-_body_share(s) for s in undamped_shapes], kind="stable")
     two_pi = 2 * math.pi
@@ -382,15 +417,22 @@ def _modes(A: np.ndarray, positions: list[int], f_undamped: np.ndarray,
     )
 
 
+_NO_G = ("Unlike state_space_1mass and state_space_2mass, the modes take no g: gravity only "
+         "shifts the rest position, so drop it.")
+
+
+@_validate.arguments(_NO_G)
 def modes_1mass(m: float, K: float, c: float) -> Modes:
     """The one-mass model's single mode: m lambda^2 + c lambda + K = 0.
 
     f_undamped = sqrt(K/m) / 2 pi, zeta = c / (2 sqrt(K m)). m [kg], K [N/m], c [N*s/m].
     """
     ss = state_space_1mass(0.0, m, K, c)  # gravity only shifts the rest position
-    return _modes(ss.A, [0], np.array([math.sqrt(K / m) / (2 * math.pi)]), np.ones((1, 1)))
+    return _modes(ss.A, [0], np.array([math.sqrt(K / m) / (2 * math.pi)]), np.ones((1, 1)),
+                  m=m, K=K, c=c)
 
 
+@_validate.arguments(_NO_G)
 def modes_2mass(mu: float, ms: float, K: float, kt: float, c: float) -> Modes:
     """The two-mass model's body mode (about 1.1 Hz) and wheel-hop mode (about 11 Hz).
 
@@ -402,7 +444,8 @@ def modes_2mass(mu: float, ms: float, K: float, kt: float, c: float) -> Modes:
     ss = state_space_2mass(0.0, mu, ms, K, kt, c)
     stiffness_over_mass = np.array([[K / ms, -K / ms], [-K / mu, (K + kt) / mu]])
     omega2, shapes = np.linalg.eig(stiffness_over_mass)
-    return _modes(ss.A, [0, 2], np.sqrt(omega2.real) / (2 * math.pi), shapes.T)
+    return _modes(ss.A, [0, 2], np.sqrt(omega2.real) / (2 * math.pi), shapes.T,
+                  mu=mu, ms=ms, K=K, kt=kt, c=c)
 
 
 @dataclass(frozen=True)
@@ -430,48 +473,86 @@ class FrequencyResponse:
 
 
 def _frequencies(f) -> np.ndarray:
-    f = _validate.array("f", f, "frequencies in Hz")
-    if np.any(f < 0):
-        raise ValueError(f"f must hold frequencies >= 0 Hz, got {_validate.show(f)}")
-    return f
+    """f [Hz] in any shape (number, list, row, column, np.matrix, grid) as a float array."""
+    arr = _validate.array("f", f, "frequencies in Hz")
+    if np.any(arr < 0):
+        raise ValueError(f"f must hold frequencies >= 0 Hz, got f = {_validate.show(f)}")
+    return arr
+
+
+_UNBOUNDED = complex(math.inf, 0.0)
 
 
 def _response(ss: StateSpace, f: np.ndarray) -> np.ndarray:
-    """States per metre of road: (i omega I - A) z = B [1, i omega], for every f at once."""
-    omega = 2 * math.pi * np.atleast_1d(f)
+    """States per metre of road, one row per frequency of f.ravel():
+
+        (i omega I - A) z = B [1, i omega]
+
+    Without damping, at a natural frequency the matrix is singular: the response is
+    unbounded and that row is inf (complex(inf, 0)).
+    """
+    omega = 2 * math.pi * f.reshape(-1)
     n = ss.A.shape[0]
-    lhs = 1j * omega[:, None, None] * np.eye(n) - ss.A
-    u = np.stack([np.ones_like(omega), 1j * omega], axis=1).astype(complex)
-    return np.linalg.solve(lhs, (ss.B @ u.T).T[..., None])[..., 0]
+    lhs = 1j * omega[:, None, None] * np.eye(n) - np.asarray(ss.A)
+    rhs = (np.asarray(ss.B) @ np.stack([np.ones_like(omega), 1j * omega]).astype(complex)).T
+    try:
+        return np.linalg.solve(lhs, rhs[..., None])[..., 0]
+    except np.linalg.LinAlgError:  # an undamped resonance: solve frequency by frequency
+        z = np.full((omega.size, n), _UNBOUNDED)
+        for k in range(omega.size):
+            try:
+                z[k] = np.linalg.solve(lhs[k], rhs[k])
+            except np.linalg.LinAlgError:
+                pass
+        return z
 
 
+def _unbounded_where(z: np.ndarray, *amplitudes: np.ndarray) -> list[np.ndarray]:
+    """inf in every amplitude at the frequencies where the response is unbounded."""
+    at = np.isinf(z).any(axis=1)
+    out = []
+    for a in amplitudes:
+        a = a.copy()
+        a.reshape(-1)[at] = _UNBOUNDED
+        out.append(a)
+    return out
+
+
+@_validate.arguments("The frequency responses take no g: gravity does not change them.")
 def frequency_response_1mass(f, m: float, K: float, c: float) -> FrequencyResponse:
     """The one-mass model's response to a sine road at frequencies f [Hz].
 
         x / y = (K + i omega c) / (K - m omega^2 + i omega c),   omega = 2 pi f
 
-    At f -> 0 the body follows the road (body -> 1, travel -> 0).
+    At f -> 0 the body follows the road (body -> 1, travel -> 0). f may be a
+    number, a list, a row, a column, an np.matrix or a grid: every amplitude has
+    f's shape. With c = 0, at the natural frequency sqrt(K/m) / 2 pi the response
+    is unbounded: the amplitudes there are inf.
     """
     f = _frequencies(f)
     z = _response(state_space_1mass(0.0, m, K, c), f)
     body = z[:, 0].reshape(f.shape)
     omega = 2 * math.pi * f
-    return FrequencyResponse(f=f, body=body, body_acc=-(omega**2) * body, travel=body - 1)
+    body, acc, travel = _unbounded_where(z, body, -(omega**2) * body, body - 1)
+    return FrequencyResponse(f=f, body=body, body_acc=acc, travel=travel)
 
 
+@_validate.arguments("The frequency responses take no g: gravity does not change them.")
 def frequency_response_2mass(f, mu: float, ms: float, K: float, kt: float,
                              c: float) -> FrequencyResponse:
     """The two-mass model's response to a sine road at frequencies f [Hz].
 
     From the state-space form: (i omega I - A) Z = B [1, i omega]. At f -> 0
-    both masses follow the road (body -> 1, travel and tyre -> 0).
+    both masses follow the road (body -> 1, travel and tyre -> 0). f in any
+    shape, as for frequency_response_1mass; with c = 0 the amplitudes are inf at
+    the two natural frequencies.
     """
     f = _frequencies(f)
     z = _response(state_space_2mass(0.0, mu, ms, K, kt, c), f)
     xs, xu = z[:, 0].reshape(f.shape), z[:, 2].reshape(f.shape)
     omega = 2 * math.pi * f
-    return FrequencyResponse(f=f, body=xs, body_acc=-(omega**2) * xs, travel=xs - xu,
-                             tyre=xu - 1)
+    body, acc, travel, tyre = _unbounded_where(z, xs, -(omega**2) * xs, xs - xu, xu - 1)
+    return FrequencyResponse(f=f, body=body, body_acc=acc, travel=travel, tyre=tyre)
 
 
 @dataclass(frozen=True)
@@ -487,53 +568,65 @@ class RMS:
     tyre_load: float | None = None
 
 
-def _rms(t: np.ndarray, values: np.ndarray) -> float:
+def _rms(t: np.ndarray, values: np.ndarray, **parameters: float) -> float:
     """sqrt of the time average of values^2, by the trapezoidal rule (t need not be even)."""
-    return math.sqrt(np.trapezoid(values**2, t) / (t[-1] - t[0]))
+    with np.errstate(over="ignore"):
+        mean_square = np.trapezoid(values**2, t) / (t[-1] - t[0])
+    if not mean_square < math.inf:  # squares beyond 1e308
+        raise _validate.too_extreme("the RMS values could not be computed", **parameters)
+    return math.sqrt(mean_square)
 
 
-def _window(t, Z, n: int, t_start: float) -> tuple[np.ndarray, np.ndarray]:
-    t, Z = _trajectory(t, Z, n)
+def _window(t, Z, n: int, labels: str, t_start: float) -> tuple[np.ndarray, np.ndarray]:
+    t, Z = _trajectory(t, Z, n, labels, at_least=2)
+    if t[0] > t[-1]:  # a backwards solve: the same ride, read forwards
+        t, Z = t[::-1], Z[::-1]
     t_start = _validate.finite("t_start", t_start)
     keep = t >= t_start
-    if keep.sum() < 2:
+    if keep.sum() < 2 or t[keep][-1] == t[keep][0]:
         raise ValueError(f"t_start = {t_start!r} s leaves fewer than 2 output times "
                          f"(the solve ends at {t[-1]:g} s)")
     return t[keep], Z[keep]
 
 
+@_validate.arguments()
 def rms_1mass(t, Z, g: float, m: float, K: float, c: float, road: Road, *,
               t_start: float = 0.0) -> RMS:
     """RMS body acceleration and suspension travel of a one-mass solve, from t_start [s].
 
     Travel is measured from its static value -m g / K; give t_start after the start
-    transient. t, Z: the solve's output; road the one it was solved on.
+    transient. t, Z: the solve's output (t any vector shape, forwards or backwards);
+    road the one it was solved on (one written for one time at a time works too).
     """
-    _check_road(road)
-    t, Z = _window(t, Z, 2, t_start)
+    _validate.check_road(road)  # before the rest: the commonest mistake
+    t, Z = _window(t, Z, 2, "2 columns [x, xdot]", t_start)
     A, B, d = state_space_1mass(g, m, K, c)
-    y, ydot = road(t)
+    y, ydot = _validate.road_on_times(road, t)
     zdot = Z @ A.T + np.column_stack([y, ydot]) @ B.T + d
     travel = Z[:, 0] - y + m * g / K
-    return RMS(body_acc=_rms(t, zdot[:, 1]), travel=_rms(t, travel))
+    given = {"g": g, "m": m, "K": K, "c": c}
+    return RMS(body_acc=_rms(t, zdot[:, 1], **given), travel=_rms(t, travel, **given))
 
 
+@_validate.arguments()
 def rms_2mass(t, Z, g: float, mu: float, ms: float, K: float, kt: float, c: float,
               road: Road, *, t_start: float = 0.0) -> RMS:
     """RMS body acceleration, suspension travel and dynamic tyre load of a two-mass solve.
 
     Each is measured from its static value (travel -ms g / K, tyre load
-    (ms + mu) g), from t_start [s]. The tyre load is kt (y - xu) [N].
+    (ms + mu) g), from t_start [s]. The tyre load is kt (y - xu) [N]. t, Z and
+    road as for rms_1mass.
     """
-    _check_road(road)
-    t, Z = _window(t, Z, 4, t_start)
+    _validate.check_road(road)
+    t, Z = _window(t, Z, 4, "4 columns [xs, xsdot, xu, xudot]", t_start)
     A, B, d = state_space_2mass(g, mu, ms, K, kt, c)
-    y, ydot = road(t)
+    y, ydot = _validate.road_on_times(road, t)
     zdot = Z @ A.T + np.column_stack([y, ydot]) @ B.T + d
     travel = Z[:, 0] - Z[:, 2] + ms * g / K
     tyre_load = kt * (y - Z[:, 2]) - (ms + mu) * g
-    return RMS(body_acc=_rms(t, zdot[:, 1]), travel=_rms(t, travel),
-               tyre_load=_rms(t, tyre_load))
+    given = {"g": g, "mu": mu, "ms": ms, "K": K, "kt": kt, "c": c}
+    return RMS(body_acc=_rms(t, zdot[:, 1], **given), travel=_rms(t, travel, **given),
+               tyre_load=_rms(t, tyre_load, **given))
 
 
 __all__ += ["FrequencyResponse", "Modes", "RMS", "frequency_response_1mass",

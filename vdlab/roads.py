@@ -189,9 +189,11 @@ def iso8608_psd(road_class: str, n):
     spectrum, twice the roughness, of the one before).
     """
     k = _road_class(road_class)
+    given = n
     n = _validate.array("n", n, "spatial frequencies in cycles/m")
     if np.any(n <= 0):
-        raise ValueError(f"n must hold spatial frequencies > 0 cycles/m, got {_validate.show(n)}")
+        raise ValueError(f"n must hold spatial frequencies > 0 cycles/m, got n = "
+                         f"{_validate.show(given)}")
     return 16 * 4.0**k * 1e-6 * (n / ISO8608_N0) ** -ISO8608_WAVINESS
 
 

@@ -49,7 +49,7 @@ from scipy.optimize import brentq
 
 from vdlab import _validate
 from vdlab.parameters import Parameter, ParameterTable
-from vdlab.solver import ODEResult, solve
+from vdlab.solver import MATLAB_NAMES, ODEResult, odeset, solve
 
 __all__ = [
     "BRAKING",
@@ -120,12 +120,17 @@ _check_eom_fast = ParameterTable("", *_FORMULA.values(), BRAKING["E"]).checker(
 
 
 def _check(formula: bool = False, **values: object) -> None:
-    """Check tyre parameters against BRAKING; say why where the range is physics."""
+    """Check tyre parameters against BRAKING; say why where the range is physics.
+
+    The reasons in _WHY are for the upper ends (C near 2, E above 1): a value
+    below the lower end is told only the range.
+    """
     for name, value in values.items():
+        p = (_FORMULA if formula and name in _FORMULA else BRAKING)[name]
         try:
-            (_FORMULA if formula and name in _FORMULA else BRAKING)[name].check(value)
+            p.check(value)
         except ValueError as error:
-            if name in _WHY:
+            if name in _WHY and value > p.maximum:
                 raise ValueError(f"{error}: {_WHY[name]}") from None
             raise
 
@@ -309,16 +314,36 @@ class AccelerationResult:
         yield self.Z
 
 
-def _solver_options(accurate: bool, options: dict) -> dict:
+def odeset_name(name: str) -> str:
+    """An option's vdlab name: rtol for RelTol or reltol (as ode45 reads MATLAB's names)."""
+    return MATLAB_NAMES.get(name.lower(), name) if isinstance(name, str) else name
+
+
+# The ode45 options the solves pass through, with MATLAB's names (odeset's spelling too).
+SOLVER_OPTIONS = {"rtol": "RelTol", "atol": "AbsTol", "max_step": "MaxStep",
+                  "first_step": "InitialStep", "refine": "Refine"}
+
+
+def _solver_options(accurate: bool, options: dict, caller: str) -> dict:
+    """``options`` with MATLAB's names read as ode45 reads them (odeset), checked for the solves."""
     if not isinstance(accurate, bool):
         raise TypeError(f"accurate must be True or False, got {accurate!r}")
-    allowed = {"rtol", "atol", "max_step", "first_step", "refine"}
-    unknown = set(options) - allowed
+    allowed = ", ".join(f"{k} ({m})" for k, m in SOLVER_OPTIONS.items())
+    unknown = [name for name in options if odeset_name(name) not in SOLVER_OPTIONS]
     if unknown:
         raise TypeError(
-            f"unknown solver option(s) {sorted(unknown)}; allowed: {sorted(allowed)}"
+            f"{caller} got the unknown solver option {unknown[0]!r}; the options it passes to "
+            f"ode45 are {allowed}, in either spelling"
         )
-    return {**(ACCURATE if accurate else {}), **options}
+    spellings: dict = {}
+    for name in options:
+        spellings.setdefault(odeset_name(name), []).append(name)
+    twice = [names for names in spellings.values() if len(names) > 1]
+    if twice:
+        raise TypeError(f"{caller} got the option {odeset_name(twice[0][0])} twice, as "
+                        f"{' and '.join(twice[0])}: give it once")
+    named = odeset(**options)  # MATLAB's names read as ode45 reads them
+    return {**(ACCURATE if accurate else {}), **named}
 
 
 def _wheel_rhs(m, J, R, B, C, D, E, scale, torque: Callable) -> Callable:
@@ -351,7 +376,9 @@ def accelerate(
     """Task 3.1: drive with a constant torque T [N*m] from speed V0 [m/s] for t_end [s].
 
     The wheel starts rolling (omega0 = V0 / R); from standstill that is 0.
-    ``slip`` and ``E`` as in :func:`magic_formula`. Returns x, Vx and omega at
+    ``slip`` and ``E`` as in :func:`magic_formula`. ode45's options rtol, atol,
+    max_step, first_step and refine may be given, in MATLAB's spelling too
+    (RelTol=1e-8); ``accurate=True`` sets rtol = 1e-10, atol = 1e-12. Returns x, Vx and omega at
     t_end and the whole trajectory.
     """
     T = _validate.finite("T", T)
@@ -359,7 +386,7 @@ def accelerate(
     V0 = _validate.nonnegative("V0", V0, "m/s")
     _check(T=T, t_end=t_end, V0=V0, m=m, J=J, R=R, B=B, C=C, D=D, E=E)
     scale = _slip_scale_for_solve(slip, B)
-    options = _solver_options(accurate, solver_options)
+    options = _solver_options(accurate, solver_options, "accelerate")
     rhs = _wheel_rhs(m, J, R, B, C, D, E, scale, lambda Vx, omega, fx: T)
     sol = solve(rhs, [0.0, t_end], [0.0, V0, V0 / R], **options)
     if sol.status != 0:
@@ -378,13 +405,13 @@ def handout_stop(t, x, Vx) -> tuple[float, float]:
     two samples around the first Vx < 0. Its error is up to half an output step,
     where an event finds the crossing to the solver's tolerance.
     """
-    t = _validate.array("t", t, "times in seconds")
-    x = _validate.array("x", x, "distances in m")
-    Vx = _validate.array("Vx", Vx, "speeds in m/s")
-    if not (t.ndim == 1 and t.shape == x.shape == Vx.shape and t.size >= 2):
+    t = _validate.times("t", t)
+    x = _validate.vector("x", x, "distances in m")
+    Vx = _validate.vector("Vx", Vx, "speeds in m/s")
+    if not t.shape == x.shape == Vx.shape:
         raise ValueError(
-            f"t, x and Vx must be 1-D arrays of one length >= 2, got {t.shape}, "
-            f"{x.shape}, {Vx.shape}"
+            f"t, x and Vx must have one value per time (each a list, a row or a column), got "
+            f"t of shape {t.shape}, x of shape {x.shape} and Vx of shape {Vx.shape}"
         )
     exact = np.flatnonzero(Vx == 0)
     if exact.size:
@@ -392,7 +419,9 @@ def handout_stop(t, x, Vx) -> tuple[float, float]:
         return float(t[k]), float(x[k])
     negative = np.flatnonzero(Vx < 0)
     if negative.size == 0 or negative[0] == 0:
-        raise ValueError("Vx never crosses from positive to negative: the car does not stop")
+        raise ValueError(
+            f"Vx never crosses from positive to negative, nor reaches 0: the car does not stop "
+            f"in these samples (Vx goes from {float(Vx[0])!r} to {float(Vx[-1])!r} m/s)")
     k = negative[0]
     return float((t[k - 1] + t[k]) / 2), float((x[k - 1] + x[k]) / 2)
 

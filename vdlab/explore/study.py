@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
+from vdlab import _validate
 from vdlab.explore.engine import check_t_end
 from vdlab.explore.spec import Model
 from vdlab.parameters import Parameter
@@ -47,7 +48,7 @@ def _model(model: str | Model) -> Model:
 
 
 def _is_list(value: object) -> bool:
-    return isinstance(value, list | tuple | np.ndarray)
+    return isinstance(value, list | tuple | range | np.ndarray)
 
 
 def _shown(p: Parameter, value: float) -> str:
@@ -72,7 +73,7 @@ def _values(model: Model, t_end: object, parameters: dict) -> tuple[str, list, d
         raise ValueError("give exactly one parameter as a list of values, e.g. L=[0.5, 2]; "
                          f"got {varied or 'none'}")
     name = varied[0]
-    listed = list(parameters[name])
+    listed = _validate.vector(name, parameters[name]).tolist()  # a MATLAB row or column too
     if not listed:
         raise ValueError(f"{name} must list at least one value, got {name} = {listed!r}")
     p = model.parameters[name]
