@@ -1,20 +1,30 @@
-"""The stepping engine behind ``vdlab.ode45`` and ``vdlab.solve`` (private).
+"""The stepping loop behind ``vdlab.ode45`` and ``vdlab.solve`` (private).
 
 ``run`` takes arguments already checked by ``vdlab.solver`` and integrates
-piece by piece (between breakpoints). Each piece is stepped with Dormand-Prince
-5(4), MATLAB's ode45 (``vdlab._dopri``, SciPy's RK45 algorithm on Python
-floats); ``solve`` may finish it with SciPy's LSODA when ode45's step size is
-held down by stability (stiffness), when it would take too many steps, or when
-it collapses.
+piece by piece (between breakpoints). One loop (``_piece``) takes the steps,
+counts them against the budget, finds the events and decides when to switch
+solver; the steps themselves come from one of two steppers with the same small
+interface:
+
+* ``_Ode45``: Dormand-Prince 5(4), MATLAB's ode45 (``vdlab._dopri``, the
+  method on Python floats);
+* ``_Lsoda``: SciPy's LSODA, an implicit method once it sees stiffness.
+
+``solve`` hands a piece over to LSODA when ode45's step size is held down by
+stability (stiffness), when ode45 would take too many steps, or when its step
+size collapses. Except after a collapse, the hand-over is a trial: if LSODA
+turns out to need more evaluations of ``fun`` per second of simulated time than
+ode45 did, the piece goes back to ode45 for good, so switching never costs
+more than staying. ``solve(..., stiff=True)`` uses LSODA from the start.
 
 Per step only what the output needs is kept (the step's end, state and
 Runge-Kutta stages, or LSODA's interpolant); the output points are computed
-for a whole stretch of steps at once afterwards, which keeps the stepping loop
-lean.
+for a whole stretch of steps at once afterwards, which keeps the loop lean.
 """
 
 from __future__ import annotations
 
+import inspect
 import math
 import warnings
 from collections.abc import Callable
@@ -26,6 +36,7 @@ from scipy.integrate import LSODA
 from scipy.optimize import brentq
 
 from vdlab import _dopri
+from vdlab._events import EventSet
 from vdlab._validate import ALIASING_MESSAGE, show
 
 # Stiffness test (Hairer & Wanner, Solving ODEs II, section IV.2): at the end of
@@ -43,16 +54,11 @@ WORTH_SWITCHING = 100  # switch only if ode45 would still need this many steps
 # |lambda| ~ 1/Vx, where the estimate stays near |h lambda| ~ 1.5).
 SLOW_STEPS = 1000
 PREDICT_AFTER = 1000  # steps in a piece before the step budget is extrapolated
+# A switch to LSODA is judged once it has spent as many calls of fun as
+# ode45 spent in the same piece (at least TRIAL_CALLS): LSODA's first steps are
+# small while it learns the problem, so an earlier verdict would be unfair.
+TRIAL_CALLS = 600
 _F64 = np.dtype(float)
-
-
-@dataclass(frozen=True)
-class Event:
-    """One zero-crossing condition, ``value(t, z) -> float``."""
-
-    value: Callable[[float, np.ndarray], float]
-    terminal: bool
-    direction: float
 
 
 @dataclass
@@ -75,7 +81,7 @@ class _Run:
     """What accumulates over the pieces of one solve."""
 
     caller: str
-    events: list[Event]
+    events: EventSet
     opts: dict
     t_final: float
     t_out: list = field(default_factory=list)
@@ -86,8 +92,10 @@ class _Run:
     nsteps: int = 0
     status: int = 0
     message: str = "The solver reached the end of tspan."
-    switched_at: float | None = None
-    switch_reason: str = ""
+    nfev_start: int = 0  # rhs.calls[0] where the current phase began
+    method: str = "ode45"  # which solvers did the work, and from when
+    notes: list = field(default_factory=list)  # why the solver changed, for the message
+    mode: str = ""  # the solver a piece ended with
 
 
 def read_only(z: np.ndarray) -> np.ndarray:
@@ -189,6 +197,24 @@ def check_first_call(rhs: Callable, t0: float, z0: list) -> list:
     return value
 
 
+STATE_NAMES = ("z", "y", "x", "q", "u", "s", "state", "states", "z0", "y0", "x0")
+
+
+def _written_for_odeint(fun: Callable, t0: float, z0: np.ndarray) -> bool:
+    """fun looks like odeint's f(z, t): named (z, t), or it works when called that way."""
+    try:
+        names = list(inspect.signature(fun).parameters)[:2]
+    except (TypeError, ValueError):
+        names = []
+    if len(names) == 2 and names[0].lower() in STATE_NAMES and names[1].lower() in ("t", "time"):
+        return True
+    try:
+        out = np.asarray(fun(read_only(z0.copy()), t0), dtype=float)
+    except Exception:  # noqa: BLE001 - any failure means "not odeint's order either"
+        return False
+    return out.size == z0.size and bool(np.isfinite(out).all())
+
+
 @lru_cache(maxsize=16)
 def refine_weights(refine: int) -> np.ndarray:
     """Interpolation weights (stages x refine-1) for points at k/refine of a step."""
@@ -243,37 +269,6 @@ def _stretch_output(t_begin, ends, ys, fractions, requested, direction, t_limit,
     return times, states
 
 
-def _dopri_output(t_begin, z_begin, ends, ys, K, fractions, requested, direction, t_limit):
-    starts = np.concatenate([[t_begin], ends[:-1]])
-    y_starts = np.concatenate([z_begin[None, :], ys[:-1]])
-    h = ends - starts
-
-    def at_times(step, times):
-        return _dense_values(starts[step], h[step], y_starts[step], K[step], times)
-
-    def at_fractions(inner_t):
-        # The refine points sit at the same fractions of every step, so the
-        # interpolation weights are one fixed (stages x points) matrix and all
-        # steps are interpolated with a single batched matrix product.
-        weights = refine_weights(fractions.size + 1)
-        return y_starts[:, None, :] + h[:, None, None] * (
-            K.transpose(0, 2, 1) @ weights).transpose(0, 2, 1)
-
-    return _stretch_output(t_begin, ends, ys, fractions, requested, direction, t_limit,
-                           at_times, at_fractions)
-
-
-def _dense_output(t_begin, ends, ys, denses, fractions, requested, direction, t_limit):
-    def at_times(step, times):
-        return np.array([denses[s](t) for s, t in zip(step, times, strict=True)])
-
-    def at_fractions(inner_t):
-        return np.stack([denses[s](inner_t[s]).T for s in range(len(denses))])
-
-    return _stretch_output(t_begin, ends, ys, fractions, requested, direction, t_limit,
-                           at_times, at_fractions)
-
-
 def _handle_events(run: _Run, t_old: float, t_new: float, y_new: list,
                    dense: Callable[[], Callable], direction: float):
     """Record zero crossings inside the step just taken.
@@ -281,23 +276,19 @@ def _handle_events(run: _Run, t_old: float, t_new: float, y_new: list,
     ``dense()`` gives the step's interpolant z(t). Returns the time and state
     of the first terminal event in the step, or (None, None) to go on.
     """
-    z_new = np.array(y_new)
-    z_new.flags.writeable = False
-    g_new = [ev.value(t_new, z_new) for ev in run.events]
+    events = run.events
+    g_new = events.values(t_new, np.array(y_new))
     found: list[tuple[float, int]] = []
-    for k, ev in enumerate(run.events):
-        a, b = run.g_old[k], g_new[k]
+    for k, (a, b) in enumerate(zip(run.g_old, g_new, strict=True)):
         up = a < 0 <= b
         down = a > 0 >= b
-        if (up and ev.direction >= 0) or (down and ev.direction <= 0):
+        if (up and events.direction[k] >= 0) or (down and events.direction[k] <= 0):
             if b == 0:
                 t_root = t_new
             else:
                 z = dense()
-                t_root = brentq(
-                    lambda t, ev=ev, z=z: ev.value(t, read_only(z(t))),
-                    t_old, t_new, xtol=4 * np.finfo(float).eps * max(1.0, abs(t_new)),
-                )
+                t_root = brentq(lambda t, k=k, z=z: events.values(t, z(t))[k], t_old, t_new,
+                                xtol=4 * np.finfo(float).eps * max(1.0, abs(t_new)))
             found.append((t_root, k))
     found.sort(key=lambda item: direction * item[0])
     run.g_old[:] = g_new
@@ -305,36 +296,68 @@ def _handle_events(run: _Run, t_old: float, t_new: float, y_new: list,
         z_root = np.array(y_new) if t_root == t_new else dense()(t_root)
         run.t_events[k].append(t_root)
         run.z_events[k].append(z_root)
-        if run.events[k].terminal:
+        if events.terminal[k]:
             return t_root, z_root  # later crossings in this step never happen
     return None, None
 
 
-def _count_step(run: _Run, t: float, step_size: float, steps_here: int, t_begin: float) -> None:
-    """The step budget: fail at once when the solve would take more than max_steps."""
+def _tighter_than_defaults(opts: dict) -> bool:
+    """rtol or atol tighter than MATLAB's defaults (1e-3, 1e-6): then loosening them helps."""
+    return bool(np.any(np.asarray(opts["rtol"]) < 1e-3) or np.any(np.asarray(opts["atol"]) < 1e-6))
+
+
+def _over_budget(run: _Run, t: float, step_size: float, steps_here: int,
+                 t_begin: float) -> str | None:
+    """Count a step; say why the solve would take more than max_steps, or None if it fits."""
     run.nsteps += 1
     budget = run.opts["max_steps"]
     if run.nsteps <= budget and (steps_here < PREDICT_AFTER or steps_here % 100):
-        return
+        return None
     predicted = float(run.nsteps)
     remaining = abs(run.t_final - t)
     if run.nsteps <= budget:
         # The more hopeful of two predictions: at the last step's size, or at
-        # the average pace of this piece so far.
+        # the average pace of this stretch so far.
         by_size = remaining / max(step_size, 1e-300)
         by_pace = steps_here * remaining / max(abs(t - t_begin), 1e-300)
         predicted += min(by_size, by_pace)
         if predicted <= budget:
-            return
+            return None
+    if _tighter_than_defaults(run.opts):
+        tolerances = (f"loosen rtol/atol (now {show(run.opts['rtol'])}/"
+                      f"{show(run.opts['atol'])}), ")
+    else:  # the defaults are not what holds the step down: do not send the student there
+        tolerances = ""
     hint = (" If the equations are stiff (a very stiff spring, a tiny mass or inertia), "
             "vdlab.solve finishes them with a stiff solver.") if run.caller == "ode45" else ""
-    raise RuntimeError(
+    return (
         f"{run.caller} stopped at t = {t:.6g} s after {run.nsteps} steps: reaching "
         f"t = {run.t_final:g} s would take about {predicted:.3g} steps at the present step size "
-        f"({step_size:.3g} s), more than max_steps = {budget}. Shorten tspan, loosen "
-        f"rtol/atol (now {show(run.opts['rtol'])}/{show(run.opts['atol'])}), or raise "
-        f"max_steps.{hint}"
+        f"({step_size:.3g} s), more than max_steps = {budget}. The step size is held down by "
+        "the equations themselves (an input with many kinks, such as a rough road, or a fast "
+        f"mode). Shorten tspan, {tolerances}or raise max_steps (max_steps="
+        f"{int(1.5 * predicted):d} would do).{hint}"
     )
+
+
+def _lsoda_loses(run: _Run, pace45: tuple, spent: int, covered: float, t: float,
+                 over: str | None) -> str | None:
+    """Why the piece should go back from LSODA to ode45, or None to stay.
+
+    ``pace45`` = (calls, seconds, steps) of ode45 before the hand-over; LSODA
+    has made ``spent`` calls of fun over ``covered`` seconds since.
+    """
+    calls45, seconds45, steps45 = pace45
+    if over is not None:  # LSODA would exceed max_steps: does ode45's pace fit?
+        needed = steps45 * abs(run.t_final - t) / max(seconds45, 1e-300)
+        if run.nsteps + needed <= run.opts["max_steps"]:
+            return (f"LSODA would need more than max_steps = {run.opts['max_steps']} steps, "
+                    f"ode45 about {needed:.3g} more")
+        return None
+    if spent < max(calls45, TRIAL_CALLS) or spent * seconds45 <= calls45 * covered:
+        return None
+    return (f"LSODA needed {spent / max(covered, 1e-300):.3g} calls of fun per simulated "
+            f"second, ode45 {calls45 / max(seconds45, 1e-300):.3g}")
 
 
 def _finite_only(rhs: Callable) -> Callable[[float, list], list]:
@@ -384,180 +407,287 @@ def _fail(run: _Run, rhs: Callable, t: float, y: list, h_try: float, direction: 
     warnings.warn(run.message, RuntimeWarning, stacklevel=5)
 
 
-def _save(run: _Run, t_part: np.ndarray, z_part: np.ndarray) -> None:
-    run.t_out.append(t_part)
-    run.z_out.append(z_part)
+class _Ode45:
+    """Dormand-Prince steps from (t, y): what the loop needs of ode45."""
+
+    name = "ode45"
+
+    def __init__(self, run: _Run, rhs: Callable, t: float, y: list, f: list | None,
+                 h0: float | None, t_bound: float, keep_stages: bool):
+        o, n = run.opts, len(y)
+        self.rhs, self.t_bound, self.max_step = rhs, t_bound, o["max_step"]
+        self.rtol, self.atol = _per_state(o["rtol"], n), _per_state(o["atol"], n)
+        self.direction = 1.0 if t_bound >= t else -1.0
+        self.t = self.t_old = self.t_begin = t
+        self.y = self.y_begin = y
+        self.f = rhs(t, y) if f is None else f
+        if h0 is None:
+            h0 = _dopri.initial_step(rhs, t, y, self.f, t_bound, self.max_step, self.direction,
+                                     self.rtol, self.atol)
+        self.h_abs = h0
+        self.K: list = []
+        self.keep_stages = keep_stages
+        self.ends: list[float] = []
+        self.states: list[list] = []
+        self.stages: list[list] = []
+
+    def step(self) -> bool:
+        """One accepted step; False if the step size collapsed."""
+        result = _dopri.step(self.rhs, self.t, self.y, self.f, self.h_abs, self.t_bound,
+                             self.max_step, self.direction, self.rtol, self.atol)
+        if result is None:
+            return False
+        self.t_old, self.y_old = self.t, self.y
+        self.t, self.y, self.f, self.K, self.h_abs, _tried = result
+        self.ends.append(self.t)
+        self.states.append(self.y)
+        if self.keep_stages:
+            self.stages.append(self.K)
+        return True
+
+    def dense(self) -> Callable[[float], np.ndarray]:
+        """z(t) inside the last step."""
+        return _dopri.interpolant(self.t_old, self.t, self.y_old, self.K)
+
+    def looks_stiff(self) -> bool:
+        return _dopri.looks_stiff(self.K, STIFF_HLAMBDA)
+
+    def h_try(self) -> float:
+        return min(self.h_abs, self.max_step)
+
+    def output(self, t_ends: np.ndarray, requested, fractions, t_stop):
+        ys = np.array(self.states)
+        starts = np.concatenate([[self.t_begin], t_ends[:-1]])
+        y_starts = np.concatenate([np.array(self.y_begin)[None, :], ys[:-1]])
+        h = t_ends - starts
+        K = np.array(self.stages) if self.stages else None
+
+        def at_times(step, times):
+            return _dense_values(starts[step], h[step], y_starts[step], K[step], times)
+
+        def at_fractions(inner_t):
+            # The refine points sit at the same fractions of every step, so the
+            # interpolation weights are one fixed (stages x points) matrix and all
+            # steps are interpolated with a single batched matrix product.
+            weights = refine_weights(fractions.size + 1)
+            return y_starts[:, None, :] + h[:, None, None] * (
+                K.transpose(0, 2, 1) @ weights).transpose(0, 2, 1)
+
+        return _stretch_output(self.t_begin, t_ends, ys, fractions, requested, self.direction,
+                               t_stop, at_times, at_fractions)
 
 
-def _stiff_or_slow(counts: list, K: list, steps: int, t_begin: float, t_old: float, t: float,
-                   t_bound: float) -> str | None:
+class _Lsoda:
+    """SciPy's LSODA from (t, y), behind the same interface as _Ode45."""
+
+    name = "LSODA"
+
+    def __init__(self, run: _Run, rhs: Callable, t: float, y: list, t_bound: float):
+        o = run.opts
+        checked = _finite_only(rhs)  # LSODA has no step rejection to stop at a NaN
+        self.solver = LSODA(lambda t, z: np.array(checked(float(t), z.tolist())), t, np.array(y),
+                            t_bound, max_step=o["max_step"], rtol=o["rtol"], atol=o["atol"])
+        self.direction = 1.0 if t_bound >= t else -1.0
+        self.t = self.t_old = self.t_begin = t
+        self.y = y
+        self.ends: list[float] = []
+        self.states: list[np.ndarray] = []
+        self.denses: list[Callable] = []
+
+    def step(self) -> bool:
+        """One step; False if LSODA failed."""
+        s = self.solver
+        s.step()
+        if s.status == "failed":
+            return False
+        self.t_old, self.t, self.y = float(s.t_old), float(s.t), s.y.tolist()
+        self.ends.append(self.t)
+        self.states.append(s.y)
+        self.denses.append(s.dense_output())
+        return True
+
+    def dense(self) -> Callable[[float], np.ndarray]:
+        return self.denses[-1]
+
+    def looks_stiff(self) -> bool:
+        return False
+
+    def h_try(self) -> float:
+        return max(self.solver.step_size or 0.0, 1e-3 * abs(self.solver.t_bound - self.t))
+
+    def output(self, t_ends: np.ndarray, requested, fractions, t_stop):
+        denses = self.denses
+
+        def at_times(step, times):
+            return np.array([denses[s](t) for s, t in zip(step, times, strict=True)])
+
+        def at_fractions(inner_t):
+            return np.stack([denses[s](inner_t[s]).T for s in range(len(denses))])
+
+        return _stretch_output(self.t_begin, t_ends, np.array(self.states), fractions,
+                               requested, self.direction, t_stop, at_times, at_fractions)
+
+
+def _stiff_or_slow(counts: list, stepper: _Ode45, steps: int, t_bound: float) -> str | None:
     """Why solve() should hand the rest of the piece to LSODA after this step, or None."""
-    if _dopri.looks_stiff(K, STIFF_HLAMBDA):
+    if stepper.looks_stiff():
         counts[:] = [counts[0] + 1, 0]
     else:
         counts[1] += 1
         if counts[1] >= STIFF_RESET:
             counts[0] = 0
-    remaining, h_last = abs(t_bound - t), abs(t - t_old)
+    t = stepper.t
+    remaining, h_last = abs(t_bound - t), abs(t - stepper.t_old)
     if counts[0] >= STIFF_RUN and remaining > WORTH_SWITCHING * h_last:
         return "the problem is stiff (ode45's step size sat at its stability limit)"
     if steps % STIFF_AFTER:
         return None
     # the more hopeful of two predictions: at the last step's size or at the pace so far
-    left = min(remaining / h_last, steps * remaining / max(abs(t - t_begin), 1e-300))
+    left = min(remaining / h_last, steps * remaining / max(abs(t - stepper.t_begin), 1e-300))
     if left > SLOW_STEPS or (steps >= SLOW_STEPS and left > WORTH_SWITCHING):
         return (f"it was slow ({steps} steps so far, about {left:.3g} more at "
                 f"its step size of {h_last:.3g} s)")
     return None
 
 
-def _dopri_phase(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None,
-                 h0: float | None, stiff_fallback: bool, requested, fractions):
-    """Step one piece with Dormand-Prince (ode45).
+def _flush(run: _Run, stepper, finished: bool, is_last: bool, end: float, requested,
+           fractions, t_stop) -> None:
+    """Save the output of a stepper's stretch of steps."""
+    if not stepper.ends:
+        return
+    t_ends = np.array(stepper.ends)
+    if finished and not is_last:
+        t_ends[-1] = end  # label the piece's end with the breakpoint itself
+    t_part, z_part = stepper.output(t_ends, requested, fractions, t_stop)
+    run.t_out.append(t_part)
+    run.z_out.append(z_part)
 
-    Returns (t, y) where it stopped and the reason to switch to LSODA, or None.
+
+def _switch(run: _Run, to: str, t: float, why: str) -> None:
+    if to == "LSODA":
+        run.method += f", then LSODA from t = {t:.6g} s"
+        run.notes.append(f"ode45 handed over to LSODA (a stiff solver) at t = {t:.6g} s: {why}")
+    else:
+        run.method += f", then ode45 again from t = {t:.6g} s"
+        run.notes.append(f"LSODA handed back to ode45 at t = {t:.6g} s: {why}, so ode45 "
+                         "finishes the piece")
+
+
+def _piece(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None, h0: float | None,
+           mode: str, requested, fractions) -> list:
+    """Integrate one piece between breakpoints: the one stepping loop. Returns the end state.
+
+    ``mode``: "ode45" (never switch), "auto" (ode45, LSODA when it pays) or
+    "LSODA" (from the start).
     """
     (_start, end, t_begin, t_bound), is_last = piece
-    o = run.opts
-    n = len(y)
-    rtol, atol = _per_state(o["rtol"], n), _per_state(o["atol"], n)
-    max_step = o["max_step"]
     direction = 1.0 if t_bound >= t_begin else -1.0
-    if f is None:
-        f = rhs(t_begin, y)
-    if h0 is None:
-        h0 = _dopri.initial_step(rhs, t_begin, y, f, t_bound, max_step, direction, rtol, atol)
     keep_stages = bool(fractions.size) or requested is not None
-    t, h_abs = t_begin, h0
-    y_begin = y
-    ends, states, stages = [], [], []
-    t_stop = z_stop = switch = None
+    if mode == "LSODA":
+        stepper = _Lsoda(run, rhs, t_begin, y, t_bound)
+    else:
+        stepper = _Ode45(run, rhs, t_begin, y, f, h0, t_bound, keep_stages)
+    may_switch = mode == "auto"
+    pace45 = None  # (calls, seconds, steps) of ode45 in the piece before it handed over
     stiffness = [0, 0]  # steps at the stability limit, calm steps in a row since the last
-    finished = t == t_bound
-    while not finished:
-        result = _dopri.step(rhs, t, y, f, h_abs, t_bound, max_step, direction, rtol, atol)
-        if result is None:  # the step size collapsed
-            if not stiff_fallback:
-                _fail(run, rhs, t, y, min(h_abs, max_step), direction)
-                break
-            # a NaN raises here, naming t; otherwise the stiff solver takes over
-            _diagnose_failure(rhs, t, y, min(h_abs, max_step), direction, (rtol, atol),
-                              run.caller)
-            switch = "its step size collapsed"
-            break
-        t_old, y_old = t, y
-        t, y, f, K, h_abs, _tried = result
-        ends.append(t)
-        states.append(y)
-        if keep_stages:
-            stages.append(K)
-        _count_step(run, t, abs(t - t_old), len(ends), t_begin)
-        if run.events:
-            t_stop, z_stop = _handle_events(
-                run, t_old, t, y,
-                lambda t_old=t_old, t=t, y_old=y_old, K=K: _dopri.interpolant(t_old, t, y_old, K),
-                direction)
-            if t_stop is not None:
-                break
-        finished = direction * (t - t_bound) >= 0
-        if stiff_fallback and len(ends) >= STIFF_AFTER and not finished:
-            switch = _stiff_or_slow(stiffness, K, len(ends), t_begin, t_old, t, t_bound)
-            if switch:
-                break
-    if ends:
-        t_ends = np.array(ends)
-        if finished and not is_last:
-            t_ends[-1] = end  # label the piece's end with the breakpoint itself
-        ys = np.array(states)
-        K_all = np.array(stages) if stages else None
-        _save(run, *_dopri_output(t_begin, np.array(y_begin), t_ends, ys, K_all, fractions,
-                                 requested, direction, t_stop))
-    _end_at_event(run, t_stop, z_stop)
-    return t, y, switch
-
-
-def _lsoda_phase(run: _Run, rhs: Callable, piece: tuple, t_begin: float, y: list,
-                 requested, fractions) -> list:
-    """Step (the rest of) one piece with LSODA. Returns the state where it stopped."""
-    (_start, end, _t_piece, t_bound), is_last = piece
-    o = run.opts
-    direction = 1.0 if t_bound >= t_begin else -1.0
-    checked = _finite_only(rhs)  # LSODA has no step rejection to stop at a NaN
-    solver = LSODA(lambda t, z: np.array(checked(float(t), z.tolist())), t_begin, np.array(y),
-                   t_bound, max_step=o["max_step"], rtol=o["rtol"], atol=o["atol"])
-    ends, states, denses = [], [], []
+    calls = rhs.calls
+    phase_calls = calls[0]
     t_stop = z_stop = None
-    while solver.status == "running":
-        t_old, y_old = solver.t, solver.y
-        solver.step()
-        if solver.status == "failed":
-            h_try = max(solver.step_size or 0.0, 1e-3 * abs(t_bound - t_old))
-            _fail(run, rhs, float(t_old), y_old.tolist(), h_try, direction)
-            break
-        ends.append(solver.t)
-        states.append(solver.y)
-        denses.append(solver.dense_output())
-        _count_step(run, solver.t, solver.step_size, len(ends), t_begin)
-        if run.events:
-            t_stop, z_stop = _handle_events(run, solver.t_old, solver.t, solver.y.tolist(),
-                                            lambda: denses[-1], direction)
-            if t_stop is not None:
+    finished = t_begin == t_bound
+    while not finished:
+        if not stepper.step():  # the step size collapsed, or LSODA failed
+            if not (may_switch and stepper.name == "ode45"):
+                _fail(run, rhs, stepper.t, stepper.y, stepper.h_try(), direction)
                 break
-    if ends:
-        t_ends = np.array(ends)
-        if solver.status == "finished" and not is_last:
-            t_ends[-1] = end
-        _save(run, *_dense_output(t_begin, t_ends, np.array(states), denses, fractions,
-                                  requested, direction, t_stop))
-    _end_at_event(run, t_stop, z_stop)
-    return solver.y.tolist()
-
-
-def _end_at_event(run: _Run, t_stop, z_stop) -> None:
+            # a NaN raises here, naming t; otherwise the stiff solver takes over for good
+            _diagnose_failure(rhs, stepper.t, stepper.y, stepper.h_try(), direction,
+                              (stepper.rtol, stepper.atol), run.caller)
+            why, pace45 = "its step size collapsed", None
+        else:
+            steps = len(stepper.ends)
+            over = _over_budget(run, stepper.t, abs(stepper.t - stepper.t_old), steps,
+                                stepper.t_begin)
+            if run.events:
+                t_stop, z_stop = _handle_events(run, stepper.t_old, stepper.t, stepper.y,
+                                                stepper.dense, direction)
+                if t_stop is not None:
+                    break
+            finished = direction * (stepper.t - t_bound) >= 0
+            why = None
+            if stepper.name == "LSODA" and pace45 is not None and (over or not finished):
+                why = _lsoda_loses(run, pace45, calls[0] - phase_calls,
+                                   abs(stepper.t - stepper.t_begin), stepper.t, over)
+                may_switch = why is None  # after going back, ode45 finishes the piece
+            elif stepper.name == "ode45" and may_switch and steps >= STIFF_AFTER and \
+                    not finished and over is None:
+                why = _stiff_or_slow(stiffness, stepper, steps, t_bound)
+                if why is not None:
+                    pace45 = (calls[0] - phase_calls, abs(stepper.t - stepper.t_begin), steps)
+            if why is None:
+                if over is not None:
+                    raise RuntimeError(over)
+                continue
+        _flush(run, stepper, False, is_last, end, requested, fractions, None)
+        to = "ode45" if stepper.name == "LSODA" else "LSODA"
+        _switch(run, to, stepper.t, why)
+        phase_calls = calls[0]
+        if to == "LSODA":
+            stepper = _Lsoda(run, rhs, stepper.t, stepper.y, t_bound)
+        else:
+            stepper = _Ode45(run, rhs, stepper.t, stepper.y, None, None, t_bound, keep_stages)
+            stiffness, pace45 = [0, 0], None
+        finished = stepper.t == t_bound
+    _flush(run, stepper, finished, is_last, end, requested, fractions, t_stop)
     if t_stop is not None:
         # As in MATLAB, the output ends with the event point itself.
         run.t_out.append(np.array([t_stop]))
         run.z_out.append(z_stop[None, :])
         run.status = 1
         run.message = f"A terminal event occurred at t = {t_stop:.6g} s."
+    run.mode = stepper.name if mode == "auto" else mode
+    return stepper.y
 
 
 def run(caller: str, fun: Callable, ts: np.ndarray, z0: np.ndarray, opts: dict,
-        events: list[Event], pieces: list, stiff_fallback: bool) -> Outcome:
-    """Integrate over ``pieces`` (from split_at_breakpoints); all arguments already checked."""
+        events: EventSet, pieces: list, mode: str) -> Outcome:
+    """Integrate over ``pieces`` (from split_at_breakpoints); all arguments already checked.
+
+    ``mode``: "ode45", "auto" (ode45 with the stiff fallback) or "LSODA".
+    """
     n = z0.size
     rhs = wrap_derivative(fun, n, caller)
     t0 = float(ts[0])
-    f = check_first_call(rhs, t0, z0.tolist())
+    try:
+        f = check_first_call(rhs, t0, z0.tolist())
+    except (TypeError, ValueError, IndexError) as exc:
+        if _written_for_odeint(fun, t0, z0):
+            raise TypeError(
+                f"{caller} calls fun(t, z), t first, like MATLAB; scipy's odeint calls f(z, t). "
+                f"Your function looks written for odeint: swap its arguments, def f(t, z). "
+                f"(The call fun({t0:g}, z0) failed with: {exc})") from exc
+        raise
     r = _Run(caller, events, opts, float(ts[-1]), t_out=[ts[:1]], z_out=[z0[None, :]],
-             t_events=[[] for _ in events], z_events=[[] for _ in events])
-    r.g_old = [ev.value(t0, read_only(z0)) for ev in events]
+             t_events=[[] for _ in range(len(events))],
+             z_events=[[] for _ in range(len(events))], method=mode)
+    r.g_old = list(events.first)
     requested = ts if ts.size > 2 else None
     fractions = np.arange(1, opts["refine"]) / opts["refine"]  # refine points in a step
     y = z0.tolist()
+    now = "LSODA" if mode == "LSODA" else "ode45"
+    r.method = now
     for k, (start, end, t_begin, t_bound) in enumerate(pieces):
         piece = ((start, end, t_begin, t_bound), k == len(pieces) - 1)
-        if r.switched_at is None:
-            first = opts["first_step"]
-            h0 = None if (first is None or k > 0) else min(first, abs(t_bound - t_begin))
-            t, y, switch = _dopri_phase(r, rhs, piece, y, f if k == 0 else None, h0,
-                                        stiff_fallback, requested, fractions)
-            if switch is None:
-                if r.status != 0:
-                    break
-                continue
-            r.switched_at, r.switch_reason = t, switch
-            t_begin = t
-        y = _lsoda_phase(r, rhs, piece, t_begin, y, requested, fractions)
+        first = opts["first_step"]
+        h0 = None if (first is None or k > 0) else min(first, abs(t_bound - t_begin))
+        # once solve() has gone over to LSODA, the later pieces start there too
+        piece_mode = "LSODA" if (mode == "auto" and now == "LSODA") else mode
+        y = _piece(r, rhs, piece, y, f if k == 0 else None, h0, piece_mode, requested,
+                   fractions)
+        if mode == "auto" and r.mode == "LSODA":
+            now = "LSODA"
         if r.status != 0:
             break
-
-    method = "ode45"
-    message = r.message
-    if r.switched_at is not None:
-        method = f"ode45, then LSODA from t = {r.switched_at:.6g} s"
-        message += (f" ode45 handed over to LSODA (a stiff solver) at t = {r.switched_at:.6g} s: "
-                    f"{r.switch_reason}.")
+    message = " ".join([r.message, *(note + "." for note in r.notes)])
     return Outcome(
         t=np.concatenate(r.t_out),
         Z=np.concatenate(r.z_out, axis=0),
@@ -567,5 +697,5 @@ def run(caller: str, fun: Callable, ts: np.ndarray, z0: np.ndarray, opts: dict,
         nsteps=r.nsteps,
         status=r.status,
         message=message,
-        method=method,
+        method=r.method,
     )

@@ -40,20 +40,24 @@ the rest of the interval with LSODA, an implicit solver (see :func:`solve`).
 from __future__ import annotations
 
 import inspect
-from collections.abc import Callable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Collection, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from vdlab import _integrate, _validate
-from vdlab._integrate import Event
+from vdlab._events import EventSet
 
-__all__ = ["ODEResult", "event", "ode45", "odeset", "solve", "split_at_breakpoints"]
+__all__ = ["ODEResult", "event", "ode45", "ode_options", "odeset", "solve",
+           "split_at_breakpoints"]
 
 Derivative = Callable[[float, np.ndarray], Sequence[float] | np.ndarray]
 
 MAX_STEPS = 50_000  # default step budget: about 3 s of ode45 on this course's equations
 MAX_REFINE = 1000  # output points per step; more only costs memory
+# A span must hold this many floating-point times: with fewer, each step's time is
+# rounded by more than 1e-6 of the span and the answer is wrong (t0 = 1e15 s, say).
+TIME_RESOLUTION = 1e6
 
 # MATLAB's odeset names (any case) -> vdlab's keyword names.
 MATLAB_NAMES = {
@@ -64,6 +68,7 @@ MATLAB_NAMES = {
     "refine": "refine",
     "events": "events",
 }
+MATLAB_SPELLINGS = ("RelTol", "AbsTol", "MaxStep", "InitialStep", "Refine", "Events")
 DEFAULTS = {
     "rtol": 1e-3,
     "atol": 1e-6,
@@ -187,28 +192,41 @@ def odeset(*pairs: object, **options: object) -> dict:
         if not isinstance(name, str):
             raise TypeError(f"odeset: an option name must be a string like 'RelTol', got {name!r}")
         given[name] = value
-    return _normalise_options(given, "odeset")
+    return ode_options(given, "odeset")
 
 
-def _option_name(name: str, caller: str) -> str:
-    if name in DEFAULTS:
-        return name
-    if name.lower() in MATLAB_NAMES:
-        return MATLAB_NAMES[name.lower()]
-    known = ", ".join(DEFAULTS)
-    matlab = ", ".join(("RelTol", "AbsTol", "MaxStep", "InitialStep", "Refine", "Events"))
+def _option_name(name: object, caller: str, allowed: Collection[str]) -> str:
+    key = name if name in DEFAULTS else MATLAB_NAMES.get(name.lower()) \
+        if isinstance(name, str) else None
+    if key is not None and key in allowed:
+        return key
+    known = ", ".join(allowed)
+    matlab = ", ".join(m for m in MATLAB_SPELLINGS if MATLAB_NAMES[m.lower()] in allowed)
     raise TypeError(
         f"{caller} got an unknown option {name!r}. The options are {known} "
         f"(MATLAB's {matlab} are understood too)."
     )
 
 
-def _normalise_options(given: Mapping[str, object], caller: str) -> dict:
+def ode_options(options: Mapping[str, object], caller: str = "ode45",
+                allowed: Collection[str] | None = None) -> dict:
+    """Solver options in vdlab's spelling: MATLAB's names (any case) mapped to Python's.
+
+    ``ode_options({"RelTol": 1e-8}, "brake_to_stop")`` gives ``{"rtol": 1e-8}``.
+    ``allowed`` lists the vdlab names the caller passes on to ode45 (default: all
+    of them); any other name, or one option given twice (``RelTol`` and
+    ``rtol``), raises a TypeError naming the caller. A whole number written as
+    a float (MATLAB's ``'Refine', 4.0``) becomes an int. The values themselves
+    are checked by ode45, which names them.
+    """
+    allowed = tuple(DEFAULTS) if allowed is None else tuple(allowed)
     out: dict = {}
-    for name, value in given.items():
-        key = _option_name(name, caller)
+    for name, value in options.items():
+        key = _option_name(name, caller, allowed)
         if key in out:
             raise TypeError(f"{caller}: the option {key} is given twice (as {name!r} too)")
+        if key in ("refine", "max_steps") and isinstance(value, float) and value.is_integer():
+            value = int(value)
         out[key] = value
     return out
 
@@ -227,9 +245,9 @@ def _merge_options(caller: str, options: object, keywords: dict, matlab: dict) -
                 f"{caller}'s fourth argument must be an options dict such as "
                 f"odeset('RelTol', 1e-6), got {_validate.show(options)}"
             )
-        from_dict = _normalise_options(options, caller)
+        from_dict = ode_options(options, caller)
     explicit = {key: value for key, value in keywords.items() if value is not DEFAULTS[key]}
-    for key, value in _normalise_options(matlab, caller).items():
+    for key, value in ode_options(matlab, caller).items():
         if key in explicit:
             raise TypeError(f"{caller}: the option {key} is given twice")
         explicit[key] = value
@@ -278,6 +296,17 @@ def _check_tspan(tspan: object) -> np.ndarray:
         raise ValueError(
             "tspan must be strictly increasing (or strictly decreasing) with no repeated "
             f"times, got tspan = {_validate.show(tspan)}"
+        )
+    latest = float(np.abs(ts).max())
+    resolution = float(np.spacing(latest))
+    span = abs(float(ts[-1] - ts[0]))
+    if span < TIME_RESOLUTION * resolution:
+        raise ValueError(
+            f"tspan = {_validate.show(tspan)} is too short for its size: near t = {latest:.3g} s "
+            f"floating point can only tell times {resolution:.3g} s apart, so the solver's "
+            f"steps over the {span:.3g} s span would be rounded to a wrong answer. Count time "
+            f"from the start instead: tspan = [0, {span:.6g}], and if fun uses t, give it "
+            f"t0 + t (t0 = {float(ts[0]):.6g})"
         )
     return ts
 
@@ -349,65 +378,16 @@ def _check_options(o: dict, span: float, n: int) -> dict:
             "refine": int(refine), "max_steps": int(max_steps)}
 
 
-def _event_scalar(name: str, out: object) -> float:
-    if out is None:
-        raise TypeError(f"{name} returned None: an event function must `return` a number")
-    if isinstance(out, bool | np.bool_ | str) or np.ndim(out) != 0 or np.iscomplexobj(out):
-        raise TypeError(
-            f"{name} must return one real number (the value that crosses zero), or MATLAB's "
-            f"(value, isterminal, direction); got {_validate.show(out)}"
-        )
-    return float(out)
-
-
-def _check_events(events: object, t0: float, z0: np.ndarray) -> list[Event]:
-    """The events as a flat list; each is called once at t0 to check what it returns."""
-    if events is None:
-        return []
-    if callable(events):
-        funs = [events]
-    elif isinstance(events, str) or not hasattr(events, "__iter__"):
-        raise TypeError(
-            f"events must be a function ev(t, z) or a list of them, got {_validate.show(events)}"
-        )
-    else:
-        funs = list(events)
-    out: list[Event] = []
-    for k, ev in enumerate(funs):
-        name = "events" if callable(events) else f"events[{k}]"
-        _check_signature(ev, name, f"{name}(t, z)")
-        first = _integrate.call_student(ev, t0, _integrate.read_only(z0))
-        if isinstance(first, tuple) and len(first) == 3:  # MATLAB: value, isterminal, direction
-            out += _matlab_events(name, ev, first)
-            continue
-        _event_scalar(name, first)
-        terminal = bool(getattr(ev, "terminal", False))
-        direction = float(getattr(ev, "direction", 0.0))
-        out.append(Event(
-            lambda t, z, ev=ev, name=name: _event_scalar(name, _integrate.call_student(ev, t, z)),
-            terminal, direction))
-    return out
-
-
-def _matlab_events(name: str, ev: Callable, first: tuple) -> list[Event]:
-    values, isterminal, direction = (np.atleast_1d(_validate.real_array(f"{name}'s {part}", x))
-                                     for part, x in zip(("value", "isterminal", "direction"),
-                                                        first, strict=True))
-    m = values.size
-    if values.ndim != 1 or isterminal.size not in (1, m) or direction.size not in (1, m):
-        raise ValueError(
-            f"{name} returned (value, isterminal, direction) of sizes {values.size}, "
-            f"{isterminal.size}, {direction.size}: they must have the same length"
-        )
-    isterminal = np.broadcast_to(isterminal, m)
-    direction = np.broadcast_to(direction, m)
-    if not np.isin(direction, (-1, 0, 1)).all():
-        raise ValueError(f"{name}: direction must be -1, 0 or +1, got {direction.tolist()}")
-
-    def component(k: int) -> Callable:
-        return lambda t, z: float(np.atleast_1d(_integrate.call_student(ev, t, z)[0])[k])
-
-    return [Event(component(k), bool(isterminal[k]), float(direction[k])) for k in range(m)]
+def _check_events(events: object, t0: float, z0: np.ndarray) -> EventSet:
+    """The events, each called once at t0 to learn (and check) what it returns."""
+    if events is not None:
+        if callable(events):
+            _check_signature(events, "events", "events(t, z)")
+        elif not isinstance(events, str) and hasattr(events, "__iter__"):
+            events = list(events)
+            for k, ev in enumerate(events):
+                _check_signature(ev, f"events[{k}]", f"events[{k}](t, z)")
+    return EventSet(events, t0, z0, _integrate.call_student, _integrate.read_only)
 
 
 Piece = tuple[float, float, float, float]
@@ -498,7 +478,7 @@ def ode45(
         "rtol": rtol, "atol": atol, "max_step": max_step, "first_step": first_step,
         "refine": refine, "breakpoints": breakpoints, "events": events, "max_steps": max_steps,
     }, matlab_options)
-    return _checked_solve("ode45", fun, tspan, z0, opts, stiff_fallback=False)
+    return _checked_solve("ode45", fun, tspan, z0, opts, "ode45")
 
 
 def solve(
@@ -515,6 +495,7 @@ def solve(
     breakpoints: Sequence[float] = DEFAULTS["breakpoints"],
     events: Callable | Sequence[Callable] | None = None,
     max_steps: int = DEFAULTS["max_steps"],
+    stiff: bool = False,
     **matlab_options: object,
 ) -> ODEResult:
     """ode45, finished with a stiff solver when ode45 would be slow. Same arguments and output.
@@ -531,6 +512,15 @@ def solve(
       predicted, or 1000 taken with at least 100 to go; or
     * ode45's step size collapses (unless a NaN caused it: that is an error).
 
+    A hand-over (except after a collapse) is tried, not trusted: once LSODA has spent
+    as many calls of ``fun`` as ode45 had (at least 600), it must have covered
+    more time per call than ode45 did, or ode45 takes the piece back and
+    finishes it. (An input with many kinks, such as a rough road, holds both
+    solvers' steps down, and LSODA restarts worse at each kink.)
+
+    ``stiff=True`` says the problem is known to be stiff: LSODA from the first
+    step, with no ode45 steps spent finding out (the explorers' wheel).
+
     The output follows ode45's rules: the same output times (refine points or
     the requested ``tspan``), breakpoints are never evaluated, a terminal event
     ends the output at the event point.
@@ -540,13 +530,13 @@ def solve(
         "rtol": rtol, "atol": atol, "max_step": max_step, "first_step": first_step,
         "refine": refine, "breakpoints": breakpoints, "events": events, "max_steps": max_steps,
     }, matlab_options)
-    return _checked_solve("solve", fun, tspan, z0, opts, stiff_fallback=True)
-
-
+    if not isinstance(stiff, bool | np.bool_):
+        raise TypeError(f"stiff must be True or False, got stiff = {_validate.show(stiff)}")
+    return _checked_solve("solve", fun, tspan, z0, opts, "LSODA" if stiff else "auto")
 
 
 def _checked_solve(caller: str, fun: object, tspan: object, z0: object, opts: dict,
-               stiff_fallback: bool) -> ODEResult:
+                   mode: str) -> ODEResult:
     """Check every argument, then hand the solve to the engine (vdlab._integrate)."""
     _check_signature(fun, "fun", "fun(t, z)")
     ts = _check_tspan(tspan)
@@ -554,7 +544,7 @@ def _checked_solve(caller: str, fun: object, tspan: object, z0: object, opts: di
     checked = _check_options(opts, abs(float(ts[-1] - ts[0])), z_start.size)
     pieces = split_at_breakpoints(ts, opts["breakpoints"])
     events = _check_events(opts["events"], float(ts[0]), z_start)
-    out = _integrate.run(caller, fun, ts, z_start, checked, events, pieces, stiff_fallback)
+    out = _integrate.run(caller, fun, ts, z_start, checked, events, pieces, mode)
     return ODEResult(t=out.t, Z=out.Z, t_events=out.t_events, z_events=out.z_events,
                      nfev=out.nfev, nsteps=out.nsteps, status=out.status, message=out.message,
                      method=out.method)
