@@ -69,7 +69,7 @@ from IPython.display import display
 from vdlab import explore
 """
 NO_AHEAD = """\
-vdlab.explore.engine.AHEAD_STEPS = vdlab.explore.engine.AHEAD_OTHERS = 0
+vdlab.explore.ahead.AHEAD_STEPS = vdlab.explore.ahead.AHEAD_OTHERS = 0
 """
 NAIVE = """\
 from vdlab.explore import MODELS
@@ -394,7 +394,8 @@ def main() -> int:
     parser.add_argument("--no-ahead", action="store_true",
                         help="no frames sent ahead (the page still keeps those it asked for)")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                        help="set a constant of vdlab.explore.engine first, e.g. AHEAD_STEPS=40")
+                        help="set a constant of vdlab.explore.engine (AHEAD_*: of "
+                             "vdlab.explore.ahead) first, e.g. AHEAD_STEPS=40")
     parser.add_argument("--only", default=",".join(NAMES),
                         help="explorers to measure, by name or as a call with its choices, "
                              "e.g. \"quarter_car(masses=1, road='sine')\"")
@@ -418,7 +419,8 @@ def main() -> int:
     from playwright.sync_api import sync_playwright
 
     setup = SETUP + (NO_AHEAD if args.no_ahead else "") + "".join(
-        f"vdlab.explore.engine.{item.split('=')[0]} = {item.split('=')[1]}\n"
+        f"vdlab.explore.{'ahead' if item.startswith('AHEAD_') else 'engine'}."
+        f"{item.split('=')[0]} = {item.split('=')[1]}\n"
         for item in args.set)
     cells = [setup + ("" if args.no_naive else NAIVE)] + [f"explore.{c if '(' in c else c + '()'}"
                                                              for c in NAMES]

@@ -14,7 +14,7 @@ grow wait until it rests (engine.SETTLE); those redraws of the still background
 are timed apart ("settle", once per pause).
 
 Frames ahead: once a hand touches a slider, the kernel sends the frames of its
-neighbouring values, a batch per turn of the event loop (engine._send_ahead).
+neighbouring values, a batch per turn of the event loop (ahead.FramesAhead.send).
 Each slider in turn is touched at the handout's values and each batch is timed
 ("ahead"): a message from the page waits for at most one batch.
 
@@ -112,12 +112,13 @@ async def ahead(name: str) -> list[float]:
     """Seconds per batch of frames sent ahead, touching each slider in turn."""
     e = getattr(explore, name)().explorer
     out = []
-    e._send_ahead = stopwatch(e._send_ahead, out)  # the engine schedules self._send_ahead itself
+    frames = e.frames_ahead
+    frames.send = stopwatch(frames.send, out)  # FramesAhead schedules self.send itself
     for label, slider in e.sliders.items():
         if slider.disabled:
             continue
         e._on_live(e.canvas, {"type": "touch", "name": label})
-        while e._ahead or e._ahead_next is not None:
+        while frames.queue or frames.next is not None:
             # the page says it has had every frame (a fast link): the window never stops them
             e._on_live(e.canvas, {"type": "ack", "seen": e.ahead})
             await asyncio.sleep(0)

@@ -1,4 +1,4 @@
-"""Frames sent ahead (vdlab.explore.engine): the kernel's idle time fills the page's store.
+"""Frames sent ahead (vdlab.explore.ahead): the kernel's idle time fills the page's store.
 
 Once a hand touches a slider, the kernel sends the frames for the values next
 to it, and the page draws one of them, with no message, when the slider reaches
@@ -24,7 +24,7 @@ from scipy.integrate import solve_ivp
 
 import vdlab
 from vdlab import explore
-from vdlab.explore import engine
+from vdlab.explore import ahead, engine
 
 NAMES = list(explore.MODELS)
 pytestmark = pytest.mark.timeout(120)
@@ -35,7 +35,7 @@ def _every_solve_is_quick(monkeypatch):
     """The pendulum's solve takes a few ms on a quiet machine and more than AHEAD_SLOW on
     a busy one, which would send nothing ahead: whether a solve is slow is a threshold, so
     the tests set it (test_a_slow_solve_sends_nothing_ahead sets it to 0)."""
-    monkeypatch.setattr(engine, "AHEAD_SLOW", math.inf)
+    monkeypatch.setattr(ahead, "AHEAD_SLOW", math.inf)
 
 
 class Clock:
@@ -81,10 +81,10 @@ async def _drain(e, acks: bool = True) -> None:
         if acks and last is not None and last["n"] - sent.told >= last["ack"]:
             sent.told = last["n"]
             e._on_live(e.canvas, {"type": "ack", "seen": last["n"]})
-        if not e._ahead and e._ahead_next is None:
+        if not e.frames_ahead.queue and e.frames_ahead.next is None:
             return
-        await asyncio.sleep(0 if isinstance(e._ahead_next, asyncio.Handle) and
-                            not isinstance(e._ahead_next, asyncio.TimerHandle) else 0.01)
+        await asyncio.sleep(0 if isinstance(e.frames_ahead.next, asyncio.Handle) and
+                            not isinstance(e.frames_ahead.next, asyncio.TimerHandle) else 0.01)
 
 
 def _touch(e, name: str) -> None:
@@ -191,7 +191,7 @@ def test_frames_ahead_go_nearest_first_two_the_way_the_hand_moves_for_one_back()
         (changed,) = [n for n, k in _steps(e, content["key"]).items() if k != here[n]]
         moves.append((changed, _steps(e, content["key"])[changed] - here[changed]))
     top = round((e.sliders["L"].max - e.sliders["L"].min) / e.sliders["L"].step)
-    expected = [d for d in engine._forward_first(engine.AHEAD_STEPS)
+    expected = [d for d in ahead.forward_first(ahead.AHEAD_STEPS)
                 if d != -1 and 0 <= here["L"] + d <= top]
     assert [d for n, d in moves if n == "L"] == expected
     assert moves[:2] == [("L", 1), ("L", 2)]
@@ -200,13 +200,13 @@ def test_frames_ahead_go_nearest_first_two_the_way_the_hand_moves_for_one_back()
     second = {(n, d) for n in others for d in (2, -2)}
     assert set(moves[2:2 + len(first)]) == first
     assert set(moves[2 + len(first) + 3:2 + len(first) + 3 + len(second)]) == second
-    assert all(n == "L" for n, d in moves if abs(d) > engine.AHEAD_OTHERS)
+    assert all(n == "L" for n, d in moves if abs(d) > ahead.AHEAD_OTHERS)
     assert len(moves) == len(set(moves))
 
 
 def test_forward_first_takes_every_step_each_way_once_two_forward_per_one_back():
     for reach in (0, 1, 2, 5, 150):
-        out = engine._forward_first(reach)
+        out = ahead.forward_first(reach)
         assert sorted(out) == [*range(-reach, 0), *range(1, reach + 1)]
         for k in range(1, reach // 2 + 1):  # while both ways last
             assert sum(d > 0 for d in out[:3 * k]) == 2 * k
@@ -234,7 +234,7 @@ def test_no_frame_ahead_for_a_disabled_slider():
 
 def test_a_slow_solve_sends_nothing_ahead(monkeypatch):
     """A student's slow function: the kernel stays free for the frames asked for."""
-    monkeypatch.setattr(engine, "AHEAD_SLOW", 0.0)
+    monkeypatch.setattr(ahead, "AHEAD_SLOW", 0.0)
 
     _e, sent = _sent_ahead(explore.pendulum, "L")
     assert sent == []
@@ -278,12 +278,13 @@ def test_a_new_background_or_choice_makes_frames_ahead_stale_and_they_come_again
         first = list(sent)
         e.choices["road"].value = "sine"
         await _drain(e)
-        return e, first, sent[len(first):]
+        # read here: the axes' settle timer may still run while asyncio.run shuts down
+        return e.canvas.gen, first, sent[len(first):]
 
-    e, first, again = asyncio.run(run())
+    gen, first, again = asyncio.run(run())
     assert {c["gen"] for c, _b in first} == {first[0][0]["gen"]}
     assert again and all(c["gen"] > first[0][0]["gen"] for c, _b in again)
-    assert e.canvas.gen == again[-1][0]["gen"]  # the synced frame's background
+    assert gen == again[-1][0]["gen"]  # the synced frame's background
     assert {c["key"] for c, _b in first} & {c["key"] for c, _b in again}
 
 
@@ -296,7 +297,7 @@ def test_pins_after_frames_ahead_are_the_current_curves():
 
 
 def test_closing_the_explorer_stops_the_frames_ahead(monkeypatch):
-    monkeypatch.setattr(engine, "AHEAD_BATCH", 0.0)  # a frame per loop turn, however fast
+    monkeypatch.setattr(ahead, "AHEAD_BATCH", 0.0)  # a frame per loop turn, however fast
 
     async def run():
         e, sent = _build(explore.tyre)
@@ -310,7 +311,7 @@ def test_closing_the_explorer_stops_the_frames_ahead(monkeypatch):
         return count, sent
 
     count, sent = asyncio.run(run())
-    assert len(sent) == count < engine.AHEAD_WINDOW
+    assert len(sent) == count < ahead.AHEAD_WINDOW
 
 
 def test_the_key_names_each_slider_step_as_the_page_does():
@@ -329,7 +330,7 @@ def test_at_most_a_window_of_frames_ahead_is_on_its_way(monkeypatch):
     """Over a slow link the asked-for frames must not queue behind the frames ahead: with no
     word from the page the kernel stops after AHEAD_WINDOW; what the page says has come (an
     ack, or "seen" in a request) lets as many more go; a new touch opens a fresh window."""
-    monkeypatch.setattr(engine, "AHEAD_STEPS", 150)  # more than two windows
+    monkeypatch.setattr(ahead, "AHEAD_STEPS", 150)  # more than two windows
     monkeypatch.setattr(engine, "SETTLE", 0.0)  # the request below is no drag
 
     async def run():
@@ -350,7 +351,7 @@ def test_at_most_a_window_of_frames_ahead_is_on_its_way(monkeypatch):
         return e, sent, counts
 
     e, sent, counts = asyncio.run(run())
-    w = engine.AHEAD_WINDOW
+    w = ahead.AHEAD_WINDOW
     assert counts == [w, w + 10, w + 20, 2 * w + 20], counts
     assert [c["n"] for c, _b in sent] == list(range(1, len(sent) + 1))
     assert all(c["ack"] == w // 2 for c, _b in sent)
@@ -359,11 +360,11 @@ def test_at_most_a_window_of_frames_ahead_is_on_its_way(monkeypatch):
 @pytest.mark.parametrize("batch", [0.0, math.inf])
 def test_frames_ahead_made_within_the_batch_time_travel_in_one_message(monkeypatch, batch):
     """AHEAD_BATCH 0: a message per frame; no end: a window of frames per message."""
-    monkeypatch.setattr(engine, "AHEAD_BATCH", batch)
-    monkeypatch.setattr(engine, "AHEAD_STEPS", 150)  # more than a window
+    monkeypatch.setattr(ahead, "AHEAD_BATCH", batch)
+    monkeypatch.setattr(ahead, "AHEAD_STEPS", 150)  # more than a window
     _e, sent = _sent_ahead(explore.pendulum, "m")
-    per_message = 1 if batch == 0 else engine.AHEAD_WINDOW
-    assert len(sent) > engine.AHEAD_WINDOW
+    per_message = 1 if batch == 0 else ahead.AHEAD_WINDOW
+    assert len(sent) > ahead.AHEAD_WINDOW
     assert sent.messages == math.ceil(len(sent) / per_message)
 
 

@@ -10,10 +10,9 @@ the kernel to go idle): it is only checked once the slider rests.
 
 The page keeps every frame it has had, by the sliders' step numbers. Once a
 pointer, a hand or a key has reached a slider, the kernel also uses its idle
-time (never while a hand drags) to send frames ahead: for the values next to
-that slider's, and one or two steps of every other slider, nearest first. The
-page draws a frame it has the moment the sliders reach its values, with no
-message at all; a value it does not have goes to the kernel as above.
+time to send frames ahead (vdlab.explore.ahead, which says why). The page draws
+a frame it has the moment the sliders reach its values, with no message at all;
+a value it does not have goes to the kernel as above.
 
 Axes limits stay still while you drag: they grow (never shrink) when a curve
 leaves them, in rare jumps to round numbers. Tick "autoscale" to fit every
@@ -25,8 +24,6 @@ from __future__ import annotations
 
 import asyncio
 import base64
-import collections
-import contextlib
 import inspect
 import io
 import math
@@ -44,6 +41,7 @@ from matplotlib.lines import Line2D
 from vdlab import _validate
 from vdlab._timelimit import StudentCodeTimeout, time_limit
 from vdlab.explore import _canvas
+from vdlab.explore.ahead import FramesAhead, step_number
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.parameters import Parameter
 
@@ -52,23 +50,9 @@ __all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits", "
 
 # A frame may take this long; then the figure says what was stopped (a student's endless loop).
 TIME_LIMIT = 2.0  # [s]
-# While a slider moves, the axes keep their limits; they grow this long after the last move.
+# While a slider moves, the axes keep their limits (and no frames are sent ahead); they
+# grow this long after the last move.
 SETTLE = 0.5  # [s]
-# Frames sent ahead while the sliders rest: this many steps each side of the slider a
-# pointer, a hand or a key last reached, and of each other slider (a key press); none if
-# a solve takes longer than AHEAD_SLOW (a slow function of a student's). None while a
-# hand drags: on a 2-core machine they took the CPU the browser needed (measured: fewer
-# frames per second, not more); the page then asks for what it does not have.
-AHEAD_STEPS = 20
-AHEAD_OTHERS = 2
-AHEAD_SLOW = 0.05  # [s]
-# At most this many frames ahead on their way: over a slow link (a JupyterHub from home)
-# the frames the page asks for must not queue behind megabytes of frames ahead. The page
-# says how many it has had every AHEAD_WINDOW // 2 frames and in each request.
-AHEAD_WINDOW = 64
-# Frames ahead made within this time travel in one message (each message costs the
-# Jupyter server and the page about as much as drawing a frame).
-AHEAD_BATCH = 0.01  # [s]
 GHOST = {"color": "0.6", "alpha": 0.5, "lw": 1.0}
 MESSAGE_STYLE = {"ha": "center", "va": "center", "fontsize": 11, "color": "C3", "wrap": True,
                  "bbox": {"fc": "white", "ec": "C3"}}
@@ -228,17 +212,6 @@ class Explorer:
         # only when let go), in display units; and when it last sent some [self.clock].
         self._page: dict[str, float] = {}
         self._live_at = -math.inf
-        # Frames ahead: the slider last reached, the direction it last moved, the values still
-        # to send (display units), the keys the page has for this background (gen).
-        self._touched: str | None = None
-        self._direction = 1
-        self._ahead: collections.deque[dict] = collections.deque()
-        self._ahead_sent: set[str] = set()
-        self._ahead_next: asyncio.Handle | None = None
-        self._gen = 0
-        self._solve_time = 0.0  # [s] the last solve's
-        self.ahead = 0  # frames sent ahead
-        self._ahead_seen = 0  # of those, how many the page said it has had
 
         self.fig = Figure(figsize=(9.6, model.height), dpi=72 * scale)
         widths = [p.width for p in model.panels]
@@ -252,6 +225,10 @@ class Explorer:
         self.initial_limits = [(ax, ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes]
         self.message = self.fig.text(0.5, 0.5, "", animated=True, **MESSAGE_STYLE)
         self.canvas = _canvas.attach(self.fig)
+        self.frames_ahead = FramesAhead(
+            self.canvas, self.sliders, key=self._key, display=self._display,
+            disabled=lambda: dict(self.model.disabled(self._solved)) if self.model.disabled
+            else {}, rests_in=self._rests_in, make_frame=self._frame_ahead)
         self.canvas.controls = dict(self.sliders)
         self.canvas.slider_class = f"vdlab-slider-{uuid.uuid4().hex[:12]}"
         for name, slider in self.sliders.items():
@@ -264,6 +241,11 @@ class Explorer:
     @property
     def controls(self) -> dict:
         return {**self.sliders, **self.choices}
+
+    @property
+    def ahead(self) -> int:
+        """How many frames have been sent ahead (vdlab.explore.ahead)."""
+        return self.frames_ahead.count
 
     # -- panels -----------------------------------------------------------
     def _setup_panel(self, ax, panel: Panel, t_end: float) -> Callable[[dict | None, bool], None]:
@@ -318,7 +300,8 @@ class Explorer:
     def _key(self, display: dict) -> str:
         """The page's name for a frame: each slider's step number, "L:12,b:3" (as the
         page's script writes it, rounding half up)."""
-        return ",".join(f"{name}:{_step(s, display[name])}" for name, s in self.sliders.items())
+        return ",".join(f"{name}:{step_number(s, display[name])}"
+                        for name, s in self.sliders.items())
 
     def _on_change(self, change=None) -> None:
         owner = None if change is None else change.get("owner")
@@ -326,7 +309,7 @@ class Explorer:
         if slider is not None:  # let go, a key, or Python: the slider's value is the newest
             self._page.pop(slider, None)
         elif owner is not None:  # a choice: frames sent ahead show the old one
-            self._new_gen()
+            self.frames_ahead.new_gen()
         if self._holding:
             return
         if slider is not None and self._page_moving() and self._settle_later():
@@ -334,7 +317,11 @@ class Explorer:
         self.update(moving=True)
 
     def _page_moving(self) -> bool:
-        return self.clock() - self._live_at < SETTLE
+        return self._rests_in() > 0
+
+    def _rests_in(self) -> float:
+        """Seconds until the hand counts as resting, SETTLE after the page's last move."""
+        return SETTLE - (self.clock() - self._live_at)
 
     def _on_live(self, _widget, content: object, _buffers=None) -> None:
         """The page's request: the sliders' values during a move; a frame answers it."""
@@ -342,15 +329,11 @@ class Explorer:
             return
         seen = content.get("seen")
         if isinstance(seen, int) and not isinstance(seen, bool):  # frames ahead it has had
-            self._ahead_seen = max(self._ahead_seen, min(seen, self.ahead))
-            self._resume_ahead()
+            self.frames_ahead.page_has(seen)
         if content.get("type") == "touch":  # a pointer, a hand or a key reached a slider
             if content.get("name") in self.sliders:
-                self._touched = content["name"]
-                self._ahead_seen = self.ahead  # a page is there now: a fresh window
-                if content.get("fresh") is True:  # a page that has none of the frames ahead
-                    self._ahead_sent = {self._solved_key}
-                self._plan_ahead()
+                self.frames_ahead.touch(content["name"], fresh=content.get("fresh") is True,
+                                        current=self._solved_key)
             return
         if content.get("type") != "values":
             return
@@ -367,8 +350,7 @@ class Explorer:
         now = self._display()
         moved = [n for n in self.sliders if now[n] != before[n]]
         if moved:  # frames ahead follow the hand, in the direction it moves
-            self._touched = moved[0]
-            self._direction = 1 if now[moved[0]] > before[moved[0]] else -1
+            self.frames_ahead.moved(moved[0], up=now[moved[0]] > before[moved[0]])
         seq = content.get("seq")
         seq = seq if isinstance(seq, int) and not isinstance(seq, bool) else None
         try:
@@ -390,7 +372,7 @@ class Explorer:
         self.solves += 1
         start = time.perf_counter()
         self.result, self.error, summary = self._solve(values)
-        self._solve_time = time.perf_counter() - start
+        self.frames_ahead.solve_time = time.perf_counter() - start
         self.redraw(moving, answered, summary)
 
     def _solve(self, values: dict) -> tuple[dict | None, str | None, str]:
@@ -427,12 +409,12 @@ class Explorer:
             else:
                 background = _canvas.draw_background(self.fig)
                 self._drawn_state = state
-                self._new_gen()
+                self.frames_ahead.new_gen()
         _canvas.send_frame(self.canvas, self.fig, background, answered, summary,
-                           self._solved_key, self._gen)
-        self._ahead_sent.add(self._solved_key)
+                           self._solved_key, self.frames_ahead.gen)
+        self.frames_ahead.shown(self._solved_key)
         self.frames += 1
-        self._plan_ahead()
+        self.frames_ahead.plan()
 
     def _show(self, result: dict | None, error: str | None) -> None:
         """Put a result (or the error that stopped it) into the live artists."""
@@ -444,81 +426,7 @@ class Explorer:
                     artist.set_data([], [])
         self.message.set_text("" if error is None else f"Cannot show these values:\n{error}")
 
-    # -- frames ahead -------------------------------------------------------
-    def _new_gen(self) -> None:
-        """The page's frames are stale (a new background or choice): start again."""
-        self._gen += 1
-        self._ahead_sent = set()
-
-    def _plan_ahead(self) -> None:
-        """Queue the values next to the current ones, nearest first: the slider in hand
-        two steps the way it last moved for each step back, every other slider one and
-        two steps each way (a key press); then send them a batch per loop turn."""
-        self._ahead.clear()
-        if self._touched is None or self._solve_time > AHEAD_SLOW:
-            return
-        try:
-            loop = asyncio.get_running_loop()
-        except RuntimeError:  # a script or a test: nothing is waiting for frames
-            return
-        if self._ahead_next is not None:
-            self._ahead_next.cancel()
-            self._ahead_next = None
-        wait = SETTLE - (self.clock() - self._live_at)
-        if wait > 0:  # a hand drags: plan when it rests
-            self._ahead_next = loop.call_later(wait, self._plan_ahead)
-            return
-        base = self._display()
-        off = dict(self.model.disabled(self._solved)) if self.model.disabled else {}
-
-        def queue(name: str, offset: int) -> None:
-            s = self.sliders[name]
-            k = _step(s, base[name]) + offset
-            if name not in off and 0 <= k <= _step(s, s.max):
-                self._ahead.append({**base, name: _round(s.min + k * s.step)})
-
-        others = [name for name in self.sliders if name != self._touched]
-        for i, offset in enumerate(_forward_first(AHEAD_STEPS)):
-            queue(self._touched, self._direction * offset)
-            if i in (2, 5):  # after the hand's nearest three and six
-                for name in others:
-                    for step in (1, -1) if i == 2 else (2, -2):
-                        if abs(step) <= AHEAD_OTHERS:
-                            queue(name, step)
-        if self._ahead and self._ahead_next is None:
-            self._ahead_next = loop.call_soon(self._send_ahead)
-
-    def _resume_ahead(self) -> None:
-        """The page has had more frames: go on if the window had stopped the frames ahead."""
-        if self._ahead and self._ahead_next is None:
-            with contextlib.suppress(RuntimeError):  # no event loop: nothing to resume
-                self._ahead_next = asyncio.get_running_loop().call_soon(self._send_ahead)
-
-    def _send_ahead(self) -> None:
-        """Send the next frames ahead that the page does not have, those made within
-        AHEAD_BATCH in one message; then let the event loop turn, so a message from the
-        page waits for at most that long. Stops while AHEAD_WINDOW frames are on their
-        way (_resume_ahead goes on)."""
-        self._ahead_next = None
-        if self._page_moving():
-            self._plan_ahead()  # a hand drags: plan again when it rests
-            return
-        start, batch = time.perf_counter(), []
-        while self._ahead and self.ahead - self._ahead_seen < AHEAD_WINDOW and \
-                (not batch or time.perf_counter() - start < AHEAD_BATCH):
-            display = self._ahead.popleft()
-            key = self._key(display)
-            if key in self._ahead_sent:
-                continue
-            batch.append(self._frame_ahead(display, key))
-            self._ahead_sent.add(key)
-            self.ahead += 1
-        if batch:
-            _canvas.send_ahead(self.canvas, batch, self._gen, number=self.ahead,
-                               ack_every=AHEAD_WINDOW // 2)
-        if self.ahead - self._ahead_seen < AHEAD_WINDOW:
-            self._resume_ahead()
-
+    # -- frames ahead (vdlab.explore.ahead sends them) ----------------------
     def _frame_ahead(self, display: dict, key: str) -> tuple[dict, bytes]:
         """The frame for other slider values, on the axes the page has; the figure shows
         the current result again afterwards."""
@@ -603,28 +511,11 @@ class Explorer:
 
     def close(self) -> None:
         """Close every widget of this explorer (the kernel then frees its figure)."""
-        self._ahead.clear()
-        for timer in (self._settling, self._ahead_next):
-            if timer is not None:
-                timer.cancel()
+        self.frames_ahead.stop()
+        if self._settling is not None:
+            self._settling.cancel()
         for w in [*self.controls.values(), self.canvas]:
             w.close()
-
-
-def _forward_first(reach: int) -> list[int]:
-    """Step offsets 1..reach each way, two forward for each one back: 1, 2, -1, 3, 4, -2..."""
-    forward, back = list(range(1, reach + 1)), list(range(-1, -reach - 1, -1))
-    out = []
-    while forward or back:
-        out += forward[:2] + back[:1]
-        forward, back = forward[2:], back[1:]
-    return out
-
-
-def _step(slider: widgets.FloatSlider, value: float) -> int:
-    """A slider value's step number from the slider's minimum (rounding half up, as the
-    page's script does)."""
-    return math.floor((value - slider.min) / slider.step + 0.5)
 
 
 def _line_data(result: dict | None, line: Line) -> tuple:
