@@ -7,6 +7,20 @@ contain. The functions are written as a student would: plain numpy, one line eac
 import math
 
 import numpy as np
+import pytest
+
+from vdlab import pendulum
+
+# --------------------------------------------------------------------------------------
+# The notebook's key answers (tests/test_notebooks.py reads them from its kernel)
+# --------------------------------------------------------------------------------------
+KEY_ANSWERS = "{'L': L, 'theta0': float(theta[0]), 'n': len(t)}"
+
+
+def check_key_answers(answers: dict) -> None:
+    handout = pendulum.PARAMETERS.defaults()
+    assert answers["L"] == handout["L"] and answers["n"] > 20
+    assert answers["theta0"] == pytest.approx(handout["theta0"])
 
 # --------------------------------------------------------------------------------------
 # Session 1: pendulum_eom(t, z, g, L, b, m)

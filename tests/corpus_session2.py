@@ -3,6 +3,22 @@
 import math
 
 import numpy as np
+import pytest
+
+from vdlab import quarter_car, roads
+
+# --------------------------------------------------------------------------------------
+# The notebook's key answers (tests/test_notebooks.py reads them from its kernel)
+# --------------------------------------------------------------------------------------
+KEY_ANSWERS = "{'xs_end': float(xs[-1]), 'xu_end': float(xu[-1])}"
+
+
+def check_key_answers(answers: dict) -> None:
+    p, step = quarter_car.PARAMETERS_2MASS.defaults(), roads.PARAMETERS["height"].default
+    # At rest on top of the step (by hand): xu = h - (ms + mu) g / kt, xs = xu - ms g / K.
+    xu_rest = step - (p["ms"] + p["mu"]) * p["g"] / p["kt"]
+    assert answers["xu_end"] == pytest.approx(xu_rest, abs=2e-3)
+    assert answers["xs_end"] == pytest.approx(xu_rest - p["ms"] * p["g"] / p["K"], abs=5e-3)
 
 # --------------------------------------------------------------------------------------
 # Session 2.1: quarter_1mass_eom(t, z, g, m, K, c), road y = 0.1 sin(pi t)
@@ -105,9 +121,13 @@ def quarter1_plus_g_and_damper_uses_y(t, z, g, m, K, c):  # two mistakes
     return [z[1], g - (K / m) * (z[0] - y) - (c / m) * (z[1] - y)]
 
 
+HANDOUT_1MASS = quarter_car.PARAMETERS_1MASS.defaults()  # the numbers a student types in
+
+
 def quarter1_handout_numbers(t, z, g, m, K, c):  # 22000/440 typed in for K/m
     y, ydot = _road1(t)
-    return [z[1], -g - 22000 / 440 * (z[0] - y) - (c / m) * (z[1] - ydot)]
+    K_over_m = HANDOUT_1MASS["K"] / HANDOUT_1MASS["m"]
+    return [z[1], -g - K_over_m * (z[0] - y) - (c / m) * (z[1] - ydot)]
 
 
 def quarter1_weight_not_divided(t, z, g, m, K, c):

@@ -3,7 +3,26 @@
 import math
 
 import numpy as np
+import pytest
 from handout_code import handout_slip
+
+from vdlab import tyre
+
+# --------------------------------------------------------------------------------------
+# The notebook's key answers (tests/test_notebooks.py reads them from its kernel)
+# --------------------------------------------------------------------------------------
+KEY_ANSWERS = "{'t_stop': result.t_stop, 'x_stop': result.x_stop}"
+
+
+def check_key_answers(answers: dict) -> None:
+    p = tyre.BRAKING.defaults()
+    # d/dt (m R Vx + J omega) = T whatever the tyre does, and car and wheel stop together.
+    t_exact = p["V0"] * (p["m"] * p["R"] + p["J"] / p["R"]) / abs(p["T"])
+    assert answers["t_stop"] == pytest.approx(t_exact, rel=1e-6)
+    # The braking force starts at zero (no slip) and grows, so the speed falls along a
+    # concave curve: the distance lies between the constant-deceleration triangle and
+    # V0 * t_stop.
+    assert 0.5 * p["V0"] * t_exact < answers["x_stop"] < p["V0"] * t_exact
 
 # --------------------------------------------------------------------------------------
 # Session 3: slip_ratio(Vx, omega, R)

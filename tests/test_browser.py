@@ -29,6 +29,8 @@ from pathlib import Path
 import browser_support as bs
 import pytest
 
+from vdlab import explore
+
 ROOT = bs.ROOT
 ARTIFACTS = ROOT / "test-artifacts" / "browser"
 # The solution notebooks run in the real Lab. Their student copies are generated from
@@ -38,9 +40,8 @@ NOTEBOOKS = [f"solutions/{p.name}"
              for p in sorted((ROOT / "notebooks" / "solutions").glob("*.ipynb"))]
 # The explorers are driven in the lecture notebook, which shows all three.
 LECTURE = "lecture/explorers.ipynb"
-EXPLORERS = ("pendulum", "quarter_car", "tyre")
-TITLES = {"pendulum": "Pendulum explorer", "quarter_car": "Quarter-car explorer",
-          "tyre": "Tyre explorer"}
+EXPLORERS = tuple(explore.MODELS)  # the registry (the lecture notebook shows each)
+TITLES = {name: model.title for name, model in explore.MODELS.items()}
 EXPLORE_CALL = re.compile(r"\bexplore\.(pendulum|quarter_car|tyre)\(")
 ANIMATION_CALL = re.compile(r"\b(pendulum|quarter_car|wheel)_animation\(")
 

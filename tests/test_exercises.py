@@ -6,17 +6,16 @@ mistake each (a few have two). The right ones must pass; each wrong one must fai
 with a message that names its mistake, without giving the answer away.
 """
 
+import importlib
 import sys
 import threading
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
-from corpus_session1 import CORPUS as SESSION1
 from corpus_session1 import pendulum_cos, pendulum_ok, pendulum_ok_math
-from corpus_session2 import CORPUS as SESSION2
 from corpus_session2 import quarter1_damping_sign, quarter1_ok, quarter2_body_and_wheel, quarter2_ok
-from corpus_session3 import CORPUS as SESSION3
 
 import vdlab
 from vdlab import exercises
@@ -24,12 +23,24 @@ from vdlab._timelimit import StudentCodeTimeout
 from vdlab._validate import ALIASING_MESSAGE
 from vdlab.exercises import EXERCISES, CheckResult, check, reference, use_or_reference
 
-CORPUS = {**SESSION1, **SESSION2, **SESSION3}
+
+def _corpora() -> dict:
+    """Every tests/corpus_session*.py's CORPUS, found by its file name: a new session's
+    corpus needs no import here."""
+    corpus = {}
+    for path in sorted(Path(__file__).parent.glob("corpus_session*.py")):
+        corpus.update(importlib.import_module(path.stem).CORPUS)
+    return corpus
+
+
+CORPUS = _corpora()
 
 # The handout's exercises are the registry's (a test may register more while it runs).
 HANDOUT_EXERCISES = tuple(EXERCISES)
-RIGHT = [(name, f) for name in HANDOUT_EXERCISES for f in CORPUS[name][0]]
-WRONG = [(name, f, expected) for name in HANDOUT_EXERCISES for f, expected in CORPUS[name][1]]
+NO_CORPUS = ([], [])  # test_every_exercise_has_a_corpus names an exercise without one
+RIGHT = [(name, f) for name in HANDOUT_EXERCISES for f in CORPUS.get(name, NO_CORPUS)[0]]
+WRONG = [(name, f, expected) for name in HANDOUT_EXERCISES
+         for f, expected in CORPUS.get(name, NO_CORPUS)[1]]
 
 
 # --------------------------------------------------------------------------------------
@@ -39,6 +50,7 @@ WRONG = [(name, f, expected) for name in HANDOUT_EXERCISES for f, expected in CO
 
 @pytest.mark.parametrize("name", HANDOUT_EXERCISES)
 def test_every_exercise_has_a_corpus(name):
+    assert name in CORPUS, f"{name} has no right and wrong answers in tests/corpus_session*.py"
     right, wrong = CORPUS[name]
     assert len(right) >= 2
     assert len({f for f, _ in wrong}) >= 10

@@ -25,6 +25,18 @@ from vdlab.explore import engine
 
 TIGHT = {"method": "DOP853", "rtol": 1e-10, "atol": 1e-12}
 NAMES = list(explore.MODELS)  # the registry: every built-in model has an explorer
+# The handout's values, from the tables (a changed value changes the expected answers too);
+# the explorer's step road and the two tables in their EOMs' argument order.
+ONE = vdlab.quarter_car.PARAMETERS_1MASS.defaults()
+TWO = vdlab.quarter_car.PARAMETERS_2MASS.defaults()
+STEP = vdlab.roads.PARAMETERS["height"].default
+
+
+def _rest_2mass(**changed: float) -> tuple[float, float]:
+    """Where the two masses rest on top of the step, with the handout's values but
+    ``changed``."""
+    v = {**TWO, **changed}
+    return vdlab.static_equilibrium_2mass(v["g"], v["mu"], v["ms"], v["K"], v["kt"], y=STEP)
 
 
 def build(name: str, **kwargs):
@@ -105,17 +117,18 @@ def test_quarter_car_slider_redraws_the_expected_solution():
     e = explore.quarter_car().explorer
     e.sliders["K"].value = 30000.0
     t, xs = drawn(e, "xs")
-    xs_rest, _xu = vdlab.static_equilibrium_2mass(9.81, 40, 400, 30000, 190000, y=0.15)
+    xs_rest, _xu = _rest_2mass(K=30000.0)
     assert xs[-1] == pytest.approx(xs_rest, abs=2e-3)
     assert t[-1] == pytest.approx(10.0)
 
 
 def test_one_mass_mode_uses_the_handout_440_kg_and_9_8():
-    """Task 2.1's body (m = 440 kg, g = 9.8) on a smoothed step settles at 0.15 - m g / K."""
+    """Task 2.1's body (the handout's m = 440 kg, g = 9.8) on a smoothed step settles at
+    h - m g / K."""
     e = explore.quarter_car(masses=1, road="step", rise_time=0.01).explorer
     _t, xs = drawn(e, "xs")
     assert len(drawn(e, "xu")[0]) == 0  # no wheel in the one-mass model
-    assert xs[-1] == pytest.approx(0.15 - 440 * 9.8 / 22000, abs=1e-3)
+    assert xs[-1] == pytest.approx(STEP - ONE["m"] * ONE["g"] / ONE["K"], abs=1e-3)
     assert e.sliders["ms"].disabled and not e.sliders["m"].disabled
 
 
@@ -307,7 +320,7 @@ def test_a_students_two_mass_function_without_road_disables_the_road_controls():
     e = explore.quarter_car(eom_2mass=own_road).explorer
     assert e.choices["road"].disabled and e.sliders["height"].disabled
     assert "no <code>road=</code> argument" in e.summary
-    xs_rest, _ = vdlab.static_equilibrium_2mass(9.81, 40, 400, 22000, 190000, y=0.15)
+    xs_rest, _ = _rest_2mass()
     assert drawn(e, "xs")[1][-1] == pytest.approx(xs_rest, abs=2e-3)
 
 
@@ -407,8 +420,8 @@ def test_small_expm_matches_scipy(h):
 
     from vdlab.explore.solve import expm
 
-    for A in (vdlab.quarter_car.state_space_2mass(9.81, 40, 400, 22000, 190000, 2800).A,
-              vdlab.quarter_car.state_space_1mass(9.8, 440, 22000, 0.0).A):
+    for A in (vdlab.quarter_car.state_space_2mass(*list(TWO.values())[:6]).A,
+              vdlab.quarter_car.state_space_1mass(ONE["g"], ONE["m"], ONE["K"], 0.0).A):
         ref = scipy_expm(A * h)
         np.testing.assert_allclose(expm(A * h), ref, rtol=1e-10, atol=1e-12 * np.abs(ref).max())
 
@@ -424,10 +437,10 @@ def test_exact_quarter_car_matches_a_tight_solve(masses, road, extra):
     r = vdlab.sine_road() if road == "sine" else vdlab.step_road(**extra)
     if masses == 1:
         def f(t, z):
-            return vdlab.quarter_1mass_eom(t, z, 9.8, 440, 22000, 2800, road=r)
+            return vdlab.quarter_1mass_eom(t, z, *list(ONE.values())[:4], road=r)
     else:
         def f(t, z):
-            return vdlab.quarter_2mass_eom(t, z, 9.81, 40, 400, 22000, 190000, 2800, road=r)
+            return vdlab.quarter_2mass_eom(t, z, *list(TWO.values())[:6], road=r)
     edges = [0.0, *r.breakpoints, 10.0]
     z, ref = np.zeros(2 * masses), np.empty((t.size, 2 * masses))
     for a, b in zip(edges[:-1], edges[1:], strict=True):
@@ -520,7 +533,7 @@ def test_while_the_page_drives_the_late_slider_sync_is_only_checked_when_it_rest
 
     e, skipped, settled_same = asyncio.run(drag())
     assert skipped and settled_same
-    xs_rest, _xu = vdlab.static_equilibrium_2mass(9.81, 40, 400, 50000, 190000, y=0.15)
+    xs_rest, _xu = _rest_2mass(K=50000.0)
     assert drawn(e, "xs")[1][-1] == pytest.approx(xs_rest, abs=2e-3)
 
 
@@ -547,5 +560,5 @@ def test_a_slider_held_still_keeps_the_page_value_when_the_axes_settle(monkeypat
 
     e = asyncio.run(hold())
     assert e.sliders["K"].value != 60000.0  # not synced: the slider is still held
-    xs_rest, _xu = vdlab.static_equilibrium_2mass(9.81, 40, 400, 60000, 190000, y=0.15)
+    xs_rest, _xu = _rest_2mass(K=60000.0)
     assert drawn(e, "xs")[1][-1] == pytest.approx(xs_rest, abs=2e-3)

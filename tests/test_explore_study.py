@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -128,11 +129,17 @@ def test_a_choice_is_not_a_list(road):
 
 
 def test_an_unknown_model_is_named():
-    with pytest.raises(ValueError, match=r"model must be one of .*got model = 'bicycle'"):
-        parameter_study("bicycle", L=[1, 2])
+    unknown = "no_such_model"
+    assert unknown not in explore.MODELS
+    with pytest.raises(ValueError, match=rf"model must be one of .*got model = '{unknown}'"):
+        parameter_study(unknown, L=[1, 2])
 
 
-def test_every_registered_model_has_an_explorer_function():
-    assert set(explore.MODELS) == {"pendulum", "quarter_car", "tyre"}
+def test_every_explorer_module_is_in_the_registry_with_its_explorer_function():
+    """Each vdlab/explore/<name>_model.py gives MODELS[name] and vdlab.explore.<name>."""
+    folder = Path(explore.__file__).parent
+    names = {p.stem.removesuffix("_model") for p in folder.glob("*_model.py")}
+    assert {"pendulum", "quarter_car", "tyre"} <= names == set(explore.MODELS)
     for name in explore.MODELS:
-        assert callable(getattr(explore, name))
+        assert explore.MODELS[name].name == name
+        assert getattr(explore, name) is explore.EXPLORERS[name] and name in dir(explore)

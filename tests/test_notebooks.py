@@ -11,13 +11,14 @@ that "Run All" works twice in a row in one kernel with the key answers right.
 
 from __future__ import annotations
 
+import importlib
 import re
 from pathlib import Path
 
 import nbformat
 import pytest
 
-from vdlab import pendulum, quarter_car, roads, student, tyre
+from vdlab import student
 
 ROOT = Path(__file__).resolve().parents[1]
 SOLUTIONS = sorted((ROOT / "notebooks" / "solutions").glob("*.ipynb"))
@@ -35,8 +36,13 @@ def _pairs():
 
 
 def test_one_notebook_per_session_in_order():
-    """Sessions 1-3 each have a solution notebook, numbered in handout order."""
-    assert NAMES == ["01_pendulum.ipynb", "02_quarter_car.ipynb", "03_tyre_braking.ipynb"]
+    """Sessions 1, 2, 3, ... each have a solution notebook NN_<model>.ipynb, numbered in
+    handout order with no gap, and a corpus tests/corpus_sessionN.py."""
+    assert {"01_pendulum.ipynb", "02_quarter_car.ipynb", "03_tyre_braking.ipynb"} <= set(NAMES)
+    numbers = [int(name.partition("_")[0]) for name in NAMES]
+    assert numbers == list(range(1, len(NAMES) + 1)), NAMES
+    for number in numbers:
+        assert (ROOT / "tests" / f"corpus_session{number}.py").exists()
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -204,40 +210,32 @@ def test_strip_code_rejects_unbalanced_markers():
 # named "Cell n (Run All again)"), and after the last run of every solution and student
 # notebook prints these expressions from the kernel for check_key_answers.
 RERUN_SUFFIX = " (Run All again)"
-KEY_ANSWERS = {
-    "01_pendulum.ipynb": "{'L': L, 'theta0': float(theta[0]), 'n': len(t)}",
-    "02_quarter_car.ipynb": "{'xs_end': float(xs[-1]), 'xu_end': float(xu[-1])}",
-    "03_tyre_braking.ipynb": "{'t_stop': result.t_stop, 'x_stop': result.x_stop}",
-}
+
+
+def _session_corpus(name: str):
+    """The corpus of a notebook's session: NN_*.ipynb -> tests/corpus_sessionN.py, which
+    holds the key answers (KEY_ANSWERS, the expression the kernel prints, and
+    check_key_answers) besides the right and wrong student functions."""
+    number = int(name.partition("_")[0])
+    return importlib.import_module(f"corpus_session{number}")
+
+
+KEY_ANSWERS = {name: getattr(_session_corpus(name), "KEY_ANSWERS", "{}") for name in NAMES}
 
 
 def check_key_answers(name: str, answers: dict) -> None:
     """The notebooks' answers agree with independent facts, not with stored numbers."""
     assert answers.pop("open_figures") <= 20, "figures pile up when the notebook is re-run"
-    assert name in KEY_ANSWERS, f"add the key answers of {name} to KEY_ANSWERS"
-    if name == "01_pendulum.ipynb":
-        handout = pendulum.PARAMETERS.defaults()
-        assert answers["L"] == handout["L"] and answers["n"] > 20
-        assert answers["theta0"] == pytest.approx(handout["theta0"])
-    elif name == "02_quarter_car.ipynb":
-        p, step = quarter_car.PARAMETERS_2MASS.defaults(), roads.PARAMETERS["height"].default
-        # At rest on top of the step (by hand): xu = h - (ms + mu) g / kt, xs = xu - ms g / K.
-        xu_rest = step - (p["ms"] + p["mu"]) * p["g"] / p["kt"]
-        assert answers["xu_end"] == pytest.approx(xu_rest, abs=2e-3)
-        assert answers["xs_end"] == pytest.approx(xu_rest - p["ms"] * p["g"] / p["K"], abs=5e-3)
-    elif name == "03_tyre_braking.ipynb":
-        p = tyre.BRAKING.defaults()
-        # d/dt (m R Vx + J omega) = T whatever the tyre does, and car and wheel stop together.
-        t_exact = p["V0"] * (p["m"] * p["R"] + p["J"] / p["R"]) / abs(p["T"])
-        assert answers["t_stop"] == pytest.approx(t_exact, rel=1e-6)
-        # The braking force starts at zero (no slip) and grows, so the speed falls along a
-        # concave curve: the distance lies between the constant-deceleration triangle and
-        # V0 * t_stop.
-        assert 0.5 * p["V0"] * t_exact < answers["x_stop"] < p["V0"] * t_exact
+    check = getattr(_session_corpus(name), "check_key_answers", None)
+    assert check is not None, f"add KEY_ANSWERS and check_key_answers for {name} to its corpus"
+    check(answers)
 
 
-def test_every_notebook_has_key_answers():
-    assert sorted(KEY_ANSWERS) == NAMES
+@pytest.mark.parametrize("name", NAMES)
+def test_every_notebook_has_key_answers(name):
+    corpus = _session_corpus(name)
+    assert hasattr(corpus, "KEY_ANSWERS") and hasattr(corpus, "check_key_answers"), \
+        f"{corpus.__file__} needs KEY_ANSWERS and check_key_answers for {name}"
 
 
 def test_notebooks_run_twice_and_report_key_answers(request):

@@ -2,15 +2,32 @@
 
 from __future__ import annotations
 
+import importlib
 import inspect
 import math
+import pkgutil
 
 import pytest
 
+import vdlab
 from vdlab import parameters, pendulum, quarter_car, roads, tyre
 
-TABLES = [pendulum.PARAMETERS, quarter_car.PARAMETERS_1MASS, quarter_car.PARAMETERS_2MASS,
-          tyre.BRAKING, tyre.DRIVING, roads.PARAMETERS]
+
+def _course_tables() -> list:
+    """Every table a vdlab module makes (the registry vdlab.parameters.TABLES), once each
+    module has been imported: a new session's table is checked with no list to edit."""
+    for info in pkgutil.walk_packages(vdlab.__path__, "vdlab."):
+        importlib.import_module(info.name)
+    return [t for t in parameters.TABLES.values() if t.module.partition(".")[0] == "vdlab"]
+
+
+TABLES = _course_tables()
+
+
+def test_the_registry_holds_the_handout_tables():
+    for table in (pendulum.PARAMETERS, quarter_car.PARAMETERS_1MASS,
+                  quarter_car.PARAMETERS_2MASS, tyre.BRAKING, tyre.DRIVING, roads.PARAMETERS):
+        assert any(t is table for t in TABLES), table.title
 
 
 def _all_parameters():

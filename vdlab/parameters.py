@@ -13,6 +13,10 @@ Changing a default or a range is one edit, in the physics module that owns the
 table (``pendulum.PARAMETERS``, ``quarter_car.PARAMETERS_1MASS`` and
 ``PARAMETERS_2MASS``, ``tyre.PARAMETERS``).
 
+Every table with a title is also in ``TABLES``, by the module that made it and
+its title ("vdlab.pendulum: Pendulum"), so the tests check a new session's table
+without a list to keep.
+
 Units: every value in the API is SI (radians, m/s). A parameter may name a
 display unit (degrees, km/h) for sliders and printed tables; the conversion
 lives here, in ``DISPLAY_UNITS``, and nowhere else.
@@ -27,7 +31,10 @@ from dataclasses import dataclass, field, replace
 
 from vdlab import _validate
 
-__all__ = ["DISPLAY_UNITS", "Parameter", "ParameterTable"]
+__all__ = ["DISPLAY_UNITS", "TABLES", "Parameter", "ParameterTable"]
+
+# Every ParameterTable with a title, by "<module that made it>: <title>".
+TABLES: dict[str, ParameterTable] = {}
 
 # display unit -> (how it is written, factor: display value = factor * SI value)
 DISPLAY_UNITS: dict[str, tuple[str, float]] = {
@@ -131,7 +138,8 @@ class ParameterTable(Mapping[str, Parameter]):
     """A model's parameters, in the handout's argument order.
 
     It behaves as a read-only dict ``name -> Parameter`` and adds the defaults,
-    the argument checks and a table for the notebooks.
+    the argument checks and a table for the notebooks. ``module`` is the module
+    that made it (found as collections.namedtuple finds its caller's).
     """
 
     def __init__(self, title: str, *parameters: Parameter):
@@ -139,6 +147,9 @@ class ParameterTable(Mapping[str, Parameter]):
         self._items = {p.name: p for p in parameters}
         if len(self._items) != len(parameters):
             raise ValueError(f"{title}: two parameters share a name")
+        self.module = _caller_module()
+        if title:
+            TABLES[f"{self.module}: {title}"] = self
 
     def __getitem__(self, name: str) -> Parameter:
         try:
@@ -211,3 +222,11 @@ class ParameterTable(Mapping[str, Parameter]):
         for symbol, value, unit, allowed, meaning in self.rows():
             lines.append(f"| ${symbol}$ | {value} | {unit} | {allowed} | {meaning} |")
         return "\n".join(lines)
+
+
+def _caller_module() -> str:
+    """The name of the first module on the call stack outside this one."""
+    frame = sys._getframe(1)
+    while frame is not None and frame.f_globals.get("__name__") == __name__:
+        frame = frame.f_back
+    return "" if frame is None else frame.f_globals.get("__name__", "")

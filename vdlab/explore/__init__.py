@@ -17,17 +17,27 @@ with a mass on a spring) and call ``explorer(model)`` or
 ``parameter_study(model, k=[...])``.
 
 Modules: ``spec`` (the declaration), ``engine`` (sliders, pins, frames),
-``solve`` (the solve paths), ``study`` (parameter studies), one module per
-model (``pendulum_model``, ``quarter_car_model``, ``tyre_model``), and
+``ahead`` (frames sent ahead), ``solve`` (the solve paths), ``study``
+(parameter studies, and the registry of the course's models), one module per
+model (``pendulum_model``, ``quarter_car_model``, ``tyre_model``: each
+``<name>_model.py`` found by its name gives ``vdlab.explore.<name>``), and
 ``_canvas``, the only one that knows how the browser draws.
 """
 
 from vdlab.explore.engine import ExplorerBox, explorer
-from vdlab.explore.pendulum_model import pendulum
-from vdlab.explore.quarter_car_model import quarter_car
 from vdlab.explore.spec import Choice, Line, Model, Panel
-from vdlab.explore.study import MODELS, parameter_study
-from vdlab.explore.tyre_model import tyre
+from vdlab.explore.study import EXPLORERS, MODELS, parameter_study
 
-__all__ = ["MODELS", "Choice", "ExplorerBox", "Line", "Model", "Panel", "explorer",
-           "parameter_study", "pendulum", "quarter_car", "tyre"]
+__all__ = ["EXPLORERS", "MODELS", "Choice", "ExplorerBox", "Line", "Model", "Panel",
+           "explorer", "parameter_study", *EXPLORERS]
+
+
+def __getattr__(name: str):
+    """``vdlab.explore.pendulum`` and every other model's explorer, from the registry."""
+    if name in EXPLORERS:
+        return EXPLORERS[name]
+    raise AttributeError(f"module 'vdlab.explore' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(EXPLORERS))

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import importlib
 import pkgutil
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from types import MappingProxyType
 
@@ -12,29 +12,37 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from vdlab.explore.engine import check_t_end
+from vdlab.explore.engine import ExplorerBox, check_t_end
 from vdlab.explore.spec import Model
 from vdlab.parameters import Parameter
 
-__all__ = ["MODELS", "parameter_study"]
+__all__ = ["EXPLORERS", "MODELS", "parameter_study"]
 
 
-def _course_models() -> dict[str, Model]:
-    """Each ``<name>_model.py`` module here, through its ``<name>_model()`` function.
+def _course_models() -> tuple[dict[str, Model], dict[str, Callable[..., ExplorerBox]]]:
+    """Each ``<name>_model.py`` module here: its ``<name>_model()`` (the Model) and
+    ``<name>()`` (the explorer), both callable with no arguments.
 
     A new session's explorer is found by its file name: nothing else to register.
     """
-    models = {}
+    models, explorers = {}, {}
     for info in sorted(pkgutil.iter_modules([str(Path(__file__).parent)]), key=lambda i: i.name):
         if info.name.endswith("_model"):
+            name = info.name.removesuffix("_model")
             module = importlib.import_module(f"vdlab.explore.{info.name}")
             model = getattr(module, info.name)()
-            models[model.name] = model
-    return models
+            if model.name != name:
+                raise ValueError(f"vdlab/explore/{info.name}.py: its model is named "
+                                 f"{model.name!r}, not {name!r} as the file")
+            models[name], explorers[name] = model, getattr(module, name)
+    return models, explorers
 
 
-# The course's models, by the name parameter_study takes.
-MODELS: Mapping[str, Model] = MappingProxyType(_course_models())
+_MODELS, _EXPLORERS = _course_models()
+# The course's models, by the name parameter_study takes, and their explorer functions
+# (vdlab.explore.<name>).
+MODELS: Mapping[str, Model] = MappingProxyType(_MODELS)
+EXPLORERS: Mapping[str, Callable[..., ExplorerBox]] = MappingProxyType(_EXPLORERS)
 
 
 def _model(model: str | Model) -> Model:
