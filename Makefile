@@ -47,8 +47,11 @@ present: $(STAMP)
 # Static pages for instructors to post: the executed solution notebooks as HTML, in
 # build/html/. Animations play there (no kernel needed); each explorer shows its
 # default state as a picture.
+# The template (vdlab/templates/vdlab_html) adds each picture's alt text and colours at
+# WCAG AA contrast to nbconvert's lab template.
+HTML_TEMPLATE := --TemplateExporter.extra_template_basedirs=vdlab/templates --template vdlab_html
 html: $(STAMP)
-	$(PY) -m jupyter nbconvert --to html --execute --output-dir build/html \
+	$(PY) -m jupyter nbconvert --to html --execute --output-dir build/html $(HTML_TEMPLATE) \
 	    --ExecutePreprocessor.store_widget_state=False notebooks/solutions/*.ipynb
 
 test: $(STAMP)

@@ -380,9 +380,10 @@ def test_static_export_falls_back_to_a_picture_of_the_default_state():
     import base64
 
     box = explore.tyre()
-    bundle = box._repr_mimebundle_()
+    bundle, metadata = box._repr_mimebundle_()
     png = base64.b64decode(bundle["image/png"])
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 5000
+    assert "Vx" in metadata["image/png"]["alt"]  # its words (vdlab.figures.alt_text)
     assert "application/vnd.jupyter.widget-view+json" in bundle  # the live widget first
 
 

@@ -22,7 +22,7 @@ from vdlab.explore import _canvas
 
 ROOT = Path(__file__).resolve().parents[1]
 SYNCED = ("width", "height", "background", "lines", "points", "texts", "controls", "slider_class",
-          "answered", "summary", "key", "gen", "key_steps")
+          "answered", "summary", "key", "gen", "key_steps", "table")
 
 
 def _bound(package: str) -> tuple[str, str]:
@@ -92,7 +92,8 @@ def test_a_frame_holds_pixels_styles_and_texts():
     canvas = _canvas.attach(fig)
     _canvas.send_frame(canvas, fig, _canvas.draw_background(fig))
     (line,) = canvas.lines
-    assert line["n"] == 2 and line["dash"] and line["color"] == "#ff7f0e"
+    # "C1" is vdlab's palette's second colour (Okabe-Ito orange, vdlab.figures)
+    assert line["n"] == 2 and line["dash"] and line["color"] == "#e69f00"
     xy = np.frombuffer(canvas.points, np.float32).reshape(-1, 2)
     x0, y0, w, h = ax.bbox.bounds
     np.testing.assert_allclose(xy, [[x0, 100 - y0], [x0 + w, 100 - y0 - h]], atol=0.01)

@@ -73,7 +73,7 @@ def test_the_page_names_frames_as_the_kernel_does():
     cases = []
     for _ in range(200):
         values = {}
-        for name, low, step in steps:
+        for name, low, step, *_label in steps:
             k = int(rng.integers(0, 40))
             values[name] = low + step * (k + float(rng.choice([0, 0.25, 0.5, 0.49, 0.51, 0.75])))
         cases.append(values)

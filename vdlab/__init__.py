@@ -13,6 +13,7 @@ Where things live
                  accelerate (Task 3.1)
     braking      Session 3: brake_to_stop (Task 3.2), with a torque, friction or ABS brake
     plots        diagrams of the three models
+    figures      alt text for every figure, the colour-blind-safe palette
     explore      live slider explorers: explore.pendulum(), .quarter_car(), .tyre()
     animate      animations that play anywhere: pendulum, quarter car, wheel
     exercises    check(name, function), check_answer(name, *values): the checkers
@@ -27,6 +28,7 @@ ODE does not pay for the widget stack.
 """
 
 import importlib
+import sys
 
 from vdlab.pendulum import (
     pendulum_energy,
@@ -58,13 +60,22 @@ from vdlab.roads import iso8608_road, sine_road, step_road
 __version__ = "0.1.0"
 
 # Imported on first attribute access (PEP 562), see the docstring.
-_LAZY_MODULES = ("animate", "braking", "exercises", "explore", "plots", "solver", "tyre")
+_LAZY_MODULES = ("animate", "braking", "exercises", "explore", "figures", "plots", "solver",
+                 "tyre")
 _LAZY_NAMES = {
     "ODEResult": "solver", "event": "solver", "ode45": "solver", "odeset": "solver",
     "solve": "solver",
     "accelerate": "tyre", "brake_to_stop": "braking", "handout_stop": "tyre", "peak_slip": "tyre",
     "magic_formula": "tyre", "slip_ratio": "tyre", "tyre_forces_eom": "tyre",
 }
+
+
+# In IPython (a notebook, Voila) every figure shown gets its text alternative and the
+# figures vdlab's colour-blind-safe palette (vdlab.figures); a plain script is left alone.
+if "IPython" in sys.modules:
+    from vdlab import figures
+
+    figures.register()
 
 
 def __getattr__(name: str):
@@ -89,6 +100,7 @@ __all__ = [
     "solve",
     "exercises",
     "explore",
+    "figures",
     "accelerate",
     "body_acceleration",
     "frequency_response_1mass",

@@ -62,19 +62,30 @@
   const config = JSON.parse(root.querySelector("script.vdlab-anim-data").textContent);
   const D = config.data, N = D.t.length, FPS = config.fps, drawArtists = VDLAB_DRAW[config.kind];
   const part = (name) => root.querySelector('[data-part="' + name + '"]');
-  const play = part("play"), scrub = part("scrub");
+  const play = part("play"), scrub = part("scrub"), status = part("status");
   const reduced = window.matchMedia && window.matchMedia("(prefers-reduced-motion: reduce)").matches;
   function draw(k) {
     drawArtists(part, D, k, config.geometry, reduced);
-    part("time").textContent = "t = " + vdlabFormat(D.t[k], 2) + " s";
+    const time = "t = " + vdlabFormat(D.t[k], 2) + " s";
+    part("time").textContent = time;
     scrub.value = k;
+    scrub.setAttribute("aria-valuetext", time);
+  }
+  // The button says what it will do; a screen reader hears where the animation stopped
+  // (the readout itself changes 25 times a second, so it is not announced).
+  function button(playingNow) {
+    play.querySelector("[aria-hidden]").textContent = playingNow ? "\u275A\u275A" : "\u25B6";
+    play.querySelector(".vdlab-anim-word").textContent = playingNow ? "pause" : "play";
   }
   // The clock starts at the first requestAnimationFrame's own timestamp: the frame
   // times are all on that clock (a performance.now() taken at the click can be later
   // than the first frame's stamp, which gave frame -1), and k stays within 0..N-1.
   let playing = false, start = null, k0 = 0, raf = null;
   function stop() {
-    playing = false; cancelAnimationFrame(raf); play.textContent = "\u25B6 play";
+    if (!playing) return;
+    playing = false; cancelAnimationFrame(raf); button(false);
+    status.textContent = (+scrub.value >= N - 1 ? "Finished at " : "Paused at ")
+      + part("time").textContent;
   }
   function tick(now) {
     if (start === null) start = now;
@@ -86,8 +97,20 @@
     if (playing) { stop(); return; }
     k0 = (+scrub.value >= N - 1) ? 0 : +scrub.value;
     start = null; playing = true;
-    play.textContent = "\u275A\u275A pause"; raf = requestAnimationFrame(tick);
+    button(true); status.textContent = "";
+    raf = requestAnimationFrame(tick);
   };
-  scrub.oninput = function () { if (playing) stop(); draw(+scrub.value); };
+  scrub.oninput = function () { stop(); draw(+scrub.value); };
+  // Keyboard: Space plays and pauses, the arrow keys step one frame (the scrub does so
+  // itself, as a range input; the button passes them on here).
+  root.addEventListener("keydown", function (event) {
+    if (event.key === " " && event.target !== play) {
+      event.preventDefault(); play.click();
+    } else if ((event.key === "ArrowRight" || event.key === "ArrowLeft") && event.target !== scrub) {
+      event.preventDefault(); stop();
+      const k = Math.min(N - 1, Math.max(0, +scrub.value + (event.key === "ArrowRight" ? 1 : -1)));
+      draw(k);
+    }
+  });
   draw(0);
 })();

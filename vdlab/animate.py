@@ -74,10 +74,15 @@ def _html(kind: str, svg: str, data: dict, fps: float, width: int,
     frames = json.dumps(config, separators=(",", ":")).replace("</", "<\\/")
     controls = (
         '<div class="vdlab-anim-controls">'
-        f'<button type="button" id="{pid}-play" data-part="play">&#9654; play</button>'
+        f'<button type="button" id="{pid}-play" data-part="play">'
+        '<span aria-hidden="true">&#9654;</span> <span class="vdlab-anim-word">play</span>'
+        "</button>"
         f'<input id="{pid}-scrub" data-part="scrub" type="range" min="0" '
-        f'max="{len(rounded["t"]) - 1}" value="0" step="1" style="width:{width - 190}px">'
-        f'<span id="{pid}-time" data-part="time">t = 0.00 s</span></div>'
+        f'max="{len(rounded["t"]) - 1}" value="0" step="1" aria-label="time" '
+        f'style="width:{width - 190}px">'
+        f'<span id="{pid}-time" data-part="time">t = 0.00 s</span>'
+        '<span class="vdlab-anim-status" role="status" aria-live="polite" '
+        'data-part="status"></span></div>'
     )
     return Animation(f'<div id="{pid}" class="vdlab-anim"><style>{_STYLE}</style>{svg}{controls}'
                 f'<script type="application/json" class="vdlab-anim-data">{frames}</script>'

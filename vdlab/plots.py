@@ -13,6 +13,10 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle, FancyArrowPatch, Rectangle
 
+from vdlab import figures
+
+figures.apply_style()  # the diagrams' "C0", "C3" are the colour-blind-safe palette's
+
 __all__ = ["draw_pendulum", "draw_quarter_car", "draw_wheel"]
 
 

@@ -45,6 +45,12 @@ from matplotlib.lines import Line2D
 from matplotlib.text import Text
 from PIL import Image
 
+from vdlab import figures
+
+# The explorers' "C0", "C1"... and unstyled curves: the colour-blind-safe palette, each
+# colour with its own line style (vdlab.figures).
+figures.apply_style()
+
 # The page's half: the script that draws the frames and follows the sliders, and its style.
 PAGE_SCRIPT = (files("vdlab.explore") / "canvas.js").read_text(encoding="utf-8")
 PAGE_STYLE = (files("vdlab.explore") / "canvas.css").read_text(encoding="utf-8")
@@ -75,9 +81,12 @@ class LiveCanvas(anywidget.AnyWidget):
     # a frame answers (see the script: at most IN_FLIGHT requests wait for a frame).
     controls = traitlets.Dict().tag(sync=True, **widgets.widget_serialization)
     # What the page needs to name a frame by the sliders' values as the kernel does
-    # (engine._key): each slider's name, minimum and step, in the sliders' order. Set from
+    # (engine._key), and to name each slider for a screen reader: each slider's name,
+    # minimum, step, accessible label and unit, in the sliders' order. Set from
     # `controls`, so the page never reads them from ipywidgets' own slider models.
     key_steps = traitlets.List().tag(sync=True)
+    # The curves' key values (vdlab.figures.key_values), the page's "describe" table.
+    table = traitlets.List().tag(sync=True)
     # The CSS class of those sliders; each also has the class slider_class + "--" + its name.
     slider_class = traitlets.Unicode("").tag(sync=True)
     answered = traitlets.Int(0).tag(sync=True)
@@ -90,7 +99,20 @@ class LiveCanvas(anywidget.AnyWidget):
 
     @traitlets.observe("controls")
     def _controls_changed(self, change) -> None:
-        self.key_steps = [[name, s.min, s.step] for name, s in change["new"].items()]
+        self.key_steps = [[name, s.min, s.step, _spoken(s), _unit(s)]
+                          for name, s in change["new"].items()]
+
+
+def _unit(slider) -> str:
+    """The unit in a slider's label, "L (m)" -> "m"; none for a pure number, "B (-)"."""
+    label = slider.description
+    unit = label[label.rfind("(") + 1:-1] if label.endswith(")") and "(" in label else ""
+    return "" if unit == "-" else unit
+
+
+def _spoken(slider) -> str:
+    """A slider's accessible name: its label with the unit, and what it means."""
+    return f"{slider.description}: {slider.tooltip}" if slider.tooltip else slider.description
 
 
 def attach(fig: Figure) -> LiveCanvas:
@@ -205,6 +227,7 @@ def send_frame(canvas: LiveCanvas, fig: Figure, background: bytes | None,
         canvas.points = points
         canvas.key = key
         canvas.gen = gen
+        canvas.table = figures.key_values(fig)
         if answered is not None:
             canvas.answered = max(canvas.answered, answered)
         if summary is not None:

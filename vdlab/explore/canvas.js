@@ -1,19 +1,73 @@
 // A frame's name, as the kernel writes it (vdlab.explore.engine._key): "name:step number"
 // for each slider, in the sliders' order, the step number rounded half up. `steps` is
-// the kernel's [[name, minimum, step], ...] (the canvas' key_steps).
+// the kernel's [[name, minimum, step, label, unit], ...] (the canvas' key_steps).
 export function frameKey(values, steps) {
   return steps.map(([name, low, step]) =>
     name + ":" + Math.floor((values[name] - low) / step + 0.5)).join(",");
+}
+
+// The figure for those who cannot see it: a table of each curve's key values (the
+// kernel's vdlab.figures.key_values of the frame it sent last).
+const COLUMNS = [["panel", "panel"], ["curve", "curve"], ["from", "from"], ["to", "to"],
+                 ["start", "first value"], ["end", "last value"], ["min", "min"],
+                 ["max", "max"]];
+function fillTable(table, rows) {
+  table.replaceChildren();
+  const caption = table.createCaption();
+  caption.textContent = "The curves shown: their range of the horizontal axis and their values";
+  const head = table.createTHead().insertRow();
+  for (const [, title] of COLUMNS) {
+    const th = document.createElement("th");
+    th.scope = "col"; th.textContent = title; head.appendChild(th);
+  }
+  const body = table.createTBody();
+  for (const row of rows) {
+    const tr = body.insertRow();
+    for (const [key] of COLUMNS) tr.insertCell().textContent = row[key];
+  }
+}
+
+// Each slider's handle (noUiSlider's, role="slider") named as its label shows it, with
+// the unit: "L (m)". Views come and go (a re-rendered output), so every new one is named.
+function nameHandles(model) {
+  const mine = model.get("slider_class");
+  for (const [name, , , label] of model.get("key_steps")) {
+    for (const handle of document.querySelectorAll(`.${mine}--${name} .noUi-handle`)) {
+      if (handle.getAttribute("aria-label") !== label) handle.setAttribute("aria-label", label);
+    }
+  }
 }
 
 function render({ model, el }) {
   const summary = document.createElement("div");  // a line of results above the figure
   summary.className = "vdlab-live-summary widget-html-content";
   el.appendChild(summary);
+  // What a screen reader announces: the summary once the hand lets go of a slider (or a
+  // key moved it), not at every frame of a drag.
+  const status = document.createElement("div");
+  status.className = "vdlab-live-status";
+  status.setAttribute("role", "status");
+  status.setAttribute("aria-live", "polite");
+  el.appendChild(status);
   const canvas = document.createElement("canvas");
   canvas.className = "vdlab-live-canvas";
   canvas.dataset.frames = "0";
+  canvas.setAttribute("role", "img");
   el.appendChild(canvas);
+  const details = document.createElement("details");
+  details.className = "vdlab-live-describe";
+  const opener = document.createElement("summary");
+  opener.textContent = "Describe the figure: a table of the curves' key values";
+  const table = document.createElement("table");
+  details.append(opener, table);
+  el.appendChild(details);
+  const described = () => fillTable(table, model.get("table") || []);
+  model.on("change:table", described);
+  described();
+  let announce = false;  // a slider's value was set (let go, a key): say the result
+  const naming = new MutationObserver(() => nameHandles(model));
+  naming.observe(document.body, { childList: true, subtree: true });
+  nameHandles(model);
   const ctx = canvas.getContext("2d");
   let background = null, loading = false, queued = false, frames = 0, fresh = true;
 
@@ -146,6 +200,13 @@ function render({ model, el }) {
     for (const c of frame.lines) { drawLine(c, frame.xy, start); start += 2 * c.n; }
     for (const t of frame.texts) drawText(t);
     if (frame.summary !== shown) { shown = frame.summary; summary.innerHTML = shown; }
+    // the picture in words, for this frame: the results and the values they are for
+    const values = handValues();
+    const said = model.get("key_steps").map(([name, , , , unit]) =>
+      name + " = " + Number(values[name]).toPrecision(4) + (unit ? " " + unit : "")).join(", ");
+    const words = (summary.textContent || "").trim();
+    canvas.setAttribute("aria-label", (words ? words + ". " : "") + "Values: " + said + ".");
+    if (announce && frame.key === handKey()) { announce = false; status.textContent = words; }
     if (frame.key === handKey()) el.classList.remove("vdlab-live-lagging");  // caught up
     // for tests and benchmarks: frames drawn, the values shown, frames drawn from the
     // store (not the synced frame), and of those the frames that were sent ahead
@@ -241,7 +302,7 @@ function render({ model, el }) {
       const m = await model.widget_manager.get_model(String(ref).replace("IPY_MODEL_", ""));
       sliders.set(name, m);
       // let go, a key, a typed value or Python: the slider's own value is the newest
-      m.on("change:value", () => { delete live[name]; want(); });
+      m.on("change:value", () => { delete live[name]; announce = true; want(); });
     }
     sent = Math.max(sent, model.get("answered"));
   })();
@@ -271,6 +332,7 @@ function render({ model, el }) {
   return () => {
     for (const type of reached) document.removeEventListener(type, hook, true);
     clearTimeout(lagTimer);
+    naming.disconnect();
   };
 }
 export default { render };

@@ -41,7 +41,7 @@ from IPython import get_ipython
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from vdlab import _validate
+from vdlab import _validate, figures
 from vdlab._timelimit import StudentCodeTimeout, time_limit
 from vdlab.explore import _canvas
 from vdlab.explore.spec import Choice, Line, Model, Panel
@@ -655,6 +655,8 @@ class ExplorerBox(widgets.VBox):
             with io.BytesIO() as png:
                 self.explorer.fig.savefig(png, format="png")  # saving draws the live artists
                 bundle["image/png"] = base64.b64encode(png.getvalue()).decode("ascii")
+            # the picture's words, where nbconvert's templates look (vdlab/templates)
+            return bundle, {"image/png": {"alt": figures.alt_text(self.explorer.fig)}}
         return bundle
 
     def close(self) -> None:

@@ -1,0 +1,120 @@
+"""Every figure says what it shows in words, and no two compared curves differ by colour
+alone (issue 22, items 1 and 4), checked in real kernels."""
+
+from __future__ import annotations
+
+import html
+import re
+
+import accessibility_support as acc
+import nbformat
+import numpy as np
+import pytest
+from browser_support import write_notebook
+from matplotlib.figure import Figure
+from nbclient import NotebookClient
+
+from vdlab import figures
+
+
+def _run(tmp_path, sources: list[str]) -> nbformat.NotebookNode:
+    path = write_notebook(tmp_path / "figs.ipynb", sources)
+    nb = nbformat.read(path, as_version=4)
+    NotebookClient(nb, timeout=120, kernel_name="python3").execute()
+    return nb
+
+
+def _alts(nb) -> list[str]:
+    return [html.unescape(m) for cell in nb.cells for out in cell.get("outputs", [])
+            for m in re.findall(r'<img [^>]*alt="([^"]*)"', out.get("data", {})
+                                .get("text/html", ""))]
+
+
+def test_alt_text_names_the_axes_the_curves_and_their_values():
+    fig = Figure()
+    ax = fig.add_subplot()
+    t = np.linspace(0, 10, 101)
+    ax.plot(t, 30 * np.exp(-t / 4) * np.cos(2 * t), label="θ(t)")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel(r"$\theta$ (°)")
+    ax.set_title("Pendulum")
+    text = figures.alt_text(figures.describe(fig, "A decaying swing."))
+    assert text.startswith("A decaying swing.")
+    assert "Pendulum" in text and "t (s)" in text and "theta (°)" in text and "θ(t)" in text
+    assert "starts at 30" in text and f"ends at {30 * np.exp(-2.5) * np.cos(20):.3g}" in text
+    with pytest.raises(ValueError, match="text must be a sentence"):
+        figures.describe(fig, "  ")
+
+
+@pytest.mark.timeout(180)
+def test_inline_figures_carry_alt_text_in_a_real_kernel(tmp_path):
+    """%matplotlib inline's own display at the end of a cell goes through vdlab's
+    formatter, also when %matplotlib inline comes after import vdlab; describe() wins."""
+    nb = _run(tmp_path, [
+        "import vdlab\n%matplotlib inline\nimport matplotlib.pyplot as plt",
+        "plt.plot([0, 1, 2], [3, 1, 2], label='speed'); plt.xlabel('t (s)'); plt.legend()",
+        "fig, ax = plt.subplots(); ax.plot([0, 1], [5, 6], label='x')\n"
+        "vdlab.figures.describe(fig, 'The lesson: x grows.');",
+        "%matplotlib inline\nplt.plot([0, 4], [0, 1], label='again')",
+    ])
+    alts = _alts(nb)
+    assert len(alts) == 3, alts
+    assert "speed: starts at 3, ends at 2, min 1, max 3" in alts[0] and "t (s)" in alts[0]
+    assert alts[1].startswith("The lesson: x grows.")
+    assert "again" in alts[2]
+    for cell in nb.cells[1:]:  # the PNG is still there for every other front end
+        assert any("image/png" in o.get("data", {}) for o in cell.outputs)
+
+
+@pytest.fixture(scope="module")
+def executed(tmp_path_factory):
+    """The solution notebooks executed once (accessibility_support.execute)."""
+    return acc.executed_notebooks(tmp_path_factory)
+
+
+@pytest.mark.timeout(900)
+def test_no_figure_in_the_notebooks_has_an_empty_or_placeholder_alt(executed):
+    for name, (path, _figs) in executed.items():
+        shown = acc.images(path)
+        assert shown, f"{name}: no figure output at all"
+        bad = [(cell, alt) for cell, alt in shown
+               if len(alt.strip()) < 20 or acc.PLACEHOLDER in alt]
+        assert not bad, f"{name}: figures without a real alt text: {bad}"
+
+
+def _compared(ax: dict) -> list[dict]:
+    """The curves of an axes (a diagram with its axis off has none): visible lines of
+    several points."""
+    if not ax["axison"]:
+        return []
+    return [line for line in ax["lines"] if line["visible"] and line["n"] >= 3]
+
+
+# The notebooks' own plotting cells that still pick a style per curve by colour alone
+# (explicit "C0-" styles, or one style for all): their lesson text is being edited in
+# parallel (issue 21), so they are listed for that edit rather than changed here. Strict:
+# once they are fixed this test passes, and the mark must go.
+NOTEBOOK_CELLS_TO_FIX = ("01 cell-33 and the damping cell after it (Task 4), 02 cell-45 "
+                         "(wheel and road both dotted), 02 cell-67 (ISO road: '-' for every K), "
+                         "03 cell-52 (braking_plots: slip and force panels) and cell-60")
+
+
+@pytest.mark.xfail(strict=True, reason="notebook cells still to fix: " + NOTEBOOK_CELLS_TO_FIX)
+@pytest.mark.timeout(900)
+def test_no_two_compared_curves_differ_by_colour_alone(executed):
+    """Every Figure the notebooks create: in each axes, two curves of different colours
+    also differ in line style or marker."""
+    problems, checked = [], 0
+    for name, (_path, figs) in executed.items():
+        for fig in figs:
+            for ax in fig["axes"]:
+                lines = _compared(ax)
+                for i, a in enumerate(lines):
+                    for b in lines[i + 1:]:
+                        checked += 1
+                        if a["color"] != b["color"] and (a["ls"], a["marker"]) == \
+                                (b["ls"], b["marker"]):
+                            problems.append(f"{name}: {fig['title'] or ax['title'] or ax['ylabel']}"
+                                            f": {a['label']} vs {b['label']} ({a['ls']})")
+    assert checked > 10, f"only {checked} pairs of curves found: the walk saw no figures"
+    assert not problems, "curves told apart by colour alone:\n" + "\n".join(problems)
