@@ -73,7 +73,21 @@ def _animate_reversed():
     return _animate(t[::-1], Z[::-1])
 
 
+def _wheel_eom(t, z):
+    return tyre_forces_eom(t, z, 300.0, 1.0, 0.3, 0.18, 1.5, 3000.0, -300.0)
+
+
+def _event_stop():
+    """The student's way: ode45 with a terminal event on Vx = 0, then the handout's stop."""
+    from vdlab.solver import event
+
+    sol = ode45(_wheel_eom, [0.0, 20.0], list(WHEEL), rtol=1e-10, atol=1e-12,
+                events=event(lambda t, z: z[1], terminal=True, direction=-1))
+    return handout_stop(sol.t, sol.Z[:, 0], sol.Z[:, 1])[0]
+
+
 OWN_OUTPUT = [
+    habit("handout_stop-of-ode45-with-a-stop-event", _event_stop, _stop_by_invariant),
     habit("handout_stop-of-brake_to_stop-t_stop", lambda: _stop_of(accurate=True)[0],
           _stop_by_invariant),
     habit("handout_stop-of-brake_to_stop-x_stop",
@@ -150,6 +164,12 @@ RESONANCE = [
     habit("frequency_response_1mass-undamped-resonance-travel",
           lambda: abs(frequency_response_1mass(F1, 440.0, 22000.0, 0.0).travel),
           lambda: np.array(math.inf)),
+    # exactly singular in floating point (the two-mass frequencies are not: huge, below)
+    *(habit(f"frequency_response_1mass-undamped-resonance-{field}-is-inf-plus-0j",
+            lambda field=field: np.atleast_1d(getattr(frequency_response_1mass(
+                F1, 440.0, 22000.0, 0.0), field)).astype(complex).view(float),
+            lambda: np.array([math.inf, 0.0]))
+      for field in ("body", "body_acc", "travel")),
     habit("frequency_response_1mass-undamped-resonance-acc",
           lambda: abs(frequency_response_1mass([F1], 440.0, 22000.0, 0.0).body_acc),
           lambda: np.array([math.inf])),

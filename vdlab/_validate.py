@@ -4,6 +4,17 @@ Each check raises a ValueError (or TypeError) that names the parameter, repeats
 the value it was given and says what is allowed, so a student sees *their*
 mistake rather than a traceback from deep inside numpy or scipy.
 
+One place per kind of input (issue 20):
+
+* numbers and arrays: ``number``, ``finite``, ``positive``, ``real_array``, ``array``;
+* the shape normaliser: ``vector``, ``times`` and ``rows_per_time`` for what a
+  MATLAB user passes as a vector (a row, a column, an np.matrix);
+* the road adapter: ``check_road``, ``road_values`` (one time) and
+  ``road_on_times`` (many times, also for roads written for one time);
+* argument order: ``arguments`` (which arguments, in which order) and
+  ``time_first`` (odeint's f(z, t) given where f(t, z) is called);
+* extremes: ``not_finite`` and ``too_extreme``, naming every parameter.
+
 The checks are written with plain comparisons: ``not (0 < value < inf)`` is
 false for NaN, inf and non-positive numbers alike, and costs well under a
 microsecond, which matters inside an equation of motion called thousands of
@@ -353,11 +364,12 @@ def time_first(fun: object, name: str) -> None:
         return
     if len(parameters) >= 2 and parameters[1] in ("t", "time") and parameters[0] in _STATE_NAMES:
         first, second = parameters[:2]
+        called = getattr(fun, "__name__", "")
+        fix = (f"def {called}(t, {first}, ...), or wrap it: lambda t, {first}: "
+               f"{called}({first}, t)" if called.isidentifier() else f"lambda t, {first}: ...")
         raise TypeError(
             f"{name} takes ({first}, {second}): the order of SciPy's odeint. vdlab's solvers, "
-            f"like MATLAB's ode45, call {name}(t, {first}) with the time first: write "
-            f"def {getattr(fun, '__name__', name)}(t, {first}, ...) (or wrap it: "
-            f"lambda t, {first}: {getattr(fun, '__name__', name)}({first}, t))."
+            f"like MATLAB's ode45, call {name}(t, {first}) with the time first: write {fix}."
         )
 
 

@@ -512,8 +512,8 @@ def _unbounded_where(z: np.ndarray, *amplitudes: np.ndarray) -> list[np.ndarray]
     at = np.isinf(z).any(axis=1)
     out = []
     for a in amplitudes:
-        a = a.copy()
-        a.reshape(-1)[at] = _UNBOUNDED
+        a = np.array(a, dtype=complex)  # a copy, and an array even for one frequency
+        a.reshape(-1)[at] = _UNBOUNDED  # inf - 1 and -omega^2 inf are no longer (inf, 0)
         out.append(a)
     return out
 
@@ -533,7 +533,8 @@ def frequency_response_1mass(f, m: float, K: float, c: float) -> FrequencyRespon
     z = _response(state_space_1mass(0.0, m, K, c), f)
     body = z[:, 0].reshape(f.shape)
     omega = 2 * math.pi * f
-    body, acc, travel = _unbounded_where(z, body, -(omega**2) * body, body - 1)
+    with np.errstate(invalid="ignore"):  # inf times 0 at an undamped resonance: replaced
+        body, acc, travel = _unbounded_where(z, body, -(omega**2) * body, body - 1)
     return FrequencyResponse(f=f, body=body, body_acc=acc, travel=travel)
 
 
@@ -551,7 +552,8 @@ def frequency_response_2mass(f, mu: float, ms: float, K: float, kt: float,
     z = _response(state_space_2mass(0.0, mu, ms, K, kt, c), f)
     xs, xu = z[:, 0].reshape(f.shape), z[:, 2].reshape(f.shape)
     omega = 2 * math.pi * f
-    body, acc, travel, tyre = _unbounded_where(z, xs, -(omega**2) * xs, xs - xu, xu - 1)
+    with np.errstate(invalid="ignore"):
+        body, acc, travel, tyre = _unbounded_where(z, xs, -(omega**2) * xs, xs - xu, xu - 1)
     return FrequencyResponse(f=f, body=body, body_acc=acc, travel=travel, tyre=tyre)
 
 

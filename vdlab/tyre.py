@@ -403,7 +403,10 @@ def handout_stop(t, x, Vx) -> tuple[float, float]:
 
     The first sample with Vx == 0 if there is one; otherwise the midpoint of the
     two samples around the first Vx < 0. Its error is up to half an output step,
-    where an event finds the crossing to the solver's tolerance.
+    where an event finds the crossing to the solver's tolerance. A solve ended by
+    an event on Vx = 0 ends at Vx of about 1e-15 (the root finder's rounding):
+    |Vx| below 1e-12 of the largest speed counts as 0. t, x and Vx may be lists,
+    rows or columns.
     """
     t = _validate.times("t", t)
     x = _validate.vector("x", x, "distances in m")
@@ -413,7 +416,7 @@ def handout_stop(t, x, Vx) -> tuple[float, float]:
             f"t, x and Vx must have one value per time (each a list, a row or a column), got "
             f"t of shape {t.shape}, x of shape {x.shape} and Vx of shape {Vx.shape}"
         )
-    exact = np.flatnonzero(Vx == 0)
+    exact = np.flatnonzero(np.abs(Vx) <= 1e-12 * np.max(np.abs(Vx)))
     if exact.size:
         k = exact[0]
         return float(t[k]), float(x[k])
