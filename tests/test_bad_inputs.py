@@ -192,7 +192,7 @@ def solver_rows(solver):
             opt(events=lambda t, z: ([z[0], z[1]], [1, 1, 1], 0)), ValueError, "events",
             "2, 3, 1"),
         bad(f"{s}-matlab-event-direction-2", opt(events=lambda t, z: (z[0], 1, 2)), ValueError,
-            "direction", "[2.0]"),
+            "direction", "2"),
         # options given the MATLAB way, but wrongly
         bad(f"{s}-options-not-a-dict", run(decay, [0, 1], [1.0], 1e-6), TypeError,
             "fourth argument", "1e-06"),

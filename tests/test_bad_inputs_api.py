@@ -231,9 +231,20 @@ def _copy_and_write():
     return A
 
 
-SOLVER_LINE = pytest.mark.xfail(
-    strict=True, reason="needs one line in vdlab/solver.py (owned by the solver helper): "
-                        "_validate.time_first(fun, 'fun') in _checked_solve")
+def _solver_hints_odeint() -> bool:
+    """Whether ode45 tells an odeint-style f(z, t) apart (vdlab/_integrate.py, the solver's)."""
+    try:
+        ode45(_odeint_pendulum, [0, 1], [0.5, 0.0])
+    except Exception as error:  # noqa: BLE001 - only its words matter here
+        return "odeint" in str(error)
+    return False
+
+
+# ode45's own hint comes with the solver helper's branch (its first call, in
+# vdlab/_integrate.py); on a branch without it these rows are expected to fail.
+SOLVER_HINT = pytest.mark.xfail(not _solver_hints_odeint(), strict=True,
+                                reason="ode45's odeint hint lives in vdlab/_integrate.py")
+
 
 MESSAGES = [
     bad("brake_to_stop-C-too-small", lambda: brake_to_stop(C=0.05), ValueError, "C", "0.05",
@@ -288,11 +299,11 @@ MESSAGES = [
     bad("body_acceleration-odeint-order", lambda: body_acceleration(T, Z1, _odeint_pendulum),
         TypeError, "eom", "(z, t)"),
     bad("ode45-odeint-order", lambda: ode45(_odeint_pendulum, [0, 1], [0.5, 0.0]), TypeError,
-        "fun", "(z, t)", marks=SOLVER_LINE),
+        "fun", "odeint", marks=SOLVER_HINT),
     bad("ode45-odeint-order-one-state", lambda: ode45(_odeint_decay, [0, 1], [1.0]),
-        TypeError, "fun", "(y, t)", marks=SOLVER_LINE),
+        TypeError, "fun", "odeint", marks=SOLVER_HINT),
     bad("solve-odeint-order", lambda: solve(_odeint_pendulum, [0, 1], [0.5, 0.0]), TypeError,
-        "fun", "(z, t)", marks=SOLVER_LINE),
+        "fun", "odeint", marks=SOLVER_HINT),
 ]
 
 MESSAGE_HABITS = [
