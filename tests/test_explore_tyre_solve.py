@@ -138,6 +138,39 @@ def test_a_students_function_gives_the_same_curves_at_a_stiff_corner():
         assert np.abs(ours[key][:n] - theirs[key][:n]).max() <= 1e-2 * scale, key
 
 
+def _handout_tyre(t, z, m, J, R, B, C, D, T):
+    """A student's tyre_forces_eom as notebook 03 has them write it: no slip= argument."""
+    return handout_eom(t, z, m, J, R, B, C, D, T, 1.0)
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize("changes", [{"B": 10.0, "T": 500.0}, {"B": 17.0, "T": 500.0},
+                                     {"B": 17.0, "T": -300.0}],
+                         ids=["B=10 drive", "B=17 drive", "B=17 brake"])
+def test_a_students_tyre_draws_the_physics_not_solver_chatter(changes):
+    """Notebook 03 cell 44 with "a realistic tyre": the student's fx is the tight solve's.
+
+    At B = 10, T = +500 N m the rolling wheel's slip relaxes within milliseconds,
+    so fx settles where the tyre's force accelerates car and wheel together:
+    T / (R + J / (m R)) = 1607 N. ode45 at its stability limit drew 1268-1666 N.
+    """
+    v = values(**changes)
+    r = tyre_model(_handout_tyre).solve(v)
+    ref = reference(v)
+    grid = r["t"][:-1] if r["stopped"] else r["t"]
+    inside = grid[(grid > 0.5) & (grid <= ref.t[-1] - 0.1)]  # after the first slip transient
+    z = ref.sol(inside)
+    m, J, R, B, C, D, T = (v[k] for k in "mJRBCDT")
+    fx_ref = -D * np.sin(C * np.arctan(B * np.array(
+        [handout_slip(Vx, w, R) for Vx, w in zip(z[1], z[2], strict=True)]))) / 1000
+    fx = r["fx"][np.searchsorted(r["t"], inside)]
+    assert np.abs(fx - fx_ref).max() <= 0.01 * D / 1000
+    if T > 0:  # driving: the steady force, from momentum alone
+        steady = T / (R + J / (m * R)) / 1000
+        late = r["t"] > 2.0
+        assert np.abs(r["fx"][late] - steady).max() <= 0.005 * steady
+
+
 def test_the_explorer_shows_the_stiff_corner_solve():
     e = explore.tyre(B=20.0, D=6000.0, T=-1500.0).explorer
     assert e.error is None and e.result["stopped"]
@@ -190,6 +223,16 @@ def test_stiff_integrate_respects_an_events_direction():
     assert sol.status == 0 and sol.t[-1] == 5.0 and sol.t_events[0].size == 0
 
 
-def test_stiff_integrate_takes_no_breakpoints():
-    with pytest.raises(ValueError, match="breakpoints"):
-        integrate(_stiff_pair, np.linspace(0, 1, 11), [0.0, 0.0], stiff=True, breakpoints=[0.5])
+@pytest.mark.timeout(60)
+def test_stiff_integrate_restarts_at_breakpoints_and_never_evaluates_them():
+    """LSODA from the start, with a breakpoint: f is never called at it, and the answer holds."""
+    seen = []
+
+    def recorded(t, z):
+        seen.append(t)
+        return _stiff_pair(t, z)
+
+    times = np.linspace(0.0, 1.0, 11)
+    sol = integrate(recorded, times, [0.0, 0.0], stiff=True, breakpoints=[0.55])
+    assert sol.method == "LSODA" and 0.55 not in seen
+    assert np.abs(sol.Z[1:] - _stiff_pair_exact(times)[1:]).max() < 1e-3

@@ -105,9 +105,9 @@ class EventSet:
                 f"{isterminal.size}, {direction.size}: they must have the same length")
         if not np.isin(isterminal, (0, 1)).all():
             raise ValueError(f"{name}: isterminal must be 0 or 1 (False or True), "
-                             f"got {show(first[1])}")
+                             f"got {isterminal.tolist()}")
         if not np.isin(direction, (-1, 0, 1)).all():
-            raise ValueError(f"{name}: direction must be -1, 0 or +1, got {show(first[2])}")
+            raise ValueError(f"{name}: direction must be -1, 0 or +1, got {direction.tolist()}")
         self._funs.append((name, ev, m))
         self.names += [name] if m == 1 else [f"{name} (value {k})" for k in range(m)]
         self.terminal += np.broadcast_to(isterminal, m).astype(bool).tolist()
@@ -139,6 +139,9 @@ class EventSet:
         view = self._read_only(z)
         for name, ev, m in self._funs:
             got = self._call(ev, t, view)
+            if m is None and isinstance(got, float):  # the usual case (np.float64 too), quickly
+                out.append(float(got))
+                continue
             if m is None:
                 if _is_matlab_form(got):
                     raise TypeError(

@@ -106,32 +106,43 @@ def read_only(z: np.ndarray) -> np.ndarray:
 
 
 def wrap_derivative(fun: Callable, n: int, caller: str) -> Callable[[float, list], list]:
-    """fun(t, z) as the stepper calls it: a list of floats in, a list of n floats out.
+    """fun(t, z) as the steppers call it: a list of floats in, a list of n floats out.
 
     ``fun`` receives a new read-only array: a write into it raises with
     ALIASING_MESSAGE, the course's rule for all student code (in SciPy the
     same write would change the solver's state). The wrapper counts its calls
-    in ``rhs.calls[0]``.
+    in ``rhs.calls[0]``; ``rhs.array(t, z)`` is the same with arrays in and
+    out, for SciPy's LSODA.
     """
     shape = (n,)
     calls = [0]
 
-    def rhs(t: float, values: list) -> list:
+    def on_array(t: float, z: np.ndarray) -> np.ndarray:
         calls[0] += 1
-        z = np.array(values)
         z.setflags(write=False)
         try:
             out = fun(t, z)
         except ValueError as exc:
             _raise_if_aliasing(exc, t)
-            if not all(-math.inf < v < math.inf for v in values):
+            if not np.isfinite(z).all():
                 raise _overflow(caller, t, z) from exc
             raise
         if type(out) is np.ndarray and out.dtype is _F64 and out.shape == shape:
-            return out.tolist()  # the usual case, checked in a few hundred nanoseconds
-        return _as_derivative(out, t, n).tolist()
+            return out  # the usual case, checked in a few hundred nanoseconds
+        return _as_derivative(out, t, n)
+
+    def rhs(t: float, values: list) -> list:
+        return on_array(t, np.array(values)).tolist()
+
+    def on_solver_array(t: float, y: np.ndarray) -> np.ndarray:
+        out = on_array(float(t), y.copy())  # a copy: the student never holds LSODA's state
+        values = out.tolist()
+        if not all(-math.inf < v < math.inf for v in values):  # LSODA would not stop at a NaN
+            raise _non_finite(values, float(t), y.tolist())
+        return np.array(values)
 
     rhs.calls = calls  # type: ignore[attr-defined]
+    rhs.array = on_solver_array  # type: ignore[attr-defined]
     return rhs
 
 
@@ -208,11 +219,13 @@ def _written_for_odeint(fun: Callable, t0: float, z0: np.ndarray) -> bool:
         names = []
     if len(names) == 2 and names[0].lower() in STATE_NAMES and names[1].lower() in ("t", "time"):
         return True
+    if z0.size < 2:  # with one state, a number and a state look alike
+        return False
     try:
         out = np.asarray(fun(read_only(z0.copy()), t0), dtype=float)
     except Exception:  # noqa: BLE001 - any failure means "not odeint's order either"
         return False
-    return out.size == z0.size and bool(np.isfinite(out).all())
+    return out.shape == z0.shape and bool(np.isfinite(out).all())
 
 
 @lru_cache(maxsize=16)
@@ -360,15 +373,19 @@ def _lsoda_loses(run: _Run, pace45: tuple, spent: int, covered: float, t: float,
             f"second, ode45 {calls45 / max(seconds45, 1e-300):.3g}")
 
 
+def _non_finite(value: list, t: float, y: list) -> ValueError:
+    return ValueError(
+        f"fun returned non-finite values {value} at t = {t:.6g} s, z = {y}: "
+        "the solution blew up or the equations divide by zero there"
+    )
+
+
 def _finite_only(rhs: Callable) -> Callable[[float, list], list]:
     """rhs that raises, naming t and z, as soon as fun returns NaN or inf."""
     def checked(t: float, y: list) -> list:
         value = rhs(t, y)
         if not all(-math.inf < v < math.inf for v in value):
-            raise ValueError(
-                f"fun returned non-finite values {value} at t = {t:.6g} s, z = {y}: "
-                "the solution blew up or the equations divide by zero there"
-            )
+            raise _non_finite(value, t, y)
         return value
 
     return checked
@@ -482,12 +499,15 @@ class _Lsoda:
 
     name = "LSODA"
 
-    def __init__(self, run: _Run, rhs: Callable, t: float, y: list, t_bound: float):
+    def __init__(self, run: _Run, rhs: Callable, t: float, y: list, t_bound: float,
+                 requested: np.ndarray | None):
         o = run.opts
-        checked = _finite_only(rhs)  # LSODA has no step rejection to stop at a NaN
-        self.solver = LSODA(lambda t, z: np.array(checked(float(t), z.tolist())), t, np.array(y),
-                            t_bound, max_step=o["max_step"], rtol=o["rtol"], atol=o["atol"])
+        self.solver = LSODA(rhs.array, t, np.array(y), t_bound, max_step=o["max_step"],
+                            rtol=o["rtol"], atol=o["atol"])
         self.direction = 1.0 if t_bound >= t else -1.0
+        # the output times along the direction of integration, to know which steps need
+        # their interpolant (making one costs more than a step of a small system)
+        self.ahead = None if requested is None else self.direction * requested
         self.t = self.t_old = self.t_begin = t
         self.y = y
         self.ends: list[float] = []
@@ -503,10 +523,16 @@ class _Lsoda:
         self.t_old, self.t, self.y = float(s.t_old), float(s.t), s.y.tolist()
         self.ends.append(self.t)
         self.states.append(s.y)
-        self.denses.append(s.dense_output())
+        wanted = self.ahead is None
+        if not wanted:
+            k = np.searchsorted(self.ahead, self.direction * self.t_old, side="right")
+            wanted = k < self.ahead.size and self.ahead[k] <= self.direction * self.t
+        self.denses.append(s.dense_output() if wanted else None)
         return True
 
     def dense(self) -> Callable[[float], np.ndarray]:
+        if self.denses[-1] is None:  # an event needs it after all
+            self.denses[-1] = self.solver.dense_output()
         return self.denses[-1]
 
     def looks_stiff(self) -> bool:
@@ -519,7 +545,11 @@ class _Lsoda:
         denses = self.denses
 
         def at_times(step, times):
-            return np.array([denses[s](t) for s, t in zip(step, times, strict=True)])
+            out = np.empty((times.size, len(self.y)))
+            for s in np.unique(step):  # each step's interpolant once, for all its times
+                inside = step == s
+                out[inside] = denses[s](times[inside]).T
+            return out
 
         def at_fractions(inner_t):
             return np.stack([denses[s](inner_t[s]).T for s in range(len(denses))])
@@ -584,7 +614,7 @@ def _piece(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None, h0: 
     direction = 1.0 if t_bound >= t_begin else -1.0
     keep_stages = bool(fractions.size) or requested is not None
     if mode == "LSODA":
-        stepper = _Lsoda(run, rhs, t_begin, y, t_bound)
+        stepper = _Lsoda(run, rhs, t_begin, y, t_bound, requested)
     else:
         stepper = _Ode45(run, rhs, t_begin, y, f, h0, t_bound, keep_stages)
     may_switch = mode == "auto"
@@ -632,7 +662,7 @@ def _piece(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None, h0: 
         _switch(run, to, stepper.t, why)
         phase_calls = calls[0]
         if to == "LSODA":
-            stepper = _Lsoda(run, rhs, stepper.t, stepper.y, t_bound)
+            stepper = _Lsoda(run, rhs, stepper.t, stepper.y, t_bound, requested)
         else:
             stepper = _Ode45(run, rhs, stepper.t, stepper.y, None, None, t_bound, keep_stages)
             stiffness, pace45 = [0, 0], None
@@ -660,7 +690,7 @@ def run(caller: str, fun: Callable, ts: np.ndarray, z0: np.ndarray, opts: dict,
     try:
         f = check_first_call(rhs, t0, z0.tolist())
     except (TypeError, ValueError, IndexError) as exc:
-        if _written_for_odeint(fun, t0, z0):
+        if ALIASING_MESSAGE not in str(exc) and _written_for_odeint(fun, t0, z0):
             raise TypeError(
                 f"{caller} calls fun(t, z), t first, like MATLAB; scipy's odeint calls f(z, t). "
                 f"Your function looks written for odeint: swap its arguments, def f(t, z). "

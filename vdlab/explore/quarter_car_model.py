@@ -2,7 +2,9 @@
 
 vdlab's own model is solved exactly (vdlab.explore.solve.linear_response): it
 is linear, and each road is a constant plus a sinusoid between breakpoints. A
-student's function is solved with the course's ODE solver instead.
+student's function is solved with the course's ODE solver instead. Both are
+shown at the same times (vdlab.explore.solve.output_times): an even grid, finer
+after each of the road's breakpoints, so a step's or a ramp's peak is drawn.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ import numpy as np
 from vdlab import quarter_car as physics
 from vdlab import roads
 from vdlab.explore.engine import ExplorerBox, check_function, explorer, who_runs
-from vdlab.explore.solve import integrate, linear_response, road_pieces
+from vdlab.explore.solve import integrate, linear_response, output_times, road_pieces
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.parameters import DISPLAY_UNITS, ParameterTable
 
@@ -58,10 +60,23 @@ def _arguments(n: int, v: dict) -> tuple:
     return TWO["g"].default, v["mu"], v["ms"], v["K"], v["kt"], v["c"]
 
 
+def _state_space(n: int, v: dict):
+    return (physics.state_space_1mass if n == 1 else physics.state_space_2mass)(*_arguments(n, v))
+
+
+def _times(n: int, v: dict, road) -> np.ndarray:
+    """The output grid, refined after the road's breakpoints at the model's fastest mode.
+
+    A student's model is meant to be the same physics, so vdlab's state space
+    gives its fastest mode too.
+    """
+    fastest = float(np.abs(np.linalg.eigvals(_state_space(n, v).A)).max())
+    return output_times(v["t_end"], road.breakpoints, fastest)
+
+
 def _exact(n: int, v: dict, road, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(Z, body acceleration) of vdlab's model, exact on the grid."""
-    space = (physics.state_space_1mass if n == 1 else physics.state_space_2mass)(*_arguments(n, v))
-    A, B, d = space
+    A, B, d = _state_space(n, v)
     Z = linear_response(A, B, d, np.zeros(2 * n), times, road_pieces(road, times[-1]))
     u = np.column_stack(road(times))
     return Z, Z @ A[1] + u @ B[1] + d[1]
@@ -77,9 +92,9 @@ def quarter_car_model(eom_1mass: Callable | None = None,
 
     def solve(v: dict) -> dict:
         n = v["masses"]
-        times = np.linspace(0.0, v["t_end"], 801)
         eom = student[n]
         road = _road(v, v["road"] if eom is None or _takes_road(eom) else HANDOUT_ROAD[n])
+        times = _times(n, v, road)
         if eom is None:
             Z, acc = _exact(n, v, road, times)
         else:

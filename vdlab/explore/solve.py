@@ -1,14 +1,19 @@
 """The explorers' solve paths: one per kind of problem.
 
-* Nonlinear models (the pendulum, the wheel from rest) and every student
-  function: ``integrate``, the course's ODE solver (vdlab.solver).
-* vdlab's own right-hand sides known to be (or become) stiff, the rolling
-  wheel's: ``integrate(..., stiff=True)``, LSODA from the first step (no
-  ode45 steps spent finding out), with the same output rules.
+* Nonlinear models (the pendulum, the wheel) and every student function:
+  ``integrate``, the course's ODE solver (vdlab.solver.solve).
+* Right-hand sides known to be (or become) stiff, the rolling wheel's, whether
+  vdlab's or a student's: ``integrate(..., stiff=True)``, the same solver with
+  LSODA from the first step (no ode45 steps spent finding out): the same
+  output rules, events and read-only z.
 * The quarter car, linear between the road's breakpoints: ``linear_response``,
   exact on the output grid (no step-size control, no tolerance): each piece of
   the road is a constant plus a sinusoid, for which zdot = A z + B u(t) + d has
   a closed-form solution.
+
+``output_times`` is the grid the quarter car is shown on: even, plus finer
+points where the road has breakpoints (a step, a ramp), so that the peaks the
+notebook teaches appear in the explorer too.
 """
 
 from __future__ import annotations
@@ -16,13 +21,13 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 
 import numpy as np
-from scipy.integrate import LSODA
-from scipy.optimize import brentq
+import scipy.linalg
+from threadpoolctl import ThreadpoolController
 
 from vdlab import solver
 from vdlab.roads import SineRoad, StepRoad
 
-__all__ = ["RoadPiece", "integrate", "linear_response", "road_pieces"]
+__all__ = ["RoadPiece", "expm", "integrate", "linear_response", "output_times", "road_pieces"]
 
 # The stiff path's tolerances: rtol ten times tighter than ode45's default 1e-3, which
 # costs LSODA few steps and keeps the curves' error far below a pixel (tests measure it);
@@ -33,96 +38,21 @@ STIFF_RTOL, STIFF_ATOL = 1e-4, 1e-6
 def integrate(fun: Callable, times: np.ndarray, z0: Sequence[float], *,
               breakpoints: Sequence[float] = (), events=None,
               stiff: bool = False) -> solver.ODEResult:
-    """Solve dz/dt = fun(t, z) at ``times``: the course's ode45 with its stiffness fallback.
+    """Solve dz/dt = fun(t, z) at ``times`` with the course's solver (vdlab.solver.solve).
 
     ``fun`` gets a read-only z, so a student's write into z is an error that
     explains Python's aliasing, never a silently wrong curve.
 
-    ``stiff=True`` is for vdlab's own right-hand sides that are, or become,
-    stiff: LSODA (implicit BDF once it sees stiffness, Adams before) from the
-    start, instead of ode45 spending up to a thousand steps at its stability
-    limit before vdlab.solve hands over (LSODA's Jacobian by differences costs
-    3 calls of ``fun``). ``fun`` gets the solver's own array there, so it must
-    not write into z: never give it student code.
+    ``stiff=True`` is for right-hand sides that are, or become, stiff (a
+    rolling wheel: its slip relaxes in J Vx / (R^2 dfx/dsx) seconds): LSODA
+    from the start at rtol 1e-4, instead of ode45 spending up to a thousand
+    steps at its stability limit, drawing its chatter as if it were physics,
+    before vdlab.solve hands over.
     """
     if stiff:
-        if len(breakpoints):
-            raise ValueError("integrate(stiff=True) takes no breakpoints")
-        return _lsoda(fun, np.asarray(times, dtype=float), z0, events)
+        return solver.solve(fun, times, z0, breakpoints=breakpoints, events=events, stiff=True,
+                            rtol=STIFF_RTOL, atol=STIFF_ATOL)
     return solver.solve(fun, times, z0, breakpoints=breakpoints, events=events)
-
-
-def _crossed(a: float, b: float, direction: float) -> bool:
-    """The event's value went from a to b through zero, the way it counts (vdlab.solver's rule)."""
-    return (a < 0 <= b and direction >= 0) or (a > 0 >= b and direction <= 0)
-
-
-def _lsoda(fun: Callable, times: np.ndarray, z0: Sequence[float],
-           events) -> solver.ODEResult:
-    """LSODA stepped by hand: output at ``times``, events as in vdlab.solver.
-
-    A terminal event ends the output with the event point itself, as ode45's
-    does (status 1). Each step's interpolant is evaluated once for all the
-    output times inside it.
-    """
-    if times.ndim != 1 or times.size < 3 or not (np.diff(times) > 0).all():
-        raise ValueError("integrate(stiff=True) needs at least 3 increasing output times")
-    z_start = np.array(z0, dtype=float)
-    t0, t_final = float(times[0]), float(times[-1])
-    evs = [] if events is None else [events] if callable(events) else list(events)
-    directions = [float(getattr(ev, "direction", 0.0)) for ev in evs]
-    terminal = [bool(getattr(ev, "terminal", False)) for ev in evs]
-    g_old = [float(ev(t0, z_start)) for ev in evs]
-    t_events: list[list[float]] = [[] for _ in evs]
-    z_events: list[list[np.ndarray]] = [[] for _ in evs]
-    stepper = LSODA(fun, t0, z_start, t_final, rtol=STIFF_RTOL, atol=STIFF_ATOL,
-                    max_step=0.1 * (t_final - t0))
-    t_out, z_out = [times[:1]], [z_start[None, :]]
-    nxt, nsteps, status, t_stop, z_stop = 1, 0, 0, None, None
-    message = "The solver reached the end of tspan."
-    while stepper.status == "running":
-        stepper.step()
-        if stepper.status == "failed":
-            raise RuntimeError(f"LSODA failed at t = {stepper.t:.6g} s: the equations are too "
-                               "stiff or discontinuous there for the solver's tolerance")
-        nsteps += 1
-        if nsteps > solver.MAX_STEPS:
-            raise RuntimeError(f"LSODA stopped at t = {stepper.t:.6g} s after {nsteps} steps, "
-                               f"more than max_steps = {solver.MAX_STEPS}")
-        t_old, t = stepper.t_old, stepper.t
-        dense = None  # the step's interpolant, made only when something needs it
-        found = []
-        for k, ev in enumerate(evs):
-            g = float(ev(t, stepper.y))
-            if _crossed(g_old[k], g, directions[k]):
-                dense = dense or stepper.dense_output()
-                root = t if g == 0 else brentq(lambda s, ev=ev, d=dense: ev(s, d(s)), t_old, t,
-                                               xtol=4 * np.finfo(float).eps * max(1.0, abs(t)))
-                found.append((root, k))
-            g_old[k] = g
-        for root, k in sorted(found):
-            t_events[k].append(root)
-            z_events[k].append(np.array(stepper.y) if root == t else dense(root))
-            if terminal[k]:
-                t_stop, z_stop = root, z_events[k][-1]
-                break
-        end = t if t_stop is None else t_stop
-        last = int(np.searchsorted(times, end, side="left" if t_stop is not None else "right"))
-        if last > nxt:
-            dense = dense or stepper.dense_output()
-            t_out.append(times[nxt:last])
-            z_out.append(dense(times[nxt:last]).T)
-            nxt = last
-        if t_stop is not None:  # the output ends with the event point itself
-            t_out.append(np.array([t_stop]))
-            z_out.append(z_stop[None, :])
-            status, message = 1, f"A terminal event occurred at t = {t_stop:.6g} s."
-            break
-    return solver.ODEResult(
-        t=np.concatenate(t_out), Z=np.concatenate(z_out), nfev=int(stepper.nfev),
-        t_events=[np.asarray(te, dtype=float) for te in t_events],
-        z_events=[np.asarray(ze, dtype=float).reshape(-1, z_start.size) for ze in z_events],
-        nsteps=nsteps, status=status, message=message, method="LSODA")
 
 
 # A piece of road input on (start, end]:
@@ -150,74 +80,137 @@ def road_pieces(road: SineRoad | StepRoad, t_end: float) -> list[RoadPiece]:
     return [p for p in pieces if p[1] > p[0]]
 
 
-def expm(M: np.ndarray) -> np.ndarray:
-    """The matrix exponential of a small matrix: Taylor series with scaling and squaring.
+_BLAS: list[ThreadpoolController] = []  # made once: finding the BLAS libraries takes ms
 
-    Why not scipy.linalg.expm: for a 4x4 matrix it goes through SciPy's own BLAS,
-    whose threads cost 1-10 ms a call on a busy 2-core machine (0.05 ms alone),
-    and a quarter-car frame needs several. Halving M until its norm is below
-    1/2, 18 Taylor terms are exact to rounding; squaring undoes the halving.
+
+def _one_blas_thread():
+    """BLAS limited to one thread, for a block of small matrix products.
+
+    For 4x4 matrices SciPy's BLAS threads only cost: 1-10 ms a call on a busy
+    2-core machine where one thread takes 0.05 ms, and a quarter-car frame
+    needs several. The limit holds only inside the ``with`` block.
     """
-    norm = float(np.abs(M).sum(axis=1).max())
-    halvings = max(0, int(np.ceil(np.log2(norm / 0.5)))) if norm > 0.5 else 0
-    X = M / 2.0**halvings
-    term = result = np.eye(M.shape[0])
-    for k in range(1, 19):
-        term = term @ X / k
-        result = result + term
-    for _ in range(halvings):
-        result = result @ result
-    return result
+    if not _BLAS:
+        _BLAS.append(ThreadpoolController())
+    return _BLAS[0].limit(limits=1, user_api="blas")
+
+
+def expm(M: np.ndarray) -> np.ndarray:
+    """scipy.linalg.expm on one BLAS thread (see _one_blas_thread)."""
+    with _one_blas_thread():
+        return scipy.linalg.expm(M)
 
 
 _BLOCK = 32  # output times per matrix product in linear_response
+FINE = 32  # fine output times after each breakpoint, and across a ramp between two
+FINE_STEP = 0.2  # the fine spacing: 0.2 / |lambda| of the fastest mode, or less
+
+
+def output_times(t_end: float, breakpoints: Sequence[float] = (), fastest: float = 0.0,
+                 n: int = 801) -> np.ndarray:
+    """The times a curve is shown at: ``n`` even ones on [0, t_end], finer after breakpoints.
+
+    At a breakpoint the road jumps or bends and the fastest mode (``fastest``,
+    its |eigenvalue| in 1/s) is kicked: FINE times follow, at most
+    FINE_STEP / fastest s apart and a quarter of the even spacing (a 2-mass
+    body's peak after a step comes within 2 / fastest s), plus one just past
+    the breakpoint for a jump itself; FINE more span a short gap between two
+    breakpoints (a 10 ms ramp). On an even grid of 12.5 ms alone the ramp's
+    peak of 151 m/s^2 falls between the points.
+    """
+    even = np.linspace(0.0, t_end, n)
+    if not len(breakpoints) or t_end <= 0:
+        return even
+    h = t_end / (n - 1)
+    fine = min(h / 4, FINE_STEP / fastest) if fastest > 0 else h / 4
+    bps = np.unique(np.asarray(breakpoints, dtype=float))
+    bps = bps[(bps >= 0) & (bps < t_end)]
+    # Each stretch of fine times replaces the even times inside it, so the grid is
+    # a few runs of equal spacing (what linear_response carries fastest).
+    keep = np.ones(even.size, dtype=bool)
+    extra = []
+    for k, b in enumerate(bps):
+        if k + 1 < len(bps) and bps[k + 1] - b < FINE * fine:  # a short ramp: span it
+            stretch = np.linspace(b, bps[k + 1], FINE + 1)[1:-1]
+        else:
+            stretch = b + fine * np.arange(1, FINE + 1)
+        if b > 0:
+            stretch = np.concatenate([[np.nextafter(b, np.inf)], stretch])  # the jump itself
+        keep &= (even <= b) | (even > stretch[-1])
+        extra.append(stretch)
+    times = np.unique(np.concatenate([even[keep], *extra]))
+    return times[times <= t_end]
+
+
+def _propagate(A: np.ndarray, e: np.ndarray, steps: np.ndarray,
+               cache: dict) -> tuple[np.ndarray, np.ndarray]:
+    """e carried by e' = A e over successive ``steps``: one row per step's end, and the last e.
+
+    A run of equal steps h (the even grid, the fine times) is carried a block
+    at a time by the powers of one matrix expm(A h), made once per h.
+    """
+    n = A.shape[0]
+    out = np.empty((steps.size, n))
+    changes = np.flatnonzero(~np.isclose(steps[1:], steps[:-1], rtol=1e-9, atol=0.0)) + 1
+    for run in np.split(np.arange(steps.size), changes):
+        h = float(steps[run[0]])
+        key = float(f"{h:.12g}")
+        if run.size < 4:
+            for i in run:
+                e = scipy.linalg.expm(A * steps[i]) @ e  # inside linear_response's limit
+                out[i] = e
+            continue
+        if key not in cache:
+            powers = np.empty((2 * _BLOCK, n, n))
+            powers[0] = np.eye(n)
+            powers[1] = scipy.linalg.expm(A * h)
+            m = 2
+            while m < 2 * _BLOCK:  # Phi^m .. Phi^(2m-1) from Phi^0 .. Phi^(m-1): one product
+                powers[m:2 * m] = powers[:m] @ (powers[m - 1] @ powers[1])
+                m *= 2
+            cache[key] = powers[:_BLOCK + 1]
+        powers = cache[key]
+        for j in range(0, run.size, _BLOCK):  # Phi e, Phi^2 e, ... a block at once
+            block = powers[1:min(_BLOCK, run.size - j) + 1] @ e
+            out[run[j:j + len(block)]] = block
+            e = block[-1]
+    return out, e
 
 
 def linear_response(A: np.ndarray, B: np.ndarray, d: np.ndarray, z0: Sequence[float],
                     times: np.ndarray, pieces: list[RoadPiece]) -> np.ndarray:
-    """Exact z(times) of zdot = A z + B u(t) + d, u given as road pieces.
+    """Exact z(times) of zdot = A z + B u(t) + d, u given as road pieces; times increasing.
 
     On each piece z = zp + e, where zp(t) is the steady response to the
     piece's constant and sinusoid (A must be invertible, and i w not one of its
     eigenvalues: true for any damped suspension with springs), and the rest
-    decays as e(t) = expm(A (t - s)) e(s). On an evenly spaced grid one matrix
-    Phi = expm(A h) carries e from one output time to the next.
+    decays as e(t) = expm(A (t - s)) e(s).
     """
     times = np.asarray(times, dtype=float)
+    if times.size > 1 and not (np.diff(times) > 0).all():
+        raise ValueError("linear_response needs increasing times")
     n = A.shape[0]
     Z = np.empty((times.size, n))
     z = np.asarray(z0, dtype=float)
-    h = times[1] - times[0] if times.size > 1 else 0.0
-    if not np.allclose(np.diff(times), h, rtol=1e-9, atol=1e-12):
-        raise ValueError("linear_response needs evenly spaced times (np.linspace)")
-    phi = expm(A * h)
-    powers = np.empty((_BLOCK, n, n))
-    powers[0] = np.eye(n)
-    for k in range(1, _BLOCK):
-        powers[k] = phi @ powers[k - 1]
-    phi_block = phi @ powers[-1]
     identity = np.eye(n)
-    for start, end, t_ref, w, u0, us, uc in pieces:
-        steady = -np.linalg.solve(A, B @ u0 + d)
-        wave = np.linalg.solve(1j * w * identity - A, B @ (uc - 1j * us)) if w else np.zeros(n)
+    cache: dict = {}
+    with _one_blas_thread():
+        for start, end, t_ref, w, u0, us, uc in pieces:
+            steady = -np.linalg.solve(A, B @ u0 + d)
+            wave = (np.linalg.solve(1j * w * identity - A, B @ (uc - 1j * us)) if w
+                    else np.zeros(n))
 
-        def particular(t, steady=steady, wave=wave, w=w, t_ref=t_ref):
-            return steady + np.real(np.multiply.outer(np.exp(1j * w * (np.atleast_1d(t) - t_ref)),
-                                                      wave))
-        first = start == 0.0
-        inside = np.flatnonzero(((times >= start) if first else (times > start)) & (times <= end))
-        e = z - particular(start)[0]
-        if inside.size:
-            e = expm(A * (times[inside[0]] - start)) @ e
-            transient = np.empty((inside.size, n))
-            for k in range(0, inside.size, _BLOCK):  # e, Phi e, Phi^2 e, ... a block at once
-                block = powers[:min(_BLOCK, inside.size - k)] @ e
-                transient[k:k + len(block)] = block
-                e = phi_block @ e
-            e = transient[-1]
-            Z[inside] = particular(times[inside]) + transient
-            last = times[inside[-1]]
-        else:
+            def particular(t, steady=steady, wave=wave, w=w, t_ref=t_ref):
+                return steady + np.real(np.multiply.outer(
+                    np.exp(1j * w * (np.atleast_1d(t) - t_ref)), wave))
+            first = start == 0.0
+            inside = np.flatnonzero(((times >= start) if first else (times > start))
+                                    & (times <= end))
+            e = z - particular(start)[0]
             last = start
-        z = particular(end)[0] + expm(A * (end - last)) @ e
+            if inside.size:
+                transient, e = _propagate(A, e, np.diff(times[inside], prepend=start), cache)
+                Z[inside] = particular(times[inside]) + transient
+                last = times[inside[-1]]
+            z = particular(end)[0] + scipy.linalg.expm(A * (end - last)) @ e
     return Z

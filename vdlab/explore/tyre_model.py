@@ -96,8 +96,9 @@ def tyre_model(eom: Callable | None = None) -> Model:
             sol = integrate(fast, times, z0, events=stop, stiff=v["V0"] > 0)
         else:
             extra = {"slip": slip} if takes_slip else {}
+            # the same stiff treatment as vdlab's: ode45 would draw its chatter as fx
             sol = integrate(lambda t, z: eom(t, z, m, J, R, B, C, D, T, **extra), times, z0,
-                            events=stop)
+                            events=stop, stiff=v["V0"] > 0)
         t, Z = sol.t, sol.Z
         sx = physics.slip_ratio(Z[:, 1], Z[:, 2], R)
         fx = physics.magic_formula(sx, B, C, D, slip=slip) / 1000
