@@ -1,4 +1,4 @@
-"""vdlab._timelimit: a runaway function is stopped near its limit, and the message is true."""
+"""vdlab.timelimit: a runaway function is stopped near its limit, and the message is true."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from vdlab._timelimit import StudentCodeTimeout, time_limit
+from vdlab.timelimit import StudentCodeTimeout, time_limit
 
 LIMIT = 0.3  # [s]
 SLACK = 0.4  # [s] allowed beyond the limit on a loaded machine
@@ -202,8 +202,8 @@ ROOT = Path(__file__).resolve().parents[1]
 
 _AFTER_NESTED_LIMITS_IN_THREADS = """
 import sys, threading, time
-import vdlab._timelimit
-from vdlab._timelimit import StudentCodeTimeout, time_limit
+import vdlab.timelimit
+from vdlab.timelimit import StudentCodeTimeout, time_limit
 
 def spin():
     x = 0
@@ -229,7 +229,7 @@ if AFTERWARDS == "settrace":
     result = sum([i * i for i in range(10)])  # (a list comprehension is a call: traced)
     sys.settrace(None)
 else:  # a limit as on Windows, where the main thread has the fallback of the threads
-    vdlab._timelimit._uses_signals = lambda: False
+    vdlab.timelimit._uses_signals = lambda: False
     try:
         with time_limit(2.0, "the fast code"):
             result = sum([i * i for i in range(10)])

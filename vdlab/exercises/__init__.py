@@ -46,7 +46,6 @@ from types import MappingProxyType
 
 import numpy as np
 
-from vdlab._timelimit import StudentCodeTimeout, time_limit
 from vdlab.exercises import _answers, _diagnose, _run, _spec
 from vdlab.exercises._answers import Answer, Value, register_answer
 from vdlab.exercises._spec import (
@@ -60,6 +59,7 @@ from vdlab.exercises._spec import (
     unregister,
 )
 from vdlab.exercises._words import describe
+from vdlab.timelimit import StudentCodeTimeout, time_limit
 
 __all__ = [
     "ANSWERS", "EXERCISES", "TIME_LIMIT", "Answer", "CheckResult", "Exercise", "Mistake",

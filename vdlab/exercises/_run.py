@@ -2,7 +2,7 @@
 
 Every call of student code here gets read-only copies of its input arrays (a write
 raises, and is explained with vdlab._validate.ALIASING_MESSAGE) and runs under
-vdlab._timelimit.time_limit. Whatever the function does, the result is either its
+vdlab.student_code.run_student. Whatever the function does, the result is either its
 values as a flat float array or a (kind, message) pair for the student.
 """
 
@@ -21,9 +21,10 @@ from pathlib import Path
 
 import numpy as np
 
-from vdlab._timelimit import StudentCodeTimeout, time_limit
+from vdlab import student_code
 from vdlab._validate import ALIASING_MESSAGE
 from vdlab.exercises._spec import Exercise
+from vdlab.timelimit import StudentCodeTimeout
 
 NOT_DONE = "Not done yet"  # how every message about a `...` placeholder starts
 
@@ -87,17 +88,16 @@ def run_student(ex: Exercise, func: Callable, args: tuple, budget: Budget):
     if budget.left() <= 0:
         return None, ("timeout", "")
     try:
-        with time_limit(budget.left(), budget.what):
-            out = func(*read_only(args))
-    except KeyboardInterrupt:
-        raise
-    except StudentCodeTimeout as error:
-        if error.what == budget.what:
+        out = student_code.run_student(func, *read_only(args), limit=budget.left(),
+                                       what=budget.what)
+    except student_code.StudentCodeError as error:  # exit(), an endless loop, ...
+        problem = error.original
+        if isinstance(problem, StudentCodeTimeout) and problem.what == budget.what:
             return None, ("timeout", str(error))
-        if is_outer(error):  # an explorer's or a test's limit around the check: theirs
-            raise
-        return None, ("error", str(error))  # a limit inside the student's own code
-    except BaseException as error:  # anything at all, even SystemExit from exit()
+        if isinstance(problem, Exception):  # RecursionError: the checker's own hint
+            return None, explain_error(ex, problem, func)
+        return None, ("error", str(error))
+    except Exception as error:
         if is_aliasing(error):
             line = student_line(error)
             where = f"In the line `{line}`: " if line else ""

@@ -42,10 +42,10 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from vdlab import _validate
-from vdlab._timelimit import StudentCodeTimeout, time_limit
 from vdlab.explore import _canvas
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.parameters import Parameter
+from vdlab.student_code import StudentCodeError, run_student
 
 __all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits", "nice_limit",
            "who_runs"]
@@ -390,16 +390,21 @@ class Explorer:
         self.redraw(moving, answered, summary)
 
     def _solve(self, values: dict) -> tuple[dict | None, str | None, str]:
-        """The model's result for ``values`` (or the error that stopped it) and its summary."""
+        """The model's result for ``values`` (or the error that stopped it) and its summary.
+
+        Both may be a student's code: whatever it does (an error, exit(), an endless
+        loop), the figure says so and the kernel runs on."""
+        def solve_and_summarise() -> tuple[dict, str]:
+            result = self.model.solve(values)
+            summary = self.model.summary(values, result) if self.model.summary else ""
+            return result, summary
+
         try:
-            with time_limit(TIME_LIMIT, self.model.what):
-                result, error = self.model.solve(values), None
-        except (Exception, StudentCodeTimeout) as problem:  # a student's function: say it
-            result, error = None, _explain(problem)
-        summary = ""
-        if self.model.summary is not None and result is not None:
-            summary = self.model.summary(values, result)
-        return result, error, summary
+            result, summary = run_student(solve_and_summarise, limit=TIME_LIMIT,
+                                          what=self.model.what)
+        except Exception as problem:  # (run_student turns everything else into one)
+            return None, _explain(problem), ""
+        return result, None, summary
 
     @property
     def summary(self) -> str:
@@ -633,7 +638,7 @@ def _explain(problem: Exception) -> str:
     text = str(problem) or type(problem).__name__
     if isinstance(problem, ValueError) and "read-only" in text:
         return _validate.ALIASING_MESSAGE  # numpy's words for a write into z
-    plain = ValueError | TypeError | RuntimeError | StudentCodeTimeout
+    plain = ValueError | TypeError | RuntimeError | StudentCodeError
     return text if isinstance(problem, plain) else \
         f"{type(problem).__name__}: {text}"
 

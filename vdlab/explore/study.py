@@ -12,9 +12,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from vdlab.explore.engine import check_t_end
+from vdlab.explore.engine import TIME_LIMIT, check_t_end
 from vdlab.explore.spec import Model
 from vdlab.parameters import Parameter
+from vdlab.student_code import StudentCodeError, run_student
 
 __all__ = ["MODELS", "parameter_study"]
 
@@ -106,7 +107,13 @@ def parameter_study(model: str | Model, t_end: float | None = None, **parameters
     fig, axes = plt.subplots(1, len(keys), figsize=(5 * len(keys), 3.2), squeeze=False)
     axes = axes[0]
     for k, value in enumerate(listed):
-        result = model.solve({**base, name: value})
+        try:  # (as in the explorer: a student's model may exit() or never end)
+            result = run_student(model.solve, {**base, name: value}, limit=TIME_LIMIT,
+                                 what=model.what)
+        except StudentCodeError as error:
+            plt.close(fig)
+            raise StudentCodeError(f"{_shown(p, value)}: {error}", error.what,
+                                   error.original) from None
         for ax, key in zip(axes, keys, strict=True):
             panel, line = model.panel_of(key)
             ax.plot(result[line.x], result[key], color=f"C{k}", label=_shown(p, value))

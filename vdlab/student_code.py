@@ -1,0 +1,175 @@
+"""Running a student's function for them: the one place vdlab calls student code.
+
+    value = run_student(solve, values, limit=2.0, what="Your pendulum_eom")
+
+Whatever the function does, the caller gets back its value or an ordinary
+Exception to explain: its own Exceptions pass through unchanged; everything
+that would otherwise stop the notebook becomes a StudentCodeError whose
+message says what the student's code did:
+
+* ``sys.exit()``, ``exit()``, ``quit()``, ``raise SystemExit``: SystemExit would
+  end a script, and in a Jupyter kernel ``exit()`` shuts the kernel down (every
+  variable lost) once the cell or the slider's callback returns;
+* ``raise KeyboardInterrupt`` and other BaseExceptions (a real Interrupt
+  pressed while the code runs still interrupts, as the user wants);
+* running past ``limit`` seconds (vdlab.timelimit: it cannot be swallowed);
+* RecursionError: the function calls itself without end.
+
+A time limit of code around this call (an explorer's around a check, say)
+still passes through as StudentCodeTimeout: its owner reports it.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import linecache
+import signal
+import sys
+import threading
+from collections.abc import Callable, Iterator
+
+from vdlab.timelimit import StudentCodeTimeout, is_library_code, time_limit
+
+__all__ = ["TIME_LIMIT", "StudentCodeError", "StudentCodeTimeout", "run_student"]
+
+TIME_LIMIT = 2.0  # [s] the usual limit for one call
+
+
+class StudentCodeError(Exception):
+    """Student code did something that must not reach the notebook; ``str()`` says what.
+
+    ``what`` names the code ("Your pendulum_eom"), ``original`` is what it raised
+    (SystemExit, KeyboardInterrupt, StudentCodeTimeout, RecursionError, ...).
+    """
+
+    def __init__(self, message: str, what: str, original: BaseException) -> None:
+        super().__init__(message)
+        self.what, self.original = what, original
+
+
+def run_student(fn: Callable, *args, limit: float = TIME_LIMIT, what: str = "Your function",
+                **kwargs):
+    """``fn(*args, **kwargs)`` under a time limit of ``limit`` [s]: its value, or a
+    StudentCodeError (an Exception) for anything that is not an ordinary Exception."""
+    interrupted = _Interrupt()
+    try:
+        with _no_kernel_exit(), interrupted.noted(), time_limit(limit, what):
+            value = fn(*args, **kwargs)
+            _checkpoint()  # a late time limit's exception arrives here, in the block
+        return value
+    except StudentCodeTimeout as error:
+        if error.limiter is not None and error.limiter.running:
+            raise  # an outer limit's: its owner reports it
+        raise StudentCodeError(_timeout_message(error, what), what, error) from None
+    except RecursionError as error:
+        raise StudentCodeError(_message(what, error), what, error) from None
+    except Exception:
+        raise
+    except BaseException as error:  # SystemExit, KeyboardInterrupt, ...
+        if isinstance(error, KeyboardInterrupt) and interrupted.pressed:
+            raise  # the Interrupt button (or Ctrl-C): the user wants to stop
+        raise StudentCodeError(_message(what, error), what, error) from None
+
+
+def _checkpoint() -> None:
+    """Nothing: calling it lets CPython deliver an exception the watchdog sent (at the
+    start of a function) while still inside the time limit, not in its clean-up."""
+
+
+def _timeout_message(error: StudentCodeTimeout, what: str) -> str:
+    if error.what != what:  # a limit the student's code set itself, already over
+        return str(error)
+    swallowed = error.limiter is not None and error.limiter.raised > 1
+    return str(error) + (" It caught the time limit's exception (with `except:` or "
+                         "`except BaseException:`?) and went on, so it was stopped again."
+                         if swallowed else "")
+
+
+def _message(what: str, error: BaseException) -> str:
+    line = student_line(error)
+    where = f" in the line `{line}`" if line else ""
+    if isinstance(error, _ExitCalled):
+        return (f"{what} called exit(){where}. In Jupyter that would shut the kernel down "
+                "(every variable lost), so it was stopped here. A function should "
+                "return its result instead.")
+    if isinstance(error, SystemExit):
+        return (f"{what} called sys.exit() or exit() (SystemExit{_args(error)}){where}. "
+                "That would stop the notebook, so it was stopped here. A function "
+                "should return its result instead (or raise ValueError for bad inputs).")
+    if isinstance(error, KeyboardInterrupt):
+        return (f"{what} raised KeyboardInterrupt{where}, which only the Interrupt button "
+                "should raise; it was stopped there. Raise ValueError for bad inputs.")
+    if isinstance(error, RecursionError):
+        return (f"{what} calls itself again and again without end{where} (RecursionError: "
+                "maximum recursion depth exceeded). Does it call itself where it should "
+                "call another function?")
+    return f"{what} raised {type(error).__name__}{_args(error)}{where}."
+
+
+def _args(error: BaseException) -> str:
+    return f": {error}" if str(error) else ""
+
+
+def student_line(error: BaseException) -> str | None:
+    """The innermost line of the student's code in the error's traceback (also in a
+    notebook cell); library frames are skipped. Only that one line is read."""
+    entries = []
+    tb = error.__traceback__
+    while tb is not None:
+        entries.append(tb)
+        tb = tb.tb_next
+    for tb in reversed(entries):
+        filename = tb.tb_frame.f_code.co_filename
+        if is_library_code(filename) or tb.tb_frame.f_globals.get("__name__") == __name__:
+            continue
+        linecache.lazycache(filename, tb.tb_frame.f_globals)  # as traceback does
+        line = linecache.getline(filename, tb.tb_lineno or 0).strip()
+        return (line if len(line) <= 100 else line[:99] + "…") or None
+    return None
+
+
+class _ExitCalled(SystemExit):
+    """What IPython's exit() and quit() raise while student code runs."""
+
+
+def _raise_exit(*_args, **_kwargs) -> None:
+    raise _ExitCalled("exit()")
+
+
+@contextlib.contextmanager
+def _no_kernel_exit() -> Iterator[None]:
+    """In IPython, exit() raises nothing: it asks the kernel to shut down when the cell
+    ends. While student code runs, make it raise SystemExit instead, which is caught."""
+    ipython = sys.modules.get("IPython")
+    shell = ipython.get_ipython() if ipython is not None else None
+    if shell is None or not hasattr(shell, "ask_exit"):
+        yield
+        return
+    shell.ask_exit = _raise_exit  # (an attribute of the instance hides the method)
+    try:
+        yield
+    finally:
+        del shell.ask_exit
+
+
+class _Interrupt:
+    """Tells the Interrupt button (a real SIGINT) from a KeyboardInterrupt the code raises."""
+
+    def __init__(self) -> None:
+        self.pressed = False
+
+    def _on_sigint(self, signum, frame) -> None:
+        self.pressed = True
+        signal.default_int_handler(signum, frame)  # raises KeyboardInterrupt
+
+    @contextlib.contextmanager
+    def noted(self) -> Iterator[None]:
+        watch = (threading.current_thread() is threading.main_thread()
+                 and signal.getsignal(signal.SIGINT) is signal.default_int_handler)
+        if watch:
+            signal.signal(signal.SIGINT, self._on_sigint)
+        try:
+            yield
+        finally:
+            if watch:
+                signal.signal(signal.SIGINT, signal.default_int_handler)
