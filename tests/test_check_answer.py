@@ -65,6 +65,41 @@ def _rest_2mass():
     return xu - ms * g / K, xu  # the suspension carries the body
 
 
+def _period_measured(L: float, b: float = 0.0) -> float:
+    """Task 4: the time between the first two upward zero crossings, by events (DOP853)."""
+    g, m, theta0 = (PENDULUM[p].default for p in ("g", "m", "theta0"))
+
+    def up(t, z):
+        return z[0]
+
+    up.direction = 1
+    sol = solve_ivp(lambda t, z: [z[1], -(g / L) * math.sin(z[0]) - b / (m * L**2) * z[1]],
+                    [0, 10], [theta0, 0.0], method="DOP853", events=up, rtol=1e-11, atol=1e-12)
+    return float(np.diff(sol.t_events[0][:2])[0])
+
+
+def _swap():
+    """Task 2.3 swapped: one mass on the step (ydot = 0), two masses on the sine, at 10 s."""
+    g1, m, K, c = (PARAMETERS_1MASS[p].default for p in ("g", "m", "K", "c"))
+    g2, mu, ms, kt = (PARAMETERS_2MASS[p].default for p in ("g", "mu", "ms", "kt"))
+    h = ROADS["height"].default
+    tight = {"method": "DOP853", "rtol": 1e-11, "atol": 1e-12}
+
+    def one(y):
+        return lambda t, z: [z[1], -g1 - K / m * (z[0] - y) - c / m * z[1]]
+
+    before = solve_ivp(one(0.0), [0, 2], [0, 0], **tight)
+    after = solve_ivp(one(h), [2, 10], before.y[:, -1], **tight)
+
+    def two(t, z):
+        y = 0.1 * math.sin(math.pi * t)
+        s = K * (z[0] - z[2]) + c * (z[1] - z[3])
+        return [z[1], -g2 - s / ms, z[3], -g2 - kt / mu * (z[2] - y) + s / mu]
+
+    sine = solve_ivp(two, [0, 10], [0, 0, 0, 0], **tight)
+    return after.y[0, -1], sine.y[0, -1]
+
+
 INDEPENDENT = {  # name -> the right values, from outside vdlab's answers
     "pendulum_period": lambda: (2 * math.pi * math.sqrt(PENDULUM["L"].default
                                                         / PENDULUM["g"].default),),
@@ -73,6 +108,8 @@ INDEPENDENT = {  # name -> the right values, from outside vdlab's answers
     "rest_2mass": _rest_2mass,
     "task3.1_drive": _drive,
     "task3.2_stop": _stop,
+    "task4_period": lambda: (_period_measured(0.5),),
+    "task2.3_swap": _swap,
 }
 HANDOUT_ANSWERS = tuple(ANSWERS)
 
@@ -140,6 +177,10 @@ def test_wrong_values_say_how_they_are_off_without_the_answer(name, factor, word
     ("pendulum_period", lambda T: (2 * math.pi / T,), "is the angular frequency"),
     ("pendulum_period", lambda T: (T / (2 * math.pi),), "divided by 2π"),
     ("pendulum_period", lambda T: (T / 2,), "is half a period"),
+    ("task4_period", lambda T: (_period_measured(2.0),), "is the 2 m pendulum's period"),
+    ("task4_period", lambda T: (2 * math.pi * math.sqrt(0.5 / 9.81),), "small-angle formula"),
+    ("task4_period", lambda T: (_period_measured(0.5, b=1.0),), "period with friction"),
+    ("task2.3_swap", lambda x1, xs2: (x1, xs2 * 1000), "is it in millimetres?"),
 ])
 def test_known_slips_are_named(name, change, words):
     result = check_answer(name, *change(*INDEPENDENT[name]()))

@@ -88,7 +88,7 @@ def test_pendulum_study_overlays_one_curve_per_value_with_a_legend():
 def test_study_title_names_the_fixed_values_with_units():
     fig = parameter_study("pendulum", L=1.0, b=[1, 5, 10])
     title = fig._suptitle.get_text()
-    assert "effect of b (N*m*s/rad)" in title and "L = 1 m" in title
+    assert "effect of b (N m s/rad)" in title and "L = 1 m" in title
 
 
 def test_tyre_study_takes_V0_in_metres_per_second():

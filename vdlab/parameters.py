@@ -27,7 +27,7 @@ from dataclasses import dataclass, field, replace
 
 from vdlab import _validate
 
-__all__ = ["DISPLAY_UNITS", "Parameter", "ParameterTable"]
+__all__ = ["DISPLAY_UNITS", "Parameter", "ParameterTable", "unit_text"]
 
 # display unit -> (how it is written, factor: display value = factor * SI value)
 DISPLAY_UNITS: dict[str, tuple[str, float]] = {
@@ -37,6 +37,13 @@ DISPLAY_UNITS: dict[str, tuple[str, float]] = {
     "mm": ("mm", 1000.0),
     "kN": ("kN", 1e-3),
 }
+
+
+def unit_text(unit: str) -> str:
+    """A unit as every figure, slider and table writes it: "N*m*s/rad" -> "N m s/rad",
+    "m/s^2" -> "m/s²". The tables keep the code's form ("N*m"), which is also what a
+    student would type; people read the spaced one."""
+    return unit.replace("*", " ").replace("^2", "²").replace("^3", "³")
 
 
 @dataclass(frozen=True)
@@ -113,7 +120,7 @@ class Parameter:
     @property
     def display_unit(self) -> str:
         """The unit people read: the display unit if there is one, else the SI unit."""
-        return DISPLAY_UNITS[self.display][0] if self.display else self.unit
+        return DISPLAY_UNITS[self.display][0] if self.display else unit_text(self.unit)
 
     def to_display(self, value: float) -> float:
         return value * DISPLAY_UNITS[self.display][1] if self.display else value

@@ -15,7 +15,7 @@ from scipy.special import ellipk
 
 from vdlab.exercises._answers import Answer, Value, register_answer
 from vdlab.exercises._spec import Exercise, Mistake, Output, State, Term, register
-from vdlab.pendulum import PARAMETERS, pendulum_eom
+from vdlab.pendulum import PARAMETERS, pendulum_eom, pendulum_period
 
 
 def _damping(z, L, b, m):
@@ -97,4 +97,41 @@ register_answer(Answer(
          "small-angle period, the limit of a very small swing."),
     )),),
     solve=lambda: (2 * math.pi * math.sqrt(_L / _g),),  # the linearised Eq. 1.5
+))
+
+
+# --- Task 4's "modify your program" (issue 21): the period the student measures on a run of
+# their own with L = 0.5 m and b = 0. Without friction the measured period is the exact
+# large-swing period (the elliptic-integral formula), so the right value needs no solver.
+_L_SHORT, _L_LONG = 0.5, 2.0
+
+
+def _exact_period(L: float) -> float:
+    return float(pendulum_period(_theta0, _g, L))
+
+
+def _damped_small_angle_period(L: float, b: float) -> float:
+    """2 pi / omega_d of the linearised pendulum with friction (mass as in Task 2)."""
+    wn = math.sqrt(_g / L)
+    zeta = b / (2 * PARAMETERS["m"].default * L**2 * wn)
+    return 2 * math.pi / (wn * math.sqrt(1 - zeta**2))
+
+
+register_answer(Answer(
+    name="task4_period",
+    question=f"Task 4: the period measured on your run with L = {_L_SHORT:g} m and b = 0",
+    values=(Value("T", "the period of the 0.5 m pendulum without friction", "s", 0.005, slips=(
+        (lambda T: _damped_small_angle_period(_L_SHORT, PARAMETERS["b"].default),
+         "is about the period with friction (b = 1 N·m·s/rad): set b to 0 as well."),
+        (lambda T: _exact_period(_L_LONG),
+         "is the 2 m pendulum's period: the question asks for L = 0.5 m."),
+        (lambda T: _exact_period(_L),
+         "is the period of Task 2's 3 m pendulum: did your run use the new L?"),
+        (lambda T: 2 * math.pi * math.sqrt(_L_SHORT / _g),
+         "is the small-angle formula 2π√(L/g); the question asks for the period measured on "
+         "your run, which is a little longer at 30°."),
+        (lambda T: T / 2,
+         "is half a period: the time between two passes through the bottom."),
+    )),),
+    solve=lambda: (_exact_period(_L_SHORT),),
 ))

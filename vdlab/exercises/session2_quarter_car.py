@@ -317,3 +317,44 @@ register_answer(Answer(
     ),
     solve=lambda: static_equilibrium_2mass(_g2, _mu, _ms, _K, _kt),
 ))
+
+
+# --- Task 2.3's swap (issue 21): the student writes the two right-hand sides with the roads
+# swapped; the check is where each body is at the end of the run, from z0 = 0 as in the handout.
+
+def _step_ydot_zero(t: float) -> tuple[float, float]:
+    """The step road as the handout's swap pastes it: y steps, ydot = 0 (the kick dropped)."""
+    return (0.0 if t <= _t_step else _h), 0.0
+
+
+def _body_at_end(masses: int, road) -> float:
+    """The body's position [m] at the end of the handout's run, solved at tight tolerance."""
+    from vdlab.solver import ode45  # the solver only for this answer: spec modules stay light
+
+    if masses == 1:
+        g, m, K, c = (_one[p] for p in ("g", "m", "K", "c"))
+        rhs = lambda t, z: quarter_1mass_eom(t, z, g, m, K, c, road=road)  # noqa: E731
+    else:
+        c = _two["c"]
+        rhs = lambda t, z: quarter_2mass_eom(t, z, _g2, _mu, _ms, _K, _kt, c, road=road)  # noqa: E731
+    t_end = (_one if masses == 1 else _two)["t_end"]
+    _t, Z = ode45(rhs, [0.0, t_end], np.zeros(2 * masses), breakpoints=[_t_step],
+                  rtol=1e-10, atol=1e-12)
+    return float(Z[-1, 0])
+
+
+register_answer(Answer(
+    name="task2.3_swap",
+    question="Task 2.3 (the roads swapped): where each body is at the end of the run",
+    values=(
+        Value("x_end_1", "the one-mass body's position on the step road", "m", 0.005, slips=(
+            (lambda x: _body_at_end(1, _sine),
+             "is where the one-mass body is on the sine road: the swap puts it on road_step."),
+        )),
+        Value("xs_end_2", "the two-mass body's position on the sine road", "m", 0.005, slips=(
+            (lambda xs: _body_at_end(2, _step_ydot_zero),
+             "is where the two-mass body is on the step road: the swap puts it on road_sine."),
+        )),
+    ),
+    solve=lambda: (_body_at_end(1, _step_ydot_zero), _body_at_end(2, _sine)),
+))

@@ -105,11 +105,12 @@ def parameter_study(model: str | Model, t_end: float | None = None, **parameters
     keys = model.study
     fig, axes = plt.subplots(1, len(keys), figsize=(5 * len(keys), 3.2), squeeze=False)
     axes = axes[0]
-    for k, value in enumerate(listed):
+    for value in listed:
         result = model.solve({**base, name: value})
         for ax, key in zip(axes, keys, strict=True):
             panel, line = model.panel_of(key)
-            ax.plot(result[line.x], result[key], color=f"C{k}", label=_shown(p, value))
+            # no colour of its own: the shared style's cycle, as every other vdlab figure
+            ax.plot(result[line.x], result[key], label=_shown(p, value))
             ax.set_ylabel(f"{line.label}: {panel.ylabel}" if line.label else panel.ylabel)
     for ax in axes:
         ax.set_xlabel("t (s)")
