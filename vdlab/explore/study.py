@@ -115,7 +115,7 @@ def parameter_study(model: str | Model, t_end: float | None = None, **parameters
     keys = model.study
     fig, axes = plt.subplots(1, len(keys), figsize=(5 * len(keys), 3.2), squeeze=False)
     axes = axes[0]
-    for k, value in enumerate(listed):
+    for value in listed:
         try:  # (as in the explorer: a student's model may exit() or never end)
             result = run_student(model.solve, {**base, name: value}, limit=TIME_LIMIT,
                                  what=model.what)
@@ -125,7 +125,8 @@ def parameter_study(model: str | Model, t_end: float | None = None, **parameters
                                    error.original) from None
         for ax, key in zip(axes, keys, strict=True):
             panel, line = model.panel_of(key)
-            ax.plot(result[line.x], result[key], color=f"C{k}", label=_shown(p, value))
+            # no colour of its own: the shared style's cycle, as every other vdlab figure
+            ax.plot(result[line.x], result[key], label=_shown(p, value))
             ax.set_ylabel(f"{line.label}: {panel.ylabel}" if line.label else panel.ylabel)
     for ax in axes:
         ax.set_xlabel("t (s)")
