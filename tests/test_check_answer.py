@@ -65,6 +65,29 @@ def _rest_2mass():
     return xu - ms * g / K, xu  # the suspension carries the body
 
 
+def _natural_frequencies():
+    """|λ|/2π of M ẍ + C ẋ + K x = 0 for [xs, xu], written out again."""
+    mu, ms, K, kt, c = (PARAMETERS_2MASS[p].default for p in ("mu", "ms", "K", "kt", "c"))
+    M = np.diag([ms, mu])
+    Kmat = np.array([[K, -K], [-K, K + kt]])
+    Cmat = np.array([[c, -c], [-c, c]])
+    A = np.block([[np.zeros((2, 2)), np.eye(2)],
+                  [-np.linalg.solve(M, Kmat), -np.linalg.solve(M, Cmat)]])
+    f = np.sort(np.unique(np.round(np.abs(np.linalg.eigvals(A)) / (2 * np.pi), 9)))
+    return tuple(f)
+
+
+def _peak_slip_percent():  # C atan(B 100 s) = π/2
+    return (math.tan(math.pi / (2 * BRAKING["C"].default)) / (100 * BRAKING["B"].default),)
+
+
+def _ideal_abs():
+    """An ideal ABS brakes with the tyre's peak force D all the way: x = V0² m / (2 D).
+    vdlab's controller (its lag, its hand-over below 5 km/h) stops within 0.6 % of it."""
+    V0, m, D = (BRAKING[p].default for p in ("V0", "m", "D"))
+    return (V0**2 * m / (2 * D),)
+
+
 INDEPENDENT = {  # name -> the right values, from outside vdlab's answers
     "pendulum_period": lambda: (2 * math.pi * math.sqrt(PENDULUM["L"].default
                                                         / PENDULUM["g"].default),),
@@ -73,6 +96,9 @@ INDEPENDENT = {  # name -> the right values, from outside vdlab's answers
     "rest_2mass": _rest_2mass,
     "task3.1_drive": _drive,
     "task3.2_stop": _stop,
+    "natural_frequencies_2mass": _natural_frequencies,
+    "peak_slip_percent": _peak_slip_percent,
+    "abs_stop": _ideal_abs,
 }
 HANDOUT_ANSWERS = tuple(ANSWERS)
 
@@ -116,6 +142,9 @@ def test_wrong_values_say_how_they_are_off_without_the_answer(name, factor, word
     wrong = [right[0] * factor, *right[1:]]
     result = check_answer(name, *wrong)
     assert not result.passed
+    if name == "abs_stop" and factor == 1.3:  # the locked wheel skids 1.29 times as far
+        assert "is the locked wheel's distance" in result.message
+        return
     assert all(w in result.message for w in words), result.message
     if right[0] < 0:  # a position below zero: "too large" means too far down
         assert " in size" in result.message

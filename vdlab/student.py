@@ -22,10 +22,16 @@ gives an answer away (Task 3.2's stopping distance, say) carries the cell tag
 ``answer``: its student copy stores no output. nbval still runs that cell in
 the student notebook, and compares its output in the solution notebook.
 
+The solution notebooks also get nbgrader's grade cells, written from the
+exercise specs (vdlab/grading/cells.py): one locked autograded test per exercise
+and numeric answer, with hidden tests, and the written answers as manually
+graded cells. In the student copies each test cell is a one-line comment saying
+what is graded there.
+
 Usage::
 
-    python -m vdlab.student            # write notebooks/student/ from notebooks/solutions/
-    python -m vdlab.student --check    # exit 1 if notebooks/student/ is out of date
+    python -m vdlab.student            # the grade cells, and notebooks/student/ from solutions/
+    python -m vdlab.student --check    # exit 1 if either is out of date
     python -m vdlab.student --execute  # first run the solutions and store check outputs
 """
 
@@ -38,6 +44,8 @@ import sys
 from pathlib import Path
 
 import nbformat
+
+from vdlab.grading import cells
 
 BEGIN = "### BEGIN SOLUTION"
 END = "### END SOLUTION"
@@ -147,6 +155,7 @@ def clean_outputs(nb, for_student: bool = False):
 def student_notebook(nb):
     """The student version of a solution notebook."""
     nb = clean_outputs(nb, for_student=True)
+    nb.cells = [cells.student_stand_in(c) if cells.is_generated(c) else c for c in nb.cells]
     for cell in nb.cells:
         if cell.cell_type == "code" and BEGIN in cell.source:
             cell.source = strip_code(cell.source)
@@ -198,19 +207,23 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     stale = []
     for src in sources:
+        solution = cells.with_grade_cells(nbformat.read(src, as_version=4))
         if args.execute:
             print(f"executing {src}")
+            nbformat.write(solution, src)
             execute(src)
-        wanted = _render(student_notebook(nbformat.read(src, as_version=4)))
-        target = args.student / src.name
-        current = target.read_text(encoding="utf-8") if target.exists() else None
-        if current == wanted:
-            continue
-        stale.append(target)
-        if not args.check:
-            target.parent.mkdir(parents=True, exist_ok=True)
-            target.write_text(wanted, encoding="utf-8")
-            print(f"wrote {target}")
+            solution = nbformat.read(src, as_version=4)
+        targets = [(src, _render(solution)), (args.student / src.name,
+                                              _render(student_notebook(solution)))]
+        for target, wanted in targets:  # the solution's nbgrader cells, the student copy
+            current = target.read_text(encoding="utf-8") if target.exists() else None
+            if current == wanted:
+                continue
+            stale.append(target)
+            if not args.check:
+                target.parent.mkdir(parents=True, exist_ok=True)
+                target.write_text(wanted, encoding="utf-8")
+                print(f"wrote {target}")
     if args.check and stale:
         for target in stale:
             print(f"out of date: {target} (run `make student`)", file=sys.stderr)

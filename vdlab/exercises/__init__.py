@@ -34,6 +34,7 @@ says how, step by step; session1_pendulum.py is the shortest real spec.
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import functools
 import html
@@ -106,14 +107,15 @@ class CheckResult:
         )
 
 
-def check(name: str, student_function: object) -> CheckResult:
+def check(name: str, student_function: object, *, hidden: bool = False) -> CheckResult:
     """Check ``student_function`` against the reference of the exercise ``name``.
 
     ``name`` is the handout's function name, e.g. "quarter_1mass_eom" (see
     EXERCISES; another name raises ValueError). Whatever ``student_function``
     is or does, check() returns a CheckResult and never raises, except to pass on
     the StudentCodeTimeout of a time limit around check() itself (an explorer's),
-    which its owner reports.
+    which its owner reports. ``hidden=True`` checks at another set of samples
+    (nbgrader's hidden tests, which students do not see).
     """
     if callable(name) and student_function in _spec.REGISTRY:  # check(pendulum_eom, "...")
         return CheckResult(
@@ -121,7 +123,7 @@ def check(name: str, student_function: object) -> CheckResult:
             f'The two inputs of check are the wrong way round: write '
             f'check("{student_function}", {student_function}).',
         )
-    ex = _exercise(name)
+    ex = _hidden(_exercise(name)) if hidden else _exercise(name)
     try:
         with _run.quietly():
             message = _find_problem(ex, student_function)
@@ -226,6 +228,12 @@ def _exercise(name: str) -> Exercise:
     if name not in _spec.REGISTRY:
         raise ValueError(_unknown("exercise", name, tuple(_spec.REGISTRY)))
     return _spec.REGISTRY[name]
+
+
+@functools.cache
+def _hidden(ex: Exercise) -> Exercise:
+    """The same exercise at other samples (another seed): the hidden tests' spec."""
+    return dataclasses.replace(ex, seed=ex.seed + 7919)
 
 
 def _is_vdlab_function(func: object) -> bool:

@@ -95,6 +95,9 @@ _UNIT_SLIPS = {
           (1000.0, "is it in millimetres? The answer is in metres.")),
     "rad": ((180 / math.pi, "is it in degrees? The answer is in radians."),),
     "s": ((1000.0, "is it in milliseconds? The answer is in seconds."),),
+    "Hz": ((2 * math.pi, "is it the angular frequency in rad/s? The answer is in Hz "
+                         "(divide by 2π)."),),
+    "-": ((100.0, "is it in percent? The answer is a plain ratio (divide by 100)."),),
 }
 
 

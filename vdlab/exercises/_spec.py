@@ -143,6 +143,8 @@ class Exercise:
     label, what the notebook's name for it ("Exercise C") and what it computes in a
                 word or two ("stop"), for messages about values computed with it
     points      what it is worth when graded (nbgrader's autograded test cell)
+    variants    names of the notebook's other functions graded against this spec, each
+                for ``points`` (Exercise 2.3's quarter_1mass_eom_road)
     roads       [(words, road), ...]: other roads the function is checked on when it
                 takes the road as an input (road=...), besides its default one
     scopes      [Scope(...)]: parts of the inputs where a partly right answer is right
@@ -170,6 +172,7 @@ class Exercise:
     label: str = ""
     what: str = ""
     points: float = 1.0
+    variants: tuple[str, ...] = ()
     roads: tuple[tuple[str, Callable], ...] = ()
     scopes: tuple[Scope, ...] = ()
 

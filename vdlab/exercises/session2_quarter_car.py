@@ -27,6 +27,7 @@ from vdlab.exercises._spec import (
 from vdlab.quarter_car import (
     PARAMETERS_1MASS,
     PARAMETERS_2MASS,
+    modes_2mass,
     quarter_1mass_eom,
     quarter_2mass_eom,
     static_equilibrium_1mass,
@@ -143,6 +144,7 @@ QUARTER_1MASS_EOM = register(Exercise(
     linear=True,
     seed=201,
     label="Exercise 2.1",
+    variants=("quarter_1mass_eom_road",),
     roads=(("the step road (0.15 m at t = 2 s)", _road_step),
            ("a ramp road (y = 0.02·t m, ydot = 0.02 m/s)", _road_ramp)),
 ))
@@ -303,6 +305,7 @@ QUARTER_2MASS_EOM = register(Exercise(
     linear=True,
     seed=301,
     label="Exercise 2.2",
+    variants=("quarter_2mass_eom_road",),
     roads=(("the sine road (0.1 sin(πt) m)", _road_sine),
            ("a ramp road (y = 0.02·t m, ydot = 0.02 m/s)", _road_ramp)),
 ))
@@ -346,4 +349,38 @@ register_answer(Answer(
         )),
     ),
     solve=lambda: static_equilibrium_2mass(_g2, _mu, _ms, _K, _kt),
+))
+
+
+# --- going further (bonus points): the two natural frequencies ------------------------
+
+_c2 = _two["c"]
+
+
+def _one_mass_estimates() -> tuple[float, float]:
+    """G1's one-mass formulas: the body on the two springs in series, the wheel between them."""
+    body = np.sqrt(_K * _kt / (_K + _kt) / _ms) / (2 * np.pi)
+    return body, np.sqrt((_K + _kt) / _mu) / (2 * np.pi)
+
+
+_ESTIMATE = ("is G1's one-mass estimate. The question asks for the natural frequencies of the "
+             "two-mass model itself: f_n = |λ| / 2π from the eigenvalues λ of A.")
+
+def _frequency(k: int, name: str, words: str) -> Value:
+    """Mode k's natural frequency, with the slips of taking an estimate or f_d for it."""
+    return Value(name, words, "Hz", 0.005, slips=(
+        (lambda f: _one_mass_estimates()[k], _ESTIMATE),
+        (lambda f: modes_2mass(_mu, _ms, _K, _kt, _c2).f_d[k],
+         "is the damped frequency f_d = |Im λ| / 2π; f_n is |λ| / 2π."),
+    ))
+
+
+register_answer(Answer(
+    name="natural_frequencies_2mass",
+    question="G1 (the two natural frequencies f_n of the two-mass model, Task 2.2's values)",
+    values=tuple(_frequency(k, name, words) for k, (name, words) in enumerate(
+        [("f_body", "the body bounce's natural frequency"),
+         ("f_wheel", "the wheel hop's natural frequency")])),
+    solve=lambda: tuple(modes_2mass(_mu, _ms, _K, _kt, _c2).f_n),
+    bonus=True,
 ))

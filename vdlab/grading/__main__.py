@@ -1,0 +1,5 @@
+"""``python -m vdlab.grading COURSE ASSIGNMENT``: see vdlab/grading/autograde.py."""
+
+from vdlab.grading.autograde import main
+
+raise SystemExit(main())

@@ -1,0 +1,141 @@
+"""nbgrader's cells, written into the solution notebooks from the exercise specs.
+
+For every exercise (and each of its ``variants``) whose function a notebook
+defines, and for every numeric answer it checks with ``check_answer``, one
+locked, autograded test cell goes right after the notebook's own check of it:
+
+    verdict = check("pendulum_eom", pendulum_eom)
+    assert verdict.passed, verdict.message        # the checker's words, in the feedback
+    ### BEGIN HIDDEN TESTS
+    verdict = check("pendulum_eom", pendulum_eom, hidden=True)   # other samples
+    assert verdict.passed, verdict.message
+    ### END HIDDEN TESTS
+
+worth the spec's ``points``; a bonus answer's cell carries ``vdlab.bonus`` (the
+grading command counts it apart from the maximum). Written answers (Markdown
+cells with ``nbgrader.solution``) become manually graded cells, with the points
+already in their metadata (1 if none). The cells are found again by their
+``grade_id``, so running this twice changes nothing.
+
+The project's own student copies (notebooks/student/) get, in place of each test
+cell, a comment saying what is graded there: a test that raises would stop
+"Run all" at the first blank.
+"""
+
+from __future__ import annotations
+
+import copy
+import re
+
+import nbformat
+
+from vdlab.exercises import ANSWERS, EXERCISES
+
+MARK = "vdlab"  # cell metadata: {"vdlab": {"generated": true, "bonus": ...}}
+BEGIN_HIDDEN, END_HIDDEN = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
+
+__all__ = ["grade_id", "is_generated", "student_stand_in", "with_grade_cells"]
+
+
+def grade_id(name: str) -> str:
+    """nbgrader's id of the test cell for an exercise or answer (letters, digits, _ only)."""
+    return "test_" + re.sub(r"[^A-Za-z0-9_]", "_", name)
+
+
+def is_generated(cell) -> bool:
+    return bool(cell.metadata.get(MARK, {}).get("generated"))
+
+
+def _header(points: float, bonus: bool) -> str:
+    worth = f"{points:g}{' bonus' if bonus else ''} point{'s' if points != 1 else ''}"
+    return f"# Autograded, {worth}; written from vdlab's spec by `python -m vdlab.student`.\n"
+
+
+def _test_cell(name: str, source: str, points: float, bonus: bool = False):
+    gid = grade_id(name)
+    cell = nbformat.v4.new_code_cell(source)
+    cell.id = ("vdlab-" + gid.replace("_", "-"))[:64]  # fixed, so regenerating is a no-op
+    cell.metadata = nbformat.from_dict({
+        "nbgrader": {"grade": True, "grade_id": gid, "locked": True, "points": points,
+                     "schema_version": 3, "solution": False, "task": False},
+        MARK: {"generated": True, **({"bonus": True} if bonus else {})},
+    })
+    return cell
+
+
+def _exercise_cell(ex, function: str):
+    source = (_header(ex.points, False) + "from vdlab.exercises import check\n\n"
+              f'verdict = check("{ex.name}", {function})\n'
+              "assert verdict.passed, verdict.message\n"
+              f"{BEGIN_HIDDEN}\n"
+              f'verdict = check("{ex.name}", {function}, hidden=True)\n'
+              f"assert verdict.passed, verdict.message\n{END_HIDDEN}")
+    return _test_cell(function, source, ex.points)
+
+
+def _answer_cell(answer, arguments: str):
+    source = (_header(answer.points, answer.bonus) + "from vdlab.exercises import check_answer\n\n"
+              f'verdict = check_answer("{answer.name}", {arguments})\n'
+              "assert verdict.passed, verdict.message")
+    return _test_cell(answer.name, source, answer.points, answer.bonus)
+
+
+def _defines(cell, function: str) -> bool:
+    return cell.cell_type == "code" and re.search(rf"^def {function}\(", cell.source, re.M)
+
+
+def _after(cells, start: int, needle: str) -> int:
+    """The index of the first code cell from ``start`` on that contains needle, or start."""
+    for k in range(start, len(cells)):
+        if cells[k].cell_type == "code" and needle in cells[k].source:
+            return k
+    return start
+
+
+def _planned(cells) -> list[tuple[int, object]]:
+    """(index of the cell to follow, new test cell), in notebook order."""
+    plan = []
+    for ex in EXERCISES.values():
+        for function in (ex.name, *ex.variants):
+            where = next((k for k, c in enumerate(cells) if _defines(c, function)), None)
+            if where is not None:
+                k = _after(cells, where, f'check("{ex.name}", {function})')
+                plan.append((k, _exercise_cell(ex, function)))
+    for answer in ANSWERS.values():
+        pattern = re.compile(rf'check_answer\("{re.escape(answer.name)}",\s*([^)]*)\)')
+        for k, cell in enumerate(cells):
+            match = pattern.search(cell.source) if cell.cell_type == "code" else None
+            if match:
+                plan.append((k, _answer_cell(answer, match.group(1).strip())))
+                break
+    return sorted(plan, key=lambda item: item[0])  # (stable: a cell's tests keep their order)
+
+
+def with_grade_cells(nb):
+    """A copy of a solution notebook with its nbgrader cells written (again)."""
+    nb = copy.deepcopy(nb)
+    cells = [c for c in nb.cells if not is_generated(c)]
+    for cell in cells:
+        meta = cell.metadata.get("nbgrader")
+        if cell.cell_type == "markdown" and meta and meta.get("solution"):
+            meta["grade"] = True  # nbgrader: a Markdown answer is a manually graded cell
+            meta.setdefault("points", 1)
+    out = []
+    plan = _planned(cells)
+    for k, cell in enumerate(cells):
+        out.append(cell)
+        out.extend(test for where, test in plan if where == k)
+    nb.cells = out
+    return nb
+
+
+def student_stand_in(cell):
+    """What the project's student copy shows in place of a test cell: what is graded there."""
+    points = cell.metadata["nbgrader"]["points"]
+    bonus = " bonus" if cell.metadata[MARK].get("bonus") else ""
+    checked = re.search(r"^verdict = (check.*)$", cell.source, re.M).group(1)
+    stand_in = copy.deepcopy(cell)
+    stand_in.source = (f"# When your instructor grades with nbgrader, {points:g}{bonus} "
+                       f"point{'s' if points != 1 else ''} here: {checked}")
+    stand_in.metadata.pop("nbgrader")
+    return stand_in
