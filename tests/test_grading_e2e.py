@@ -1,10 +1,11 @@
 """End to end with the real nbgrader: release, a simulated class, autograde, CSV, feedback.
 
-No mocks: nbgrader's own generate_assignment releases session 1's solution
-notebook (its grade cells as `python -m vdlab.student` writes them); the
-submissions are that release with its blanks filled in the way students fill
-them; `python -m vdlab.grading` grades them with nbgrader's autograde, and the
-test reads the CSV, nbgrader's feedback and nbgrader's own export.
+No mocks: GRADING.md's commands, run as written, release session 1's solution
+notebook with nbgrader's generate_assignment (its grade cells as `python -m
+vdlab.student` writes them); the submissions are that release with its blanks
+filled in the way students fill them; `python -m vdlab.grading` grades them with
+nbgrader's autograde, and the test reads the CSV, nbgrader's feedback and
+nbgrader's own export.
 
 For time, the session-1 notebook is cut after its last autograded cell (its
 plots and explorers grade nothing), keeping its written answer. Everything else
@@ -15,6 +16,7 @@ from __future__ import annotations
 
 import csv
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -30,7 +32,6 @@ from vdlab.grading.cells import grade_id  # noqa: E402
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTION = ROOT / "notebooks/solutions/01_pendulum.ipynb"
 ASSIGNMENT = "session1"
-CELL_TIMEOUT = 20  # [s] the grading command's per-cell limit in this test
 
 EOM = '''def pendulum_eom(t, z, g, L, b, m):
     z1 = z[0]
@@ -77,13 +78,6 @@ def _env() -> dict:
     return env
 
 
-def _nbgrader(course: Path, *args: str) -> subprocess.CompletedProcess:
-    done = subprocess.run([sys.executable, "-m", "nbgrader", *args], cwd=course, env=_env(),
-                          capture_output=True, text=True, timeout=300, check=False)
-    assert done.returncode == 0, done.stdout + done.stderr
-    return done
-
-
 def _cut(nb):
     """The notebook up to its last autograded cell, and its written answers."""
     last = max(k for k, c in enumerate(nb.cells) if c.metadata.get("vdlab"))
@@ -114,14 +108,30 @@ def _submission(release, answers: dict | None):
     return nb
 
 
+def _grading_md() -> dict[str, str]:
+    """GRADING.md's tested shell blocks, by name."""
+    text = (ROOT / "GRADING.md").read_text(encoding="utf-8")
+    return {m.group(1): m.group(2)
+            for m in re.finditer(r"<!-- tested: (\w+) -->\n```bash\n(.*?)```", text, re.S)}
+
+
+def _run_block(block: str, cwd: Path) -> subprocess.CompletedProcess:
+    done = subprocess.run(["bash", "-e", "-c", block], cwd=cwd, env=_env(),
+                          capture_output=True, text=True, timeout=600, check=False)
+    assert done.returncode == 0, f"{block}\n{done.stdout}\n{done.stderr}"
+    return done
+
+
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
-    course = tmp_path_factory.mktemp("course")
-    source = course / "source" / ASSIGNMENT
-    source.mkdir(parents=True)
+    """GRADING.md's commands, as written, in a checkout whose session-1 notebook is cut."""
+    checkout = tmp_path_factory.mktemp("checkout")
     solution = _cut(nbformat.read(SOLUTION, as_version=4))
-    nbformat.write(solution, source / SOLUTION.name)
-    _nbgrader(course, "generate_assignment", ASSIGNMENT, "--create")
+    (checkout / "notebooks/solutions").mkdir(parents=True)
+    nbformat.write(solution, checkout / "notebooks/solutions" / SOLUTION.name)
+    blocks = _grading_md()
+    _run_block(blocks["release"], checkout)
+    course = checkout / "course"
     release = nbformat.read(course / "release" / ASSIGNMENT / SOLUTION.name, as_version=4)
     right = _answers_of(solution)
     for student, changes in SUBMISSIONS.items():
@@ -129,11 +139,7 @@ def graded(tmp_path_factory):
         folder = course / "submitted" / student / ASSIGNMENT
         folder.mkdir(parents=True)
         nbformat.write(_submission(release, answers), folder / SOLUTION.name)
-    done = subprocess.run(
-        [sys.executable, "-m", "vdlab.grading", str(course), ASSIGNMENT, "--workers", "2",
-         "--cell-timeout", str(CELL_TIMEOUT)],
-        env=_env(), capture_output=True, text=True, timeout=600, check=False)
-    assert done.returncode == 0, done.stdout + done.stderr
+    done = _run_block(blocks["grade"], checkout)
     with (course / f"grades-{ASSIGNMENT}.csv").open(encoding="utf-8") as f:
         rows = {row["student"]: row for row in csv.DictReader(f)}
     return course, release, rows, done
@@ -186,7 +192,6 @@ def test_feedback_and_nbgrader_s_own_export(graded):
     assert "has the wrong sign" in html
     for student in EXPECTED:
         assert (course / "feedback" / student / ASSIGNMENT / "01_pendulum.html").exists()
-    _nbgrader(course, "export")
     with (course / "grades.csv").open(encoding="utf-8") as f:
         exported = {r["student_id"]: r for r in csv.DictReader(f)}
     for student in EXPECTED:
