@@ -348,3 +348,78 @@ def test_nbgrader_round_trip_across_students(hub, students, tmp_path):
             assert "damping" in html and "wrong sign" in html
         else:
             assert "wrong sign" not in html
+
+
+# -- the files for more than one machine and for production (checked, not run here) -------
+def quantity(text: str) -> float:
+    """A Kubernetes quantity in bytes ("512M", "1.5Gi")."""
+    units = {"K": 1e3, "M": 1e6, "G": 1e9, "Ki": 2**10, "Mi": 2**20, "Gi": 2**30}
+    for unit in sorted(units, key=len, reverse=True):
+        if str(text).endswith(unit):
+            return float(str(text)[:-len(unit)]) * units[unit]
+    return float(text)
+
+
+@pytest.mark.timeout(30)
+def test_kubernetes_values_and_the_image_definition():
+    """Zero to JupyterHub's values and the repo2docker (Binder) image. Not built here: there
+    is no Docker or Kubernetes on this machine; this checks what can be checked."""
+    import yaml
+
+    values = yaml.safe_load((DEPLOY / "kubernetes" / "values.yaml").read_text())
+    # top-level sections the chart's values schema knows
+    assert set(values) <= {"hub", "proxy", "singleuser", "cull", "scheduling", "prePuller",
+                           "ingress", "debug", "global", "rbac", "imagePullSecret"}
+    single = values["singleuser"]
+    assert quantity(single["memory"]["guarantee"]) <= quantity(single["memory"]["limit"])
+    assert 0 < float(single["cpu"]["guarantee"]) <= float(single["cpu"]["limit"])
+    assert single["defaultUrl"] == "/lab"
+    assert {"name", "tag"} <= set(single["image"])
+    mounts = {m["mountPath"] for m in single["storage"]["extraVolumeMounts"]}
+    assert single["extraEnv"]["VDLAB_NBGRADER_EXCHANGE"] in mounts
+    assert values["cull"]["enabled"] is True and values["cull"]["timeout"] > 0
+    authenticator = values["hub"]["config"]["JupyterHub"]["authenticator_class"]
+    assert "Dummy" not in authenticator and authenticator.split(".")[-1] in values["hub"]["config"]
+
+    # repo2docker: vdlab with the hub's extra, and start puts jupyter-config/ on the path
+    binder = ROOT / "binder"
+    assert ".[hub]" in (binder / "requirements.txt").read_text().split()
+    # repo2docker's default Python (3.10) is older than nbgrader 0.9.6 allows (3.11)
+    version = (binder / "runtime.txt").read_text().strip().removeprefix("python-")
+    assert tuple(int(x) for x in version.split(".")) >= (3, 11)
+    for script in ("start", "postBuild"):
+        assert os.access(binder / script, os.X_OK), script
+    done = subprocess.run(["bash", str(binder / "start"), "bash", "-c",
+                           "echo $JUPYTER_CONFIG_PATH"], capture_output=True, text=True,
+                          env={"REPO_DIR": str(ROOT), "PATH": os.environ["PATH"],
+                               "JUPYTER_CONFIG_PATH": "/elsewhere"}, check=True)
+    paths = done.stdout.strip().split(":")
+    assert paths == [str(ROOT / "jupyter-config"), str(DEPLOY / "nbgrader"), "/elsewhere"]
+    assert all(Path(p).is_dir() for p in paths[:2])
+
+
+@pytest.mark.timeout(60)
+def test_production_config_names_real_traits():
+    """jupyterhub_config.py (one machine, for a class) loads, names a real authenticator and
+    SystemdSpawner, and every setting it makes is a configurable trait of the class it names
+    (a typo would be silently ignored by JupyterHub). Not started: there is no systemd here."""
+    import importlib
+
+    from traitlets.config.loader import PyFileConfigLoader
+
+    config = PyFileConfigLoader("jupyterhub_config.py", path=str(DEPLOY)).load_config()
+    classes = []
+    for path in (config.JupyterHub.authenticator_class, config.JupyterHub.spawner_class):
+        module, name = path.rsplit(".", 1)
+        classes.append(getattr(importlib.import_module(module), name))
+    assert [cls.__name__ for cls in classes] == ["LTI13Authenticator", "SystemdSpawner"]
+    for cls in classes:  # its own section and those of its base classes (Spawner ...)
+        for base in cls.__mro__:
+            if base.__name__ in config:
+                unknown = set(config[base.__name__]) - set(cls.class_trait_names(config=True))
+                assert not unknown, (base.__name__, unknown)
+    assert config.SystemdSpawner.dynamic_users is True  # a Unix user per student
+    assert config.SystemdSpawner.mem_limit and config.SystemdSpawner.cpu_limit > 0
+    assert config.JupyterHub.services[0]["name"] == "idle-culler"
+    env = config.Spawner.environment
+    assert str(ROOT / "jupyter-config") in env["JUPYTER_CONFIG_PATH"].split(os.pathsep)

@@ -195,6 +195,10 @@ class LocalHub:
                 raise RuntimeError(f"{name}'s server did not stop")
             time.sleep(0.25)
 
+    def server_pid(self, name: str) -> int:
+        """The process id of a student's server (the spawner's state: this machine only)."""
+        return self.api("GET", f"/users/{name}").json()["servers"][""]["state"]["pid"]
+
     def home(self, name: str) -> Path:
         return self.homes / name
 

@@ -45,8 +45,10 @@ c.Authenticator.admin_users = {"instructor"}
 c.JupyterHub.spawner_class = "simple"
 HOMES = Path(env("VDLAB_HUB_HOMES", "/tmp/vdlab-hub-homes"))
 c.SimpleLocalProcessSpawner.home_dir_template = str(HOMES / "{username}")
-if os.getuid() == 0:  # Jupyter refuses root unless told (containers, CI)
-    c.Spawner.args = ["--allow-root"]
+# Jupyter refuses root unless told (containers, CI); the load test's browsers need
+# JupyterLab's app object (VDLAB_HUB_SPAWNER_ARGS="--LabApp.expose_app_in_browser=True").
+c.Spawner.args = (["--allow-root"] if os.getuid() == 0 else []) + \
+    env("VDLAB_HUB_SPAWNER_ARGS", "").split()
 # Recorded for the load test; this spawner cannot enforce them (only SystemdSpawner,
 # DockerSpawner or KubeSpawner can: jupyterhub_config.py, kubernetes/values.yaml).
 c.Spawner.mem_limit = env("VDLAB_MEM_LIMIT") or None
@@ -58,4 +60,4 @@ c.JupyterHub.services.append(
 c.JupyterHub.load_roles.append(
     {"name": "vdlab-test", "services": ["vdlab-test"],
      "scopes": ["admin:users", "admin:servers", "tokens", "list:users", "read:users",
-                "list:services", "read:services"]})
+                "list:services", "read:services", "admin:server_state"]})
