@@ -36,9 +36,9 @@ sys.path.insert(0, str(DEPLOY))
 import local_hub  # noqa: E402
 from student_client import StudentClient  # noqa: E402
 
-pytest.importorskip("jupyterhub", reason="the hub extra: pip install -e '.[hub]'")
-pytest.importorskip("nbgitpuller", reason="the hub extra: pip install -e '.[hub]'")
-if local_hub.missing():
+if local_hub.missing():  # on CI the install step must have put everything there
+    if os.environ.get("CI"):
+        raise RuntimeError(f"tests/test_hub.py cannot run: {local_hub.missing()}")
     pytest.skip(local_hub.missing(), allow_module_level=True)
 
 # The one place to switch autograding to the grading issue's command once it is on main

@@ -12,6 +12,10 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]  # the vdlab checkout the hub serves
 BIN = Path(sys.executable).parent  # the environment with vdlab and JupyterHub installed
 
+# The proxy in front of the hub, from npm (package.json here: `npm ci` in this folder);
+# local_hub.py starts the same one.
+c.ConfigurableHTTPProxy.command = [str(HERE / "node_modules" / ".bin" / "configurable-http-proxy")]
+
 # Each student's server: JupyterLab from the environment that has vdlab installed, with the
 # repository's jupyter-config/ active (the kernel's websocket without Nagle's delay and
 # JupyterLab's kernel indicator left alone by widget messages: jupyter-config/README.md), and

@@ -21,7 +21,6 @@ load_subconfig(str(HERE / "course_config.py"))  # noqa: F821
 # Behind a TLS-terminating web server (nginx, Caddy) on this machine, as JupyterHub's
 # documentation recommends; the proxy itself listens on localhost.
 c.JupyterHub.bind_url = os.environ.get("VDLAB_HUB_BIND_URL", "http://127.0.0.1:8000")
-c.ConfigurableHTTPProxy.command = [str(HERE / "node_modules" / ".bin" / "configurable-http-proxy")]
 STATE = Path(os.environ.get("VDLAB_HUB_STATE", "/srv/jupyterhub"))
 c.JupyterHub.db_url = f"sqlite:///{STATE / 'jupyterhub.sqlite'}"
 c.JupyterHub.cookie_secret_file = str(STATE / "jupyterhub_cookie_secret")

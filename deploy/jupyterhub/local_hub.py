@@ -15,6 +15,7 @@ start their servers, give each a token of their own.
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import os
 import secrets
 import shutil
@@ -45,6 +46,9 @@ def missing() -> str | None:
         return f"{PROXY} is missing: run `npm ci` in {HERE}"
     if shutil.which("jupyterhub", path=str(Path(sys.executable).parent)) is None:
         return "jupyterhub is not installed: pip install -e '.[hub]'"
+    for module in ("jupyterhub_idle_culler", "nbgitpuller", "nbgrader", "websocket"):
+        if importlib.util.find_spec(module) is None:
+            return f"{module} is not installed: pip install -e '.[hub]'"
     return None
 
 

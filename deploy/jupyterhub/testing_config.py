@@ -28,12 +28,10 @@ c.JupyterHub.cookie_secret_file = str(STATE / "jupyterhub_cookie_secret")
 c.JupyterHub.pid_file = str(STATE / "jupyterhub.pid")
 
 # configurable-http-proxy: started by local_hub.py (by PID) when it sets the API port,
-# otherwise by the hub, from the npm install in this folder.
+# otherwise by the hub (course_config.py names it).
 if env("VDLAB_PROXY_API_PORT"):
     c.ConfigurableHTTPProxy.should_start = False
     c.ConfigurableHTTPProxy.api_url = f"http://127.0.0.1:{env('VDLAB_PROXY_API_PORT')}"
-c.ConfigurableHTTPProxy.command = [
-    str(Path(__file__).resolve().parent / "node_modules" / ".bin" / "configurable-http-proxy")]
 
 # NOT FOR PRODUCTION: anybody who knows the password is whoever they say.
 c.JupyterHub.authenticator_class = "dummy"
