@@ -21,7 +21,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from vdlab._timelimit import time_limit
+from vdlab.timelimit import time_limit
 from vdlab.exercises._provenance import calls_reference
 from vdlab.exercises._run import Budget, quietly, run_student, run_trusted
 from vdlab.exercises._spec import Exercise
