@@ -14,6 +14,10 @@ For each of the handout's five cases the same equations are solved by
               solve_ivp(f, tspan, z0, method="RK45", rtol=1e-3, atol=1e-6,
               max_step=1.0): the same method, tolerances and steps, no checks
     inf       the same solve_ivp call at its own default max_step=inf (for information)
+    on RK45   vdlab's checked equations, given a read-only copy of z as ode45 gives
+              them, on solve_ivp's RK45 with naive's settings: what vdlab would cost
+              without its own Dormand-Prince stepper (vdlab._dopri, Python floats).
+              The stepper stays only while RK45/naive is above 1.11 (0.9x the speed)
     Octave    the handout's MATLAB code (benchmarks/octave/*.m) under GNU Octave's
               ode45, if `octave-cli` is on the PATH (Debian package `octave`)
 
@@ -39,6 +43,7 @@ from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
 
+import numpy as np
 from scipy.integrate import solve_ivp
 
 import vdlab
@@ -124,6 +129,15 @@ def handout_cases() -> list[Case]:
     ]
 
 
+def on_scipy_rk45(fun: Callable) -> Callable:
+    """fun(t, z) as ode45 calls it (a read-only copy of z), for SciPy's own RK45."""
+    def rhs(t, y):
+        z = y.copy()
+        z.setflags(write=False)
+        return np.asarray(fun(t, z), dtype=float)
+    return rhs
+
+
 # ---------------------------------------------------------------- timing
 
 
@@ -170,7 +184,8 @@ def print_table(cases: list[Case], repeat: int, octave: dict[str, Timing]) -> No
     print(f"Solve times [ms], median (min) of {repeat} solves after one warm-up; "
           f"rtol={RTOL:g}, atol={ATOL:g}, max_step={MAX_STEP:g} s.\n")
     header = (f"{'case':<28} {'vdlab ode45':>17} {'naive':>17} {'vdlab/naive':>11} "
-              f"{'Octave ode45':>17} {'Octave/vdlab':>12} | {'points v/n/O':>14} {'inf ms':>7}")
+              f"{'Octave ode45':>17} {'Octave/vdlab':>12} | {'points v/n/O':>14} {'inf ms':>7} "
+              f"{'on RK45':>8} {'RK45/naive':>10}")
     print(header)
     print("-" * len(header))
     for case in cases:
@@ -179,15 +194,20 @@ def print_table(cases: list[Case], repeat: int, octave: dict[str, Timing]) -> No
             partial(solve_ivp, case.naive, TSPAN, case.z0, rtol=RTOL, atol=ATOL,
                     max_step=MAX_STEP),
             partial(solve_ivp, case.naive, TSPAN, case.z0, rtol=RTOL, atol=ATOL),
+            partial(solve_ivp, on_scipy_rk45(case.vdlab), TSPAN, case.z0, rtol=RTOL, atol=ATOL,
+                    max_step=MAX_STEP),
         ]
-        v, n, i = time_solvers(solvers, repeat)
+        v, n, i, k = time_solvers(solvers, repeat)
         o = octave.get(case.octave)
         octave_cols = (f"{ms(o):>17} {o.median_ms / v.median_ms:11.1f}x" if o else
                        f"{'-':>17} {'-':>12}")
         points = f"{v.points}/{n.points}/{o.points if o else '-'}"
         print(f"{case.name:<28} {ms(v):>17} {ms(n):>17} {v.median_ms / n.median_ms:11.3f} "
-              f"{octave_cols} | {points:>14} {i.median_ms:7.2f}")
-    print("\nvdlab/naive: median over median (target <= 1.10); Octave/vdlab (target >= 10).")
+              f"{octave_cols} | {points:>14} {i.median_ms:7.2f} {k.median_ms:8.2f} "
+              f"{k.median_ms / n.median_ms:10.3f}")
+    print("\nvdlab/naive: median over median (target <= 1.10); Octave/vdlab (target >= 10);")
+    print("RK45/naive: vdlab's equations on SciPy's RK45 (vdlab keeps its own stepper while "
+          "this is > 1.11).")
     print("naive returns one point per step, vdlab four (MATLAB's Refine = 4), Octave its own.")
     if not octave:
         print("Octave: not installed (apt-get install octave), or --no-octave given.")

@@ -777,3 +777,217 @@ def test_own_dormand_prince_steps_like_scipys_rk45():
     assert len(result.t) - 1 == len(ends)
     assert np.allclose(result.t[1:], ends, rtol=1e-9, atol=0)
     assert np.abs(result.Z[1:] - np.array(states)).max() < 1e-10  # |z| ~ 0.5
+
+
+@pytest.mark.timeout(30)
+def test_own_tableau_is_dormand_prince_as_scipy_has_it():
+    """vdlab._dopri's named constants are the Dormand-Prince tableau SciPy's RK45 uses."""
+    from scipy.integrate import RK45
+
+    from vdlab import _dopri as d
+
+    A = np.zeros((6, 5))
+    for i, row in enumerate([(), (d.A21,), (d.A31, d.A32), (d.A41, d.A42, d.A43),
+                             (d.A51, d.A52, d.A53, d.A54),
+                             (d.A61, d.A62, d.A63, d.A64, d.A65)]):
+        A[i, :len(row)] = row
+    np.testing.assert_array_equal(A, RK45.A)
+    np.testing.assert_array_equal([0, d.C2, d.C3, d.C4, d.C5, 1], RK45.C)
+    np.testing.assert_array_equal([d.B1, 0, d.B3, d.B4, d.B5, d.B6], RK45.B)
+    np.testing.assert_array_equal([d.E1, 0, d.E3, d.E4, d.E5, d.E6, d.E7], RK45.E)
+    np.testing.assert_allclose(d.P, RK45.P, rtol=1e-15, atol=1e-15)
+    # the order conditions themselves, independent of SciPy: weights sum to 1, rows to C
+    assert sum((d.B1, d.B3, d.B4, d.B5, d.B6)) == pytest.approx(1, abs=1e-15)
+    np.testing.assert_allclose(A.sum(axis=1), [0, d.C2, d.C3, d.C4, d.C5, 1], atol=1e-14)
+
+
+# ------------------------------------------------- 12. events that misbehave later (issue 20)
+
+
+def _oscillate(t, z):
+    return np.array([z[1], -z[0]])
+
+
+@pytest.mark.timeout(30)
+@pytest.mark.parametrize("bad", [np.nan, np.inf])
+def test_an_event_going_nan_later_is_an_error_naming_the_event_and_the_time(bad):
+    """sqrt of a negative number after t = 2: the crossing at 3 pi/2 would be missed silently."""
+    def ev(t, z):
+        return z[0] if t < 2 else bad
+
+    with pytest.raises(ValueError, match=r"event events is (nan|inf) at t = 2\.\d+ s"):
+        ode45(_oscillate, [0.0, 10.0], [1.0, 0.0], events=ev)
+
+
+@pytest.mark.timeout(30)
+def test_a_matlab_event_changing_length_later_is_an_error():
+    def ev(t, z):
+        values = [z[0], z[1]] if t < 3 else [z[0]]
+        return values, [0] * len(values), [0] * len(values)
+
+    with pytest.raises(ValueError, match=r"events returned 2 value\(s\) at the start but 1 at "
+                                         r"t = 3\.\d+ s"):
+        solve(_oscillate, [0.0, 10.0], [1.0, 0.0], events=ev)
+
+
+@pytest.mark.timeout(30)
+@pytest.mark.parametrize("first_tuple", [True, False])
+def test_an_event_changing_form_later_is_an_error_not_an_indexerror(first_tuple):
+    def ev(t, z):
+        as_tuple = (t < 1) == first_tuple
+        return (z[0], 1, -1) if as_tuple else z[0]
+
+    with pytest.raises(TypeError, match=r"events returned .* at t = 1\.\d+ s: return the same "
+                                        "form every time"):
+        ode45(_oscillate, [0.0, 10.0], [1.0, 0.0], events=ev)
+
+
+@pytest.mark.timeout(30)
+@pytest.mark.filterwarnings("ignore::PendingDeprecationWarning")  # np.matrix, on purpose
+@pytest.mark.parametrize("habit", [
+    lambda t, z: (z[0], True, -1),                                # isterminal as True
+    lambda t, z: (np.array([[z[0]]]), np.array([[1]]), np.array([[-1]])),  # (1, 1) columns
+    lambda t, z: ([z[0]], [1.0], [-1.0]),                         # one-element lists
+    lambda t, z: (np.matrix([[z[0]]]), 1, -1),                    # np.matrix
+], ids=["True", "columns", "lists", "matrix"])
+def test_matlab_event_habits_stop_at_the_first_downward_zero_of_cos(habit):
+    result = ode45(_oscillate, [0.0, 10.0], [1.0, 0.0], events=habit, **TIGHT)
+    assert result.status == 1 and abs(result.t[-1] - np.pi / 2) < 1e-6
+
+
+@pytest.mark.timeout(30)
+def test_matlab_event_column_of_two_values():
+    """value, isterminal and direction as (2, 1) columns, as MATLAB's [a; b] would be."""
+    def ev(t, z):
+        return (np.array([[z[0]], [z[1]]]), np.array([[0], [1]]), np.array([[0], [1]]))
+
+    # z1 = -sin t rises through 0 at t = pi: terminal; z0 = cos t crosses at pi/2 first
+    result = ode45(_oscillate, [0.0, 10.0], [1.0, 0.0], events=ev, **TIGHT)
+    assert result.status == 1 and abs(result.t[-1] - np.pi) < 1e-6
+    assert result.ie.tolist() == [0, 1]
+
+
+@pytest.mark.timeout(30)
+@pytest.mark.parametrize("wrap", [lambda v: np.array([v]), lambda v: [v],
+                                  lambda v: np.array([[v]])], ids=["array", "list", "column"])
+def test_a_one_element_event_value_counts_as_its_number(wrap):
+    stop = event(lambda t, z: wrap(z[0]), terminal=True, direction=-1)
+    result = ode45(_oscillate, [0.0, 10.0], [1.0, 0.0], events=stop, **TIGHT)
+    assert result.status == 1 and abs(result.t[-1] - np.pi / 2) < 1e-6
+
+
+@pytest.mark.timeout(30)
+@pytest.mark.parametrize(("returned", "pattern"), [
+    ((0.5, 1), "a tuple of 2 items"),
+    ([0.5, 1.0], "got a list"),
+    ("0.5", "must return a number"),
+    (None, "returned None"),
+    ((0.5, 2, -1), "isterminal must be 0 or 1"),
+])
+def test_event_forms_that_cannot_be_read_are_refused_clearly(returned, pattern):
+    with pytest.raises(TypeError if "isterminal" not in pattern else ValueError, match=pattern):
+        ode45(_oscillate, [0.0, 10.0], [1.0, 0.0], events=lambda t, z: returned)
+
+
+# ------------------------------------------------- 13. solve never refuses what ode45 finishes
+
+
+@pytest.fixture(scope="module")
+def iso_ride():
+    """Notebook 02's rough ride: 120 s of an ISO 8608 class C road at 20 m/s, two masses."""
+    import vdlab
+
+    road = vdlab.iso8608_road("C", speed=20, duration=120, seed=0)
+    args = (9.81, 40.0, 400.0, 22000.0, 190000.0, 2800.0)
+    return lambda t, z: vdlab.quarter_2mass_eom(t, z, *args, road=road)
+
+
+@pytest.mark.timeout(240)
+def test_solve_finishes_the_120_s_iso_ride_that_ode45_finishes(iso_ride):
+    """solve switched to LSODA, which restarts at each of the road's kinks, and gave up."""
+    times = np.linspace(0.0, 120.0, 2401)
+    a = ode45(iso_ride, times, [0.0] * 4)
+    b = solve(iso_ride, times, [0.0] * 4)
+    assert a.status == 0 and b.status == 0
+    # never much more costly than staying with ode45
+    assert b.nfev <= 1.1 * a.nfev
+    scale = np.abs(a.Z).max(axis=0)
+    assert (np.abs(a.Z - b.Z).max(axis=0) <= 1e-2 * scale).all()
+
+
+@pytest.mark.timeout(120)
+def test_a_step_budget_message_does_not_blame_default_tolerances():
+    with pytest.raises(RuntimeError) as info:
+        ode45(van_der_pol, [0.0, 3000.0], [2.0, 0.0])
+    assert "loosen" not in str(info.value) and "max_steps=" in str(info.value)
+    with pytest.raises(RuntimeError, match=r"loosen rtol/atol \(now 1e-08/1e-10\)"):
+        ode45(van_der_pol, [0.0, 3000.0], [2.0, 0.0], rtol=1e-8, atol=1e-10)
+
+
+# ------------------------------------------------- 14. time that floating point cannot resolve
+
+
+@pytest.mark.timeout(30)
+@pytest.mark.parametrize("t0", [1e15, -1e15, 1e12])
+def test_a_tspan_too_short_for_its_size_is_refused(t0):
+    """At t = 1e15 s doubles are 0.125 s apart: ode45 returned a wrong answer and a warning."""
+    with pytest.raises(ValueError, match=r"tspan .* floating point can only tell times .* apart"):
+        ode45(decay, [t0, t0 + 10.0], [1.0])
+
+
+@pytest.mark.timeout(30)
+def test_a_large_but_resolvable_t0_gives_the_shifted_answer():
+    t0 = 1.7e9  # a Unix time: doubles 2.4e-7 s apart, fine for a 10 s span
+    result = ode45(decay, [t0, t0 + 10.0], [1.0], **TIGHT)
+    assert abs(result.Z[-1, 0] - np.exp(-10.0)) < 1e-6
+
+
+# ------------------------------------------------- 15. options and habits from elsewhere
+
+
+@pytest.mark.timeout(30)
+def test_ode_options_maps_matlab_names_and_names_the_caller():
+    from vdlab.solver import ode_options
+
+    assert ode_options({"RelTol": 1e-8, "ABSTOL": 1e-10, "Refine": 4.0}, "brake_to_stop") == \
+        {"rtol": 1e-8, "atol": 1e-10, "refine": 4}
+    allowed = ("rtol", "atol", "max_step", "first_step", "refine")
+    assert ode_options({"MaxStep": 0.1}, "accelerate", allowed) == {"max_step": 0.1}
+    with pytest.raises(TypeError, match=r"accelerate got an unknown option 'Events'.*rtol"):
+        ode_options({"Events": None}, "accelerate", allowed)
+    with pytest.raises(TypeError, match=r"brake_to_stop: the option rtol is given twice"):
+        ode_options({"rtol": 1e-6, "RelTol": 1e-8}, "brake_to_stop")
+    with pytest.raises(TypeError, match=r"unknown option 3"):
+        ode_options({3: 1.0})
+
+
+@pytest.mark.timeout(30)
+@pytest.mark.parametrize("written", [
+    lambda z, t: [z[1], -z[0]],              # unpacks nothing, indexes the float t
+    lambda y, t: np.array([y[1], -y[0]]),
+], ids=["z,t", "y,t"])
+def test_odeint_argument_order_gets_a_hint(written):
+    with pytest.raises(TypeError, match=r"ode45 calls fun\(t, z\), t first.*odeint.*f\(z, t\)"):
+        ode45(written, [0.0, 1.0], [1.0, 0.0])
+
+
+@pytest.mark.timeout(30)
+def test_a_plain_mistake_is_not_called_odeint_order():
+    def wrong(t, z):
+        return [z[2], -z[0]]  # IndexError of its own: no odeint hint
+
+    with pytest.raises(IndexError):
+        ode45(wrong, [0.0, 1.0], [1.0, 0.0])
+
+
+@pytest.mark.timeout(30)
+def test_solve_stiff_true_uses_lsoda_from_the_start_and_matches_radau():
+    times = np.linspace(0.0, 8.0, 81)
+    ref = solve_ivp(stiff_tyre, [0.0, 8.0], STIFF_Z0, method="Radau", rtol=1e-11, atol=1e-10,
+                    t_eval=times)
+    result = solve(stiff_tyre, times, STIFF_Z0, rtol=1e-8, atol=1e-8, stiff=True)
+    assert result.method == "LSODA"
+    scale = np.abs(ref.y.T).max(axis=0)
+    assert (np.abs(result.Z - ref.y.T).max(axis=0) / scale < 1e-7).all()
+    with pytest.raises(TypeError, match="stiff must be True or False"):
+        solve(stiff_tyre, times, STIFF_Z0, stiff="yes")

@@ -1,11 +1,12 @@
 """Dormand-Prince 5(4), the method of MATLAB's ode45, stepped on Python floats (private).
 
-This is SciPy's ``RK45`` step for step: the same tableau (read from SciPy, not
-retyped), the same RMS error norm, step-size controller and first-step rule,
-so the tests can compare the two. The difference is the arithmetic: for the
-course's small systems (2 to 4 states) sums over Python floats cost far less
-than numpy operations on tiny arrays, and that saving is what pays for the
-argument checks in the equations of motion.
+This is the algorithm of SciPy's ``RK45`` step for step: the same tableau, RMS
+error norm, step-size controller and first-step rule, so the tests can
+compare the two. The difference is the arithmetic: for the course's small
+systems (2 to 4 states) sums over Python floats cost far less than numpy
+operations on tiny arrays. ``benchmarks/solve.py`` measures it: vdlab's
+checked equations on SciPy's own RK45 run at 0.65-0.75x the speed of a naive
+port with unchecked equations, on this stepper at 1.0-1.1x.
 
 The state ``y`` and every derivative are plain lists of floats here; the
 caller's ``rhs(t, y_list) -> list`` turns them into arrays for student code.
@@ -18,15 +19,34 @@ from collections.abc import Callable
 from operator import mul
 
 import numpy as np
-from scipy.integrate import RK45
 
-C = tuple(RK45.C.tolist())  # stage times, as fractions of the step
-A = tuple(tuple(row[:s]) for s, row in enumerate(RK45.A.tolist()))  # A[s]: weights of K[0..s-1]
-B = tuple(RK45.B.tolist())  # the 5th-order solution
-E = tuple(RK45.E.tolist())  # 5th minus 4th order: the error estimate (7 stages)
-P = RK45.P  # the 4th-order interpolant inside a step
-# (y1 - y6) / h as a sum over the stages, for the stiffness test
-Y1_MINUS_Y6 = tuple(b - a for b, a in zip(B, (*RK45.A[5].tolist(), 0.0), strict=True))
+# The tableau (Dormand & Prince 1980; Hairer, Norsett & Wanner, Solving ODEs I,
+# table II.5.2), entry by entry. Stage s sits at t + Cs h and adds up Asj h k_j.
+C2, C3, C4, C5 = 1 / 5, 3 / 10, 4 / 5, 8 / 9  # C1 = 0; stages 6 and 7 sit at t + h
+A21 = 1 / 5
+A31, A32 = 3 / 40, 9 / 40
+A41, A42, A43 = 44 / 45, -56 / 15, 32 / 9
+A51, A52, A53, A54 = 19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729
+A61, A62, A63, A64, A65 = 9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656
+# the 5th-order solution (B2 = 0), which is also stage 7's state ("first same as last")
+B1, B3, B4, B5, B6 = 35 / 384, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84
+# the error estimate: 4th- minus 5th-order weights over the 7 stages (E2 = 0)
+E1, E3, E4, E5, E6, E7 = (-71 / 57600, 71 / 16695, -71 / 1920, 17253 / 339200, -22 / 525,
+                          1 / 40)
+# The 4th-order interpolant inside a step (Shampine's, as in DOPRI5 and SciPy):
+# z(t + x h) = z + h * sum over stages k_s of sum_p P[s][p] x^(p+1).
+P = np.array([
+    [1, -8048581381 / 2820520608, 8663915743 / 2820520608, -12715105075 / 11282082432],
+    [0, 0, 0, 0],
+    [0, 131558114200 / 32700410799, -68118460800 / 10900136933, 87487479700 / 32700410799],
+    [0, -1754552775 / 470086768, 14199869525 / 1410260304, -10690763975 / 1880347072],
+    [0, 127303824393 / 49829197408, -318862633887 / 49829197408,
+     701980252875 / 199316789632],
+    [0, -282668133 / 205662961, 2019193451 / 616988883, -1453857185 / 822651844],
+    [0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423],
+])
+# (y1 - y6) / h as weights of the stages k1..k6, for the stiffness test
+Y1_MINUS_Y6 = (B1 - A61, -A62, B3 - A63, B4 - A64, B5 - A65, B6)
 SAFETY, MIN_FACTOR, MAX_FACTOR = 0.9, 0.2, 10.0  # SciPy's (and Hairer's) step-size controller
 EXPONENT = -1 / 5  # the error of a 4th-order estimate grows like h^5
 
@@ -57,13 +77,6 @@ def initial_step(rhs: Rhs, t0: float, y0: list, f0: list, t_bound: float, max_st
     else:
         h1 = (0.01 / max(d1, d2)) ** (1 / 5)
     return min(100 * h0, h1, interval, max_step)
-
-
-# The tableau's entries by name, as in Hairer's DOPRI5 (the zeros b2 and e2 left out).
-_, C2, C3, C4, C5, _ = C
-(A21,), (A31, A32), (A41, A42, A43), (A51, A52, A53, A54), (A61, A62, A63, A64, A65) = A[1:]
-B1, _, B3, B4, B5, B6 = B
-E1, _, E3, E4, E5, E6, E7 = E
 
 
 def step(rhs: Rhs, t: float, y: list, f: list, h_abs: float, t_bound: float, max_step: float,
