@@ -307,6 +307,8 @@ MESSAGES = [
 ]
 
 MESSAGE_HABITS = [
+    habit("state_space-prints-as-plain-arrays",
+          lambda: repr(state_space_2mass(9.81, *TWO)).count("array("), lambda: 3),
     habit("state_space-copy-is-writable", _copy_and_write,
           lambda: np.array([[0.0, 1.0], [-50.0, 0.0]])),
     habit("state_space-arithmetic-still-works",

@@ -79,6 +79,20 @@ class LinearRamp:
         return y, np.where((t > 2) & (t < 2.5), 0.3, 0.0)
 
 
+def bump_from_zero(t):
+    """A road only defined from t = 0 (math.sqrt): the animation draws it from before t = 0."""
+    return 0.05 * math.sqrt(t), (0.025 / math.sqrt(t) if t > 0 else 0.0)
+
+
+class BumpFromZero:
+    """bump_from_zero vectorised, and flat (its value at t = 0) before the start."""
+
+    def __call__(self, t):
+        t = np.maximum(np.asarray(t, dtype=float), 0.0)
+        rate = np.divide(0.025, np.sqrt(t), out=np.zeros_like(t), where=t > 0)
+        return 0.05 * np.sqrt(t), rate
+
+
 STUDENT_ROADS = {  # name: (the student's road, vdlab's or a vectorised one of the same shape)
     "step-if-else": (step_if, step_road()),
     "step-returns-list": (step_list, step_road()),
@@ -106,6 +120,11 @@ HABITS = [
           lambda use=use, ref=ref: use(ref))
     for user, use in USERS.items()
     for name, (road, ref) in STUDENT_ROADS.items()
+] + [
+    habit(f"quarter_car_animation-{n}-road-from-t-0-only",
+          lambda Z=Z: quarter_car_animation(T, Z, bump_from_zero),
+          lambda Z=Z: quarter_car_animation(T, Z, BumpFromZero()))
+    for n, Z in ((1, Z1), (2, Z2))
 ]
 
 

@@ -190,7 +190,10 @@ def quarter_car_animation(t, Z, road, *, fps: float = 25, exaggerate: float = 1.
     # The road as a long profile that scrolls left at `speed` pixels per second.
     speed = 80.0
     fine = np.linspace(t[0] - 2.5, t[-1] + 2.5, int((t[-1] - t[0] + 5) * 40) + 1)
-    road_y = 225 - k_px * _validate.road_on_times(road, fine)[0]
+    try:
+        road_y = 225 - k_px * _validate.road_on_times(road, fine)[0]
+    except Exception:  # noqa: BLE001 - a road made for t >= t0 only (sqrt(t)): flat before
+        road_y = 225 - k_px * _validate.road_on_times(road, np.maximum(fine, t[0]))[0]
     road_path = " ".join(f"{speed * (ti - t[0]):.1f},{yi:.1f}" for ti, yi in zip(fine, road_y,
                                                                                strict=True))
     data = {"t": frames, "body": body, "shift": 170 - speed * (frames - t[0]),

@@ -283,6 +283,9 @@ class _ReadOnly(np.ndarray):
     def __array_finalize__(self, obj) -> None:
         self._name = getattr(obj, "_name", "this matrix")
 
+    def __repr__(self) -> str:
+        return repr(np.asarray(self))  # prints as the plain array it is
+
 
 def _frozen(A: np.ndarray, B: np.ndarray, d: np.ndarray, **parameters: float) -> tuple:
     if not all(np.isfinite(a).all() for a in (A, B, d)):
