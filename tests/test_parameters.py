@@ -17,7 +17,8 @@ def _course_tables() -> list:
     """Every table a vdlab module makes (the registry vdlab.parameters.TABLES), once each
     module has been imported: a new session's table is checked with no list to edit."""
     for info in pkgutil.walk_packages(vdlab.__path__, "vdlab."):
-        importlib.import_module(info.name)
+        if not info.name.endswith(".__main__"):  # a command, not a module to import
+            importlib.import_module(info.name)
     return [t for t in parameters.TABLES.values() if t.module.partition(".")[0] == "vdlab"]
 
 

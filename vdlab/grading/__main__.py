@@ -2,4 +2,5 @@
 
 from vdlab.grading.autograde import main
 
-raise SystemExit(main())
+if __name__ == "__main__":  # importing the package's modules (tests do) must not run it
+    raise SystemExit(main())
