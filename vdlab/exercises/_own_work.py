@@ -21,12 +21,12 @@ from collections.abc import Callable
 
 import numpy as np
 
-from vdlab.timelimit import time_limit
 from vdlab.exercises._provenance import calls_reference
 from vdlab.exercises._run import Budget, quietly, run_student, run_trusted
 from vdlab.exercises._spec import Exercise
 from vdlab.exercises._table import agree, table
 from vdlab.exercises._words import describe
+from vdlab.timelimit import time_limit
 
 WRAPPER = "Your function calls vdlab's own"
 
