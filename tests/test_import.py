@@ -7,6 +7,7 @@ not here.
 
 from __future__ import annotations
 
+import ast
 import json
 import subprocess
 import sys
@@ -77,3 +78,69 @@ def test_unknown_attribute_is_an_attribute_error():
         assert "explorer" in str(error)
     else:
         raise AssertionError("vdlab.explorer should not exist")
+
+
+# ----------------------------------------------------------------------------- module graph
+def _modules() -> dict[str, Path]:
+    """Every vdlab module by its dotted name (a package by its __init__.py)."""
+    out = {}
+    for path in sorted((ROOT / "vdlab").rglob("*.py")):
+        parts = list(path.relative_to(ROOT).with_suffix("").parts)
+        if parts[-1] == "__init__":
+            parts.pop()
+        out[".".join(parts)] = path
+    return out
+
+
+def _imports(name: str, path: Path, modules: dict) -> list[tuple[str, str | None, int]]:
+    """(vdlab module imported, the name taken from it or None, line) for every import
+    statement in the module, at the top or inside a function."""
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    found = []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            found += [(a.name, None, node.lineno) for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:  # a relative import
+                up = package.split(".")[: len(package.split(".")) - node.level + 1]
+                base = ".".join(up + ([base] if base else []))
+            for alias in node.names:
+                child = f"{base}.{alias.name}"
+                found.append((child, None, node.lineno) if child in modules
+                             else (base, alias.name, node.lineno))
+    return [(m, n, line) for m, n, line in found if m in modules]
+
+
+def test_no_import_circle_between_vdlab_modules():
+    """A module that imports another (at its top or inside a function) is never imported
+    back by it, directly or around a longer circle. A package importing its own modules
+    is not a circle: Python runs the package first whatever a module imports."""
+    modules = _modules()
+    edges = {name: {m for m, _n, _l in _imports(name, path, modules)
+                    if m != name and not name.startswith(m + ".")}
+             for name, path in modules.items()}
+
+    def reaches(start: str) -> set[str]:
+        seen, todo = set(), list(edges[start])
+        while todo:
+            m = todo.pop()
+            if m not in seen:
+                seen.add(m)
+                todo += edges[m]
+        return seen
+
+    circles = sorted({" -> ".join(sorted((a, b))) for a in edges for b in edges[a]
+                      if a in reaches(b)})
+    assert circles == [], f"import circles between: {circles}"
+
+
+def test_no_private_name_is_imported_from_another_vdlab_module():
+    """`from vdlab.x import _name` takes what x keeps for itself (a private module, such
+    as vdlab._validate, is fine: it is there to be imported)."""
+    modules = _modules()
+    taken = [f"{path.relative_to(ROOT)}:{line}: {name} from {module}"
+             for here, path in modules.items()
+             for module, name, line in _imports(here, path, modules)
+             if name is not None and name.startswith("_") and module != here]
+    assert taken == []

@@ -33,17 +33,18 @@ import numpy as np
 from vdlab import _validate
 from vdlab.parameters import Parameter, ParameterTable
 from vdlab.solver import ODEResult, event, solve
-from vdlab.tyre import (
-    _BRAKE,
-    BRAKING,
-    _check,
-    _fx,
-    _slip_scalar,
-    _slip_scale_for_solve,
-    _solver_options,
-    _wheel_rhs,
-    peak_slip,
-)
+
+# The wheel's equations and table, shared with vdlab.tyre (which re-exports this module's
+# names): public names of vdlab.wheel, under the short names this module uses.
+from vdlab.wheel import BRAKING, peak_slip
+from vdlab.wheel import check_parameters as _check
+from vdlab.wheel import slip_scalar as _slip_scalar
+from vdlab.wheel import slip_scale_for_solve as _slip_scale_for_solve
+from vdlab.wheel import solver_options as _solver_options
+from vdlab.wheel import tyre_force as _fx
+from vdlab.wheel import wheel_rhs as _wheel_rhs
+
+_BRAKE = BRAKING.defaults()
 
 __all__ = ["ABS", "BrakingResult", "brake_to_stop"]
 

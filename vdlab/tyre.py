@@ -40,22 +40,34 @@ stiffer than B = 100 per unit slip, a stop longer than an hour.
 
 from __future__ import annotations
 
-import math
-from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from vdlab import _validate
-from vdlab.parameters import Parameter, ParameterTable
+from vdlab.braking import ABS, BrakingResult, brake_to_stop
+from vdlab.parameters import ParameterTable
 from vdlab.solver import ODEResult, solve
 
+# The wheel's equations and its table live in vdlab.wheel, shared with vdlab.braking.
+from vdlab.wheel import BRAKING, peak_slip
+from vdlab.wheel import FORMULA as _FORMULA
+from vdlab.wheel import check_parameters as _check
+from vdlab.wheel import slip_scalar as _slip_scalar
+from vdlab.wheel import slip_scale as _slip_scale
+from vdlab.wheel import slip_scale_for_solve as _slip_scale_for_solve
+from vdlab.wheel import solver_options as _solver_options
+from vdlab.wheel import tyre_force as _fx
+from vdlab.wheel import wheel_rhs as _wheel_rhs
+
 __all__ = [
+    "ABS",
     "BRAKING",
+    "BrakingResult",
     "DRIVING",
     "AccelerationResult",
     "accelerate",
+    "brake_to_stop",
     "handout_stop",
     "magic_formula",
     "peak_slip",
@@ -63,119 +75,15 @@ __all__ = [
     "tyre_forces_eom",
 ]
 
-# Task 3.2 (braking), in the order of tyre_forces_eom's arguments, then the run's.
-BRAKING = ParameterTable(
-    "Wheel and quarter car, braking (Session 3, Task 3.2)",
-    Parameter("m", 300.0, "kg", "a quarter of the car's mass", minimum=1.0, maximum=1e4,
-              slider=(50.0, 1000.0, 10.0)),
-    Parameter("J", 1.0, "kg*m^2", "wheel's moment of inertia", minimum=1e-4, maximum=100.0,
-              slider=(0.1, 5.0, 0.1)),
-    Parameter("R", 0.3, "m", "rolling radius", minimum=0.05, maximum=2.0,
-              slider=(0.15, 0.5, 0.01)),
-    Parameter("B", 0.18, "-", "Magic Formula stiffness factor", minimum=1e-3, maximum=100.0,
-              slider=(0.01, 20.0, 0.01)),
-    Parameter("C", 1.5, "-", "Magic Formula shape factor", minimum=0.1, maximum=1.95,
-              slider=(0.5, 1.95, 0.01)),
-    Parameter("D", 3000.0, "N", "Magic Formula peak force", minimum=0.0, maximum=1e5,
-              slider=(0.0, 6000.0, 50.0)),
-    Parameter("T", -300.0, "N*m", "torque on the wheel: + drives, - brakes", minimum=-1e5,
-              maximum=1e5, slider=(-1500.0, 1500.0, 10.0)),
-    Parameter("E", 0.0, "-", "Magic Formula curvature factor (0 in the handout)", minimum=-10.0,
-              maximum=1.0, slider=(-2.0, 1.0, 0.05)),
-    Parameter("V0", 100 / 3.6, "m/s", "speed at the start", minimum=0.0, maximum=150.0,
-              slider=(0.0, 200 / 3.6, 1 / 3.6), symbol="V_0", display="km/h"),
-    Parameter("t_end", 10.0, "s", "length of the simulation (and longest stop)", minimum=0.0,
-              strict=True, maximum=3600.0, slider=(1.0, 30.0, 0.5), symbol=r"t_\mathrm{end}"),
-)
 # Task 3.1 (driving from rest): the same wheel and tyre.
 DRIVING = BRAKING.with_defaults(
     "Wheel and quarter car, driving (Session 3, Task 3.1)", T=500.0, V0=0.0)
 _BRAKE = BRAKING.defaults()
 _DRIVE = DRIVING.defaults()
 
-# Why a range ends where it does, added to the error message.
-_WHY = {
-    "C": "as C nears 2 the force of a wheel spun to a large slip falls to zero, and above 2 "
-         "it changes sign (C atan(B s) passes pi), so a braking tyre would push the car "
-         "forwards. Measured longitudinal tyres have C of about 1.6",
-    "E": "with E > 1 the curvature term makes the force fall back through zero and change "
-         "sign as the slip grows",
-}
-
-
-# The equations themselves are defined far beyond the physical ranges (the handout's
-# check call has C = 4): slip_ratio, magic_formula and tyre_forces_eom only ask for
-# the signs below. The solves, sliders and explorers keep to BRAKING's ranges.
-_FORMULA = ParameterTable(
-    "Wheel and tyre equations: where they are defined",
-    *(replace(BRAKING[name], minimum=0.0, strict=True, maximum=math.inf) for name in "mJRBC"),
-    replace(BRAKING["D"], maximum=math.inf),
-    replace(BRAKING["T"], minimum=-math.inf, maximum=math.inf),
-)
-
-
 # The equation of motion's check, positional and fast: it runs at every step of a solve.
 _check_eom_fast = ParameterTable("", *_FORMULA.values(), BRAKING["E"]).checker(
     "m", "J", "R", "B", "C", "D", "T", "E")
-
-
-def _check(formula: bool = False, **values: object) -> None:
-    """Check tyre parameters against BRAKING; say why where the range is physics."""
-    for name, value in values.items():
-        try:
-            (_FORMULA if formula and name in _FORMULA else BRAKING)[name].check(value)
-        except ValueError as error:
-            if name in _WHY:
-                raise ValueError(f"{error}: {_WHY[name]}") from None
-            raise
-
-
-# Tight tolerances for accurate=True: far below anything a plot can show.
-ACCURATE = {"rtol": 1e-10, "atol": 1e-12}
-
-# The Magic Formula is fitted to slip as a ratio (the handout) or in percent.
-_SLIP_SCALE = {"ratio": 1.0, "percent": 100.0}
-
-
-def _slip_scale(slip: object) -> float:
-    scale = _SLIP_SCALE.get(slip) if isinstance(slip, str) else None
-    if scale is None:
-        raise ValueError(
-            f"slip must be 'ratio' (the Magic Formula takes sx, as in the handout) or "
-            f"'percent' (it takes 100 sx), got slip = {slip!r}"
-        )
-    return scale
-
-
-def _slip_scale_for_solve(slip: object, B: float) -> float:
-    """The slip scale, after checking that B per unit slip ratio stays in BRAKING's range."""
-    scale = _slip_scale(slip)
-    largest = BRAKING["B"].maximum
-    if B * scale > largest:
-        raise ValueError(
-            f"B = {B!r} is too stiff with slip = {slip!r}: the formula takes {scale:g} sx, so "
-            f"that is B = {B * scale:g} per unit slip ratio, above the {largest:g} the solves "
-            "resolve (the force would peak at a slip finer than the solver's rtol). Tyres "
-            "fitted to slip in percent have B of about 0.05 to 0.3."
-        )
-    return scale
-
-
-def _slip_scalar(Vx: float, omega: float, R: float) -> float:
-    wR = omega * R
-    if Vx == wR:  # rolling freely, including standing still
-        return 0.0
-    if (Vx > 0 and omega < 0) or (Vx < 0 and omega > 0):  # wheel turns the wrong way
-        return (Vx - wR) / abs(Vx)
-    return (Vx - wR) / max(abs(Vx), abs(wR))
-
-
-def _fx(sx: float, B: float, C: float, D: float, E: float, scale: float) -> float:
-    """The Magic Formula for one slip ratio, unchecked: the solves' inner loop."""
-    Bs = B * (scale * sx)
-    if E:
-        Bs -= E * (Bs - math.atan(Bs))
-    return -D * math.sin(C * math.atan(Bs))
 
 
 def _is_number(value: object) -> bool:
@@ -237,34 +145,6 @@ def magic_formula(sx, B: float, C: float, D: float, E: float = _BRAKE["E"], *,
     return -D * np.sin(C * np.arctan(Bs))
 
 
-def peak_slip(B: float, C: float, E: float = _BRAKE["E"], *, slip: str = "ratio") -> float:
-    """The slip ratio sx > 0 [-] where the Magic Formula's force is largest, |fx| = D.
-
-    There C atan(phi) = pi/2, with phi = B s - E (B s - atan(B s)), so
-    phi = tan(pi / (2 C)); for E = 0 that is s = tan(pi / (2 C)) / B. With
-    C <= 1 the force rises towards D sin(C pi/2) forever: the answer is inf.
-    The handout's tyre (B = 0.18, C = 1.5) peaks at sx = 9.6 as a ratio and at
-    sx = 0.096 (9.6 %) in percent.
-    """
-    _check(formula=True, B=B, C=C, E=E)
-    scale = _slip_scale(slip)
-    if C <= 1:
-        return math.inf
-    target = math.tan(math.pi / (2 * C))
-    if E == 0:
-        return target / (B * scale)
-
-    def phi(x: float) -> float:  # increases with x for every E <= 1
-        return x - E * (x - math.atan(x)) - target
-
-    if E == 1 and target >= math.pi / 2:  # phi = atan(x) never gets there
-        return math.inf
-    high = 1.0
-    while phi(high) < 0:
-        high *= 2
-    return brentq(phi, 0.0, high, xtol=1e-15, rtol=1e-14) / (B * scale)
-
-
 def tyre_forces_eom(
     t: float, z, m: float, J: float, R: float, B: float, C: float, D: float, T: float,
     *, slip: str = "ratio", E: float = _BRAKE["E"],
@@ -307,29 +187,6 @@ class AccelerationResult:
     def __iter__(self):
         yield self.t
         yield self.Z
-
-
-def _solver_options(accurate: bool, options: dict) -> dict:
-    if not isinstance(accurate, bool):
-        raise TypeError(f"accurate must be True or False, got {accurate!r}")
-    allowed = {"rtol", "atol", "max_step", "first_step", "refine"}
-    unknown = set(options) - allowed
-    if unknown:
-        raise TypeError(
-            f"unknown solver option(s) {sorted(unknown)}; allowed: {sorted(allowed)}"
-        )
-    return {**(ACCURATE if accurate else {}), **options}
-
-
-def _wheel_rhs(m, J, R, B, C, D, E, scale, torque: Callable) -> Callable:
-    """The EOM with the parameters checked once, and a brake torque(Vx, omega, fx)."""
-
-    def rhs(t, z):
-        _x, Vx, omega = z.tolist()  # Python floats: their arithmetic is twice numpy's speed
-        fx = _fx(_slip_scalar(Vx, omega, R), B, C, D, E, scale)
-        return np.array([Vx, fx / m, torque(Vx, omega, fx) / J - (R / J) * fx])
-
-    return rhs
 
 
 def accelerate(
@@ -395,16 +252,3 @@ def handout_stop(t, x, Vx) -> tuple[float, float]:
         raise ValueError("Vx never crosses from positive to negative: the car does not stop")
     k = negative[0]
     return float((t[k - 1] + t[k]) / 2), float((x[k - 1] + x[k]) / 2)
-
-
-# brake_to_stop (Task 3.2, with its three brakes and ABS) lives in vdlab.braking, which
-# builds on this module; it is also reachable from here, loaded on first use.
-_BRAKING_NAMES = ("ABS", "BrakingResult", "brake_to_stop")
-
-
-def __getattr__(name: str):
-    if name in _BRAKING_NAMES:
-        from vdlab import braking
-
-        return getattr(braking, name)
-    raise AttributeError(f"module 'vdlab.tyre' has no attribute {name!r}")

@@ -9,6 +9,7 @@ from collections.abc import Callable
 import numpy as np
 
 from vdlab import tyre as physics
+from vdlab import wheel
 from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit, who_runs
 from vdlab.explore.solve import integrate
 from vdlab.explore.spec import Choice, Line, Model, Panel
@@ -46,7 +47,7 @@ def _magic_formula_panel(ax) -> Callable[[dict, bool], None]:
         B, C, D, slip = r["B"], r["C"], r["D"], r["slip"]
         peak = physics.peak_slip(B, C, slip=slip)
         if math.isinf(peak):  # C <= 1: no peak, the force keeps rising; show where it bends
-            peak = 3.0 / (B * (100 if slip == "percent" else 1))
+            peak = 3.0 / (B * wheel.slip_scale(slip))
         # the range moves in steps (1, 2, 2.5, 5 x 10^k), so a drag redraws the axes rarely
         s_max, f_max = nice_limit(1.6 * peak), nice_limit(1.15 * max(D, 1.0) / 1000)
         if ax.get_xlim() != (-s_max, s_max) or ax.get_ylim() != (-f_max, f_max):
@@ -76,17 +77,12 @@ def tyre_model(eom: Callable | None = None) -> Model:
     def solve(v: dict) -> dict:
         m, J, R, B, C, D, T = (v[k] for k in ("m", "J", "R", "B", "C", "D", "T"))
         slip = v["slip"] if takes_slip else "ratio"
-        stiffest = P["B"].maximum
-        if slip == "percent" and 100 * B > stiffest:
-            raise ValueError(f"B = {B:g} with slip in percent is B = {100 * B:g} per unit slip "
-                             f"ratio, stiffer than the {stiffest:g} the solves resolve: tyres "
-                             "fitted to slip in percent have B of about 0.05 to 0.3")
+        scale = wheel.slip_scale_for_solve(slip, B)  # refuses a tyre too stiff to resolve
         braking = T < 0 and v["V0"] > 0
         times = np.linspace(0.0, v["t_end"], 401)
         z0, stop = [0.0, v["V0"], v["V0"] / R], _STOPPED if braking else None
         if eom is None:  # vdlab's own equations, parameters checked by the sliders
-            fast = physics._wheel_rhs(m, J, R, B, C, D, _E, physics._slip_scale(slip),
-                                      lambda _Vx, _omega, _fx: T)
+            fast = wheel.wheel_rhs(m, J, R, B, C, D, _E, scale, lambda _Vx, _omega, _fx: T)
             # Rolling, the slip relaxes with time constant J Vx / (R^2 dfx/dsx), which is
             # tiny at large B and small J and vanishes as Vx -> 0 at a stop: stiff, so
             # LSODA from the start. From rest the slip is 0/0 and chatters for the first

@@ -1,0 +1,180 @@
+"""The wheel and tyre equations that vdlab.tyre and vdlab.braking share.
+
+A wheel carrying a quarter of the car (vdlab.tyre explains the model, state
+z = [x, Vx, omega]): its parameter table, the checks of its parameters, the
+slip ratio and the Magic Formula for one number (the solves' inner loop, no
+checks), the right-hand side the solves integrate, and the Magic Formula's peak.
+One home for each, so the accelerating wheel (vdlab.tyre), the braking one
+(vdlab.braking) and the explorer (vdlab.explore.tyre_model) use the same rule
+for slip in percent and the same equations.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import replace
+
+import numpy as np
+from scipy.optimize import brentq
+
+from vdlab.parameters import Parameter, ParameterTable
+
+__all__ = ["ACCURATE", "BRAKING", "FORMULA", "SLIP_SCALE", "check_parameters", "peak_slip",
+           "slip_scalar", "slip_scale", "slip_scale_for_solve", "solver_options", "tyre_force",
+           "wheel_rhs"]
+
+# Task 3.2 (braking), in the order of tyre_forces_eom's arguments, then the run's.
+BRAKING = ParameterTable(
+    "Wheel and quarter car, braking (Session 3, Task 3.2)",
+    Parameter("m", 300.0, "kg", "a quarter of the car's mass", minimum=1.0, maximum=1e4,
+              slider=(50.0, 1000.0, 10.0)),
+    Parameter("J", 1.0, "kg*m^2", "wheel's moment of inertia", minimum=1e-4, maximum=100.0,
+              slider=(0.1, 5.0, 0.1)),
+    Parameter("R", 0.3, "m", "rolling radius", minimum=0.05, maximum=2.0,
+              slider=(0.15, 0.5, 0.01)),
+    Parameter("B", 0.18, "-", "Magic Formula stiffness factor", minimum=1e-3, maximum=100.0,
+              slider=(0.01, 20.0, 0.01)),
+    Parameter("C", 1.5, "-", "Magic Formula shape factor", minimum=0.1, maximum=1.95,
+              slider=(0.5, 1.95, 0.01)),
+    Parameter("D", 3000.0, "N", "Magic Formula peak force", minimum=0.0, maximum=1e5,
+              slider=(0.0, 6000.0, 50.0)),
+    Parameter("T", -300.0, "N*m", "torque on the wheel: + drives, - brakes", minimum=-1e5,
+              maximum=1e5, slider=(-1500.0, 1500.0, 10.0)),
+    Parameter("E", 0.0, "-", "Magic Formula curvature factor (0 in the handout)", minimum=-10.0,
+              maximum=1.0, slider=(-2.0, 1.0, 0.05)),
+    Parameter("V0", 100 / 3.6, "m/s", "speed at the start", minimum=0.0, maximum=150.0,
+              slider=(0.0, 200 / 3.6, 1 / 3.6), symbol="V_0", display="km/h"),
+    Parameter("t_end", 10.0, "s", "length of the simulation (and longest stop)", minimum=0.0,
+              strict=True, maximum=3600.0, slider=(1.0, 30.0, 0.5), symbol=r"t_\mathrm{end}"),
+)
+# Why a range ends where it does, added to the error message.
+WHY = {
+    "C": "as C nears 2 the force of a wheel spun to a large slip falls to zero, and above 2 "
+         "it changes sign (C atan(B s) passes pi), so a braking tyre would push the car "
+         "forwards. Measured longitudinal tyres have C of about 1.6",
+    "E": "with E > 1 the curvature term makes the force fall back through zero and change "
+         "sign as the slip grows",
+}
+
+
+# The equations themselves are defined far beyond the physical ranges (the handout's
+# check call has C = 4): slip_ratio, magic_formula and tyre_forces_eom only ask for
+# the signs below. The solves, sliders and explorers keep to BRAKING's ranges.
+FORMULA = ParameterTable(
+    "Wheel and tyre equations: where they are defined",
+    *(replace(BRAKING[name], minimum=0.0, strict=True, maximum=math.inf) for name in "mJRBC"),
+    replace(BRAKING["D"], maximum=math.inf),
+    replace(BRAKING["T"], minimum=-math.inf, maximum=math.inf),
+)
+
+
+def check_parameters(formula: bool = False, **values: object) -> None:
+    """Check tyre parameters against BRAKING; say why where the range is physics."""
+    for name, value in values.items():
+        try:
+            (FORMULA if formula and name in FORMULA else BRAKING)[name].check(value)
+        except ValueError as error:
+            if name in WHY:
+                raise ValueError(f"{error}: {WHY[name]}") from None
+            raise
+
+
+# Tight tolerances for accurate=True: far below anything a plot can show.
+ACCURATE = {"rtol": 1e-10, "atol": 1e-12}
+
+# The Magic Formula is fitted to slip as a ratio (the handout) or in percent.
+SLIP_SCALE = {"ratio": 1.0, "percent": 100.0}
+
+
+def slip_scale(slip: object) -> float:
+    scale = SLIP_SCALE.get(slip) if isinstance(slip, str) else None
+    if scale is None:
+        raise ValueError(
+            f"slip must be 'ratio' (the Magic Formula takes sx, as in the handout) or "
+            f"'percent' (it takes 100 sx), got slip = {slip!r}"
+        )
+    return scale
+
+
+def slip_scale_for_solve(slip: object, B: float) -> float:
+    """The slip scale, after checking that B per unit slip ratio stays in BRAKING's range."""
+    scale = slip_scale(slip)
+    largest = BRAKING["B"].maximum
+    if B * scale > largest:
+        raise ValueError(
+            f"B = {B!r} is too stiff with slip = {slip!r}: the formula takes {scale:g} sx, so "
+            f"that is B = {B * scale:g} per unit slip ratio, above the {largest:g} the solves "
+            "resolve (the force would peak at a slip finer than the solver's rtol). Tyres "
+            "fitted to slip in percent have B of about 0.05 to 0.3."
+        )
+    return scale
+
+
+def slip_scalar(Vx: float, omega: float, R: float) -> float:
+    wR = omega * R
+    if Vx == wR:  # rolling freely, including standing still
+        return 0.0
+    if (Vx > 0 and omega < 0) or (Vx < 0 and omega > 0):  # wheel turns the wrong way
+        return (Vx - wR) / abs(Vx)
+    return (Vx - wR) / max(abs(Vx), abs(wR))
+
+
+def tyre_force(sx: float, B: float, C: float, D: float, E: float, scale: float) -> float:
+    """The Magic Formula for one slip ratio, unchecked: the solves' inner loop."""
+    Bs = B * (scale * sx)
+    if E:
+        Bs -= E * (Bs - math.atan(Bs))
+    return -D * math.sin(C * math.atan(Bs))
+
+
+def peak_slip(B: float, C: float, E: float = BRAKING["E"].default, *,
+              slip: str = "ratio") -> float:
+    """The slip ratio sx > 0 [-] where the Magic Formula's force is largest, |fx| = D.
+
+    There C atan(phi) = pi/2, with phi = B s - E (B s - atan(B s)), so
+    phi = tan(pi / (2 C)); for E = 0 that is s = tan(pi / (2 C)) / B. With
+    C <= 1 the force rises towards D sin(C pi/2) forever: the answer is inf.
+    The handout's tyre (B = 0.18, C = 1.5) peaks at sx = 9.6 as a ratio and at
+    sx = 0.096 (9.6 %) in percent.
+    """
+    check_parameters(formula=True, B=B, C=C, E=E)
+    scale = slip_scale(slip)
+    if C <= 1:
+        return math.inf
+    target = math.tan(math.pi / (2 * C))
+    if E == 0:
+        return target / (B * scale)
+
+    def phi(x: float) -> float:  # increases with x for every E <= 1
+        return x - E * (x - math.atan(x)) - target
+
+    if E == 1 and target >= math.pi / 2:  # phi = atan(x) never gets there
+        return math.inf
+    high = 1.0
+    while phi(high) < 0:
+        high *= 2
+    return brentq(phi, 0.0, high, xtol=1e-15, rtol=1e-14) / (B * scale)
+
+
+def solver_options(accurate: bool, options: dict) -> dict:
+    if not isinstance(accurate, bool):
+        raise TypeError(f"accurate must be True or False, got {accurate!r}")
+    allowed = {"rtol", "atol", "max_step", "first_step", "refine"}
+    unknown = set(options) - allowed
+    if unknown:
+        raise TypeError(
+            f"unknown solver option(s) {sorted(unknown)}; allowed: {sorted(allowed)}"
+        )
+    return {**(ACCURATE if accurate else {}), **options}
+
+
+def wheel_rhs(m, J, R, B, C, D, E, scale, torque: Callable) -> Callable:
+    """The EOM with the parameters checked once, and a brake torque(Vx, omega, fx)."""
+
+    def rhs(t, z):
+        _x, Vx, omega = z.tolist()  # Python floats: their arithmetic is twice numpy's speed
+        fx = tyre_force(slip_scalar(Vx, omega, R), B, C, D, E, scale)
+        return np.array([Vx, fx / m, torque(Vx, omega, fx) / J - (R / J) * fx])
+
+    return rhs
