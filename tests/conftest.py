@@ -50,6 +50,9 @@ ROOT = Path(__file__).resolve().parents[1]
 SCREENED = {ROOT / "notebooks" / "solutions", ROOT / "notebooks" / "student"}
 RUN_TWICE = {ROOT / "notebooks" / "solutions"}
 FORBIDDEN = {"Traceback": "a traceback", "More than 20 figures": "too many open figures"}
+# A new session's six files, as tests/test_new_session.py installs them into a copy of the
+# repository: collected there, not here (here vdlab has no spring).
+collect_ignore = ["toy_session"]
 # The slowest files (real browsers and servers), handed out first under pytest-xdist.
 BROWSER_MODULES = {"test_browser.py", "test_voila.py"}
 

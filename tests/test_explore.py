@@ -62,7 +62,7 @@ def box(request):
 def test_explorer_is_a_widget_whose_sliders_come_from_the_parameter_table(box):
     """Sliders: the table's label (unit included), range and handout value, in display units."""
     e = box.explorer
-    assert isinstance(box, widgets.VBox) and len(e.sliders) >= 5
+    assert isinstance(box, widgets.VBox) and list(e.sliders) == list(e.model.sliders) != []
     for name, slider in e.sliders.items():
         p = e.model.parameters[name]
         assert slider.description.startswith(p.label()) and slider.description.endswith(")")

@@ -143,3 +143,20 @@ def test_every_explorer_module_is_in_the_registry_with_its_explorer_function():
     for name in explore.MODELS:
         assert explore.MODELS[name].name == name
         assert getattr(explore, name) is explore.EXPLORERS[name] and name in dir(explore)
+
+
+@pytest.mark.parametrize("name", list(explore.MODELS))
+def test_every_registered_model_studies_its_first_slider_at_both_ends(name):
+    """One panel per study key, one curve per value, each the model's own solve."""
+    model = explore.MODELS[name]
+    first = model.sliders[0]
+    low, high, _step = model.parameters[first].slider
+    fig = parameter_study(name, **{first: [low, high]})
+    assert len(fig.axes) == len(model.study)
+    for ax, key in zip(fig.axes, model.study, strict=True):
+        assert len(ax.lines) == 2
+        for line, value in zip(ax.lines, (low, high), strict=True):
+            defaults = model.parameters.defaults()
+            defaults.update({c.name: c.default for c in model.choices})
+            expected = model.solve({**defaults, first: value})[key]
+            np.testing.assert_allclose(line.get_ydata(), expected)
