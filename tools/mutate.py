@@ -87,8 +87,10 @@ MUTANTS = [
     Mutant("explore: display units ignored (km/h read as m/s)", "explore/engine.py",
            "v[name] = self.model.parameters[name].from_display(slider.value)",
            "v[name] = slider.value", EXPLORE),
-    Mutant("explore: exact quarter car, one Taylor term short", "explore/solve.py",
-           "for k in range(1, 19):", "for k in range(1, 3):", EXPLORE),
+    Mutant("explore: exact quarter car, a power of expm(A h) off by one", "explore/solve.py",
+           "powers[m:2 * m] = powers[:m] @ (powers[m - 1] @ powers[1])",
+           "powers[m:2 * m] = powers[:m] @ powers[m - 1]",
+           (*EXPLORE, "tests/test_explore_resolution.py")),
     Mutant("explore: frames never sent", "explore/engine.py",
            "_canvas.send_frame(self.canvas, self.fig, background)", "pass", EXPLORE),
 ]

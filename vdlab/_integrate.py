@@ -92,7 +92,6 @@ class _Run:
     nsteps: int = 0
     status: int = 0
     message: str = "The solver reached the end of tspan."
-    nfev_start: int = 0  # rhs.calls[0] where the current phase began
     method: str = "ode45"  # which solvers did the work, and from when
     notes: list = field(default_factory=list)  # why the solver changed, for the message
     mode: str = ""  # the solver a piece ended with
@@ -136,10 +135,9 @@ def wrap_derivative(fun: Callable, n: int, caller: str) -> Callable[[float, list
 
     def on_solver_array(t: float, y: np.ndarray) -> np.ndarray:
         out = on_array(float(t), y.copy())  # a copy: the student never holds LSODA's state
-        values = out.tolist()
-        if not all(-math.inf < v < math.inf for v in values):  # LSODA would not stop at a NaN
-            raise _non_finite(values, float(t), y.tolist())
-        return np.array(values)
+        if not all(-math.inf < v < math.inf for v in out.tolist()):  # LSODA would not stop
+            raise _non_finite(out.tolist(), float(t), y.tolist())
+        return out  # LSODA copies it into its own work arrays at once
 
     rhs.calls = calls  # type: ignore[attr-defined]
     rhs.array = on_solver_array  # type: ignore[attr-defined]
@@ -314,11 +312,6 @@ def _handle_events(run: _Run, t_old: float, t_new: float, y_new: list,
     return None, None
 
 
-def _tighter_than_defaults(opts: dict) -> bool:
-    """rtol or atol tighter than MATLAB's defaults (1e-3, 1e-6): then loosening them helps."""
-    return bool(np.any(np.asarray(opts["rtol"]) < 1e-3) or np.any(np.asarray(opts["atol"]) < 1e-6))
-
-
 def _over_budget(run: _Run, t: float, step_size: float, steps_here: int,
                  t_begin: float) -> str | None:
     """Count a step; say why the solve would take more than max_steps, or None if it fits."""
@@ -336,10 +329,11 @@ def _over_budget(run: _Run, t: float, step_size: float, steps_here: int,
         predicted += min(by_size, by_pace)
         if predicted <= budget:
             return None
-    if _tighter_than_defaults(run.opts):
+    o = run.opts
+    if np.any(np.asarray(o["rtol"]) < 1e-3) or np.any(np.asarray(o["atol"]) < 1e-6):
         tolerances = (f"loosen rtol/atol (now {show(run.opts['rtol'])}/"
                       f"{show(run.opts['atol'])}), ")
-    else:  # the defaults are not what holds the step down: do not send the student there
+    else:  # MATLAB's defaults are not what holds the step down: do not send anyone there
         tolerances = ""
     hint = (" If the equations are stiff (a very stiff spring, a tiny mass or inertia), "
             "vdlab.solve finishes them with a stiff solver.") if run.caller == "ode45" else ""
@@ -534,9 +528,6 @@ class _Lsoda:
         if self.denses[-1] is None:  # an event needs it after all
             self.denses[-1] = self.solver.dense_output()
         return self.denses[-1]
-
-    def looks_stiff(self) -> bool:
-        return False
 
     def h_try(self) -> float:
         return max(self.solver.step_size or 0.0, 1e-3 * abs(self.solver.t_bound - self.t))

@@ -18,7 +18,8 @@ What is the same as MATLAB
       longer ``tspan`` the solution is given exactly at those times;
     * ``Z`` has one row per time and one column per state;
     * a terminal event ends the output with the event point itself; an event
-      function may return MATLAB's ``(value, isterminal, direction)``.
+      function may return MATLAB's ``(value, isterminal, direction)``
+      (numbers, lists or columns; see ``vdlab._events``).
 
 What differs
     * the first step size is chosen by SciPy's rule, so the number of points
@@ -30,7 +31,12 @@ What differs
       array as ``z``, so the write would change the state), and the message
       says how to write it;
     * a solve that would take more than ``max_steps`` steps stops at once with
-      an error saying what to change, instead of running for hours.
+      an error saying what to change, instead of running for hours;
+    * an event whose value turns NaN, or changes its number of values, stops
+      the solve with an error naming it and the time (a crossing would be
+      missed); a ``tspan`` too short for floating point to resolve at its
+      size (t0 = 1e15 s) is refused;
+    * ``fun(z, t)``, scipy's odeint order, is named as such if it fails.
 
 ``solve`` is ode45 plus a way out for stiff problems: when the cost says
 ode45's step size is held down by stability rather than accuracy, it finishes
@@ -463,7 +469,8 @@ def ode45(
         size control never has to stumble across the jump.
     events : a function ``ev(t, z)`` or a list of them (Events): made with
         :func:`event`, carrying SciPy-style ``terminal``/``direction``
-        attributes, or returning MATLAB's ``(value, isterminal, direction)``.
+        attributes, or returning MATLAB's ``(value, isterminal, direction)``
+        (each a number or a list or column of them, isterminal True/False or 1/0).
     max_steps : the step budget. A solve that needs more raises an error at
         once rather than running for hours.
 
