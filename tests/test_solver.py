@@ -991,3 +991,16 @@ def test_solve_stiff_true_uses_lsoda_from_the_start_and_matches_radau():
     assert (np.abs(result.Z - ref.y.T).max(axis=0) / scale < 1e-7).all()
     with pytest.raises(TypeError, match="stiff must be True or False"):
         solve(stiff_tyre, times, STIFF_Z0, stiff="yes")
+
+
+@pytest.mark.timeout(30)
+def test_a_requested_time_one_float_past_a_breakpoint_is_in_the_output():
+    """The explorers ask for b and the next float after it, to draw a jump: both come back."""
+    just_after = float(np.nextafter(2.0, 3.0))
+    times = np.array([0.0, 1.0, 2.0, just_after, 2.5, 3.0])
+    for stiff in (None, False, True):
+        options = {"breakpoints": [2.0], "rtol": 1e-8, "atol": 1e-12}
+        result = ode45(ramp_after_two, times, [0.0], **options) if stiff is None else \
+            solve(ramp_after_two, times, [0.0], stiff=stiff, **options)
+        assert np.array_equal(result.t, times)
+        assert np.abs(result.Z[:, 0] - np.maximum(0.0, times - 2.0)).max() < 1e-12

@@ -246,19 +246,21 @@ def _dense_values(t_old, h, y_old, K, times) -> np.ndarray:
 
 
 def _stretch_output(t_begin, ends, ys, fractions, requested, direction, t_limit,
-                    at_times, at_fractions) -> tuple[np.ndarray, np.ndarray]:
+                    at_times, at_fractions, after) -> tuple[np.ndarray, np.ndarray]:
     """Output times and states for a stretch of accepted steps.
 
     ``ys`` (steps, n) are the states at the step ends ``ends``. ``requested`` is
     None for a two-element tspan (step ends plus refine points), else the array
-    of requested times. ``t_limit`` cuts the output at a terminal event.
+    of requested times, of which those after ``after`` are this stretch's (a
+    piece starting one number past a breakpoint b owns the times after b).
+    ``t_limit`` cuts the output at a terminal event.
     ``at_times(step, times)`` interpolates inside the given steps;
     ``at_fractions(inner_t)`` gives the refine points, shape (steps, refine-1, n).
     """
     starts = np.concatenate([[t_begin], ends[:-1]])
     limit = ends[-1] if t_limit is None else t_limit
     if requested is not None:
-        inside = (direction * (requested - starts[0]) > 0) & (direction * (requested - limit) <= 0)
+        inside = (direction * (requested - after) > 0) & (direction * (requested - limit) <= 0)
         times = requested[inside]
         if t_limit is not None:
             times = times[times != t_limit]  # the event point is appended by the caller
@@ -429,7 +431,7 @@ class _Ode45:
         self.rhs, self.t_bound, self.max_step = rhs, t_bound, o["max_step"]
         self.rtol, self.atol = _per_state(o["rtol"], n), _per_state(o["atol"], n)
         self.direction = 1.0 if t_bound >= t else -1.0
-        self.t = self.t_old = self.t_begin = t
+        self.t = self.t_old = self.t_begin = self.after = t
         self.y = self.y_begin = y
         self.f = rhs(t, y) if f is None else f
         if h0 is None:
@@ -485,7 +487,7 @@ class _Ode45:
                 K.transpose(0, 2, 1) @ weights).transpose(0, 2, 1)
 
         return _stretch_output(self.t_begin, t_ends, ys, fractions, requested, self.direction,
-                               t_stop, at_times, at_fractions)
+                               t_stop, at_times, at_fractions, self.after)
 
 
 class _Lsoda:
@@ -502,7 +504,7 @@ class _Lsoda:
         # the output times along the direction of integration, to know which steps need
         # their interpolant (making one costs more than a step of a small system)
         self.ahead = None if requested is None else self.direction * requested
-        self.t = self.t_old = self.t_begin = t
+        self.t = self.t_old = self.t_begin = self.after = t
         self.y = y
         self.ends: list[float] = []
         self.states: list[np.ndarray] = []
@@ -517,9 +519,11 @@ class _Lsoda:
         self.t_old, self.t, self.y = float(s.t_old), float(s.t), s.y.tolist()
         self.ends.append(self.t)
         self.states.append(s.y)
-        wanted = self.ahead is None
+        # (the last step always: its end is labelled with the breakpoint, b not b - 1 ulp)
+        wanted = self.ahead is None or s.status == "finished"
         if not wanted:
-            k = np.searchsorted(self.ahead, self.direction * self.t_old, side="right")
+            since = self.after if len(self.ends) == 1 else self.t_old  # the piece's first step
+            k = np.searchsorted(self.ahead, self.direction * since, side="right")
             wanted = k < self.ahead.size and self.ahead[k] <= self.direction * self.t
         self.denses.append(s.dense_output() if wanted else None)
         return True
@@ -546,7 +550,8 @@ class _Lsoda:
             return np.stack([denses[s](inner_t[s]).T for s in range(len(denses))])
 
         return _stretch_output(self.t_begin, t_ends, np.array(self.states), fractions,
-                               requested, self.direction, t_stop, at_times, at_fractions)
+                               requested, self.direction, t_stop, at_times, at_fractions,
+                               self.after)
 
 
 def _stiff_or_slow(counts: list, stepper: _Ode45, steps: int, t_bound: float) -> str | None:
@@ -601,13 +606,14 @@ def _piece(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None, h0: 
     ``mode``: "ode45" (never switch), "auto" (ode45, LSODA when it pays) or
     "LSODA" (from the start).
     """
-    (_start, end, t_begin, t_bound), is_last = piece
+    (start, end, t_begin, t_bound), is_last = piece
     direction = 1.0 if t_bound >= t_begin else -1.0
     keep_stages = bool(fractions.size) or requested is not None
     if mode == "LSODA":
         stepper = _Lsoda(run, rhs, t_begin, y, t_bound, requested)
     else:
         stepper = _Ode45(run, rhs, t_begin, y, f, h0, t_bound, keep_stages)
+    stepper.after = start  # requested times just past a breakpoint are this piece's
     may_switch = mode == "auto"
     pace45 = None  # (calls, seconds, steps) of ode45 in the piece before it handed over
     stiffness = [0, 0]  # steps at the stability limit, calm steps in a row since the last
@@ -665,7 +671,7 @@ def _piece(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None, h0: 
         run.z_out.append(z_stop[None, :])
         run.status = 1
         run.message = f"A terminal event occurred at t = {t_stop:.6g} s."
-    run.mode = stepper.name if mode == "auto" else mode
+    run.mode = stepper.name
     return stepper.y
 
 
@@ -689,23 +695,20 @@ def run(caller: str, fun: Callable, ts: np.ndarray, z0: np.ndarray, opts: dict,
         raise
     r = _Run(caller, events, opts, float(ts[-1]), t_out=[ts[:1]], z_out=[z0[None, :]],
              t_events=[[] for _ in range(len(events))],
-             z_events=[[] for _ in range(len(events))], method=mode)
+             z_events=[[] for _ in range(len(events))])
     r.g_old = list(events.first)
     requested = ts if ts.size > 2 else None
     fractions = np.arange(1, opts["refine"]) / opts["refine"]  # refine points in a step
     y = z0.tolist()
-    now = "LSODA" if mode == "LSODA" else "ode45"
-    r.method = now
+    r.method = "LSODA" if mode == "LSODA" else "ode45"
     for k, (start, end, t_begin, t_bound) in enumerate(pieces):
         piece = ((start, end, t_begin, t_bound), k == len(pieces) - 1)
         first = opts["first_step"]
         h0 = None if (first is None or k > 0) else min(first, abs(t_bound - t_begin))
-        # once solve() has gone over to LSODA, the later pieces start there too
-        piece_mode = "LSODA" if (mode == "auto" and now == "LSODA") else mode
+        # once solve() has gone over to LSODA (and kept it), the later pieces start there
+        piece_mode = "LSODA" if (mode == "auto" and r.mode == "LSODA") else mode
         y = _piece(r, rhs, piece, y, f if k == 0 else None, h0, piece_mode, requested,
                    fractions)
-        if mode == "auto" and r.mode == "LSODA":
-            now = "LSODA"
         if r.status != 0:
             break
     message = " ".join([r.message, *(note + "." for note in r.notes)])
