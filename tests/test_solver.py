@@ -815,7 +815,7 @@ def test_an_event_going_nan_later_is_an_error_naming_the_event_and_the_time(bad)
     def ev(t, z):
         return z[0] if t < 2 else bad
 
-    with pytest.raises(ValueError, match=r"event events is (nan|inf) at t = 2\.\d+ s"):
+    with pytest.raises(ValueError, match=r"the event events returned (nan|inf) at t = 2\.\d+ s"):
         ode45(_oscillate, [0.0, 10.0], [1.0, 0.0], events=ev)
 
 

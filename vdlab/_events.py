@@ -162,8 +162,8 @@ class EventSet:
         for k, v in enumerate(out):
             if not -math.inf < v < math.inf:
                 raise ValueError(
-                    f"event {self.names[k]} is {v} at t = {t:.6g} s (z = {show(np.asarray(z))}): "
-                    "a crossing cannot be found through NaN or inf, so events after this "
-                    "would be missed. Look for a 0/0 or a square root of a negative number "
-                    "in the event function")
+                    f"the event {self.names[k]} returned {v} at t = {t:.6g} s "
+                    f"(z = {show(np.asarray(z).tolist())}): a crossing cannot be found through "
+                    "NaN or inf, so events after this would be missed. Look for a 0/0 or a "
+                    "square root of a negative number in the event function")
         return out

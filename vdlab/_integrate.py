@@ -403,8 +403,9 @@ def _diagnose_failure(rhs: Callable, t: float, y: list, h_try: float, direction:
         f"{caller} stopped at t = {t:.6g} s: the step size needed to meet rtol/atol fell "
         "below what floating point can resolve. The equations are probably stiff or "
         "discontinuous there, or the solution grows without bound "
-        f"(largest |z| = {max(abs(v) for v in y):.3g}); add a breakpoint or an event, "
-        "or loosen rtol."
+        f"(largest |z| = {max(abs(v) for v in y):.3g}); add a breakpoint or an event"
+        + (", or loosen rtol." if min(rtol) < 1e-3 or min(atol) < 1e-6 else
+           " (rtol/atol are MATLAB's defaults, not the cause).")
     )
 
 
