@@ -299,8 +299,7 @@ def _handle_events(run: _Run, t_old: float, t_new: float, y_new: list,
             if b == 0:
                 t_root = t_new
             else:
-                z = dense()
-                t_root = brentq(lambda t, k=k, z=z: events.values(t, z(t))[k], t_old, t_new,
+                t_root = brentq(_bracketed(events, k, dense(), t_old, a, t_new, b), t_old, t_new,
                                 xtol=4 * np.finfo(float).eps * max(1.0, abs(t_new)))
             found.append((t_root, k))
     found.sort(key=lambda item: direction * item[0])
@@ -312,6 +311,24 @@ def _handle_events(run: _Run, t_old: float, t_new: float, y_new: list,
         if events.terminal[k]:
             return t_root, z_root  # later crossings in this step never happen
     return None, None
+
+
+def _bracketed(events, k: int, z: Callable, t_old: float, a: float, t_new: float,
+               b: float) -> Callable[[float], float]:
+    """Event k along the step's interpolant, with its ends pinned to the values seen there.
+
+    An interpolant (LSODA's in particular) need not reproduce the step's end states to
+    the last bit, so the event's value on it at an end can have the other sign; pinned
+    ends keep the sign change that found the crossing, and brentq always has a bracket.
+    """
+    def g(t: float) -> float:
+        if t == t_old:
+            return a
+        if t == t_new:
+            return b
+        return events.values(t, z(t))[k]
+
+    return g
 
 
 def _over_budget(run: _Run, t: float, step_size: float, steps_here: int,
