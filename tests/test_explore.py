@@ -11,6 +11,7 @@ from __future__ import annotations
 import asyncio
 import gc
 import math
+import signal
 import weakref
 
 import ipywidgets as widgets
@@ -471,7 +472,7 @@ def test_a_request_whose_solve_is_interrupted_is_still_answered():
     counts as answered, so the page stops waiting (its figure would stay faded)."""
     def interrupted(t, z, g, L, b, m):
         if L == 2.5:  # the student presses stop while the explorer solves for L = 2.5 m
-            raise KeyboardInterrupt
+            signal.raise_signal(signal.SIGINT)  # (as the kernel's stop button does)
         return vdlab.pendulum_eom(t, z, g, L, b, m)
 
     e = explore.pendulum(interrupted).explorer

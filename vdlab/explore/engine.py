@@ -76,6 +76,10 @@ MESSAGE_STYLE = {"ha": "center", "va": "center", "fontsize": 11, "color": "C3", 
 # The live explorers by the notebook cell that made them: running a cell again closes
 # the explorer it made before, so re-running never piles up figures in the kernel.
 _BY_CELL: dict[str, weakref.ref] = {}
+# Where the front end sends no cell id, the explorer made longest ago is closed once there
+# are more than this many (each keeps about 2 MiB while its widgets are registered).
+KEEP_WITHOUT_CELL = 10
+_WITHOUT_CELL: collections.deque[weakref.ref] = collections.deque()
 
 
 # ----------------------------------------------------------------------------- checks
@@ -609,7 +613,7 @@ class Explorer:
             if timer is not None:
                 timer.cancel()
         for w in [*self.controls.values(), self.canvas]:
-            w.close()
+            close_tree(w)
 
 
 def _forward_first(reach: int) -> list[int]:
@@ -665,10 +669,24 @@ class ExplorerBox(widgets.VBox):
     def close(self) -> None:
         self.explorer.close()
         for row in self.children:
-            for w in getattr(row, "children", ()):
-                w.close()
-            row.close()
+            close_tree(row)
+        _close_parts(self)
         super().close()
+
+
+def close_tree(widget: widgets.Widget) -> None:
+    """Close a widget, its children and the Layout and Style widgets each one has (ipywidgets
+    registers those too: left open, 25 to 39 of them stayed behind per explorer)."""
+    for child in getattr(widget, "children", ()):
+        close_tree(child)
+    _close_parts(widget)
+    widget.close()
+
+
+def _close_parts(widget: widgets.Widget) -> None:
+    for part in (getattr(widget, "layout", None), getattr(widget, "style", None)):
+        if isinstance(part, widgets.Widget):
+            part.close()
 
 
 def _layout(e: Explorer, title: str, scale: float) -> ExplorerBox:
@@ -736,5 +754,11 @@ def explorer(model: Model, *, scale: float = 1.0, t_end: float | None = None,
         if old is not None and old() is not None:
             old().close()
         _BY_CELL[cell] = weakref.ref(box)
+    elif get_ipython() is not None:  # (a script or a test keeps what it makes)
+        _WITHOUT_CELL.append(weakref.ref(box))
+        while len(_WITHOUT_CELL) > KEEP_WITHOUT_CELL:
+            old = _WITHOUT_CELL.popleft()()
+            if old is not None:
+                old.close()
     e.update()  # the first frame, also what a static export shows
     return box
