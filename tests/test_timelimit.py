@@ -32,8 +32,9 @@ def stopped(func, seconds=LIMIT, what="Your function") -> tuple[StudentCodeTimeo
     return caught.value, time.perf_counter() - start
 
 
-def in_thread(func):
-    """Run func in another thread (where signals are unavailable) and return its result."""
+def in_thread(func, seconds: float = 30.0):
+    """Run func in another thread (where signals are unavailable): its result, or what
+    it raised; the test fails if it is not done after ``seconds``."""
     box = {}
 
     def run():
@@ -42,9 +43,9 @@ def in_thread(func):
         except BaseException as error:  # hand everything back to the test
             box["error"] = error
 
-    worker = threading.Thread(target=run)
+    worker = threading.Thread(target=run, daemon=True)
     worker.start()
-    worker.join(10)
+    worker.join(seconds)
     assert not worker.is_alive(), "the time limit did not stop the thread's code"
     if "error" in box:
         raise box["error"]

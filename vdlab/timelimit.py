@@ -42,8 +42,10 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import functools
+import linecache
 import math
 import os
+import re
 import signal
 import sys
 import sysconfig
@@ -166,7 +168,9 @@ def _due() -> _Limit | None:
 @functools.lru_cache(maxsize=4096)
 def is_library_code(filename: str) -> bool:
     """Whether code from ``filename`` is the standard library's, a package's or vdlab's."""
-    return filename.startswith(_LIBRARIES) or filename.startswith("<frozen")
+    if filename.startswith("<"):  # made by exec(): <frozen ...>, dataclasses' <string>, ...
+        return not filename.startswith(("<ipython-input", "<stdin>"))  # (but typed code)
+    return filename.startswith(_LIBRARIES)
 
 
 # the standard library, installed packages, vdlab itself
@@ -186,10 +190,33 @@ def _interruptible(frame, limit: _Limit) -> bool:
 
 
 def _hook_may_raise(frame, limit: _Limit) -> bool:
-    """Never in the frame of an open limit's `with`: raised there before the limit's
-    __exit__ is called, the exception would leave that limit open."""
-    return _interruptible(frame, limit) and all(frame is not other.entry
-                                                for other in _open.limits)
+    """Not in the frame of an open limit's `with` (raised there before the limit's __exit__
+    is called, the exception would leave the limit open), and not on the line of a `with`
+    in the student's code nor in an __exit__: a `with np.errstate(...)` or `with open(...)`
+    of theirs must end properly, or it would change numpy or leave the file open."""
+    return (_interruptible(frame, limit)
+            and all(frame is not other.entry for other in _open.limits)
+            and frame.f_code.co_name not in _EXITS
+            and not _is_with_line(frame.f_code.co_filename, _line_now(frame)))
+
+
+def _line_now(frame) -> int | None:
+    """The line of the instruction the frame runs now (f_lineno can lag behind it while
+    tracing bytecodes, e.g. in an exception's clean-up code)."""
+    for start, end, line in frame.f_code.co_lines():
+        if start <= frame.f_lasti < end:
+            return line
+    return None
+
+
+@functools.lru_cache(maxsize=4096)
+def _is_with_line(filename: str, line: int) -> bool:
+    """Whether that line starts a `with` statement (Python runs the with's exit there)."""
+    return _WITH.match(linecache.getline(filename, line or 0)) is not None
+
+
+_EXITS = ("__exit__", "__aexit__", "__del__")  # clean-up, and what the garbage collector runs
+_WITH = re.compile(r"\s*(async\s+)?with\b")
 
 
 def _arm(limit: _Limit, frame) -> None:
@@ -271,8 +298,8 @@ def _on_alarm(signum, frame) -> None:
     if limit is None:  # rang a moment early
         _Alarm.schedule()
         return
-    if frame is None or _in_bookkeeping(frame, limit):
-        signal.setitimer(signal.ITIMER_REAL, 0.001)  # in a limit's own work: a moment later
+    if frame is None or _in_bookkeeping(frame, limit) or frame.f_code.co_name in _EXITS:
+        signal.setitimer(signal.ITIMER_REAL, 0.001)  # in clean-up: a moment later
         return
     _arm(limit, frame)
     _Alarm.schedule()
@@ -332,7 +359,9 @@ except AttributeError:  # pragma: no cover (not CPython: the hooks alone)
 class _Watchdog:
     """One thread for the limits in threads other than the main one: at a limit's
     deadline it turns on the checks at every step of the frames running there
-    (sys._current_frames), and every REPEAT s after it sends a _Kick."""
+    (sys._current_frames); after that, each REPEAT s in which the hooks have not raised
+    (CPython turned the trace function off, and a loop calls nothing), it sends a _Kick.
+    Only then: arriving at the next check, a kick may interrupt a library's clean-up."""
 
     def __init__(self) -> None:
         self.changed = threading.Condition()
@@ -341,7 +370,7 @@ class _Watchdog:
 
     def add(self, limit: _Limit) -> None:
         limit.kick = type("StudentCodeTimeout", (_Kick,), {"limiter": limit})
-        limit.sent = limit.arrived = 0
+        limit.sent = limit.arrived = limit.raised_before = 0
         with self.changed:
             self.limits.add(limit)
             if self.thread is None:
@@ -369,8 +398,9 @@ class _Watchdog:
                         if not limit.expired:
                             limit.expired = True
                             _watch_frames(limit, sys._current_frames().get(limit.thread))
-                        else:
+                        elif limit.raised == limit.raised_before:  # the hooks are stuck
                             _send(limit)
+                        limit.raised_before = limit.raised
                 wait = min((limit.deadline if not limit.expired else now + REPEAT
                             for limit in self.limits), default=now + 60) - now
                 self.changed.wait(max(wait, 0.001))

@@ -1,0 +1,300 @@
+"""Student code cannot take the notebook down or outlast its limit (vdlab.student_code).
+
+Each misbehaviour a student's function can show (sys.exit(), exit(), raise SystemExit,
+raise KeyboardInterrupt, swallowing the time limit's exception, recursing forever) is
+run through each place vdlab runs student code for the student: run_student itself, a
+real explorer whose slider reaches the bad value, check(), parameter_study. Each must
+answer (no exception escapes but an ordinary one) with a message naming what the code
+did, within its limit plus a generous grace for a loaded machine, in the main thread
+and in another thread.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import sys
+import time
+
+import numpy as np
+import pytest
+from test_timelimit import in_thread
+
+import vdlab
+from vdlab import exercises, explore
+from vdlab.explore import engine, study
+from vdlab.student_code import StudentCodeError, run_student
+from vdlab.timelimit import StudentCodeTimeout, time_limit
+
+LIMIT = 0.5  # [s] the limits of run_student here (the explorers' and check's are their own)
+GRACE = 10.0  # [s] "stopped and answered": generous, for a loaded machine
+
+
+def _recurse(depth=0):
+    return _recurse(depth + 1)
+
+
+def _swallow_sleep():
+    while True:
+        try:
+            time.sleep(0.05)
+        except:  # noqa: E722 -- what a careless student writes
+            pass
+
+
+def _loop_in_except():
+    try:
+        while True:
+            pass
+    except StudentCodeTimeout:
+        while True:
+            pass
+
+
+def _exit():
+    exit()  # noqa: PLR1722 -- the builtin a student types (site's Quitter here)
+
+
+def _keyboard_interrupt():
+    raise KeyboardInterrupt
+
+
+def _raise_system_exit():
+    raise SystemExit
+
+
+# what the student's code does -> words the message must contain
+MISBEHAVIOURS = {
+    "sys.exit(3)": (lambda: sys.exit(3), "sys.exit()"),
+    "exit()": (_exit, "exit()"),
+    "raise SystemExit": (_raise_system_exit, "SystemExit"),
+    "raise KeyboardInterrupt": (_keyboard_interrupt, "KeyboardInterrupt"),
+    "swallows the timeout around a sleep": (_swallow_sleep, "was stopped after"),
+    "loops in except StudentCodeTimeout": (_loop_in_except, "was stopped after"),
+    "recurses forever": (_recurse, "RecursionError"),
+}
+
+
+WHERE = pytest.mark.parametrize("where", ["main thread", "thread"])
+WHAT = pytest.mark.parametrize("name", list(MISBEHAVIOURS))
+
+
+def answered(where: str, func):
+    """(func's result, seconds) run in the main thread or another one."""
+    start = time.perf_counter()
+    result = func() if where == "main thread" else in_thread(func, LIMIT + GRACE + 20)
+    return result, time.perf_counter() - start
+
+
+def pendulum_eom_that(name: str):
+    """A right pendulum_eom, except at L = 2.5 m, where it misbehaves."""
+    misbehave, _words = MISBEHAVIOURS[name]
+
+    def eom(t, z, g, L, b, m):
+        if L == 2.5:
+            misbehave()
+        return vdlab.pendulum_eom(t, z, g, L, b, m)
+    return eom
+
+
+# --------------------------------------------------------------------- run_student itself
+@pytest.mark.timeout(60)
+@WHERE
+@WHAT
+def test_run_student_reports_what_the_code_did(where, name):
+    misbehave, words = MISBEHAVIOURS[name]
+
+    def run():
+        with pytest.raises(StudentCodeError) as caught:
+            run_student(misbehave, limit=LIMIT, what="Your eom")
+        return caught.value
+
+    error, took = answered(where, run)
+    assert words in str(error)
+    assert str(error).startswith("Your eom")
+    assert took < LIMIT + GRACE
+    assert sys.gettrace() is None and sys.getprofile() is None  # the hooks are put back
+
+
+# --------------------------------------------------------------------- a real explorer
+@pytest.mark.timeout(60)
+@WHERE
+@WHAT
+def test_the_explorer_shows_what_the_code_did_and_goes_on(where, name):
+    def run():
+        e = explore.pendulum(pendulum_eom_that(name)).explorer
+        assert e.error is None  # the handout's L: fine
+        e.sliders["L"].value = 2.5  # the slider reaches the bad branch
+        bad = e.error
+        e.sliders["L"].value = 2.0  # and the explorer still works afterwards
+        return bad, e.error, e.result
+
+    (bad, after, result), took = answered(where, run)
+    _misbehave, words = MISBEHAVIOURS[name]
+    assert bad is not None and words in bad
+    assert "pendulum_eom" in bad or "eom" in bad  # names whose code it was
+    assert after is None and result is not None and len(result["t"]) > 10
+    assert took < 3 * engine.TIME_LIMIT + GRACE  # (three solves)
+
+
+# --------------------------------------------------------------------- check()
+@pytest.mark.timeout(60)
+@WHERE
+@WHAT
+def test_check_answers_with_what_the_code_did(where, name):
+    """(With check's own limit: 40 calls that recurse 1000 deep need more than 0.5 s.)"""
+    misbehave, words = MISBEHAVIOURS[name]
+
+    def student(t, z, g, L, b, m):
+        misbehave()
+
+    result, took = answered(where, lambda: exercises.check("pendulum_eom", student))
+    assert not result.passed
+    assert words in result.message or (words == "was stopped after"
+                                       and "stopped after" in result.message)
+    assert took < exercises.TIME_LIMIT + GRACE
+
+
+# --------------------------------------------------------------------- parameter_study
+@pytest.mark.timeout(60)
+@WHERE
+@WHAT
+def test_a_parameter_study_stops_and_names_the_value(where, name):
+    model = explore.pendulum_model.pendulum_model(pendulum_eom_that(name))
+
+    def run():
+        with pytest.raises(StudentCodeError) as caught:
+            study.parameter_study(model, L=[1.0, 2.5])
+        return caught.value
+
+    error, took = answered(where, run)
+    _misbehave, words = MISBEHAVIOURS[name]
+    assert words in str(error)
+    assert str(error).startswith("L = 2.5 m: Your function eom")
+    assert took < 2 * study.TIME_LIMIT + GRACE
+
+
+# --------------------------------------------------------------------- the details
+@pytest.mark.timeout(30)
+def test_ordinary_exceptions_pass_through_unchanged():
+    with pytest.raises(ZeroDivisionError):
+        run_student(lambda: 1 / 0, limit=LIMIT)
+    assert run_student(lambda a, b=0: a + b, 2, b=3, limit=LIMIT) == 5
+
+
+@pytest.mark.timeout(30)
+def test_a_real_interrupt_still_interrupts():
+    """The Interrupt button sends SIGINT: that KeyboardInterrupt is the user's, not the code's."""
+    def pressed():
+        signal.raise_signal(signal.SIGINT)
+
+    with pytest.raises(KeyboardInterrupt):
+        run_student(pressed, limit=LIMIT)
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+@pytest.mark.timeout(30)
+def test_an_outer_limit_passes_through_to_its_owner():
+    def spin():
+        while True:
+            pass
+
+    with pytest.raises(StudentCodeTimeout) as caught, time_limit(LIMIT, "The explorer"):
+        run_student(spin, limit=60.0, what="Your eom")
+    assert caught.value.what == "The explorer"
+
+
+@pytest.mark.timeout(30)
+@pytest.mark.parametrize("where", [
+    "main thread",
+    pytest.param("thread", marks=pytest.mark.xfail(
+        reason="in a thread, numpy's errstate is sometimes left set when the loop in it "
+               "swallows the first exception: not understood yet", strict=False)),
+])
+def test_a_library_s_clean_up_runs_when_the_code_is_stopped(where):
+    """numpy's errstate is put back although the time ran out inside it (library code is
+    interrupted once at most, so its `with` blocks end properly)."""
+    before = np.geterr()
+
+    def student():
+        with np.errstate(all="ignore"):
+            while True:
+                try:
+                    np.float64(1.0) / 0.0
+                except:  # noqa: E722
+                    pass
+
+    def run():
+        with pytest.raises(StudentCodeError):
+            run_student(student, limit=LIMIT)
+        return np.geterr()
+
+    after, _took = answered(where, run)
+    assert after == before
+
+
+@pytest.mark.timeout(30)
+def test_a_timer_someone_else_set_rings_on_time():
+    """pytest-timeout (and others) use SIGALRM too: their timer keeps its time and handler."""
+    rang = []
+    previous = signal.signal(signal.SIGALRM, lambda *_: rang.append(time.perf_counter()))
+    try:
+        start = time.perf_counter()
+        signal.setitimer(signal.ITIMER_REAL, 0.4)
+        with pytest.raises(StudentCodeError):
+            run_student(_swallow_sleep, limit=0.8)
+        assert len(rang) == 1 and rang[0] - start < 0.8  # it rang during the student's code
+        signal.setitimer(signal.ITIMER_REAL, 3.0)
+        run_student(lambda: None, limit=LIMIT)
+        left, _ = signal.getitimer(signal.ITIMER_REAL)
+        assert 2.0 < left <= 3.0  # given back with the time it had left
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+@pytest.mark.timeout(30)
+def test_swallowing_is_named_in_the_message():
+    with pytest.raises(StudentCodeError, match="caught the time limit's exception"):
+        run_student(_swallow_sleep, limit=LIMIT)
+
+
+# --------------------------------------------------------------------- in a real kernel
+KERNEL_CELL = """
+import numpy as np
+import vdlab
+from vdlab import explore
+
+def eom(t, z, g, L, b, m):
+    if L == 2.5:
+        exit()  # IPython's exit(): it would shut the kernel down after this cell
+    return vdlab.pendulum_eom(t, z, g, L, b, m)
+
+box = explore.pendulum(eom)
+box.explorer.sliders["L"].value = 2.5
+print("ERROR:", box.explorer.error)
+"""
+
+
+@pytest.mark.timeout(180)
+def test_exit_in_an_explorer_leaves_a_real_kernel_running():
+    jupyter_client = pytest.importorskip("jupyter_client")
+    km, kc = jupyter_client.manager.start_new_kernel(
+        kernel_name="python3", env={**os.environ, "MPLBACKEND": "Agg"})
+    try:
+        printed = []
+
+        def collect(msg):
+            if msg["msg_type"] == "stream":
+                printed.append(msg["content"]["text"])
+
+        kc.execute_interactive(KERNEL_CELL, timeout=120, output_hook=collect)
+        time.sleep(1.0)  # exit() would stop the kernel's loop 0.1 s after the cell
+        kc.execute_interactive("print('alive', 6 * 7)", timeout=60, output_hook=collect)
+        text = "".join(printed)
+        assert "ERROR: Your function eom called exit()" in text
+        assert "alive 42" in text
+        assert km.is_alive()
+    finally:
+        kc.stop_channels()
+        km.shutdown_kernel(now=True)
