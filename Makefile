@@ -31,6 +31,13 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install -e '.[test]'
 	touch $(STAMP)
 
+# axe-core for the accessibility tests (package.json pins it; node_modules/ is git-ignored).
+# Without npm the tests that need it are skipped and say why.
+AXE_STAMP := node_modules/.installed
+$(AXE_STAMP): package.json package-lock.json
+	if command -v npm >/dev/null 2>&1; then npm ci --no-audit --no-fund && touch $(AXE_STAMP); \
+	else echo "npm not found: the axe-core accessibility tests will be skipped"; fi
+
 lab: $(STAMP)
 	$(JUPYTER_CONFIG) $(PY) -m jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks/student $(ROOT_OK)
 
@@ -54,7 +61,7 @@ html: $(STAMP)
 	$(PY) -m jupyter nbconvert --to html --execute --output-dir build/html $(HTML_TEMPLATE) \
 	    --ExecutePreprocessor.store_widget_state=False notebooks/solutions/*.ipynb
 
-test: $(STAMP)
+test: $(STAMP) $(AXE_STAMP)
 	$(PY) -m ruff check .
 	MPLBACKEND=Agg timeout 1800 $(PY) -m pytest $(NBVAL) $(XDIST) tests notebooks/solutions notebooks/student notebooks/lecture
 
@@ -79,4 +86,4 @@ notebooks: $(STAMP)
 	$(PY) -m vdlab.student --execute
 
 clean:
-	rm -rf $(VENV) .pytest_cache .hypothesis
+	rm -rf $(VENV) .pytest_cache .hypothesis node_modules

@@ -58,17 +58,11 @@ def execute(path: Path, out_dir: Path) -> tuple[Path, list]:
     report = nbformat.v4.new_code_cell(REPORT)
     nb.cells.insert(2, record)  # after the title and the %matplotlib cell
     nb.cells.append(report)
+    # the notebook picks its backend itself (%matplotlib inline), as for a student
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     client = NotebookClient(nb, timeout=300, kernel_name="python3",
                             resources={"metadata": {"path": str(path.parent)}})
-    old = dict(os.environ)
-    os.environ.clear()
-    os.environ.update(env)
-    try:
-        client.execute()
-    finally:
-        os.environ.clear()
-        os.environ.update(old)
+    client.execute(env=env)
     figures = json.loads("".join(o.get("text", "") for o in report.outputs
                                  if o.get("name") == "stdout"))
     nb.cells.remove(record)

@@ -51,7 +51,8 @@ SCREENED = {ROOT / "notebooks" / "solutions", ROOT / "notebooks" / "student"}
 RUN_TWICE = {ROOT / "notebooks" / "solutions"}
 FORBIDDEN = {"Traceback": "a traceback", "More than 20 figures": "too many open figures"}
 # The slowest files (real browsers and servers), handed out first under pytest-xdist.
-BROWSER_MODULES = {"test_browser.py", "test_voila.py"}
+BROWSER_MODULES = {"test_browser.py", "test_voila.py", "test_accessibility_pages.py",
+                   "test_accessibility_figures.py", "test_animation_play.py"}
 
 
 def _text(outputs) -> str:

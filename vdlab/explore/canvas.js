@@ -203,7 +203,8 @@ function render({ model, el }) {
     // the picture in words, for this frame: the results and the values they are for
     const values = handValues();
     const said = model.get("key_steps").map(([name, , , , unit]) =>
-      name + " = " + Number(values[name]).toPrecision(4) + (unit ? " " + unit : "")).join(", ");
+      name + " = " + String(Number(Number(values[name]).toPrecision(4))) + (unit ? " " + unit : ""))
+      .join(", ");
     const words = (summary.textContent || "").trim();
     canvas.setAttribute("aria-label", (words ? words + ". " : "") + "Values: " + said + ".");
     if (announce && frame.key === handKey()) { announce = false; status.textContent = words; }

@@ -1,0 +1,206 @@
+"""What vdlab renders, scanned by axe-core (WCAG 2.1 A and AA rules, any impact) in a real
+Chromium, and driven by the keyboard alone (issue 22).
+
+* the exported pages (`make html`'s template, on the executed solution notebooks):
+  no violation, and every image has a real alt text;
+* the animations as standalone pages: no violation; Space plays and pauses, the arrow
+  keys step a frame, the time is announced on pause;
+* the lecture page (Voila, as `make present`): no violation; Tab reaches each
+  explorer's first slider, the arrow keys change its value, the frame and the figure's
+  aria-label; Enter on Pin adds ghost curves, Enter on Reset puts the slider back.
+
+axe-core comes from npm (package.json at the repository root; `npm ci`).
+"""
+
+from __future__ import annotations
+
+import re
+import time
+
+import accessibility_support as acc
+import browser_support as bs
+import pytest
+from bs4 import BeautifulSoup
+from test_animation_play import ANIMATIONS
+
+ROOT = bs.ROOT
+
+
+@pytest.fixture(scope="module")
+def browser():
+    reason = bs.browser_unavailable() or acc.have_axe()
+    if reason:
+        pytest.skip(f"accessibility browser tests skipped: {reason}")
+    with bs.chromium() as chromium:
+        yield chromium
+
+
+def _assert_clean(page, what: str, include: list[str] | None = None) -> None:
+    found = acc.axe_scan(page, include)
+    assert not found, f"{what}: axe-core finds {acc.summary(found)}"
+
+
+# ------------------------------------------------------------------------- exported pages
+@pytest.fixture(scope="module")
+def exported(tmp_path_factory):
+    """The executed solution notebooks as `make html` writes them (its template)."""
+    from nbconvert import HTMLExporter
+
+    out = tmp_path_factory.mktemp("html")
+    exporter = HTMLExporter(template_name="vdlab_html",
+                            extra_template_basedirs=[str(ROOT / "vdlab" / "templates")])
+    pages = {}
+    for name, (path, _figures) in acc.executed_notebooks(tmp_path_factory).items():
+        body, _resources = exporter.from_filename(str(path))
+        pages[name] = out / (path.stem + ".html")
+        pages[name].write_text(body, encoding="utf-8")
+    return pages
+
+
+@pytest.mark.timeout(900)
+def test_exported_pages_pass_axe_and_every_image_has_a_real_alt(browser, exported):
+    page = browser.new_page()
+    try:
+        for name, path in exported.items():
+            soup = BeautifulSoup(path.read_text(encoding="utf-8"), "html.parser")
+            images = soup.find_all("img")
+            assert len(images) >= 5, f"{name}: {len(images)} images"
+            for img in images:
+                alt = img.get("alt") or ""
+                assert len(alt.strip()) >= 20 and acc.PLACEHOLDER not in alt, \
+                    f"{name}: an image with alt {alt!r}"
+            page.goto(path.as_uri())
+            _assert_clean(page, f"{name} exported")
+    finally:
+        page.close()
+
+
+# ------------------------------------------------------------------------- animations
+@pytest.mark.timeout(120)
+@pytest.mark.parametrize("name", sorted(ANIMATIONS))
+def test_an_animation_page_passes_axe_and_plays_from_the_keyboard(browser, tmp_path, name):
+    path = tmp_path / f"{name}.html"
+    ANIMATIONS[name]().save(path)
+    page = browser.new_page()
+    errors: list[str] = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    try:
+        page.goto(path.as_uri())
+        assert page.title() and page.get_attribute("html", "lang") == "en"
+        _assert_clean(page, f"{name} animation page")
+        scrub = page.locator('[data-part="scrub"]')
+        status = page.locator('[data-part="status"]')
+        page.keyboard.press("Tab")  # the first control: play
+        assert page.evaluate("() => document.activeElement.dataset.part") == "play"
+        page.keyboard.press("Space")
+        page.wait_for_function("() => +document.querySelector('[data-part=scrub]').value >= 3",
+                               timeout=5000)
+        page.keyboard.press("Space")
+        page.wait_for_function("() => document.querySelector('[data-part=status]')"
+                               ".textContent.startsWith('Paused at t = ')", timeout=2000)
+        paused = int(scrub.input_value())
+        time.sleep(0.3)
+        assert int(scrub.input_value()) == paused, "Space did not pause"
+        assert status.inner_text().endswith(page.locator('[data-part="time"]').inner_text())
+        page.keyboard.press("ArrowRight")
+        assert int(scrub.input_value()) == paused + 1
+        page.keyboard.press("ArrowLeft")
+        page.keyboard.press("ArrowLeft")
+        assert int(scrub.input_value()) == paused - 1
+        assert page.locator('[data-part="play"]').inner_text().strip().endswith("play")
+    finally:
+        page.close()
+    assert not errors, errors
+
+
+# ------------------------------------------------------------------------- lecture page
+@pytest.fixture(scope="module")
+def lecture(browser):
+    server = bs.Voila(ROOT / "notebooks" / "lecture" / "explorers.ipynb")
+    server.start()
+    page = browser.new_page(viewport={"width": 1400, "height": 900})
+    try:
+        page.goto(server.url, timeout=120_000)
+        page.wait_for_function(
+            "() => { const c = document.querySelectorAll('canvas.vdlab-live-canvas');"
+            " return c.length >= 3 && [...c].every(x => +x.dataset.frames > 0); }",
+            timeout=120_000)
+        yield page
+    finally:
+        page.close()
+        server.stop()
+
+
+@pytest.mark.timeout(300)
+def test_the_lecture_page_passes_axe(lecture):
+    lecture.wait_for_timeout(500)
+    _assert_clean(lecture, "the Voila lecture page")
+    names = lecture.evaluate("() => [...document.querySelectorAll('.noUi-handle')]"
+                             ".map(h => h.getAttribute('aria-label'))")
+    assert len(names) >= 15 and all(names), names
+    assert all(re.search(r"\(.+\)", n) for n in names), f"a slider without its unit: {names}"
+
+
+# The explorers' outputs, in page order, and what the keyboard test reads from them.
+_JS_EXPLORER = """([i, what]) => {
+  const box = [...document.querySelectorAll('.jp-OutputArea-output')]
+      .filter(o => o.querySelector('canvas.vdlab-live-canvas'))[i];
+  const canvas = box.querySelector('canvas.vdlab-live-canvas');
+  const handle = box.querySelector('.noUi-handle');
+  const button = (word) => [...box.querySelectorAll('button')]
+      .find(b => b.textContent.trim() === word);
+  if (what === 'count') return document.querySelectorAll('canvas.vdlab-live-canvas').length;
+  if (what === 'state') return { value: handle.getAttribute('aria-valuenow'),
+      label: canvas.getAttribute('aria-label'), frames: +canvas.dataset.frames,
+      rows: box.querySelectorAll('.vdlab-live-describe tbody tr').length };
+  const target = what === 'slider' ? handle : button(what);
+  return document.activeElement === target;
+}"""
+
+
+def _tab_to(page, i: int, what: str, back: bool = False, limit: int = 120) -> int:
+    """Press Tab (Shift+Tab) until explorer i's ``what`` has the focus; the presses."""
+    for presses in range(1, limit + 1):
+        page.keyboard.press("Shift+Tab" if back else "Tab")
+        if page.evaluate(_JS_EXPLORER, [i, what]):
+            return presses
+    raise AssertionError(f"explorer {i + 1}: {limit} Tab presses never reached {what}")
+
+
+def _wait(page, i: int, done, what: str, timeout: float = 10.0) -> dict:
+    deadline = time.monotonic() + timeout
+    while True:
+        state = page.evaluate(_JS_EXPLORER, [i, "state"])
+        if done(state):
+            return state
+        if time.monotonic() > deadline:
+            raise AssertionError(f"explorer {i + 1}: {what}; now {state}")
+        time.sleep(0.1)
+
+
+@pytest.mark.timeout(300)
+def test_every_explorer_works_from_the_keyboard_alone(lecture):
+    page = lecture
+    count = page.evaluate(_JS_EXPLORER, [0, "count"])
+    assert count >= 3
+    page.evaluate("() => document.activeElement && document.activeElement.blur()")
+    for i in range(count):
+        _tab_to(page, i, "slider")
+        before = page.evaluate(_JS_EXPLORER, [i, "state"])
+        page.keyboard.press("ArrowRight")
+        page.keyboard.press("PageUp")
+        moved = _wait(page, i, lambda s, b=before: s["value"] != b["value"] and
+                      s["frames"] > b["frames"] and s["label"] != b["label"],
+                      "the arrow keys did not change the value, the frame and its aria-label")
+        assert float(moved["value"]) > float(before["value"])
+        _tab_to(page, i, "Pin")
+        page.keyboard.press("Enter")
+        _wait(page, i, lambda s, m=moved: s["rows"] > m["rows"],
+              "Enter on Pin added no ghost curve to the describe table")
+        _tab_to(page, i, "Reset", back=True)
+        page.keyboard.press("Enter")
+        _wait(page, i, lambda s, b=before: s["value"] == b["value"],
+              "Enter on Reset did not put the slider back")
+        # the next explorer's controls come after this one's
+        _tab_to(page, i, "Clear pins")
+        page.keyboard.press("Enter")
