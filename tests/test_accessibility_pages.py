@@ -114,17 +114,22 @@ def test_an_animation_page_passes_axe_and_plays_from_the_keyboard(browser, tmp_p
 
 
 # ------------------------------------------------------------------------- lecture page
+def _open_lecture(page, url: str) -> None:
+    """Load the Voila page and wait until its three explorers have drawn a frame."""
+    page.goto(url, timeout=120_000)
+    page.wait_for_function(
+        "() => { const c = document.querySelectorAll('canvas.vdlab-live-canvas');"
+        " return c.length >= 3 && [...c].every(x => +x.dataset.frames > 0); }",
+        timeout=120_000)
+
+
 @pytest.fixture(scope="module")
 def lecture(browser):
     server = bs.Voila(ROOT / "notebooks" / "lecture" / "explorers.ipynb")
     server.start()
     page = browser.new_page(viewport={"width": 1400, "height": 900})
     try:
-        page.goto(server.url, timeout=120_000)
-        page.wait_for_function(
-            "() => { const c = document.querySelectorAll('canvas.vdlab-live-canvas');"
-            " return c.length >= 3 && [...c].every(x => +x.dataset.frames > 0); }",
-            timeout=120_000)
+        _open_lecture(page, server.url)
         yield page
     finally:
         page.close()
@@ -139,6 +144,20 @@ def test_the_lecture_page_passes_axe(lecture):
                              ".map(h => h.getAttribute('aria-label'))")
     assert len(names) >= 15 and all(names), names
     assert all(re.search(r"\(.+\)", n) for n in names), f"a slider without its unit: {names}"
+
+
+@pytest.mark.timeout(300)
+def test_the_projector_mode_passes_axe(browser, monkeypatch):
+    """`make present LARGE=1`: larger figures and text, the same rules."""
+    monkeypatch.setenv("VDLAB_SCALE", "1.6")
+    with bs.Voila(ROOT / "notebooks" / "lecture" / "explorers.ipynb") as server:
+        page = browser.new_page(viewport={"width": 1600, "height": 1000})
+        try:
+            _open_lecture(page, server.url)
+            assert page.locator(".vdlab-large").count() >= 3  # the projector's layout
+            _assert_clean(page, "the lecture page in projector mode")
+        finally:
+            page.close()
 
 
 # The explorers' outputs, in page order, and what the keyboard test reads from them.
@@ -204,3 +223,48 @@ def test_every_explorer_works_from_the_keyboard_alone(lecture):
         # the next explorer's controls come after this one's
         _tab_to(page, i, "Clear pins")
         page.keyboard.press("Enter")
+
+
+# ------------------------------------------------------------------------- JupyterLab
+LAB_NOTEBOOKS = [f"solutions/{p.name}" for p in acc.SOLUTIONS] + ["lecture/explorers.ipynb"]
+# JupyterLab's own chrome (menus, toolbars, side bars) is not vdlab's: only the outputs
+# are scanned. What axe finds in the whole page is printed for the record (pytest -s).
+OUTPUTS = ".jp-NotebookPanel:not(.lm-mod-hidden) .jp-OutputArea-output"
+
+
+@pytest.fixture(scope="module")
+def lab_page(browser, tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("a11y-lab")
+    server = bs.JupyterLab(bs.copy_notebooks(tmp), tmp / "lab").start()
+    page = browser.new_page(viewport={"width": 1400, "height": 900})
+    try:
+        page.goto(f"{server.base}/lab?reset&token={server.token}", timeout=90_000)
+        page.wait_for_function("() => window.jupyterapp && window.jupyterapp.started",
+                               timeout=90_000)
+        page.evaluate("async () => { await window.jupyterapp.started; "
+                      "await window.jupyterapp.restored; }")
+        yield page, server
+    finally:
+        page.close()
+        server.stop()
+
+
+@pytest.mark.timeout(900)
+@pytest.mark.parametrize("path", LAB_NOTEBOOKS)
+def test_notebook_outputs_in_jupyterlab_pass_axe(lab_page, path):
+    page, server = lab_page
+    nb = bs.Notebook(page, server, path).open_in_app()
+    try:
+        nb.run_all()
+        page.wait_for_timeout(1000)  # the last widgets and figures drawn
+        assert not nb.errors(), nb.errors()
+        images = page.evaluate(f"() => [...document.querySelectorAll('{OUTPUTS} img')]"
+                               ".map(i => i.getAttribute('alt') || '')")
+        assert images or "lecture" in path, f"{path}: no figure in the outputs"
+        assert all(len(a) >= 20 for a in images), f"{path}: images without alt text {images}"
+        chrome = acc.axe_scan(page)
+        print(f"\n{path}: axe in the whole JupyterLab page: {acc.summary(chrome)}")
+        _assert_clean(page, f"{path} outputs in JupyterLab", [OUTPUTS])
+    finally:
+        page.evaluate(bs.JS_CLOSE_ALL)
+        server.shutdown_kernels()
