@@ -54,7 +54,8 @@ FORBIDDEN = {"Traceback": "a traceback", "More than 20 figures": "too many open 
 # repository: collected there, not here (here vdlab has no spring).
 collect_ignore = ["toy_session"]
 # The slowest files (real browsers and servers), handed out first under pytest-xdist.
-BROWSER_MODULES = {"test_browser.py", "test_voila.py"}
+BROWSER_MODULES = {"test_browser.py", "test_voila.py", "test_accessibility_pages.py",
+                   "test_accessibility_figures.py", "test_animation_play.py"}
 
 
 def _text(outputs) -> str:
