@@ -1,4 +1,9 @@
-"""The tyre explorer (Session 3): speeds and distance, slip and fx, the Magic Formula."""
+"""The tyre explorer (Session 3): speeds and distance, slip and fx, the Magic Formula.
+
+Braking (T < 0) offers the three brakes of notebook 03: the handout's constant
+torque, a friction brake (a pad that locks the wheel) and ABS, the last two
+solved by vdlab's brake_to_stop.
+"""
 
 from __future__ import annotations
 
@@ -9,6 +14,7 @@ from collections.abc import Callable
 import numpy as np
 
 from vdlab import tyre as physics
+from vdlab.braking import ABS, brake_to_stop
 from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit, who_runs
 from vdlab.explore.solve import integrate
 from vdlab.explore.spec import Choice, Line, Model, Panel
@@ -23,6 +29,33 @@ _E = P["E"].default  # the explorer has no E slider: the handout's fx, as tyre_f
 
 
 SLIP = Choice("slip", "slip", (("ratio", "ratio"), ("percent", "percent")), "ratio")
+BRAKE = Choice("brake", "brake", (("torque", "torque"), ("friction", "friction"), ("ABS", "abs")),
+               "torque")
+# what each brake is called in the summary line
+BRAKE_NAMES = {"torque": "Constant torque (the handout's brake)", "friction": "Friction brake",
+               "abs": "ABS"}
+
+
+def _pad_or_abs(v: dict, brake: str, slip: str, times: np.ndarray
+                ) -> tuple[np.ndarray, np.ndarray, bool, float | None]:
+    """t, Z, stopped, t_lock of vdlab's brake_to_stop, on the explorer's times up to the stop."""
+    run = brake_to_stop(**{k: v[k] for k in ("T", "V0", "m", "J", "R", "B", "C", "D")},
+                        brake=brake, slip=slip)
+    t = np.append(times[times < run.t_stop], run.t_stop) if run.t_stop <= times[-1] else times
+    # the run's own points are dense where it changes fast (its solver's steps, refined)
+    Z = np.column_stack([np.interp(t, run.t, run.Z[:, k]) for k in range(3)])
+    # a wheel that "locks" in the last instant of a stop just stops with the car
+    locked = run.t_lock is not None and run.t_lock < min(run.t_stop - 1e-3, times[-1])
+    return t, Z, run.t_stop <= times[-1], run.t_lock if locked else None
+
+
+def _first_crossing(t: np.ndarray, y: np.ndarray, noise: float) -> float | None:
+    """When y first goes below -noise, interpolated to its zero; None if never."""
+    below = np.flatnonzero(y < -noise)
+    if not below.size:
+        return None
+    k = below[0]
+    return float(t[0]) if k == 0 else float(np.interp(0.0, [-y[k - 1], -y[k]], [t[k - 1], t[k]]))
 
 
 def _takes_slip(eom: Callable) -> bool:
@@ -84,39 +117,64 @@ def tyre_model(eom: Callable | None = None) -> Model:
         braking = T < 0 and v["V0"] > 0
         times = np.linspace(0.0, v["t_end"], 401)
         z0, stop = [0.0, v["V0"], v["V0"] / R], _STOPPED if braking else None
-        if eom is None:  # vdlab's own equations, parameters checked by the sliders
-            fast = physics._wheel_rhs(m, J, R, B, C, D, _E, physics._slip_scale(slip),
-                                      lambda _Vx, _omega, _fx: T)
-            # Rolling, the slip relaxes with time constant J Vx / (R^2 dfx/dsx), which is
-            # tiny at large B and small J and vanishes as Vx -> 0 at a stop: stiff, so
-            # LSODA from the start. From rest the slip is 0/0 and chatters for the first
-            # microseconds: ode45 steps across that within atol, where LSODA, starting
-            # in its non-stiff mode, can take thousands of steps; vdlab.solve hands
-            # over to LSODA itself if what follows is stiff.
-            sol = integrate(fast, times, z0, events=stop, stiff=v["V0"] > 0)
+        brake = v.get("brake", BRAKE.default) if braking else "torque"
+        t_lock = None
+        if brake != "torque":  # the pad or ABS: vdlab's model, whoever's eom is given
+            t, Z, stopped, t_lock = _pad_or_abs(v, brake, slip, times)
         else:
-            extra = {"slip": slip} if takes_slip else {}
-            sol = integrate(lambda t, z: eom(t, z, m, J, R, B, C, D, T, **extra), times, z0,
-                            events=stop)
-        t, Z = sol.t, sol.Z
+            if eom is None:  # vdlab's own equations, parameters checked by the sliders
+                fast = physics._wheel_rhs(m, J, R, B, C, D, _E, physics._slip_scale(slip),
+                                          lambda _Vx, _omega, _fx: T)
+                # Rolling, the slip relaxes with time constant J Vx / (R^2 dfx/dsx), which
+                # is tiny at large B and small J and vanishes as Vx -> 0 at a stop: stiff,
+                # so LSODA from the start. From rest the slip is 0/0 and chatters for the
+                # first microseconds: ode45 steps across that within atol, where LSODA,
+                # starting in its non-stiff mode, can take thousands of steps; vdlab.solve
+                # hands over to LSODA itself if what follows is stiff.
+                sol = integrate(fast, times, z0, events=stop, stiff=v["V0"] > 0)
+            else:
+                extra = {"slip": slip} if takes_slip else {}
+                sol = integrate(lambda t, z: eom(t, z, m, J, R, B, C, D, T, **extra), times,
+                                z0, events=stop)
+            t, Z, stopped = sol.t, sol.Z, braking and sol.status == 1
         sx = physics.slip_ratio(Z[:, 1], Z[:, 2], R)
         fx = physics.magic_formula(sx, B, C, D, slip=slip) / 1000
         return {"t": t, "x": Z[:, 0], "Vx": Z[:, 1], "wR": Z[:, 2] * R, "sx": sx, "fx": fx,
                 "sx_shown": np.clip(sx, -SLIP_SHOWN, SLIP_SHOWN), "B": B, "C": C, "D": D,
-                "stopped": braking and sol.status == 1, "braking": braking, "slip": slip}
+                "stopped": stopped, "braking": braking, "slip": slip, "brake": brake,
+                "t_lock": t_lock}
 
     def summary(v: dict, r: dict) -> str:
         t, x, Vx = r["t"][-1], r["x"][-1], r["Vx"][-1]
+        if not r["braking"]:
+            return (f"<b>Driving:</b> after {t:.1f} s, x = <b>{x:.1f} m</b>, "
+                    f"Vx = <b>{Vx:.2f} m/s</b>, ω = {r['wR'][-1] / v['R']:.0f} rad/s")
+        name = BRAKE_NAMES[r["brake"]]
         if r["stopped"]:
-            return f"<b>Braking:</b> stops after <b>{t:.2f} s</b> and <b>{x:.1f} m</b>"
-        if r["braking"]:
-            return (f"<b>Braking:</b> still moving at {t:g} s (Vx = {Vx:.2f} m/s, "
-                    f"x = {x:.1f} m)")
-        return (f"<b>Driving:</b> after {t:.1f} s, x = <b>{x:.1f} m</b>, Vx = <b>{Vx:.2f} m/s</b>, "
-                f"ω = {r['wR'][-1] / v['R']:.0f} rad/s")
+            text = f"<b>{name}:</b> stops after <b>{t:.2f} s</b> and <b>{x:.1f} m</b>"
+        else:
+            text = f"<b>{name}:</b> still moving at {t:g} s (Vx = {Vx:.2f} m/s, x = {x:.1f} m)"
+        rim_noise = 1e-3  # [m/s] a rim speed this close to 0 at the stop is not turning back
+        t_back = (_first_crossing(r["t"], r["wR"], rim_noise) if r["brake"] == "torque"
+                  else None)
+        if t_back is not None:
+            text += f"; the wheel turns backwards from {t_back:.2f} s: a motor, not a brake"
+        if r["brake"] == "abs" and r["slip"] == "ratio":
+            text += "; with the slip as a ratio ABS aims at sx = 1: it brakes like the pad"
+        elif r["brake"] == "abs" and r["t_lock"] is not None:
+            text += (f"; below {ABS['abs_speed'].to_display(ABS['abs_speed'].default):g} km/h "
+                     "ABS hands over to the pad")
+        if r["t_lock"] is not None:
+            text += f"; the wheel locks at {r['t_lock']:.2f} s and skids"
+        if r["brake"] != "torque" and eom is not None:
+            text += " (vdlab's brake_to_stop: your function applies a constant torque)"
+        return text
 
-    def disabled(_v: dict) -> dict[str, str]:
-        return {} if takes_slip else {"slip": "your function has no slip= argument"}
+    def disabled(v: dict) -> dict[str, str]:
+        off = {} if takes_slip else {"slip": "your function has no slip= argument"}
+        if not (v["T"] < 0 and v["V0"] > 0):
+            off["brake"] = "T ≥ 0 drives the wheel: the brakes apply when T < 0"
+        return off
 
     return Model(
         "tyre", "Tyre explorer — Session 3", P, ("T", "V0", "B", "C", "D"), solve,
@@ -133,7 +191,7 @@ def tyre_model(eom: Callable | None = None) -> Model:
                   ylim=(-4, 4), symmetric=True, legend="upper right"),
             Panel("fx (kN)", custom=_magic_formula_panel),
         ),
-        choices=(SLIP,), disabled=disabled, study=("Vx", "wR"), summary=summary,
+        choices=(SLIP, BRAKE), disabled=disabled, study=("Vx", "wR"), summary=summary,
         what=who_runs(eom))
 
 
@@ -141,9 +199,11 @@ def tyre(eom: Callable | None = None, *, scale: float = 1.0, t_end: float | None
          **values: float) -> ExplorerBox:
     """Explore the wheel (Session 3): speeds and distance, slip and fx, the Magic Formula.
 
-    T < 0 brakes from V0 until the car stops (t_stop and x_stop shown live);
-    T >= 0 drives for t_end seconds. The slip toggle feeds the Magic Formula the
-    slip ratio (the handout) or the slip in percent. ``eom``: your
+    T < 0 brakes from V0 until the car stops (t_stop and x_stop shown live) with
+    the brake chosen: the handout's constant torque, a friction brake (a pad: it
+    locks the wheel instead of turning it backwards) or ABS (vdlab's
+    brake_to_stop); T >= 0 drives for t_end seconds. The slip toggle feeds the
+    Magic Formula the slip ratio (the handout) or the slip in percent. ``eom``: your
     ``tyre_forces_eom(t, z, m, J, R, B, C, D, T)``. ``values`` start the sliders
     or set m, J, R, in SI units as in ``vdlab.tyre.BRAKING`` (V0 in m/s).
     """
