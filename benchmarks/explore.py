@@ -22,9 +22,18 @@ The naive version of the same explorer is what ``interact`` with an inline figur
 does per change: solve with vdlab.ode45, build a new three-panel figure, render
 it to PNG.
 
+Backgrounds (issue 21): when the axes change (a slider rests where the curves
+left them, a choice, Pin, Reset) the still part is drawn again. The "all" columns
+put every update of the sweep together with every settle and with the other
+controls: each option of each choice and back, Pin, Clear and Reset after every
+slider's sweep. "bg" is how many backgrounds were made, and how (panels drawn
+again / states served from the cache).
+
 Targets (issue 11): median <= 15 ms and p95 <= 40 ms per update, over every
-slider's whole range including the stiff corners. Numbers on a shared machine
-are pessimistic: the load average is printed with them.
+slider's whole range including the stiff corners; (issue 21) every update
+including a new background <= 60 ms p95. Numbers on a shared machine are
+pessimistic: the load average is printed with them, and the kernel's CPU time
+per update (which the load does not inflate) next to them.
 """
 
 from __future__ import annotations
@@ -60,17 +69,53 @@ def timed(slider, value: float) -> float:
     return time.perf_counter() - start
 
 
-def stopwatch(method: Callable[[], None], seconds: list[float]) -> Callable[[], None]:
-    """``method``, appending how long each call took to ``seconds``."""
+def stopwatch(method: Callable[[], None], seconds: list[float],
+              cpu: list[float] | None = None) -> Callable[[], None]:
+    """``method``, appending how long each call took to ``seconds`` (and its CPU time)."""
     def run() -> None:
-        start = time.perf_counter()
+        start, cpu_start = time.perf_counter(), time.process_time()
         method()
         seconds.append(time.perf_counter() - start)
+        if cpu is not None:
+            cpu.append(time.process_time() - cpu_start)
     return run
 
 
 async def rest() -> None:
     await asyncio.sleep(engine.SETTLE + 0.05)  # a pause: the axes grow now
+
+
+OTHER: list[float] = []  # seconds per choice, Pin, Clear and Reset
+OTHER_CPU: list[float] = []  # their CPU time
+SETTLE_CPU: list[float] = []  # the settles' CPU time
+KIND_CPU: dict[str, list[float]] = {}  # CPU seconds by kind: "choice", "Pin", "settle", ...
+
+
+def pressed(action: Callable[[], None], kind: str) -> None:
+    stopwatch(action, OTHER, OTHER_CPU)()
+    KIND_CPU.setdefault(kind, []).append(OTHER_CPU[-1])
+
+
+def set_choice(control, value) -> Callable[[], None]:
+    def run() -> None:
+        control.value = value
+    return run
+
+
+async def other_controls(e) -> None:
+    """Each option of each choice and back, then Pin, Clear and Reset, each timed."""
+    for control in e.choices.values():
+        if control.disabled:
+            continue
+        start = control.value
+        for _label, value in control.options:
+            if value != start:
+                pressed(set_choice(control, value), "choice")
+                await asyncio.sleep(0)
+        pressed(set_choice(control, start), "choice")
+    for action, kind in ((e.pin, "Pin"), (e.clear, "Clear"), (e.reset, "Reset")):
+        pressed(action, kind)
+        await asyncio.sleep(0)
 
 
 async def sweep(e, name: str, n: int) -> list[tuple[str, float, float, bool]]:
@@ -84,7 +129,7 @@ async def sweep(e, name: str, n: int) -> list[tuple[str, float, float, bool]]:
             out.append((label, float(value), timed(slider, value), e.error is not None))
             await asyncio.sleep(0)  # the next message from the browser
         await rest()
-        e.reset()
+        await other_controls(e)  # the axes as the sweep left them: Pin, choices, Reset
     return out
 
 
@@ -100,12 +145,13 @@ async def corners(e, name: str) -> list[tuple[str, float, float, bool]]:
     return out
 
 
-async def measure(name: str, n: int) -> tuple[list, list]:
+async def measure(name: str, n: int) -> tuple[list, list, object]:
     e = getattr(explore, name)().explorer
     settles = []
-    e._settle = stopwatch(e._settle, settles)  # the engine schedules self._settle after a pause
+    # the engine schedules self._settle after a pause
+    e._settle = stopwatch(e._settle, settles, SETTLE_CPU)
     rows = await sweep(e, name, n) + await corners(e, name)
-    return rows, settles
+    return rows, settles, e.backgrounds
 
 
 async def ahead(name: str) -> list[float]:
@@ -145,27 +191,44 @@ def main() -> None:
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     print(f"{'explorer':12s} {'updates':>7s} {'median ms':>9s} {'p95 ms':>7s} {'max ms':>7s} "
           f"{'slowest slider':>22s} {'failed':>6s} {'settle ms':>9s} {'naive med':>9s} "
-          f"{'CPU med/p95':>12s} {'ahead n':>7s} {'ahead med/p95':>13s}")
+          f"{'CPU med/p95':>12s} {'ahead n':>7s} {'ahead med/p95':>13s} "
+          f"{'all n':>6s} {'all med/p95':>12s} {'all CPU med/p95':>15s} {'bg':>4s} "
+          f"{'panels/cached':>13s}")
     for name, model in explore.MODELS.items():
         CPU.clear()
-        rows, settles = asyncio.run(measure(name, args.values))
+        OTHER.clear()
+        OTHER_CPU.clear()
+        KIND_CPU.clear()
+        SETTLE_CPU.clear()
+        rows, settles, backgrounds = asyncio.run(measure(name, args.values))
         cpu = 1e3 * np.array(CPU)
         ms = 1e3 * np.array([r[2] for r in rows])
         slow = max(rows, key=lambda r: r[2])
         values = {**model.parameters.defaults(), **{c.name: c.default for c in model.choices}}
         naive_ms = 1e3 * np.median([naive(name, model, values) for _ in range(8)])
         settle_ms = 1e3 * np.median(settles) if settles else float("nan")
+        everything = np.concatenate([ms, 1e3 * np.array(settles), 1e3 * np.array(OTHER)])
+        all_cpu = np.concatenate([cpu, 1e3 * np.array(OTHER_CPU + SETTLE_CPU)])
+        kinds = {"slider": list(cpu / 1e3), "settle": SETTLE_CPU, **KIND_CPU}
+        made = backgrounds.made
         sent = 1e3 * np.array(asyncio.run(ahead(name)))
         print(f"{name:12s} {len(rows):7d} {np.median(ms):9.1f} {np.percentile(ms, 95):7.1f} "
               f"{ms.max():7.0f} {f'{slow[0]} = {slow[1]:.3g}':>22s} "
               f"{sum(r[3] for r in rows):6d} {settle_ms:9.0f} {naive_ms:9.1f} "
               f"{np.median(cpu):5.1f}/{np.percentile(cpu, 95):5.1f} {len(sent):7d} "
-              f"{np.median(sent):6.1f}/{np.percentile(sent, 95):5.1f}")
+              f"{np.median(sent):6.1f}/{np.percentile(sent, 95):5.1f} "
+              f"{len(everything):6d} {np.median(everything):5.1f}/"
+              f"{np.percentile(everything, 95):5.1f} "
+              f"{np.median(all_cpu):7.1f}/{np.percentile(all_cpu, 95):6.1f} {made:4d} "
+              f"{f'{backgrounds.layers_drawn}/{backgrounds.cached}':>13s}")
         per_slider = {}
         for label, _v, seconds, _f in rows:
             per_slider.setdefault(label, []).append(1e3 * seconds)
         print("    " + ", ".join(f"{k} {np.median(v):.0f}/{np.percentile(v, 95):.0f}"
                                   for k, v in per_slider.items()) + "  (median/p95 ms)")
+        print("    CPU by kind: " + ", ".join(
+            f"{k} {len(v)}x {1e3 * np.median(v):.0f}/{1e3 * np.percentile(v, 95):.0f}"
+            for k, v in kinds.items() if v) + "  (median/p95 ms)")
 
 
 if __name__ == "__main__":

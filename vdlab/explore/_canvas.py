@@ -37,8 +37,8 @@ import ipywidgets as widgets
 import matplotlib as mpl
 import numpy as np
 import traitlets
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.colors import to_hex
+from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
+from matplotlib.colors import to_hex, to_rgba
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.text import Text
@@ -379,10 +379,86 @@ def live_artists(fig: Figure) -> list:
 def draw_background(fig: Figure) -> bytes:
     """Draw everything except the live artists; return it as a PNG."""
     fig.canvas.draw()  # Figure.draw leaves out animated artists unless it is saving
+    return _png(fig)
+
+
+def _png(fig: Figure) -> bytes:
     pixels = np.asarray(fig.canvas.buffer_rgba())
     with io.BytesIO() as png:
         Image.fromarray(pixels).save(png, format="png", compress_level=1)
         return png.getvalue()
+
+
+class Backgrounds:
+    """An explorer figure's still part, drawn as little as possible.
+
+    Drawing the whole figure again (ticks and labels are most of it) costs far more
+    than a frame. So each set of axes (a panel and its twin) is drawn into a layer of
+    its own, and the background is the figure's colour with the layers laid over it:
+    when some axes' limits change only their layers are drawn again. A state
+    ``(limits of each axes, size)`` drawn before comes from a cache of PNGs (Reset, a
+    choice toggled back). A new size draws every layer and empties the cache.
+    """
+
+    CACHED = 24  # states kept, about 20 kB of PNG each
+
+    def __init__(self, fig: Figure) -> None:
+        self.fig = fig
+        self._cache: dict[tuple, bytes] = {}
+        self._drawn: tuple | None = None  # the state the layers show
+        self._layers: dict[int, Image.Image] = {}  # panel -> its picture, transparent around
+        # for tests and benchmarks: backgrounds made, layers drawn, states from the cache
+        self.made = self.layers_drawn = self.cached = 0
+        self._renderer: RendererAgg | None = None
+
+    def _panels(self) -> list[list]:
+        """The axes, grouped by panel: a twin shares its host's place."""
+        panels: dict[tuple, list] = {}
+        for ax in self.fig.axes:
+            panels.setdefault(tuple(ax.get_position().bounds), []).append(ax)
+        return list(panels.values())
+
+    def png(self, state: tuple) -> bytes:
+        self.made += 1
+        if state in self._cache:
+            self.cached += 1
+            self._cache[state] = self._cache.pop(state)  # most recently used last
+            return self._cache[state]
+        old, panels = self._drawn, self._panels()
+        if old is None or old[1:] != state[1:] or len(old[0]) != len(state[0]):
+            self._cache.clear()
+            self._layers.clear()
+        limits = dict(zip(self.fig.axes, state[0], strict=True))
+        was = dict(zip(self.fig.axes, old[0], strict=True)) if self._layers else {}
+        for k, axes in enumerate(panels):
+            if k not in self._layers or any(was.get(ax) != limits[ax] for ax in axes):
+                self._layers[k] = self._layer(axes)
+        self._drawn = state
+        self._cache[state] = png = self._compose(len(panels))
+        while len(self._cache) > self.CACHED:
+            self._cache.pop(next(iter(self._cache)))
+        return png
+
+    def _layer(self, axes: list) -> Image.Image:
+        width, height = self.fig.canvas.get_width_height()  # Agg's own size
+        renderer = self._renderer
+        if renderer is None or (renderer.width, renderer.height, renderer.dpi) != (
+                width, height, self.fig.dpi):
+            self._renderer = renderer = RendererAgg(width, height, self.fig.dpi)
+        renderer.clear()  # transparent
+        for ax in axes:
+            ax.draw(renderer)  # leaves out the animated artists
+        self.layers_drawn += 1
+        return Image.fromarray(np.asarray(renderer.buffer_rgba()).copy())
+
+    def _compose(self, n: int) -> bytes:
+        colour = tuple(int(round(255 * c)) for c in to_rgba(self.fig.get_facecolor()))
+        out = Image.new("RGBA", self.fig.canvas.get_width_height(), colour)
+        for k in range(n):  # "over", in drawing order
+            out.alpha_composite(self._layers[k])
+        with io.BytesIO() as png:
+            out.save(png, format="png", compress_level=1)
+            return png.getvalue()
 
 
 def _top_left(fig: Figure, xy: np.ndarray) -> np.ndarray:

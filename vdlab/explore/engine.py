@@ -17,8 +17,9 @@ message at all; a value it does not have goes to the kernel as above.
 
 Axes limits stay still while you drag: they grow (never shrink) when a curve
 leaves them, in rare jumps to round numbers. Tick "autoscale" to fit every
-frame instead. Only when limits, pins or size change is the still part of the
-figure (axes, ticks, labels, ghosts) drawn again.
+frame instead. Only when limits or size change is the still part of the figure
+(axes, ticks, labels) drawn again, and then only the panels whose limits changed
+(_canvas.Backgrounds). Pinned ghosts are drawn by the page, like the curves.
 """
 
 from __future__ import annotations
@@ -248,6 +249,7 @@ class Explorer:
         self.initial_limits = [(ax, ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes]
         self.message = self.fig.text(0.5, 0.5, "", animated=True, **MESSAGE_STYLE)
         self.canvas = _canvas.attach(self.fig)
+        self.backgrounds = _canvas.Backgrounds(self.fig)
         self.canvas.controls = dict(self.sliders)
         self.canvas.slider_class = f"vdlab-slider-{uuid.uuid4().hex[:12]}"
         for name, slider in self.sliders.items():
@@ -411,7 +413,7 @@ class Explorer:
         """Draw the current result again (pins, autoscale, reset): no new solve."""
         self._show(self.result, self.error)
         limits = tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes)
-        state = (limits, len(self.ghosts), tuple(self.fig.bbox.size))
+        state = (limits, tuple(self.fig.bbox.size))
         background = None
         if state != self._drawn_state:
             if moving and state[1:] == self._drawn_state[1:] and self._settle_later():
@@ -421,7 +423,7 @@ class Explorer:
                     ax.set_xlim(*xlim)
                     ax.set_ylim(*ylim)
             else:
-                background = _canvas.draw_background(self.fig)
+                background = self.backgrounds.png(state)
                 self._drawn_state = state
                 self._new_gen()
         _canvas.send_frame(self.canvas, self.fig, background, answered, summary,
@@ -436,7 +438,7 @@ class Explorer:
             update(result, self.autoscale)
         if result is None:  # no stale curves next to the message, custom panels' too
             for artist in _canvas.live_artists(self.fig):
-                if isinstance(artist, Line2D):
+                if isinstance(artist, Line2D) and artist not in self.ghosts:
                     artist.set_data([], [])
         self.message.set_text("" if error is None else f"Cannot show these values:\n{error}")
 
@@ -581,16 +583,21 @@ class Explorer:
         self.update()
 
     def pin(self) -> None:
+        # Ghosts are live artists the page draws under the curves: pinning draws no axes
         for artist in _canvas.live_artists(self.fig):
-            if hasattr(artist, "get_xydata") and len(artist.get_xdata()) > 1:
-                (ghost,) = artist.axes.plot(*artist.get_data(), **GHOST)
+            if (hasattr(artist, "get_xydata") and len(artist.get_xdata()) > 1
+                    and artist not in self.ghosts):
+                (ghost,) = artist.axes.plot(*artist.get_data(), animated=True,
+                                            zorder=artist.get_zorder() - 0.5, **GHOST)
                 self.ghosts.append(ghost)
+        self._new_gen()  # frames sent ahead have no ghosts
         self.redraw()
 
     def clear(self) -> None:
         for ghost in self.ghosts:
             ghost.remove()
         self.ghosts = []
+        self._new_gen()
         self.redraw()
 
     def set_autoscale(self, on: bool) -> None:
