@@ -28,7 +28,7 @@ XDIST  := -n $(JOBS) --dist loadfile --no-loadscope-reorder
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --upgrade pip
-	$(PY) -m pip install -e '.[test]'
+	$(PY) -m pip install -e '.[test,grading]'
 	touch $(STAMP)
 
 lab: $(STAMP)

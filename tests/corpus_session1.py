@@ -161,3 +161,10 @@ PENDULUM_WRONG += [
     (pendulum_wraps_reference, "is vdlab's work, not yours"),
     (pendulum_nbgrader_blank, "Not done yet: replace `raise NotImplementedError()`"),
 ]
+
+
+def pendulum_typed_result(t, z, g, L, b, m):  # the handout's check call, worked out by hand
+    return [2.0, -9.58]
+
+
+PENDULUM_WRONG += [(pendulum_typed_result, "returns the same numbers whatever its inputs are")]

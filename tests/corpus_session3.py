@@ -492,3 +492,10 @@ TYRE_WRONG += [
 STOP_WRONG += [
     (stop_wraps_vdlab, "Your function calls vdlab's own handout_stop"),
 ]
+
+
+def stop_typed_result(t, x, Vx):  # Task 3.2's stop, typed in
+    return 8.64, 125.3
+
+
+STOP_WRONG += [(stop_typed_result, "returns the same numbers whatever its inputs are")]

@@ -78,10 +78,14 @@ def compare(ex: Exercise, func, seconds: float) -> str | None:
     if right.all():
         return None
 
-    # 3. A whole-result mistake: a misconception, or entries in the wrong order.
+    # 3. A whole-result mistake: a misconception, the same numbers whatever the inputs
+    # (typed in), or entries in the wrong order.
     for mistake, theirs in zip(ex.mistakes, tab.mistakes, strict=True):
         if agree(student, theirs, tab.scale).all():
             return mistake.message
+    message = _typed_in(ex, tab, student)
+    if message:
+        return message
     message = _order_message(ex, tab, student)
     if message:
         return message
@@ -110,6 +114,19 @@ def compare(ex: Exercise, func, seconds: float) -> str | None:
     if len(messages) == 1:
         return messages[0]
     return f"{ex.name} is not right yet:\n" + "\n".join(f"• {m}" for m in messages)
+
+
+def _typed_in(ex: Exercise, tab: Table, student: np.ndarray) -> str | None:
+    """The same finite result at every sample, where the reference's changes."""
+    if not np.isfinite(student).all() or not (student == student[0]).all():
+        return None
+    if agree(tab.reference, np.broadcast_to(tab.reference[0], tab.reference.shape),
+             tab.scale).all():
+        return None
+    what = "number" if len(ex.outputs) == 1 else "numbers"
+    return (f"Your function returns the same {what} whatever its inputs are: {what} typed in "
+            f"(worked out once, by hand or from the handout) instead of computed from the "
+            f"inputs ({', '.join(ex.params)}). Write the calculation in the function.")
 
 
 def _scope_message(ex: Exercise, tab: Table, values, problems) -> str | None:

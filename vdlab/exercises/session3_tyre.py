@@ -513,7 +513,7 @@ def _drive_in_percent() -> tuple[float, float]:
     return run.x_end, run.Vx_end
 
 
-def _stop_with(**model) -> tuple[float, float]:
+def _braking_stop(**model) -> tuple[float, float]:
     run = brake_to_stop(accurate=True, **model)
     return run.t_stop, run.x_stop
 
@@ -557,14 +557,14 @@ register_answer(Answer(
     values=(
         Value("t_stop", "the stopping time", "s", 0.005,
               slips=((lambda t: _stop_from_100_m_per_s()[0], _KMH_AS_MS),
-                     (lambda t: _stop_with(brake="friction")[0], _FRICTION))),
+                     (lambda t: _braking_stop(brake="friction")[0], _FRICTION))),
         Value("x_stop", "the stopping distance", "m", 0.005,
               slips=((lambda x: _stop_from_100_m_per_s()[1], _KMH_AS_MS),
-                     (lambda x: _stop_with(brake="friction")[1], _FRICTION))),
+                     (lambda x: _braking_stop(brake="friction")[1], _FRICTION))),
     ),
     solve=_stop,
     uses=("tyre_forces_eom", "handout_stop"),
-    together=((lambda: _stop_with(slip="percent"), _PERCENT.format("Task 3.2")),),
+    together=((lambda: _braking_stop(slip="percent"), _PERCENT.format("Task 3.2")),),
 ))
 
 
@@ -590,12 +590,12 @@ register_answer(Answer(
     name="abs_stop",
     question=f"G3 (the stopping distance with ABS, T = {_T_HARD:g} N·m, slip in percent)",
     values=(Value("x_abs", "the stopping distance with ABS", "m", 0.01, slips=(
-        (lambda x: _stop_with(T=_T_HARD, brake="friction", slip="percent")[1],
+        (lambda x: _braking_stop(T=_T_HARD, brake="friction", slip="percent")[1],
          "is the locked wheel's distance (brake=\"friction\"): ABS keeps the wheel turning "
          "near the peak slip (brake=\"abs\")."),
-        (lambda x: _stop_with(T=_T_HARD, brake="abs", slip="ratio")[1],
+        (lambda x: _braking_stop(T=_T_HARD, brake="abs", slip="ratio")[1],
          "is ABS with the slip read as a ratio: G3 reads it in percent (slip=\"percent\")."),
     )),),
-    solve=lambda: (_stop_with(T=_T_HARD, brake="abs", slip="percent")[1],),
+    solve=lambda: (_braking_stop(T=_T_HARD, brake="abs", slip="percent")[1],),
     bonus=True,
 ))
