@@ -499,3 +499,13 @@ def stop_typed_result(t, x, Vx):  # Task 3.2's stop, typed in
 
 
 STOP_WRONG += [(stop_typed_result, "returns the same numbers whatever its inputs are")]
+
+
+def slip_wraps_vdlab_backwards(Vx, omega, R):  # its own code forwards, vdlab's backwards
+    from vdlab import slip_ratio as vdlab_slip
+    if Vx < 0 or omega < 0:
+        return vdlab_slip(Vx, omega, R)
+    return slip_ok_short(Vx, omega, R)
+
+
+SLIP_WRONG += [(slip_wraps_vdlab_backwards, "Your function calls vdlab's own slip_ratio")]

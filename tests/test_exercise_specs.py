@@ -172,3 +172,55 @@ def test_unregistered_exercises_are_unknown(spring_exercise):
         check(spring_exercise, spring_mass_eom)
     assert math.isfinite(len(EXERCISES))  # the registry itself is intact
     assert "pendulum_eom" in EXERCISES
+
+
+# --------------------------------------------------------------------------------------
+# The parts of a spec that keep verdicts honest: scopes, roads, the references' truth
+# --------------------------------------------------------------------------------------
+
+
+SCOPED = [(n, s) for n in HANDOUT_EXERCISES for s in EXERCISES[n].scopes]
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize("name, scope", SCOPED, ids=[n for n, _ in SCOPED])
+def test_each_scope_has_samples_on_both_sides(name, scope):
+    """A scope's message needs samples inside it (all right) and outside it (some wrong)."""
+    inside = [bool(scope.inside(*args)) for args in samples_of(EXERCISES[name])]
+    assert any(inside) and not all(inside)
+
+
+ROADS = [(n, words, road) for n in HANDOUT_EXERCISES for words, road in EXERCISES[n].roads]
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize("name, words, road", ROADS, ids=[f"{n}-{w[:12]}" for n, w, _ in ROADS])
+def test_each_extra_road_changes_the_reference_s_answer(name, words, road):
+    """A road a function is checked on must tell apart a function that ignores it."""
+    ex = EXERCISES[name]
+    moved = [not np.allclose(ex.reference(*args, road=road), ex.reference(*args))
+             for args in samples_of(ex)]
+    assert any(moved), words
+
+
+def _key(args: tuple) -> tuple:
+    return tuple(np.round(np.concatenate([np.ravel(np.asarray(a, dtype=float)) for a in args]),
+                          12))
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize("name", HANDOUT_EXERCISES)
+def test_the_hidden_tests_catch_answers_learnt_by_heart(name):
+    """A function that knows the visible samples' answers, and nothing else, passes check()
+    and fails check(..., hidden=True): the hidden tests use other samples."""
+    ex = EXERCISES[name]
+    known = {_key(args): np.ravel(np.asarray(ex.reference(*args), dtype=float)).tolist()
+             for args in samples_of(ex)}
+
+    def by_heart(*args):
+        answer = known.get(_key(args), [0.0] * len(ex.outputs))
+        return answer[0] if len(ex.outputs) == 1 else answer
+
+    assert check(name, by_heart).passed
+    hidden = check(name, by_heart, hidden=True)
+    assert not hidden.passed and "Well done" not in hidden.message

@@ -26,6 +26,13 @@ How a check works
        in instead of the inputs, and then, term by term, a wrong sign, a missing
        term, or a term that scales wrongly with a parameter ("should scale like
        1/(m·L²)"), and physical laws the answer breaks.
+    4. A function that matches is still checked for being your own work: one that
+       calls vdlab's reference inside it is told so, and one that takes the road
+       as an input (Exercise 2.3) is run on other roads too (_own_work.py).
+
+Values computed from vdlab's reference are never praised: use_or_reference
+remembers, for the session, which exercises fell back to vdlab's function, and
+check_answer does not check an answer that uses one of them (Answer.uses).
 
 Adding an exercise: write an ``Exercise`` spec and ``register`` it; adding a
 numeric answer: an ``Answer`` and ``register_answer``. vdlab/exercises/_spec.py

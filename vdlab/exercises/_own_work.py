@@ -3,8 +3,9 @@
 Matching the reference at the samples is not yet enough for a ✓:
 
 * a thin wrapper, ``def pendulum_eom(...): return vdlab.pendulum_eom(...)``, matches
-  everywhere. It is found by running the function once while watching which code
-  runs (_provenance.calls_reference): entering the reference's code is vdlab's work.
+  everywhere. It is found by running the function at the samples again while
+  watching which code runs (_provenance.calls_reference): entering the reference's
+  code, in any branch, is vdlab's work.
 * Exercise 2.3's models take the road as an input. The samples call them with their
   default road only, so a function that ignores ``road`` (the sine lines of 2.1
   still inside) would match. They are also run on the exercise's other ``roads``
@@ -62,9 +63,10 @@ def road_words(ex: Exercise, func: Callable) -> str:
 def problem(ex: Exercise, func: Callable, seconds: float) -> str | None:
     """None if the function (which matches the reference) is the student's own work."""
     budget = Budget(seconds, f"Your {ex.name}")
-    args = table(ex).samples[0]
+    samples = table(ex).samples  # all of them: a wrapper may call vdlab in one branch only
     with quietly():
-        if calls_reference(ex.reference, lambda: run_student(ex, func, args, budget)):
+        if calls_reference(ex.reference, lambda: [run_student(ex, func, args, budget)
+                                                  for args in samples]):
             return (f"{WRAPPER} {ex.name} ({ex.reference.__module__}.{ex.name}) instead of "
                     "working the result out itself: what it returns is vdlab's work, not "
                     f"yours, so there is nothing of yours to check. Write the handout's "
