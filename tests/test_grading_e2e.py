@@ -159,19 +159,29 @@ def test_the_release_has_no_solutions_and_no_hidden_tests(graded):
 @pytest.mark.timeout(900)
 @pytest.mark.parametrize("student", sorted(EXPECTED))
 def test_each_student_gets_the_points_and_the_message_they_earned(graded, student):
-    _course, _release, rows, _done = graded
+    _course, release, rows, _done = graded
     row = rows[student]
     assert row["status"] == "graded", row
     (eom, period), (eom_words, period_words) = EXPECTED[student]
     assert float(row[grade_id("pendulum_eom")]) == eom
     assert float(row[grade_id("pendulum_period")]) == period
-    assert float(row["score"]) == eom + period
-    assert float(row["max_score"]) == 3  # two autograded points and the written answer
     assert eom_words in row[f"{grade_id('pendulum_eom')}: why"]
     assert period_words in row[f"{grade_id('pendulum_period')}: why"]
     if eom == 1:
         assert row[f"{grade_id('pendulum_eom')}: why"] == ""
     assert row["task4-answer: why"] == "to grade by hand (a written answer)"
+    grades = {c.metadata["nbgrader"]["grade_id"]: c for c in release.cells
+              if c.metadata.get("nbgrader", {}).get("grade")}
+    autograded = [g for g, c in grades.items() if c.cell_type == "code"]
+    assert float(row["score"]) == sum(float(row[g]) for g in autograded)
+    assert float(row["max_score"]) == sum(c.metadata["nbgrader"]["points"]
+                                          for c in grades.values())
+    if eom == 0:  # the rest of session 1 is computed with vdlab's eom: nothing earned there
+        later = [g for g in autograded if g not in (grade_id("pendulum_eom"),
+                                                     grade_id("pendulum_period"))]
+        assert all(float(row[g]) == 0 for g in later), {g: row[g] for g in later}
+    if student == "blank":
+        assert float(row["score"]) == 0 and float(row["bonus"]) == 0
 
 
 @pytest.mark.timeout(900)
