@@ -92,7 +92,7 @@ def students(hub):
     return {name: StudentClient(hub.url, name, hub.tokens[name]) for name in STUDENTS}
 
 
-def run_session(client: StudentClient, course: str) -> dict:
+def run_session(client: StudentClient) -> dict:
     """One student: open Session 1, Run All, then move its explorer's L slider."""
     kernel = client.start_kernel()
     try:
@@ -121,7 +121,7 @@ def test_two_students_get_the_course_run_it_and_drag_an_explorer(hub, students, 
         assert (hub.home(name) / "course" / SESSION).exists(), name
 
     with concurrent.futures.ThreadPoolExecutor(len(students)) as pool:
-        runs = dict(zip(students, pool.map(run_session, students.values(), ["course"] * 2),
+        runs = dict(zip(students, pool.map(run_session, students.values()),
                         strict=True))
 
     for name, run in runs.items():

@@ -298,42 +298,58 @@ class Explorer:
             self.pump(0.05)
         return dict(self.state())
 
-    def drag(self, name: str, seconds: float, rate: float = 30.0, sweep: int = 20,
+    def drag(self, name: str, seconds: float, rate: float = 30.0, sweep: int = 40,
              hover: float = 1.0) -> dict:
         """A hand over a slider for ``hover`` s (the kernel sends the frames next to it),
         then dragging it back and forth over ``sweep`` steps at ``rate`` moves/s for
-        ``seconds``, as the page does: a move onto a frame the kernel sent ahead needs no
-        request; otherwise ask, with at most IN_FLIGHT unanswered (the newest values
-        wait). Returns frames/s (answers plus frames ahead drawn), the share drawn from
-        frames ahead, and the request -> frame times [s]."""
+        ``seconds``, as the page does: a move onto a frame the page has (sent ahead, or
+        asked for before) needs no request; otherwise ask, with at most IN_FLIGHT
+        unanswered (the newest values wait). After each sweep there and back another slider
+        moves one step (a student trying another setting), so the next sweep asks for
+        values the kernel has not made yet: the kernel's heaviest use. Returns frames/s
+        (answers plus frames drawn from the store), the share drawn from the store, and the
+        request -> frame times [s]."""
         s = self.slider(name)
+        other = next(n for n in self.sliders if n != name)
+        o = self.slider(other)
+        values = {name: s["value"], other: o["value"]}
         start_value = s["value"]
         self.touch(name)
         self.pump(hover)
+        have = set(self.ahead)  # what the page's store holds
         kept = 0
         asked: dict[int, float] = {}
+        keys: dict[int, str] = {}
         wanted = None
         first = self.sent + 1
         start = time.monotonic()
         moves = 0
         while time.monotonic() - start < seconds:
             phase = moves % (2 * sweep)
+            if phase == 0 and moves:  # there and back: another setting of the other slider
+                step = o["step"] if values[other] + o["step"] <= o["max"] else -o["step"]
+                values[other] = round(values[other] + step, 10)
             offset = phase if phase < sweep else 2 * sweep - phase
-            value = min(max(start_value + offset * s["step"], s["min"]), s["max"])
+            values[name] = min(max(start_value + (offset - sweep / 2) * s["step"], s["min"]),
+                               s["max"])
             moves += 1
-            if self.key({name: value}) in self.ahead:
-                kept += 1  # drawn from the page's store, no message
+            key = self.key(values)
+            have.update(self.ahead)
+            if key in have:
+                kept += 1
                 wanted = None
             else:
-                wanted = {name: value}
+                wanted = dict(values)
             until = start + moves / rate
             while True:
                 if wanted is not None and self.sent - self.answered() < self.IN_FLIGHT:
-                    asked[self.request(wanted)] = time.monotonic()
+                    seq = self.request(wanted)
+                    asked[seq], keys[seq] = time.monotonic(), self.key(wanted)
                     wanted = None
                 if time.monotonic() >= until:
                     break
                 self.pump(min(until - time.monotonic(), 0.005))
+                have.update(keys[n] for n in keys if n <= self.answered())
         elapsed = time.monotonic() - start
         answered = self.answered()
         self.pump(0.3)

@@ -47,9 +47,8 @@ c.SimpleLocalProcessSpawner.home_dir_template = str(HOMES / "{username}")
 # JupyterLab's app object (VDLAB_HUB_SPAWNER_ARGS="--LabApp.expose_app_in_browser=True").
 c.Spawner.args = (["--allow-root"] if os.getuid() == 0 else []) + \
     env("VDLAB_HUB_SPAWNER_ARGS", "").split()
-# Recorded for the load test; this spawner cannot enforce them (only SystemdSpawner,
-# DockerSpawner or KubeSpawner can: jupyterhub_config.py, kubernetes/values.yaml).
-c.Spawner.mem_limit = env("VDLAB_MEM_LIMIT") or None
+# No memory or CPU limits: this spawner starts plain processes and cannot enforce them
+# (SystemdSpawner, DockerSpawner and KubeSpawner can: jupyterhub_config.py, kubernetes/).
 
 # A service for the tests and the load test: it creates users, starts their servers and
 # makes each student a token of their own (which reaches that student's server only).
