@@ -277,7 +277,8 @@ def main() -> int:
                          tag=f"r{i}")
             print(line(r), flush=True)
             for kind, fps in (("kernel clients", r["kernel_fps"]), ("browsers", r["browser_fps"])):
-                if below[kind] is None and fps and med(fps) < 30:
+                # the hand moves 30 times a second: 29.9 is keeping up, 29.4 is not
+                if below[kind] is None and fps and round(med(fps)) < 30:
                     below[kind] = n
         for kind, n in below.items():
             print(f"{kind}: median frames/s below 30 first at N = {n}" if n else

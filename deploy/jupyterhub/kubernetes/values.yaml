@@ -29,13 +29,15 @@ singleuser:
     tag: "change-me"
   defaultUrl: /lab
   # Requests from benchmarks/hub_load.py (deploy/jupyterhub/README.md, "How many students
-  # a machine holds"): a student after Session 1 with an explorer open uses about 0.3 GiB;
-  # the limit leaves room for all three sessions' kernels at once.
+  # a machine holds"): a student after Session 1 with its explorer open uses 0.27-0.31 GiB
+  # (server and kernel); the guarantee leaves room for a second notebook's kernel, the
+  # limit for all three sessions' kernels at once.
   memory:
     guarantee: 512M
     limit: 1536M
-  # A dragged explorer keeps about half a core busy, a student reading or typing almost
-  # none: the guarantee packs a lecture hall's worth per node, the limit keeps a drag smooth.
+  # A dragged explorer's kernel used 0.10-0.11 of a core at 30 frames/s (the server's relay
+  # comes on top), a student reading or typing almost none: 0.1 packs about 60 students on
+  # an 8-core node; the limit lets one student's solve use a whole core.
   cpu:
     guarantee: 0.1
     limit: 1.0
