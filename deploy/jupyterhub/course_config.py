@@ -12,9 +12,12 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]  # the vdlab checkout the hub serves
 BIN = Path(sys.executable).parent  # the environment with vdlab and JupyterHub installed
 
-# The proxy in front of the hub, from npm (package.json here: `npm ci` in this folder);
-# local_hub.py starts the same one.
-c.ConfigurableHTTPProxy.command = [str(HERE / "node_modules" / ".bin" / "configurable-http-proxy")]
+# The proxy in front of the hub, from npm: `npm ci` in this folder (package.json here), or
+# in the repository's root if its package.json lists it. local_hub.py looks the same way.
+PROXY = next((p for p in (HERE / "node_modules" / ".bin" / "configurable-http-proxy",
+                          ROOT / "node_modules" / ".bin" / "configurable-http-proxy")
+              if p.exists()), HERE / "node_modules" / ".bin" / "configurable-http-proxy")
+c.ConfigurableHTTPProxy.command = [str(PROXY)]
 
 # Each student's server: JupyterLab from the environment that has vdlab installed, with the
 # repository's jupyter-config/ active (the kernel's websocket without Nagle's delay and

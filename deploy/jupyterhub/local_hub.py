@@ -30,7 +30,10 @@ from pathlib import Path
 import requests
 
 HERE = Path(__file__).resolve().parent
-PROXY = HERE / "node_modules" / ".bin" / "configurable-http-proxy"
+# from `npm ci` here (package.json), or in the repository's root if its package.json lists it
+PROXY = next((p for p in (HERE / "node_modules" / ".bin" / "configurable-http-proxy",
+                          HERE.parents[1] / "node_modules" / ".bin" / "configurable-http-proxy")
+              if p.exists()), HERE / "node_modules" / ".bin" / "configurable-http-proxy")
 CONFIG = HERE / "testing_config.py"
 
 
