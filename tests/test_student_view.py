@@ -152,3 +152,27 @@ def test_a_stated_answer_is_found(where):
         nb.cells.append(nbformat.v4.new_code_cell("print(xu)", outputs=[out]))
     found = [p for p in answers_in_sight(nb) if "rest_2mass" in p]
     assert len(found) == 1 + sum("rest_2mass" in p for p in before), found
+
+
+_EXPLORER_CALL = re.compile(r"vdlab\.explore\.(?!parameter_study)\w+\(([^)]*)\)")
+_CHECKED = re.compile(r"^(\w+)\s*=\s*use_or_reference\(", re.M)
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize("name", NAMES)
+def test_explorers_get_checked_functions(name):
+    """An explorer is handed the student's function only through use_or_reference, so a
+    blank exercise shows vdlab's curves with a note, never three empty axes or a raw
+    error about Ellipsis."""
+    nb = nbformat.read(ROOT / "notebooks" / "solutions" / name, as_version=4)
+    checked: set[str] = set()
+    calls = 0
+    for cell in nb.cells:
+        if cell.cell_type != "code":
+            continue
+        for arguments in _EXPLORER_CALL.findall(cell.source):
+            for given in re.findall(r"\w+\s*=\s*(\w+)", arguments):
+                calls += 1
+                assert given in checked, f"{name}: {given} goes to an explorer unchecked"
+        checked.update(_CHECKED.findall(cell.source))
+    assert calls, f"{name} hands no function to an explorer: did the call change?"
