@@ -139,4 +139,5 @@ register_answer(Answer(
          "is half a period: the time between two passes through the bottom."),
     )),),
     solve=lambda: (_exact_period(_L_SHORT),),
+    uses=("pendulum_eom",),  # the run is made with eom: no praise for vdlab's fallback
 ))

@@ -390,6 +390,7 @@ register_answer(Answer(
         )),
     ),
     solve=lambda: (_body_at_end(1, _step_ydot_zero), _body_at_end(2, _sine)),
+    uses=("quarter_1mass_eom", "quarter_2mass_eom"),  # the swapped runs use eom1 and eom2
 ))
 
 
