@@ -42,6 +42,18 @@ def _swallow_sleep():
             pass
 
 
+def _swallow_twice():
+    while True:
+        try:
+            try:
+                time.sleep(0.05)
+                x = 1  # noqa: F841
+            except:  # noqa: E722
+                pass
+        except:  # noqa: E722
+            pass
+
+
 def _loop_in_except():
     try:
         while True:
@@ -70,6 +82,7 @@ MISBEHAVIOURS = {
     "raise SystemExit": (_raise_system_exit, "SystemExit"),
     "raise KeyboardInterrupt": (_keyboard_interrupt, "KeyboardInterrupt"),
     "swallows the timeout around a sleep": (_swallow_sleep, "was stopped after"),
+    "swallows it in two nested trys": (_swallow_twice, "was stopped after"),
     "loops in except StudentCodeTimeout": (_loop_in_except, "was stopped after"),
     "recurses forever": (_recurse, "RecursionError"),
 }
@@ -205,12 +218,7 @@ def test_an_outer_limit_passes_through_to_its_owner():
 
 
 @pytest.mark.timeout(30)
-@pytest.mark.parametrize("where", [
-    "main thread",
-    pytest.param("thread", marks=pytest.mark.xfail(
-        reason="in a thread, numpy's errstate is sometimes left set when the loop in it "
-               "swallows the first exception: not understood yet", strict=False)),
-])
+@WHERE
 def test_a_library_s_clean_up_runs_when_the_code_is_stopped(where):
     """numpy's errstate is put back although the time ran out inside it (library code is
     interrupted once at most, so its `with` blocks end properly)."""

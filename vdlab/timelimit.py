@@ -57,6 +57,7 @@ __all__ = ["REPEAT", "StudentCodeTimeout", "is_library_code", "time_limit"]
 
 REPEAT = 0.1  # [s] after the deadline, the signal comes again this often
 _LATE = 0.5  # [s] past the limit: the code was in a call that Python cannot interrupt
+_STUBBORN = 0.5  # [s] past the limit, the watchdog's kicks come whatever the hooks do
 
 
 class StudentCodeTimeout(BaseException):
@@ -73,7 +74,7 @@ class StudentCodeTimeout(BaseException):
         self.what, self.limit, self.elapsed, self.limiter = what, limit, elapsed, limiter
         message = (f"{what} was stopped after {elapsed:.2f} s: it did not finish within "
                    f"its time limit of {limit:g} s.")
-        if elapsed > limit + _LATE:
+        if elapsed > limit + _LATE and not getattr(limiter, "raised", 0):  # (not swallowed)
             message += (" (It could only be stopped that late because it was inside a long "
                         "call that Python cannot interrupt, such as a large numpy "
                         "operation or a sleep.)")
@@ -115,9 +116,10 @@ class _Limit:
         return self.inside
 
     def timeout(self) -> StudentCodeTimeout:
+        error = StudentCodeTimeout(self.what, self.seconds, time.perf_counter() - self.start,
+                                   limiter=self)
         self.raised += 1
-        return StudentCodeTimeout(self.what, self.seconds, time.perf_counter() - self.start,
-                                  limiter=self)
+        return error
 
     def __enter__(self) -> None:
         self.entry = sys._getframe(1)  # the frame of the `with`: never interrupted
@@ -334,7 +336,7 @@ class _Kick(StudentCodeTimeout):
         limit.raised += 1
 
 
-def _send(limit: _Limit) -> None:
+def _send(limit: _Limit) -> bool:
     """Make limit's _Kick happen in its thread where that thread next checks for one
     (CPython checks at calls and loops): PyThreadState_SetAsyncExc. Sent only while that
     thread runs the student's own code; a kick still on its way when the block ends is
@@ -343,10 +345,12 @@ def _send(limit: _Limit) -> None:
     if frame is None or any(frame is other.entry for other in _WATCHDOG.limits
                             if other.thread == limit.thread) \
             or not _interruptible(frame, limit) or is_library_code(frame.f_code.co_filename):
-        return
+        return False
     # (no Python call from the check to here: the thread cannot run in between)
-    if _set_async_exc(ctypes.c_ulong(limit.thread), ctypes.py_object(limit.kick)) == 1:
-        limit.sent += 1
+    if _set_async_exc(ctypes.c_ulong(limit.thread), ctypes.py_object(limit.kick)) != 1:
+        return False
+    limit.sent += 1
+    return True
 
 
 try:
@@ -359,9 +363,14 @@ except AttributeError:  # pragma: no cover (not CPython: the hooks alone)
 class _Watchdog:
     """One thread for the limits in threads other than the main one: at a limit's
     deadline it turns on the checks at every step of the frames running there
-    (sys._current_frames); after that, each REPEAT s in which the hooks have not raised
-    (CPython turned the trace function off, and a loop calls nothing), it sends a _Kick.
-    Only then: arriving at the next check, a kick may interrupt a library's clean-up."""
+    At a limit's deadline it sends a _Kick (as the signal does in the main thread), or,
+    if that thread is not in the student's code, turns on the checks at every step of
+    its frames (sys._current_frames). Then it kicks again each REPEAT s in which the
+    hooks have not raised (CPython turned the trace function off and a loop calls
+    nothing) or once _STUBBORN s have passed: arriving at the next check, a kick may
+    interrupt a library's clean-up, so it comes only when the hooks are not enough.
+    (Checks turned on from outside are the last resort: an exception they raise on
+    CPython 3.11 can miss the `with` around it, so its __exit__ does not run.)"""
 
     def __init__(self) -> None:
         self.changed = threading.Condition()
@@ -395,10 +404,12 @@ class _Watchdog:
                 now = time.perf_counter()
                 for limit in self.limits:
                     if now >= limit.deadline:
-                        if not limit.expired:
+                        if not limit.expired:  # a kick, as a signal would; else the hooks
                             limit.expired = True
-                            _watch_frames(limit, sys._current_frames().get(limit.thread))
-                        elif limit.raised == limit.raised_before:  # the hooks are stuck
+                            if not _send(limit):
+                                _watch_frames(limit, sys._current_frames().get(limit.thread))
+                        elif limit.raised == limit.raised_before or \
+                                now > limit.deadline + _STUBBORN:  # the hooks are not enough
                             _send(limit)
                         limit.raised_before = limit.raised
                 wait = min((limit.deadline if not limit.expired else now + REPEAT
