@@ -26,12 +26,12 @@ How the deadline is noticed
       ``time.sleep`` and ``input``, and comes again every REPEAT seconds.
     * In other threads and on Windows, where Python allows no signal
       handler: a trace function from the start, which only looks at the clock
-      on each call of a Python function, and one watchdog thread that turns on
-      the checks at every step of the running frames at the deadline (for a
-      loop that calls nothing). A long call into C (``time.sleep``, a large
-      numpy operation) then ends before the code can be stopped, and a loop
-      that calls no function at all inside its own ``try: ... except: pass``
-      is not stopped there.
+      on each call of a Python function (it doubles the cost of a solve that
+      calls many small Python functions), and one watchdog thread that, at the
+      deadline, makes the exception happen in that thread at its next check
+      (PyThreadState_SetAsyncExc, as a signal would), and again while the hooks
+      alone do not stop the code. A long call into C (``time.sleep``, a large
+      numpy operation) ends before the code can be stopped.
 
 Limits nest: the outer limit's exception passes through an inner one, whose
 owner must let it pass (``error.limiter.running`` tells).
