@@ -35,6 +35,15 @@ def _corpora() -> dict:
 
 CORPUS = _corpora()
 
+
+@pytest.fixture(autouse=True)
+def _a_check_has_time_to_finish(monkeypatch):
+    """check() gives the student's calls TIME_LIMIT (2 s) in all; on a machine busy with
+    other work the finer diagnosis can run out of it and a message comes out less precise.
+    The messages are what these tests check, so they get a minute; the tests of the limit
+    set their own."""
+    monkeypatch.setattr(exercises, "TIME_LIMIT", 60.0)
+
 # The handout's exercises are the registry's (a test may register more while it runs).
 HANDOUT_EXERCISES = tuple(EXERCISES)
 NO_CORPUS = ([], [])  # test_every_exercise_has_a_corpus names an exercise without one
@@ -295,7 +304,8 @@ def endless_one_line(t, z, g, L, b, m):
 
 
 @pytest.mark.timeout(60)  # a check that never returns fails here, however busy the machine
-def test_endless_loop_is_stopped():
+def test_endless_loop_is_stopped(monkeypatch):
+    monkeypatch.setattr(exercises, "TIME_LIMIT", 2.0)  # the course's limit
     result = check("pendulum_eom", endless)
     assert not result.passed
     assert "did not finish within the check's time limit of 2 s" in result.message
