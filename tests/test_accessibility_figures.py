@@ -30,6 +30,24 @@ def _alts(nb) -> list[str]:
                                 .get("text/html", ""))]
 
 
+@pytest.mark.timeout(180)
+def test_a_figure_shown_is_drawn_once_for_its_png_and_its_img(tmp_path):
+    """The <img> and IPython's image/png are one drawing, not two (a drawing can take
+    most of a second): matplotlib's draw events counted against one savefig."""
+    nb = _run(tmp_path, [
+        "%matplotlib inline\nimport io\nimport vdlab\nimport matplotlib.pyplot as plt\n"
+        "from IPython.display import display",
+        "fig, ax = plt.subplots(); ax.plot([0, 1], [0, 1], label='x')\ndraws = []\n"
+        "fig.canvas.mpl_connect('draw_event', lambda event: draws.append(1))\n"
+        "fig.savefig(io.BytesIO(), format='png', bbox_inches='tight')\n"
+        "one = len(draws); draws.clear()\ndisplay(fig)\nprint(one, len(draws))\nplt.close(fig)",
+    ])
+    (printed,) = [o["text"] for o in nb.cells[1].outputs if o.get("name") == "stdout"]
+    one, shown = (int(v) for v in printed.split())
+    assert one >= 1 and shown == one, f"one savefig draws {one} times, a display {shown}"
+    assert len(_alts(nb)) == 1
+
+
 def test_alt_text_names_the_axes_the_curves_and_their_values():
     fig = Figure()
     ax = fig.add_subplot()
@@ -62,8 +80,10 @@ def test_inline_figures_carry_alt_text_in_a_real_kernel(tmp_path):
     assert "speed: starts at 3, ends at 2, min 1, max 3" in alts[0] and "t (s)" in alts[0]
     assert alts[1].startswith("The lesson: x grows.")
     assert "again" in alts[2]
-    for cell in nb.cells[1:]:  # the PNG is still there for every other front end
-        assert any("image/png" in o.get("data", {}) for o in cell.outputs)
+    for cell in nb.cells[1:]:  # the PNG is still there for every other front end,
+        (shown,) = [o["data"] for o in cell.outputs if "image/png" in o.get("data", {})]
+        # the very picture of the <img> (one drawing per figure, not two)
+        assert f'src="data:image/png;base64,{shown["image/png"].strip()}"' in shown["text/html"]
 
 
 @pytest.fixture(scope="module")
@@ -94,9 +114,10 @@ def _compared(ax: dict) -> list[dict]:
 # (explicit "C0-" styles, or one style for all): their lesson text is being edited in
 # parallel (issue 21), so they are listed for that edit rather than changed here. Strict:
 # once they are fixed this test passes, and the mark must go.
-NOTEBOOK_CELLS_TO_FIX = ("01 cell-33 and the damping cell after it (Task 4), 02 cell-45 "
-                         "(wheel and road both dotted), 02 cell-67 (ISO road: '-' for every K), "
-                         "03 cell-52 (braking_plots: slip and force panels) and cell-60")
+NOTEBOOK_CELLS_TO_FIX = ("01 cell-33 and cell-35 (Task 4: colour per L or b, one style), "
+                         "02 cell-45 (wheel and road both dotted), 02 cell-67 (ISO road: '-' "
+                         "for every K), 03 cell-52 (braking_plots, also drawn by cell-56: "
+                         "slip and force panels) and cell-60 ('C0-' vs 'C2-')")
 
 
 @pytest.mark.xfail(strict=True, reason="notebook cells still to fix: " + NOTEBOOK_CELLS_TO_FIX)

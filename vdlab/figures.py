@@ -147,16 +147,51 @@ def alt_text(fig) -> str:
 
 
 # ------------------------------------------------------------------------------ IPython
-def _figure_html(fig) -> str:
-    """The figure as an <img> with its alt text: what JupyterLab, Voila and nbconvert show."""
-    from IPython.core.pylabtools import print_figure
+# The PNG drawn for a figure's <img>, kept for IPython's image/png formatter, which asks
+# for the same figure right after (one display, one drawing): (weakref to fig, data).
+_DRAWN: list = [None, None]
 
-    png = print_figure(fig, "png", bbox_inches="tight")
-    if not png:  # an empty figure: nothing to show, as matplotlib's inline backend does
+
+def _figure_html(fig) -> str | None:
+    """The figure as an <img> with its alt text: what JupyterLab, Voila and nbconvert show."""
+    from IPython import get_ipython
+
+    shell = get_ipython()
+    png_formatter = shell.display_formatter.formatters["image/png"] if shell else None
+    try:  # matplotlib's inline backend's printer, with its settings (dpi, bbox)
+        printer = png_formatter.lookup(fig)
+    except (AttributeError, KeyError):
+        printer = None
+    if printer is None:
+        from IPython.core.pylabtools import print_figure
+
+        data = print_figure(fig, "png", bbox_inches="tight")
+    else:
+        if not getattr(printer, "vdlab_reuses", False):
+            png_formatter.for_type(type(fig), _reusing(printer))
+        printer = getattr(printer, "vdlab_printer", printer)
+        data = printer(fig)
+        _DRAWN[:] = [weakref.ref(fig), data]
+    if not data:  # an empty figure: nothing to show, as matplotlib's inline backend does
         return None
-    data = base64.b64encode(png).decode("ascii")
+    if isinstance(data, bytes):
+        data = base64.b64encode(data).decode("ascii")
     return (f'<img src="data:image/png;base64,{data}" alt="{html.escape(alt_text(fig))}" '
             'style="max-width:100%">')
+
+
+def _reusing(printer):
+    """IPython's image/png printer, given the PNG the <img> was just drawn with."""
+    def png(fig):
+        ref, data = _DRAWN
+        _DRAWN[:] = [None, None]
+        return data if ref is not None and ref() is fig else printer(fig)
+    png.vdlab_reuses, png.vdlab_printer = True, printer
+    return png
+
+
+def _forget_drawn(*_info) -> None:
+    _DRAWN[:] = [None, None]
 
 
 def register(shell=None) -> bool:
@@ -172,6 +207,7 @@ def register(shell=None) -> bool:
     # formatter's entry for Figure when it starts, this one stays (and Figure inherits it).
     formatter = shell.display_formatter.formatters["text/html"]
     formatter.for_type_by_name("matplotlib.figure", "FigureBase", _figure_html)
+    shell.events.register("post_run_cell", _forget_drawn)  # no PNG kept past its cell
     if "matplotlib" in sys.modules:
         apply_style()
     else:  # import vdlab stays light: the palette comes with matplotlib, at the next cell
