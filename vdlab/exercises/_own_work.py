@@ -22,12 +22,12 @@ from collections.abc import Callable
 
 import numpy as np
 
+from vdlab import student_code
 from vdlab.exercises._provenance import calls_reference
 from vdlab.exercises._run import Budget, quietly, run_student, run_trusted
 from vdlab.exercises._spec import Exercise
 from vdlab.exercises._table import agree, table
 from vdlab.exercises._words import describe
-from vdlab.timelimit import time_limit
 
 WRAPPER = "Your function calls vdlab's own"
 
@@ -135,9 +135,9 @@ def shape_note(ex: Exercise, func: Callable, seconds: float) -> str:
     if "z" not in ex.params:
         return ""
     with quietly():
-        try:
-            with time_limit(seconds, f"Your {ex.name}"):
-                out = func(*table(ex).samples[0])
+        try:  # run_student: an exit() or a swallowed time limit must not escape check()
+            out = student_code.run_student(func, *table(ex).samples[0], limit=seconds,
+                                           what=f"Your {ex.name}")
         except Exception:  # it passed the check: only the shape of its result matters here
             return ""
     shape = np.shape(out) if isinstance(out, np.ndarray | list | tuple) else ()
