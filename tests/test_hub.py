@@ -17,6 +17,7 @@ JupyterLab does (REST and the kernel's websocket: deploy/jupyterhub/student_clie
 from __future__ import annotations
 
 import concurrent.futures
+import csv
 import hashlib
 import json
 import os
@@ -41,10 +42,10 @@ if local_hub.missing():  # on CI the install step must have put everything there
         raise RuntimeError(f"tests/test_hub.py cannot run: {local_hub.missing()}")
     pytest.skip(local_hub.missing(), allow_module_level=True)
 
-# The one place to switch autograding to the grading issue's command once it is on main
-# (`python -m vdlab.grading`, issue 19: a folder of submissions -> CSV + feedback); until
-# then nbgrader's own autograde. deploy/jupyterhub/README.md says the same.
-AUTOGRADE = ["nbgrader", "autograde"]
+# Autograding: the grading issue's command (issue 19, GRADING.md), which runs nbgrader's
+# autograde for each student in parallel and writes the gradebook, a CSV and the feedback.
+# This is the one place to change it (`["nbgrader", "autograde"]` before vdlab.grading).
+AUTOGRADE = [sys.executable, "-m", "vdlab.grading", ".", "--workers", "2"]
 
 STUDENTS = ("alice", "bob")
 SESSION = "01_pendulum.ipynb"
@@ -324,9 +325,16 @@ def test_nbgrader_round_trip_across_students(hub, students, tmp_path):
         assert other.returncode != 0 and "Permission denied" in other.stderr, other
 
     instructor("nbgrader", "collect", "hub-demo")
-    instructor(*AUTOGRADE, "hub-demo")
-    instructor("nbgrader", "generate_feedback", "hub-demo")
+    instructor(*AUTOGRADE, "hub-demo")  # also writes the feedback (nbgrader generate_feedback)
     instructor("nbgrader", "release_feedback", "hub-demo")
+    rows = {row["student"]: row for row in csv.DictReader(
+        (course / "grades-hub-demo.csv").open(encoding="utf-8"))}
+    assert set(rows) == set(EXPECTED), rows.keys()
+    for name, expected in EXPECTED.items():  # the instructor's CSV: points, and why lost
+        for grade_id, points in expected.items():
+            assert float(rows[name][grade_id]) == points, (name, grade_id, rows[name])
+    assert "wrong sign" in rows["bob"]["test_pendulum_eom: why"], rows["bob"]
+    assert not rows["alice"]["test_pendulum_eom: why"], rows["alice"]
 
     from nbgrader.api import Gradebook
     with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gradebook:
