@@ -350,6 +350,7 @@ def test_hard_brake_stops_later_than_stop_together_time(accurate, rtol):
 # where the default tolerance is least accurate (found by Hypothesis: 5e-5 and 3.8e-6)
 @example(T=-600.0, V0=49.0)
 @example(T=-587.3185923244032, V0=1.1802455190367356)
+@example(T=-600.0, V0=34.07)  # ode45 rang here at default tolerance: 0.7 % early
 @given(T=st.floats(-600.0, -50.0), V0=st.floats(1.0, 50.0))
 def test_brake_to_stop_time_matches_invariant_for_random_torques(T, V0):
     """For |T| <= 600 N*m (within tyre capacity) t_stop = V0 (m R + J/R) / |T|: to 1e-9

@@ -109,8 +109,10 @@ def _run(rhs, t0: float, z0, window: float, events: list, options: dict,
 
     Returns t, Z (from t0, with the last point last), the last solution and the
     index of the event that fired: None if the car still moves at the longest
-    stop t_end allows, -1 if the solver's step size collapsed. The one call to
-    ``solve`` is ode45 that finishes with LSODA when the wheel gets stiff.
+    stop t_end allows, -1 if the solver's step size collapsed. ``solve`` runs LSODA from
+    the start: a braking wheel is stiff (its slip relaxes in J Vx / (R^2 dfx/dsx)), and
+    ode45 at its default tolerance rings there; at |T| = 600 N m, V0 = 34 m/s it stopped
+    the car 0.7 % early, where LSODA is within 1e-7 (and faster).
     A restart (t0 > 0) begins with a step of 1 / wheel_rate(z0), inside ode45's
     stability limit: the automatic first step can be far too long for a wheel
     that is already stiff, and a step that long rings (omega dips below 0).
@@ -125,7 +127,8 @@ def _run(rhs, t0: float, z0, window: float, events: list, options: dict,
             "first_step": min(1 / wheel_rate(z_start), t_bound - t_start)}
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            sol = solve(rhs, [t_start, t_bound], z_start, events=events, **options, **first)
+            sol = solve(rhs, [t_start, t_bound], z_start, events=events, stiff=True, **options,
+                        **first)
         t_parts.append(sol.t[1:])
         Z_parts.append(sol.Z[1:])
         t_start, z_start = float(sol.t[-1]), sol.Z[-1]
