@@ -28,15 +28,17 @@ XDIST  := -n $(JOBS) --dist loadfile --no-loadscope-reorder
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --upgrade pip
-	$(PY) -m pip install -e '.[test,grading]'
+	$(PY) -m pip install -e '.[test,grading,hub]'
 	touch $(STAMP)
 
-# axe-core for the accessibility tests (package.json pins it; node_modules/ is git-ignored).
-# Without npm the tests that need it are skipped and say why.
-AXE_STAMP := node_modules/.installed
-$(AXE_STAMP): package.json package-lock.json
-	if command -v npm >/dev/null 2>&1; then npm ci --no-audit --no-fund && touch $(AXE_STAMP); \
-	else echo "npm not found: the axe-core accessibility tests will be skipped"; fi
+# npm packages for the tests (node_modules/ is git-ignored): axe-core for the accessibility
+# tests (package.json) and configurable-http-proxy for the JupyterHub tests
+# (deploy/jupyterhub/package.json, also what a hub machine installs).
+NPM_STAMP := node_modules/.installed
+$(NPM_STAMP): package.json package-lock.json deploy/jupyterhub/package.json deploy/jupyterhub/package-lock.json
+	npm ci --no-audit --no-fund
+	cd deploy/jupyterhub && npm ci --no-audit --no-fund
+	touch $(NPM_STAMP)
 
 lab: $(STAMP)
 	$(JUPYTER_CONFIG) $(PY) -m jupyter lab --ip=127.0.0.1 --notebook-dir=notebooks/student $(ROOT_OK)
@@ -61,7 +63,7 @@ html: $(STAMP)
 	$(PY) -m jupyter nbconvert --to html --execute --output-dir build/html $(HTML_TEMPLATE) \
 	    --ExecutePreprocessor.store_widget_state=False notebooks/solutions/*.ipynb
 
-test: $(STAMP) $(AXE_STAMP)
+test: $(STAMP) $(NPM_STAMP)
 	$(PY) -m ruff check .
 	MPLBACKEND=Agg timeout 1800 $(PY) -m pytest $(NBVAL) $(XDIST) tests notebooks/solutions notebooks/student notebooks/lecture
 

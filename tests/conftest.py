@@ -54,8 +54,10 @@ FORBIDDEN = {"Traceback": "a traceback", "More than 20 figures": "too many open 
 # repository: collected there, not here (here vdlab has no spring).
 collect_ignore = ["toy_session"]
 # The slowest files (real browsers and servers), handed out first under pytest-xdist.
-BROWSER_MODULES = {"test_browser.py", "test_voila.py", "test_accessibility_pages.py",
-                   "test_accessibility_figures.py", "test_animation_play.py"}
+# The files that take minutes (browsers, servers, nbgrader), handed out first.
+HEAVY_MODULES = {"test_browser.py", "test_voila.py", "test_accessibility_pages.py",
+                 "test_accessibility_figures.py", "test_animation_play.py", "test_hub.py",
+                 "test_grading_e2e.py", "test_grading_release.py"}
 
 
 def _text(outputs) -> str:
@@ -135,7 +137,7 @@ def pytest_collection_modifyitems(config, items):
 
 
 def _heaviest_files_first(items) -> None:
-    """Reorder whole files, each keeping its own order: browser modules, then notebooks
+    """Reorder whole files, each keeping its own order: heavy modules, then notebooks
     (most items first), then the rest as collected. The same in every worker."""
     first, count = {}, defaultdict(int)
     for item in items:
@@ -143,7 +145,7 @@ def _heaviest_files_first(items) -> None:
         count[item.path] += 1
 
     def rank(path: Path):
-        if path.name in BROWSER_MODULES:
+        if path.name in HEAVY_MODULES:
             return (0, first[path])
         if path.suffix == ".ipynb":
             return (1, -count[path], first[path])

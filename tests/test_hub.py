@@ -272,11 +272,8 @@ def answer(notebook: dict, answers: dict) -> dict:
     return notebook
 
 
-# About 4 min on this shared 2-core machine at load 10 (15 nbgrader commands, each a fresh
-# Python): more than `make test` can give, so it runs when asked (and in .ci/run):
-#     VDLAB_HUB_FULL=1 .venv/bin/python -m pytest tests/test_hub.py -p no:xdist
-@pytest.mark.skipif(not os.environ.get("VDLAB_HUB_FULL"),
-                    reason="nbgrader's round trip on the hub takes minutes: VDLAB_HUB_FULL=1")
+# 15 nbgrader commands, each a fresh Python: the longest test (tests/conftest.py starts it
+# early). Alone: .venv/bin/python -m pytest tests/test_hub.py -p no:xdist -k round_trip
 @pytest.mark.timeout(600)
 def test_nbgrader_round_trip_across_students(hub, students, tmp_path):
     """release -> each student fetches, answers, submits -> collect -> autograde ->

@@ -23,6 +23,7 @@ submission after ``--submission-timeout`` s. A kernel that dies gives the status
 "grading failed: the kernel died in cell N", never a silent 0.
 """
 
+# vdlab extra: grading
 from __future__ import annotations
 
 import argparse

@@ -7,6 +7,7 @@ student (so several of these run side by side without sharing a gradebook).
 Prints one line of JSON: whether each step worked, and nbgrader's log.
 """
 
+# vdlab extra: grading
 from __future__ import annotations
 
 import argparse
