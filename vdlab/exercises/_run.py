@@ -11,19 +11,17 @@ from __future__ import annotations
 import contextlib
 import inspect
 import io
-import linecache
-import os
 import re
 import time
 import warnings
 from collections.abc import Callable
-from pathlib import Path
 
 import numpy as np
 
 from vdlab import student_code
 from vdlab._validate import ALIASING_MESSAGE
 from vdlab.exercises._spec import Exercise
+from vdlab.student_code import student_line
 from vdlab.timelimit import StudentCodeTimeout
 
 NOT_DONE = "Not done yet"  # how every message about a `...` placeholder starts
@@ -236,31 +234,6 @@ def short(text: str, length: int = 60) -> str:
 # --------------------------------------------------------------------------------------
 
 # numpy and vdlab itself: frames there are not the student's code
-_LIBRARIES = (str(Path(np.__file__).parent) + os.sep,
-              str(Path(__file__).parent.parent) + os.sep)
-
-
-def student_line(error: BaseException) -> str | None:
-    """The line of the student's code where the error happened (also in a notebook cell).
-
-    Only that one line is looked up: a RecursionError's traceback has a thousand frames,
-    and reading the source of every one (traceback.extract_tb) took 15 ms per call.
-    """
-    entries = []
-    tb = error.__traceback__
-    while tb is not None:
-        entries.append(tb)
-        tb = tb.tb_next
-    for tb in reversed(entries):
-        filename = tb.tb_frame.f_code.co_filename
-        if filename.startswith(_LIBRARIES):
-            continue
-        linecache.lazycache(filename, tb.tb_frame.f_globals)  # as traceback does
-        line = linecache.getline(filename, tb.tb_lineno or 0).strip()
-        return short(line, 100) if line else None
-    return None
-
-
 def _has_placeholder(func: Callable) -> bool:
     """True if the function's code still has a `... # YOUR CODE HERE` line in it."""
     try:
