@@ -110,17 +110,6 @@ def _compared(ax: dict) -> list[dict]:
     return [line for line in ax["lines"] if line["visible"] and line["n"] >= 3]
 
 
-# The notebooks' own plotting cells that still pick a style per curve by colour alone
-# (explicit "C0-" styles, or one style for all): their lesson text is being edited in
-# parallel (issue 21), so they are listed for that edit rather than changed here. Strict:
-# once they are fixed this test passes, and the mark must go.
-NOTEBOOK_CELLS_TO_FIX = ("01 cell-33 and cell-35 (Task 4: colour per L or b, one style), "
-                         "02 cell-45 (wheel and road both dotted), 02 cell-67 (ISO road: '-' "
-                         "for every K), 03 cell-52 (braking_plots, also drawn by cell-56: "
-                         "slip and force panels) and cell-60 ('C0-' vs 'C2-')")
-
-
-@pytest.mark.xfail(strict=True, reason="notebook cells still to fix: " + NOTEBOOK_CELLS_TO_FIX)
 @pytest.mark.timeout(900)
 def test_no_two_compared_curves_differ_by_colour_alone(executed):
     """Every Figure the notebooks create: in each axes, two curves of different colours
