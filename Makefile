@@ -12,7 +12,7 @@ ROOT_OK := $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
 # a per-cell timeout, and `timeout` bounds the whole run. tests/conftest.py then runs each
 # solution notebook's cells a second time in the same kernel ("Run All" twice) and reads the
 # key answers from every notebook's kernel: keep `tests` on the same pytest command line.
-NBVAL  := --nbval-lax --nbval-current-env --nbval-cell-timeout=300
+NBVAL  := --nbval-lax --nbval-current-env --nbval-cell-timeout=300 --durations=12
 # Jupyter settings for the live explorers (jupyter-config/README.md): the kernel's websocket
 # without Nagle's 40 ms delay, and JupyterLab's kernel indicator left alone by widget messages.
 JUPYTER_CONFIG := JUPYTER_CONFIG_PATH="$(CURDIR)/jupyter-config$(if $(JUPYTER_CONFIG_PATH),:$(JUPYTER_CONFIG_PATH))"
