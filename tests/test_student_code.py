@@ -1,7 +1,8 @@
 """Student code cannot take the notebook down or outlast its limit (vdlab.student_code).
 
 Each misbehaviour a student's function can show (sys.exit(), exit(), raise SystemExit,
-raise KeyboardInterrupt, swallowing the time limit's exception, recursing forever) is
+raise KeyboardInterrupt, swallowing the time limit's exception, recursing forever, looping
+at the deepest point) is
 run through each place vdlab runs student code for the student: run_student itself, a
 real explorer whose slider reaches the bad value, check(), parameter_study. Each must
 answer (no exception escapes but an ordinary one) with a message naming what the code
@@ -32,6 +33,17 @@ GRACE = 10.0  # [s] "stopped and answered": generous, for a loaded machine
 
 def _recurse(depth=0):
     return _recurse(depth + 1)
+
+
+def _recurse_then_loop():
+    """Recurses as deep as Python allows, then loops there calling nothing. At that depth
+    the time limit's own code cannot start either (RecursionError), and each level that
+    RecursionError falls back to loops again: the limit must come back until it can act."""
+    try:
+        _recurse_then_loop()
+    except RecursionError:
+        while True:
+            pass
 
 
 def _swallow_sleep():
@@ -85,6 +97,7 @@ MISBEHAVIOURS = {
     "swallows it in two nested trys": (_swallow_twice, "was stopped after"),
     "loops in except StudentCodeTimeout": (_loop_in_except, "was stopped after"),
     "recurses forever": (_recurse, "RecursionError"),
+    "recurses as deep as it can, then loops": (_recurse_then_loop, "was stopped after"),
 }
 
 

@@ -280,14 +280,20 @@ class _Alarm:
         now = time.perf_counter()
         delay = min([REPEAT if limit.expired else limit.deadline - now
                      for limit in _open.limits] + [cls.old_deadline - now])
-        signal.setitimer(signal.ITIMER_REAL, max(delay, 1e-4))
+        cls.ring_in(delay)
+
+    @staticmethod
+    def ring_in(delay: float) -> None:
+        # The timer repeats by itself: the handler is not trusted to set it again, since
+        # at the deepest point of a recursion it cannot even start (RecursionError).
+        signal.setitimer(signal.ITIMER_REAL, max(delay, 1e-4), REPEAT)
 
     @classmethod
     def give_back(cls) -> None:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, cls.old_handler)
         if cls.old_deadline < math.inf:
-            signal.setitimer(signal.ITIMER_REAL,
+            signal.setitimer(signal.ITIMER_REAL,  # (theirs: one-shot, as they set it)
                              max(cls.old_deadline - time.perf_counter(), 1e-4))
         cls.old_deadline = math.inf
 
@@ -301,7 +307,7 @@ def _on_alarm(signum, frame) -> None:
         _Alarm.schedule()
         return
     if frame is None or _in_bookkeeping(frame, limit) or frame.f_code.co_name in _EXITS:
-        signal.setitimer(signal.ITIMER_REAL, 0.001)  # in clean-up: a moment later
+        _Alarm.ring_in(0.001)  # in clean-up: a moment later
         return
     _arm(limit, frame)
     _Alarm.schedule()
