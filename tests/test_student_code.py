@@ -123,6 +123,12 @@ def pendulum_eom_that(name: str):
     return eom
 
 
+def _frames(frame):
+    while frame is not None:
+        yield frame
+        frame = frame.f_back
+
+
 # --------------------------------------------------------------------- run_student itself
 @pytest.mark.timeout(60)
 @WHERE
@@ -257,18 +263,26 @@ def test_a_library_s_clean_up_runs_when_the_code_is_stopped(where):
 @pytest.mark.timeout(30)
 def test_a_timer_someone_else_set_rings_on_time():
     """pytest-timeout (and others) use SIGALRM too: their timer keeps its time and handler."""
-    rang = []
-    previous = signal.signal(signal.SIGALRM, lambda *_: rang.append(time.perf_counter()))
+    rang = []  # for each ring: was the student's code running?
+
+    def theirs(signum, frame):
+        rang.append(any(f.f_code is _swallow_sleep.__code__ for f in _frames(frame)))
+
+    previous = signal.signal(signal.SIGALRM, theirs)
     try:
-        start = time.perf_counter()
         signal.setitimer(signal.ITIMER_REAL, 0.4)
         with pytest.raises(StudentCodeError):
             run_student(_swallow_sleep, limit=0.8)
-        assert len(rang) == 1 and rang[0] - start < 0.8  # it rang during the student's code
+        assert rang == [True]  # it rang once, during the student's code
+        before_set = time.perf_counter()
         signal.setitimer(signal.ITIMER_REAL, 3.0)
+        after_set = time.perf_counter()
         run_student(lambda: None, limit=LIMIT)
+        before_read = time.perf_counter()
         left, _ = signal.getitimer(signal.ITIMER_REAL)
-        assert 2.0 < left <= 3.0  # given back with the time it had left
+        after_read = time.perf_counter()
+        # given back with the time it had left (the kernel's timer went on meanwhile)
+        assert 3.0 - (after_read - before_set) - 0.01 <= left <= 3.0 - (before_read - after_set)
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
