@@ -38,6 +38,7 @@ worker is left alone with a long file at the end.
 from __future__ import annotations
 
 import json
+import sys
 from collections import defaultdict
 from pathlib import Path
 
@@ -152,3 +153,14 @@ def _heaviest_files_first(items) -> None:
         return (2, first[path])
 
     items.sort(key=lambda item: rank(item.path))  # stable: a file's items keep their order
+
+
+@pytest.fixture(autouse=True)
+def _no_fallbacks_from_earlier_tests():
+    """Each test starts as a fresh kernel does, with no exercise fallen back to vdlab's
+    reference: vdlab.exercises remembers those for the kernel's lifetime, and two test
+    files can share one process (a wrong quarter_2mass_eom checked in test_exercises.py
+    made test_check_answer.py's Task 2.3 answers "not checked" when it ran next)."""
+    provenance = sys.modules.get("vdlab.exercises._provenance")
+    if provenance is not None:
+        provenance.FALLBACKS.clear()
