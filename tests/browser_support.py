@@ -30,6 +30,8 @@ import urllib.request
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+# What `make present` shows (Voila) and the browser tests drive: the explorers alone.
+LECTURE = ROOT / "notebooks" / "lecture" / "explorers.ipynb"
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = [
     "--headless=new",
@@ -309,6 +311,54 @@ def chromium():
             yield browser
         finally:
             browser.close()
+
+
+@contextlib.contextmanager
+def page_recording_errors(browser, **options):
+    """A new page in ``browser`` that keeps its uncaught script errors in ``page.errors``
+    (a list of strings), closed afterwards."""
+    page = browser.new_page(**options)
+    page.errors = []
+    page.on("pageerror", lambda e: page.errors.append(str(e)))
+    try:
+        yield page
+    finally:
+        page.close()
+
+
+@contextlib.contextmanager
+def chromium_or_skip(reason: str | None):
+    """The shared browser of a test module, or a skip that names ``reason`` (why the tests
+    cannot run here) when there is one."""
+    import pytest
+
+    if reason:
+        pytest.skip(f"browser tests skipped: {reason}")
+    with chromium() as browser:
+        yield browser
+
+
+# The lecture page is ready: a live canvas per registered explorer, each with a frame drawn.
+_JS_LECTURE_DRAWN = """(n) => {
+  const c = document.querySelectorAll('canvas.vdlab-live-canvas');
+  return c.length >= n && [...c].every(x => +x.dataset.frames > 0);
+}"""
+
+
+def open_lecture(page, url: str, timeout_ms: int = 120_000) -> None:
+    """Load the Voila lecture page and wait until every registered explorer
+    (vdlab.explore.EXPLORERS) has drawn its first frame."""
+    from vdlab import explore
+
+    page.goto(url, timeout=timeout_ms)
+    page.wait_for_function(_JS_LECTURE_DRAWN, arg=len(explore.EXPLORERS), timeout=timeout_ms)
+
+
+def lecture_sliders() -> int:
+    """How many sliders the lecture page shows: every registered explorer's."""
+    from vdlab import explore
+
+    return sum(len(model.sliders) for model in explore.MODELS.values())
 
 
 def copy_notebooks(dest: Path) -> Path:

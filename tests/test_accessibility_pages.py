@@ -21,17 +21,16 @@ import accessibility_support as acc
 import browser_support as bs
 import pytest
 from bs4 import BeautifulSoup
-from test_animation_play import ANIMATIONS
+from test_animation_play import ANIMATIONS, saved
+
+from vdlab import explore
 
 ROOT = bs.ROOT
 
 
 @pytest.fixture(scope="module")
 def browser():
-    reason = bs.browser_unavailable() or acc.have_axe()
-    if reason:
-        pytest.skip(f"accessibility browser tests skipped: {reason}")
-    with bs.chromium() as chromium:
+    with bs.chromium_or_skip(bs.browser_unavailable() or acc.have_axe()) as chromium:
         yield chromium
 
 
@@ -79,12 +78,8 @@ def test_exported_pages_pass_axe_and_every_image_has_a_real_alt(browser, exporte
 @pytest.mark.timeout(120)
 @pytest.mark.parametrize("name", sorted(ANIMATIONS))
 def test_an_animation_page_passes_axe_and_plays_from_the_keyboard(browser, tmp_path, name):
-    path = tmp_path / f"{name}.html"
-    ANIMATIONS[name]().save(path)
-    page = browser.new_page()
-    errors: list[str] = []
-    page.on("pageerror", lambda e: errors.append(str(e)))
-    try:
+    path = saved(name, tmp_path)
+    with bs.page_recording_errors(browser) as page:
         page.goto(path.as_uri())
         assert page.title() and page.get_attribute("html", "lang") == "en"
         _assert_clean(page, f"{name} animation page")
@@ -108,28 +103,17 @@ def test_an_animation_page_passes_axe_and_plays_from_the_keyboard(browser, tmp_p
         page.keyboard.press("ArrowLeft")
         assert int(scrub.input_value()) == paused - 1
         assert page.locator('[data-part="play"]').inner_text().strip().endswith("play")
-    finally:
-        page.close()
-    assert not errors, errors
+    assert not page.errors, page.errors
 
 
 # ------------------------------------------------------------------------- lecture page
-def _open_lecture(page, url: str) -> None:
-    """Load the Voila page and wait until its three explorers have drawn a frame."""
-    page.goto(url, timeout=120_000)
-    page.wait_for_function(
-        "() => { const c = document.querySelectorAll('canvas.vdlab-live-canvas');"
-        " return c.length >= 3 && [...c].every(x => +x.dataset.frames > 0); }",
-        timeout=120_000)
-
-
 @pytest.fixture(scope="module")
 def lecture(browser):
-    server = bs.Voila(ROOT / "notebooks" / "lecture" / "explorers.ipynb")
+    server = bs.Voila(bs.LECTURE)
     server.start()
     page = browser.new_page(viewport={"width": 1400, "height": 900})
     try:
-        _open_lecture(page, server.url)
+        bs.open_lecture(page, server.url)
         yield page
     finally:
         page.close()
@@ -142,7 +126,7 @@ def test_the_lecture_page_passes_axe(lecture):
     _assert_clean(lecture, "the Voila lecture page")
     names = lecture.evaluate("() => [...document.querySelectorAll('.noUi-handle')]"
                              ".map(h => h.getAttribute('aria-label'))")
-    assert len(names) >= 15 and all(names), names
+    assert len(names) >= bs.lecture_sliders() and all(names), names
     assert all(re.search(r"\(.+\)", n) for n in names), f"a slider without its unit: {names}"
 
 
@@ -150,11 +134,12 @@ def test_the_lecture_page_passes_axe(lecture):
 def test_the_projector_mode_passes_axe(browser, monkeypatch):
     """`make present LARGE=1`: larger figures and text, the same rules."""
     monkeypatch.setenv("VDLAB_SCALE", "1.6")
-    with bs.Voila(ROOT / "notebooks" / "lecture" / "explorers.ipynb") as server:
+    with bs.Voila(bs.LECTURE) as server:
         page = browser.new_page(viewport={"width": 1600, "height": 1000})
         try:
-            _open_lecture(page, server.url)
-            assert page.locator(".vdlab-large").count() >= 3  # the projector's layout
+            bs.open_lecture(page, server.url)
+            # the projector's layout, in every explorer
+            assert page.locator(".vdlab-large").count() >= len(explore.EXPLORERS)
             _assert_clean(page, "the lecture page in projector mode")
         finally:
             page.close()
@@ -201,7 +186,7 @@ def _wait(page, i: int, done, what: str, timeout: float = 10.0) -> dict:
 def test_every_explorer_works_from_the_keyboard_alone(lecture):
     page = lecture
     count = page.evaluate(_JS_EXPLORER, [0, "count"])
-    assert count >= 3
+    assert count == len(explore.EXPLORERS)
     page.evaluate("() => document.activeElement && document.activeElement.blur()")
     for i in range(count):
         _tab_to(page, i, "slider")
@@ -226,7 +211,7 @@ def test_every_explorer_works_from_the_keyboard_alone(lecture):
 
 
 # ------------------------------------------------------------------------- JupyterLab
-LAB_NOTEBOOKS = [f"solutions/{p.name}" for p in acc.SOLUTIONS] + ["lecture/explorers.ipynb"]
+LAB_NOTEBOOKS = [str(p.relative_to(ROOT / "notebooks")) for p in (*acc.SOLUTIONS, bs.LECTURE)]
 # JupyterLab's own chrome (menus, toolbars, side bars) is not vdlab's: only the outputs
 # are scanned. What axe finds in the whole page is printed for the record (pytest -s).
 OUTPUTS = ".jp-NotebookPanel:not(.lm-mod-hidden) .jp-OutputArea-output"

@@ -10,11 +10,14 @@ stamped before the click gave frame -1: "Cannot read properties of undefined (re
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import browser_support as bs
 import numpy as np
 import pytest
 
 import vdlab
+from vdlab import animate
 from vdlab.animate import Animation, pendulum_animation, quarter_car_animation, wheel_animation
 
 CLICKS = 50  # first clicks on play per animation, the page loaded again before each
@@ -43,12 +46,25 @@ def _wheel() -> Animation:
 ANIMATIONS = {"pendulum": _pendulum, "quarter_car": _quarter_car, "wheel": _wheel}
 
 
+def saved(name: str, folder: Path) -> Path:
+    """ANIMATIONS[name] written as a standalone page in ``folder``."""
+    path = folder / f"{name}.html"
+    ANIMATIONS[name]().save(path)
+    return path
+
+
+@pytest.mark.timeout(30)
+def test_every_animation_vdlab_offers_is_played_here():
+    """Each ``*_animation`` in vdlab.animate's public names has a builder above (and so
+    is played here and scanned in test_accessibility_pages.py)."""
+    offered = {name.removesuffix("_animation") for name in animate.__all__
+               if name.endswith("_animation")}
+    assert offered == set(ANIMATIONS), f"offered {sorted(offered)}, built {sorted(ANIMATIONS)}"
+
+
 @pytest.fixture(scope="module")
 def browser():
-    reason = bs.browser_unavailable()
-    if reason:
-        pytest.skip(f"browser tests skipped: {reason}")
-    with bs.chromium() as chromium:
+    with bs.chromium_or_skip(bs.browser_unavailable()) as chromium:
         yield chromium
 
 
@@ -62,13 +78,9 @@ _JS_MOVED = """() => {
 @pytest.mark.timeout(240)
 @pytest.mark.parametrize("name", sorted(ANIMATIONS))
 def test_the_first_click_on_play_always_plays(browser, tmp_path, name):
-    path = tmp_path / f"{name}.html"
-    ANIMATIONS[name]().save(path)
-    page = browser.new_page()
-    errors: list[str] = []
-    page.on("pageerror", lambda e: errors.append(str(e)))
+    path = saved(name, tmp_path)
     frozen = []
-    try:
+    with bs.page_recording_errors(browser) as page:
         for click in range(CLICKS):
             page.goto(path.as_uri(), wait_until="domcontentloaded")
             play = page.locator('[data-part="play"]')
@@ -77,9 +89,7 @@ def test_the_first_click_on_play_always_plays(browser, tmp_path, name):
                 page.wait_for_function(_JS_MOVED, timeout=3000, polling="raf")
             except Exception:
                 frozen.append((click, page.locator('[data-part="time"]').inner_text()))
-            if errors:
+            if page.errors:
                 break
-    finally:
-        page.close()
-    assert not errors, f"{name}: page error after click {click + 1}: {errors}"
+    assert not page.errors, f"{name}: page error after click {click + 1}: {page.errors}"
     assert not frozen, f"{name}: {len(frozen)} of {CLICKS} first clicks froze: {frozen[:5]}"

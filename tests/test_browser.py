@@ -29,7 +29,7 @@ from pathlib import Path
 import browser_support as bs
 import pytest
 
-from vdlab import explore
+from vdlab import animate, explore
 
 ROOT = bs.ROOT
 ARTIFACTS = ROOT / "test-artifacts" / "browser"
@@ -38,12 +38,17 @@ ARTIFACTS = ROOT / "test-artifacts" / "browser"
 # cell in a kernel; a second browser run of each (about 90 s) would add little.
 NOTEBOOKS = [f"solutions/{p.name}"
              for p in sorted((ROOT / "notebooks" / "solutions").glob("*.ipynb"))]
-# The explorers are driven in the lecture notebook, which shows all three.
-LECTURE = "lecture/explorers.ipynb"
-EXPLORERS = tuple(explore.MODELS)  # the registry (the lecture notebook shows each)
+# The explorers are driven in the lecture notebook, which shows each registered one.
+LECTURE = str(bs.LECTURE.relative_to(ROOT / "notebooks"))
+EXPLORERS = tuple(explore.EXPLORERS)  # the registry
 TITLES = {name: model.title for name, model in explore.MODELS.items()}
-EXPLORE_CALL = re.compile(r"\bexplore\.(pendulum|quarter_car|tyre)\(")
-ANIMATION_CALL = re.compile(r"\b(pendulum|quarter_car|wheel)_animation\(")
+# A call that shows an explorer or an animation player, from the registries: every
+# vdlab.explore.<name>( and every public *_animation( of vdlab.animate.
+EXPLORE_CALL = re.compile(rf"\bexplore\.({'|'.join(map(re.escape, EXPLORERS))})\(")
+ANIMATIONS = [name for name in animate.__all__ if name.endswith("_animation")]
+ANIMATION_CALL = re.compile(rf"\b({'|'.join(ANIMATIONS)})\(")
+# Every explorer shows at least as many sliders as the registered model with fewest.
+FEWEST_SLIDERS = min(len(model.sliders) for model in explore.MODELS.values())
 
 # The output area of an explorer: sliders and its live canvas (vdlab.explore._canvas).
 LIVE_CANVAS = "canvas.vdlab-live-canvas"
@@ -215,7 +220,7 @@ def _check_explorers_rendered(page, n_explorers: int) -> None:
     for i in range(outputs.count()):
         out = outputs.nth(i)
         sliders = out.locator(".widget-slider")
-        assert sliders.count() >= 5, f"explorer {i + 1}: {sliders.count()} sliders"
+        assert sliders.count() >= FEWEST_SLIDERS, f"explorer {i + 1}: {sliders.count()} sliders"
         for j in range(sliders.count()):
             box = sliders.nth(j).bounding_box()
             assert box and box["width"] > 50 and box["height"] > 10, \

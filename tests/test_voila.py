@@ -13,6 +13,8 @@ import time
 import browser_support as bs
 import pytest
 
+from vdlab import explore
+
 ROOT = bs.ROOT
 ARTIFACTS = ROOT / "test-artifacts" / "browser"
 
@@ -24,7 +26,7 @@ def voila_url():
         if os.environ.get("CI") == "true":
             pytest.fail(f"browser tests cannot run on CI: {reason}", pytrace=False)
         pytest.skip(f"browser tests skipped: {reason}")
-    server = bs.Voila(ROOT / "notebooks" / "lecture" / "explorers.ipynb")
+    server = bs.Voila(bs.LECTURE)
     try:
         server.start()
     except RuntimeError as problem:
@@ -40,21 +42,19 @@ def _frames(canvas) -> int:
 
 
 def test_lecture_mode_shows_explorers_and_a_slider_redraws(voila_url):
-    """Three explorers, no code; a key press and a mouse drag each bring new frames."""
+    """Every registered explorer, no code; a key press and a mouse drag each bring new
+    frames."""
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as playwright:
         browser = bs.launch_chromium(playwright)
         try:
             page = browser.new_page(viewport={"width": 1400, "height": 900})
-            page.goto(voila_url, timeout=120_000)
-            page.wait_for_function(
-                "() => { const c = document.querySelectorAll('canvas.vdlab-live-canvas');"
-                " return c.length >= 3 && [...c].every(x => +x.dataset.frames > 0); }",
-                timeout=120_000)
-            assert page.locator(".widget-slider").count() >= 15  # three explorers
+            bs.open_lecture(page, voila_url)
+            assert page.locator(".widget-slider").count() >= bs.lecture_sliders()
             # no code in lecture mode, only outputs and widgets
-            assert "vdlab.explore.pendulum(" not in page.inner_text("body")
+            body = page.inner_text("body")
+            assert not [name for name in explore.EXPLORERS if f"explore.{name}(" in body]
             canvas = page.locator("canvas.vdlab-live-canvas").first
             canvas.scroll_into_view_if_needed()
             assert bs.png_stats(canvas.screenshot())[1] > 0.01  # the first frame has ink
