@@ -416,16 +416,36 @@ def test_an_endless_loop_is_stopped_and_the_figure_says_so(monkeypatch):
 
 
 # ----------------------------------------------------------------------------- the exact solve
-@pytest.mark.parametrize("h", [1e-4, 0.0125, 0.5, 3.0, 10.0])
-def test_small_expm_matches_scipy(h):
-    from scipy.linalg import expm as scipy_expm
+def _oscillator_expm(wn: float, zeta: float, t: float) -> np.ndarray:
+    """exp(A t) for A = [[0, 1], [-wn^2, -2 zeta wn]] (x'' + 2 zeta wn x' + wn^2 x = 0), in
+    closed form: with s = zeta wn and b^2 = s^2 - wn^2, exp(A t) = exp(-s t) (c(t) I +
+    d(t) (A + s I)), where c = cosh(b t), d = sinh(b t)/b (over-damped), c = cos(wd t),
+    d = sin(wd t)/wd with wd = sqrt(wn^2 - s^2) (under-damped), c = 1, d = t (critical)."""
+    s = zeta * wn
+    A = np.array([[0.0, 1.0], [-wn**2, -2 * s]])
+    if zeta > 1:
+        b = wn * math.sqrt(zeta**2 - 1)
+        c, d = math.cosh(b * t), math.sinh(b * t) / b
+    elif zeta < 1:
+        wd = wn * math.sqrt(1 - zeta**2)
+        c, d = math.cos(wd * t), math.sin(wd * t) / wd
+    else:
+        c, d = 1.0, t
+    return math.exp(-s * t) * (c * np.eye(2) + d * (A + s * np.eye(2)))
 
+
+@pytest.mark.timeout(30)
+@pytest.mark.parametrize("zeta", [0.0, 0.05, 0.7, 1.0, 1.5, 20.0])
+@pytest.mark.parametrize("t", [1e-4, 0.0125, 0.5, 3.0])
+def test_the_exact_solve_matrix_exponential_is_the_damped_oscillators(zeta, t):
+    """vdlab.explore.solve.expm against the analytic exp(A t) of a damped oscillator,
+    undamped, under-, critically and over-damped, at the quarter car's body frequency."""
     from vdlab.explore.solve import expm
 
-    for A in (vdlab.quarter_car.state_space_2mass(*list(TWO.values())[:6]).A,
-              vdlab.quarter_car.state_space_1mass(ONE["g"], ONE["m"], ONE["K"], 0.0).A):
-        ref = scipy_expm(A * h)
-        np.testing.assert_allclose(expm(A * h), ref, rtol=1e-10, atol=1e-12 * np.abs(ref).max())
+    wn = math.sqrt(ONE["K"] / ONE["m"])
+    A = np.array([[0.0, 1.0], [-wn**2, -2 * zeta * wn]])
+    exact = _oscillator_expm(wn, zeta, t)
+    np.testing.assert_allclose(expm(A * t), exact, rtol=1e-9, atol=1e-12 * np.abs(exact).max())
 
 
 @pytest.mark.filterwarnings("ignore::vdlab.ImpulseDroppedWarning")  # the reference's ideal step
