@@ -7,21 +7,16 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import toy_session
 
 from vdlab import explore
 from vdlab.explore import Line, Model, Panel, explorer, parameter_study
-from vdlab.parameters import Parameter, ParameterTable
 
 # ----------------------------------------------------------------------------- a toy model
-SPRING_TABLE = ParameterTable(
-    "Mass on a spring",
-    Parameter("k", 100.0, "N/m", "stiffness", minimum=0.0, strict=True,
-              slider=(10.0, 1000.0, 10.0)),
-    Parameter("m", 1.0, "kg", "mass", minimum=0.0, strict=True, slider=(0.1, 5.0, 0.1)),
-    Parameter("x0", 0.1, "m", "starting displacement", slider=(-0.5, 0.5, 0.01),
-              display="mm"),
-    Parameter("t_end", 5.0, "s", "length of the run", minimum=0.0, strict=True),
-)
+# The toy session's table (tests/toy_session/vdlab/spring.py, through tests/toy_session.py),
+# declared here as a Model through the public API with its exact solution as the solve.
+SPRING_TABLE = toy_session.PARAMETERS
+M, X0 = SPRING_TABLE["m"].default, SPRING_TABLE["x0"].default
 
 
 def spring_solve(v: dict) -> dict:
@@ -40,10 +35,11 @@ def test_a_toy_model_gets_a_working_explorer():
     """Declared in a few lines: sliders from its table, a slider move re-solves and redraws."""
     e = explorer(SPRING).explorer
     assert list(e.sliders) == ["k", "m", "x0"]
-    assert e.sliders["x0"].description == "x0 (mm)" and e.sliders["x0"].value == 100
+    assert e.sliders["x0"].description == "x0 (mm)"
+    assert e.sliders["x0"].value == pytest.approx(1000 * X0)
     e.sliders["k"].value = 400.0
     t, x = e.artists["x"].get_data()
-    np.testing.assert_allclose(x, 0.1 * np.cos(20.0 * t), atol=1e-12)  # w = sqrt(400 / 1)
+    np.testing.assert_allclose(x, X0 * np.cos(math.sqrt(400.0 / M) * t), atol=1e-12)
     e.sliders["x0"].value = 250  # mm on the slider, metres in the solve
     assert e.result["x"][0] == pytest.approx(0.25)
     assert e.fig.axes[0].get_ylim()[1] >= 0.25  # the axis grew to hold it
@@ -56,7 +52,7 @@ def test_a_toy_model_gets_a_parameter_study_with_units():
     assert ax.get_ylabel() == "x: x (m)" and ax.get_xlabel() == "t (s)"
     assert "effect of k (N/m)" in fig._suptitle.get_text()
     t, x = ax.lines[1].get_data()
-    np.testing.assert_allclose(x, 0.1 * np.cos(20.0 * t), atol=1e-12)
+    np.testing.assert_allclose(x, X0 * np.cos(math.sqrt(400.0 / M) * t), atol=1e-12)
 
 
 def test_a_model_spec_is_checked_when_declared():
