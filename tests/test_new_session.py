@@ -1,4 +1,4 @@
-"""CONTRIBUTING.md's "add a session", done as written: six new files, no edits.
+"""CONTRIBUTING.md's "add a session", done as written: six new files and a README line.
 
 tests/toy_session/ holds a fourth session, a mass on a spring, as the six files a
 contributor writes, at the paths they go to: the physics (vdlab/spring.py), the
@@ -8,8 +8,10 @@ corpus. These tests copy the package, its tests and notebooks to a temporary fol
 add the six files and the README line, run `python -m vdlab.student` there (`make
 student`) and then, in a new Python that imports the copy, vdlab's own discovery and
 the registry-driven tests: the new explorer, exercise, parameter table and notebook
-must be found and tested with nothing else edited. (pytest does not collect
-tests/toy_session/ itself: tests/conftest.py leaves it out.)
+must be found and tested with nothing else edited. The lecture notebook is the one
+place that needs an edit (a cell per explorer, CONTRIBUTING.md step 7): its test must
+ask for the toy's cell by name. (pytest does not collect tests/toy_session/ itself:
+tests/conftest.py leaves it out.)
 """
 
 from __future__ import annotations
@@ -23,6 +25,8 @@ import sys
 from pathlib import Path
 
 import pytest
+
+from vdlab import explore
 
 ROOT = Path(__file__).resolve().parents[1]
 TOY = ROOT / "tests" / "toy_session"
@@ -103,7 +107,7 @@ print(json.dumps({
     assert found.returncode == 0, found.stderr
     report = json.loads(found.stdout.splitlines()[-1])
     assert report["module"] == str(copy / "vdlab" / "__init__.py")  # the copy, not the repo
-    assert report["models"] == ["pendulum", "quarter_car", "spring", "tyre"]
+    assert report["models"] == sorted([*explore.MODELS, "spring"])
     assert report["explorer"] == "vdlab.explore.spring_model"
     assert report["exercise"]
     assert report["tables"] == ["vdlab.spring: Mass on a spring (Session 4)"]
@@ -130,3 +134,15 @@ def test_the_registry_driven_tests_pick_the_new_session_up_and_pass(copy):
     assert any(i.endswith("::key answers") for i in ids)
     ran = _run(copy, *args)
     assert ran.returncode == 0, ran.stdout[-6000:] + ran.stderr[-2000:]
+
+
+def test_the_lecture_notebook_check_names_the_new_explorer_and_its_cell(copy):
+    """The one edit the six files cannot make: the lecture notebook has a cell per
+    explorer (a loop in one cell would close all but the last in JupyterLab), so the
+    toy's explorer is not there until its cell is added, and tests/test_voila.py's
+    registry check says so, naming the explorer and the cell (CONTRIBUTING.md, step 7)."""
+    ran = _run(copy, "-m", "pytest", "-p", "no:xdist", "-p", "no:cacheprovider", "-q",
+               "tests/test_voila.py", "-k", "every_registered_explorer", timeout=120)
+    assert ran.returncode == 1, ran.stdout[-3000:] + ran.stderr[-2000:]
+    assert "shows no explorer for ['spring']" in ran.stdout, ran.stdout[-3000:]
+    assert "vdlab.explore.spring(scale=scale)" in ran.stdout, ran.stdout[-3000:]

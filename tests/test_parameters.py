@@ -10,7 +10,7 @@ import pkgutil
 import pytest
 
 import vdlab
-from vdlab import parameters, pendulum, quarter_car, roads, tyre
+from vdlab import exercises, parameters, pendulum, quarter_car, roads, tyre
 
 
 def _course_tables() -> list:
@@ -69,15 +69,19 @@ def test_function_defaults_are_the_table(function, table):
             assert arg.default == table[name].default, name
 
 
-def test_tables_follow_the_handout_argument_order():
-    """Each table lists the EOM's parameters in the handout's argument order."""
-    for eom, table in [(pendulum.pendulum_eom, pendulum.PARAMETERS),
-                       (quarter_car.quarter_1mass_eom, quarter_car.PARAMETERS_1MASS),
-                       (quarter_car.quarter_2mass_eom, quarter_car.PARAMETERS_2MASS),
-                       (tyre.tyre_forces_eom, tyre.BRAKING)]:
-        args = [name for name, a in inspect.signature(eom).parameters.items()
-                if name not in ("t", "z", "road") and a.kind is not a.KEYWORD_ONLY]
-        assert list(table)[: len(args)] == args
+# Every registered exercise on an equation of motion, with the table its checker samples
+# (the exercise registry: a new session's EOM is checked with no list to edit).
+EOM_EXERCISES = [e for e in exercises.EXERCISES.values() if e.reference.__name__.endswith("_eom")]
+
+
+@pytest.mark.parametrize("exercise", EOM_EXERCISES, ids=lambda e: e.name)
+def test_tables_follow_the_handout_argument_order(exercise):
+    """Each EOM's table lists its parameters in the handout's argument order."""
+    eom, table = exercise.reference, exercise.parameters
+    args = [name for name, a in inspect.signature(eom).parameters.items()
+            if name not in ("t", "z", "road") and a.kind is not a.KEYWORD_ONLY
+            and a.default is inspect.Parameter.empty]
+    assert args and list(table)[: len(args)] == args, (eom.__name__, list(table))
 
 
 def test_display_units_convert_both_ways():
