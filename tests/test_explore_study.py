@@ -132,10 +132,13 @@ def test_an_unknown_model_is_named():
 
 
 def test_every_explorer_module_is_in_the_registry_with_its_explorer_function():
-    """Each vdlab/explore/<name>_model.py gives MODELS[name] and vdlab.explore.<name>."""
+    """Each vdlab/explore/<name>_model.py gives MODELS[name] and vdlab.explore.<name>, and
+    each session's exercises (vdlab/exercises/session<N>_<name>.py) have an explorer."""
     folder = Path(explore.__file__).parent
     names = {p.stem.removesuffix("_model") for p in folder.glob("*_model.py")}
-    assert {"pendulum", "quarter_car", "tyre"} <= names == set(explore.MODELS)
+    sessions = {p.stem.partition("_")[2]
+                for p in (folder.parent / "exercises").glob("session*_*.py")}
+    assert sessions and sessions <= names == set(explore.MODELS), (sessions, names)
     for name in explore.MODELS:
         assert explore.MODELS[name].name == name
         assert getattr(explore, name) is explore.EXPLORERS[name] and name in dir(explore)
