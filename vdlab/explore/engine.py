@@ -32,7 +32,7 @@ import math
 import time
 import uuid
 import weakref
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 
 import ipywidgets as widgets
 import numpy as np
@@ -45,7 +45,7 @@ from vdlab.explore import _canvas
 from vdlab.explore.ahead import FramesAhead, step_number
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.parameters import Parameter
-from vdlab.student_code import StudentCodeError, run_student
+from vdlab.student_code import StudentCodeError, run_student, student_line
 
 __all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits", "nice_limit",
            "who_runs"]
@@ -213,6 +213,7 @@ class Explorer:
         self._drawn_state: tuple = ()
         self._settling: asyncio.TimerHandle | None = None
         self._solved: dict = {}  # the values of the current result
+        self._off: dict[str, str] = {}  # the controls disabled for them: name -> reason
         self._solved_key = ""     # and the page's name for them (_key)
         # Slider values the page sent that are newer than the sliders' own (which sync
         # only when let go), in display units; and when it last sent some [self.clock].
@@ -233,8 +234,7 @@ class Explorer:
         self.canvas = _canvas.attach(self.fig)
         self.frames_ahead = FramesAhead(
             self.canvas, self.sliders, key=self._key, display=self._display,
-            disabled=lambda: dict(self.model.disabled(self._solved)) if self.model.disabled
-            else {}, rests_in=self._rests_in, make_frame=self._frame_ahead)
+            disabled=lambda: self._off, rests_in=self._rests_in, make_frame=self._frame_ahead)
         self.backgrounds = _canvas.Backgrounds(self.fig)
         self.canvas.controls = dict(self.sliders)
         self.canvas.slider_class = f"vdlab-slider-{uuid.uuid4().hex[:12]}"
@@ -257,8 +257,7 @@ class Explorer:
     # -- panels -----------------------------------------------------------
     def _setup_panel(self, ax, panel: Panel, t_end: float) -> Callable[[dict | None, bool], None]:
         if panel.custom is not None:
-            update = panel.custom(ax)
-            return lambda result, autoscale: update(result, autoscale) if result else None
+            return self._setup_custom(ax, panel)
         parts = [(ax, panel)]
         if panel.twin is not None:
             parts.append((ax.twinx(), panel.twin))
@@ -286,6 +285,25 @@ class Explorer:
                 if result is not None:
                     fit_limits(axis, np.concatenate(ys), autoscale, p.symmetric)
         return update
+
+    @staticmethod
+    def _setup_custom(ax, panel: Panel) -> Callable[[dict | None, bool], str | None]:
+        """A custom panel (perhaps a student's): set up now, where an error reaches the
+        cell; its update runs under run_student and gives back what went wrong, if anything."""
+        name = getattr(panel.custom, "__name__", "custom")
+        what = f"The custom panel function {name}(ax) of Panel({panel.ylabel!r})"
+        update = run_student(panel.custom, ax, limit=TIME_LIMIT, what=what)
+        if not callable(update):
+            raise TypeError(f"{what} must return its update(result, autoscale) function, "
+                            f"got {update!r}")
+        what = (f"The update(result, autoscale) function {getattr(update, '__name__', '')} "
+                f"that {name}(ax) returned")
+
+        def checked(result: dict | None, autoscale: bool) -> str | None:
+            if result is None:
+                return None
+            return _call_model(update, result, autoscale, what=what)[1]
+        return checked
 
     # -- events -----------------------------------------------------------
     def values(self) -> dict:
@@ -375,29 +393,54 @@ class Explorer:
         display = self._display()
         values = self._si(display)
         self._solved, self._solved_key = values, self._key(display)
-        self._set_disabled(values)
         self.solves += 1
         start = time.perf_counter()
-        self.result, self.error, summary = self._solve(values)
+        self.result, self.error, summary, off = self._solve(values)
         self.frames_ahead.solve_time = time.perf_counter() - start
+        self._set_disabled(off)
         self.redraw(moving, answered, summary)
 
-    def _solve(self, values: dict) -> tuple[dict | None, str | None, str]:
-        """The model's result for ``values`` (or the error that stopped it) and its summary.
+    def _solve(self, values: dict) -> tuple[dict | None, str | None, str, dict[str, str]]:
+        """The model's result for ``values`` (or the error that stopped it), its summary
+        and the controls that do not apply (name -> reason).
 
-        Both may be a student's code: whatever it does (an error, exit(), an endless
-        loop), the figure says so and the kernel runs on."""
-        def solve_and_summarise() -> tuple[dict, str]:
-            result = self.model.solve(values)
-            summary = self.model.summary(values, result) if self.model.summary else ""
-            return result, summary
-
+        Each of the model's functions may be a student's code: whatever one does (an
+        error, exit(), an endless loop), the figure says which and what, and the kernel
+        runs on."""
+        off, error = self._disabled(values)
+        if error is not None:
+            return None, error, "", {}
         try:
-            result, summary = run_student(solve_and_summarise, limit=TIME_LIMIT,
-                                          what=self.model.what)
+            result = run_student(self.model.solve, values, limit=TIME_LIMIT,
+                                 what=self.model.what)
         except Exception as problem:  # (run_student turns everything else into one)
-            return None, _explain(problem), ""
-        return result, None, summary
+            return None, _explain(problem), "", off
+        summary, error = self._summary(values, result)
+        if error is not None:
+            return None, error, "", off
+        return result, None, summary, off
+
+    def _disabled(self, values: dict) -> tuple[dict[str, str], str | None]:
+        disabled = self.model.disabled
+        if disabled is None:
+            return {}, None
+        what = f"The model's disabled function {_name(disabled)}(values)"
+        off, error = _call_model(disabled, values, what=what)
+        if error is None and not (isinstance(off, Mapping) and all(
+                isinstance(n, str) and isinstance(r, str) for n, r in off.items())):
+            off, error = None, (f"{what} must return a dict {{control name: reason}} of "
+                                f"strs (empty if every control applies), got {off!r}")
+        return dict(off or {}), error
+
+    def _summary(self, values: dict, result: dict) -> tuple[str, str | None]:
+        summary = self.model.summary
+        if summary is None:
+            return "", None
+        what = f"The model's summary function {_name(summary)}(values, result)"
+        line, error = _call_model(summary, values, result, what=what)
+        if error is None and not isinstance(line, str):
+            line, error = None, f"{what} must return a str (one line of HTML), got {line!r}"
+        return line or "", error
 
     @property
     def summary(self) -> str:
@@ -407,7 +450,9 @@ class Explorer:
     def redraw(self, moving: bool = False, answered: int | None = None,
                summary: str | None = None) -> None:
         """Draw the current result again (pins, autoscale, reset): no new solve."""
-        self._show(self.result, self.error)
+        shown = self._show(self.result, self.error)
+        if shown != self.error:  # a custom panel could not draw the result
+            self.result, self.error = None, shown
         limits = tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes)
         state = (limits, tuple(self.fig.bbox.size))
         background = None
@@ -428,21 +473,26 @@ class Explorer:
         self.frames += 1
         self.frames_ahead.plan()
 
-    def _show(self, result: dict | None, error: str | None) -> None:
-        """Put a result (or the error that stopped it) into the live artists."""
+    def _show(self, result: dict | None, error: str | None) -> str | None:
+        """Put a result (or the error that stopped it) into the live artists; the error
+        now on the figure (a custom panel's own if it could not draw the result)."""
         for update in self._panels:
-            update(result, self.autoscale)
+            problem = update(result, self.autoscale)
+            if problem is not None:
+                result, error = None, problem
+                break
         if result is None:  # no stale curves next to the message, custom panels' too
             for artist in _canvas.live_artists(self.fig):
                 if isinstance(artist, Line2D) and artist not in self.ghosts:
                     artist.set_data([], [])
         self.message.set_text("" if error is None else f"Cannot show these values:\n{error}")
+        return error
 
     # -- frames ahead (vdlab.explore.ahead sends them) ----------------------
     def _frame_ahead(self, display: dict, key: str) -> tuple[dict, bytes]:
         """The frame for other slider values, on the axes the page has; the figure shows
         the current result again afterwards."""
-        result, error, summary = self._solve(self._si(display))
+        result, error, summary, _off = self._solve(self._si(display))
         shown = [(a, a.get_data() if isinstance(a, Line2D) else
                   (a.get_text(), a.get_position())) for a in _canvas.live_artists(self.fig)]
         limits = [(ax, ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes]
@@ -483,8 +533,8 @@ class Explorer:
         else:
             self.redraw()
 
-    def _set_disabled(self, values: dict) -> None:
-        off = dict(self.model.disabled(values)) if self.model.disabled else {}
+    def _set_disabled(self, off: dict[str, str]) -> None:
+        self._off = off
         for name, control in self.controls.items():
             control.disabled = name in off
             if name in self.sliders:
@@ -539,6 +589,25 @@ def _line_data(result: dict | None, line: Line) -> tuple:
     if result is None or result.get(line.y) is None:
         return [], []
     return result[line.x], result[line.y]
+
+
+def _name(function: Callable) -> str:
+    return getattr(function, "__name__", type(function).__name__)
+
+
+def _call_model(function: Callable, *args, what: str) -> tuple[object, str | None]:
+    """(the value, None), or (None, what went wrong) for one of a model's own functions
+    (``summary``, ``disabled``, a custom panel's update): each may be a student's, so
+    whatever it does the explorer shows the message, naming ``what``, and goes on."""
+    try:
+        return run_student(function, *args, limit=TIME_LIMIT, what=what), None
+    except StudentCodeError as problem:
+        return None, str(problem)
+    except Exception as problem:  # (run_student turns everything else into one)
+        line = student_line(problem)
+        return None, (f"{what} raised {type(problem).__name__}"
+                      + (f": {problem}" if str(problem) else "")
+                      + (f" in the line `{line}`" if line else ""))
 
 
 def _explain(problem: Exception) -> str:

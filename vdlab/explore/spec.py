@@ -113,6 +113,10 @@ class Model:
     disabled    ``disabled(values) -> {name: reason}``: controls that do not apply now
     height      the figure's height in inches (its width is 9.6)
     what        who runs in ``solve``, for the time limit's message ("Your pendulum_eom")
+
+    Any of these functions may be a student's: the explorer runs each (and a custom
+    panel's) through vdlab.student_code.run_student, so an error, exit() or an endless
+    loop in one shows a message naming it, and the next slider value is drawn as usual.
     """
 
     name: str
