@@ -384,7 +384,7 @@ DEGENERATE = [
                                                              [2.0, 1.0]),
         ValueError, "Vx", "1.0"),
     bad("static_equilibrium_1mass-y-string", lambda: static_equilibrium_1mass(9.8, 440.0,
-                                                                              22000.0, "0"),
+                                                                              22000.0, y="0"),
         TypeError, "y", "'0'"),
 ]
 

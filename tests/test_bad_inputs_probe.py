@@ -182,7 +182,9 @@ def outcome(row, limit: float = 5.0) -> tuple[str, str]:
     return "verified answer", ""
 
 
-TABLES = ("test_bad_inputs_shapes", "test_bad_inputs_roads", "test_bad_inputs_api")
+# every tests/test_bad_inputs_*.py file holds tables (BAD, HABITS, PROBE_ONLY)
+TABLES = sorted(path.stem for path in Path(__file__).parent.glob("test_bad_inputs_*.py")
+                if path.stem != Path(__file__).stem)
 
 
 def all_rows() -> list:

@@ -386,6 +386,14 @@ def arguments(note: str = "") -> Callable[[Callable], Callable]:
         expected = ", ".join(
             p.name for p in signature.parameters.values()
             if p.default is p.empty and p.kind is not p.KEYWORD_ONLY)
+        # Options given by name only, so that a MATLAB habit (one more number at the end,
+        # c after K, say) cannot silently land in one of them: the message says so.
+        options = [p for p in signature.parameters.values()
+                   if p.kind is p.KEYWORD_ONLY and p.default is not p.empty]
+        by_name = ", and by name only " + ", ".join(
+            f"{p.name}={p.default!r}" for p in options) if options else ""
+        places = sum(p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)
+                     for p in signature.parameters.values())
 
         @functools.wraps(func)
         def checked(*args, **kwargs):
@@ -394,9 +402,16 @@ def arguments(note: str = "") -> Callable[[Callable], Callable]:
             except TypeError as error:
                 given = ", ".join([*map(show, args),
                                    *(f"{k}={show(v)}" for k, v in kwargs.items())])
+                extra = ""
+                if options and len(args) > places:
+                    extra = (f" The value(s) after the {places} it takes, "
+                             f"{', '.join(map(show, args[places:]))}, have no place: "
+                             f"{' and '.join(p.name for p in options)} can only be given "
+                             f"by name ({options[0].name}=...).")
                 raise TypeError(
-                    f"{func.__name__} takes ({expected}), in this order; it was called with "
-                    f"({given}): {error}.{' ' + note if note else ''}"
+                    f"{func.__name__} takes ({expected}), in this order{by_name}; it was "
+                    f"called with "
+                    f"({given}): {error}.{extra}{' ' + note if note else ''}"
                 ) from None
             return func(*args, **kwargs)
 

@@ -172,18 +172,23 @@ def quarter_2mass_eom(
     return np.array([z1dot, z2dot, z3dot, z4dot])
 
 
-@_validate.arguments()
-def static_equilibrium_1mass(g: float, m: float, K: float, y: float = 0.0) -> float:
-    """Rest position of the one-mass body [m] on a road at height y: x = y - m g / K."""
+@_validate.arguments("(The damping c does not change the rest position.)")
+def static_equilibrium_1mass(g: float, m: float, K: float, *, y: float = 0.0) -> float:
+    """Rest position of the one-mass body [m] on a road at height y: x = y - m g / K.
+
+    y only by name (``y=0.15``): a fourth number would otherwise be taken as y
+    (c, say, as in the eom's arguments) and give a wrong rest position.
+    """
     _check1(g=g, m=m, K=K)
     return _validate.finite("y", y) - m * g / K
 
 
-@_validate.arguments()
+@_validate.arguments("(The damping c does not change the rest positions.)")
 def static_equilibrium_2mass(
-    g: float, mu: float, ms: float, K: float, kt: float, y: float = 0.0
+    g: float, mu: float, ms: float, K: float, kt: float, *, y: float = 0.0
 ) -> tuple[float, float]:
-    """Rest positions (xs, xu) [m] of the two-mass model on a road at height y.
+    """Rest positions (xs, xu) [m] of the two-mass model on a road at height y (by name
+    only, as for static_equilibrium_1mass).
 
     The tyre carries both masses, the suspension only the body:
         xu = y - (ms + mu) g / kt,     xs = xu - ms g / K
