@@ -4,11 +4,13 @@ Reference values come only from analytic solutions or from SciPy's DOP853
 (a different, 8th-order method) run at rtol = atol = 1e-12.
 """
 
+import inspect
+
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from vdlab import event, ode45, pendulum_eom, tyre_forces_eom
+from vdlab import _validate, event, ode45, pendulum_eom, tyre_forces_eom
 from vdlab.solver import odeset, solve
 
 # Session 1's damped pendulum: g = 9.81 m/s^2, L = 3 m, b = 1 N*m*s, m = 1 kg, 30 degrees.
@@ -969,6 +971,30 @@ def test_ode_options_maps_matlab_names_and_names_the_caller():
 def test_odeint_argument_order_gets_a_hint(written):
     with pytest.raises(TypeError, match=r"ode45 calls fun\(t, z\), t first.*odeint.*f\(z, t\)"):
         ode45(written, [0.0, 1.0], [1.0, 0.0])
+
+
+def _written_as(state: str, time: str):
+    """An odeint-style right-hand side f(state, time): it indexes its first argument, so
+    called with the time first it fails, as a student's would."""
+    def fun(*args):
+        return [args[0][1], -args[0][0]]
+    fun.__signature__ = inspect.Signature(
+        [inspect.Parameter(n, inspect.Parameter.POSITIONAL_OR_KEYWORD) for n in (state, time)])
+    return fun
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize("state", sorted(_validate.ODEINT_STATE_NAMES))
+def test_the_solver_and_time_first_know_the_same_odeint_names(state):
+    """One list of state names (vdlab._validate): ode45's hint and time_first's refusal
+    recognise each name, as written and in capitals, with either name for the time."""
+    for name, time in ((state, "t"), (state.upper(), "time")):
+        fun = _written_as(name, time)
+        with pytest.raises(TypeError, match=r"ode45 calls fun\(t, z\).*odeint"):
+            ode45(fun, [0.0, 1.0], [1.0, 0.0])
+        with pytest.raises(TypeError, match=rf"fun takes \({name}, {time}\).*odeint"):
+            _validate.time_first(fun, "fun")
+    _validate.time_first(_written_as("t", state), "fun")  # time first: nothing to say
 
 
 @pytest.mark.timeout(30)

@@ -24,7 +24,6 @@ for a whole stretch of steps at once afterwards, which keeps the loop lean.
 
 from __future__ import annotations
 
-import inspect
 import math
 import warnings
 from collections.abc import Callable
@@ -37,7 +36,7 @@ from scipy.optimize import brentq
 
 from vdlab import _dopri
 from vdlab._events import EventSet
-from vdlab._validate import ALIASING_MESSAGE, show
+from vdlab._validate import ALIASING_MESSAGE, odeint_order, show
 
 # Stiffness test (Hairer & Wanner, Solving ODEs II, section IV.2): at the end of
 # a Dormand-Prince step, |f(y1) - f(y6)| / |y1 - y6| estimates |lambda|, both
@@ -206,16 +205,9 @@ def check_first_call(rhs: Callable, t0: float, z0: list) -> list:
     return value
 
 
-STATE_NAMES = ("z", "y", "x", "q", "u", "s", "state", "states", "z0", "y0", "x0")
-
-
 def _written_for_odeint(fun: Callable, t0: float, z0: np.ndarray) -> bool:
     """fun looks like odeint's f(z, t): named (z, t), or it works when called that way."""
-    try:
-        names = list(inspect.signature(fun).parameters)[:2]
-    except (TypeError, ValueError):
-        names = []
-    if len(names) == 2 and names[0].lower() in STATE_NAMES and names[1].lower() in ("t", "time"):
+    if odeint_order(fun) is not None:
         return True
     if z0.size < 2:  # with one state, a number and a state look alike
         return False

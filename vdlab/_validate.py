@@ -348,7 +348,24 @@ def _road_per_time(road: object, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]
 # Argument order: say which one is expected
 # ---------------------------------------------------------------------------
 
-_STATE_NAMES = {"z", "y", "x", "state", "u", "q", "w", "s", "x0", "y0", "z0"}
+# What a state is usually called, to recognise SciPy's odeint order f(z, t) by the
+# argument names (the solver's hint and time_first both ask odeint_order).
+ODEINT_STATE_NAMES = frozenset(
+    {"z", "y", "x", "q", "u", "s", "w", "state", "states", "z0", "y0", "x0"})
+TIME_NAMES = frozenset({"t", "time"})
+
+
+def odeint_order(fun: object) -> tuple[str, str] | None:
+    """(the state's name, the time's name) if ``fun``'s first two arguments read like
+    odeint's f(z, t) (any case), else None (also for a function without a signature)."""
+    try:
+        names = list(inspect.signature(fun).parameters)[:2]
+    except (TypeError, ValueError):  # built-ins may have no signature to read
+        return None
+    if len(names) == 2 and names[0].lower() in ODEINT_STATE_NAMES \
+            and names[1].lower() in TIME_NAMES:
+        return names[0], names[1]
+    return None
 
 
 def time_first(fun: object, name: str) -> None:
@@ -358,12 +375,9 @@ def time_first(fun: object, name: str) -> None:
     second. Called with (t, z) such a function would take the time as its state:
     an error at best, a silently wrong solve of a one-state problem at worst.
     """
-    try:
-        parameters = list(inspect.signature(fun).parameters)
-    except (TypeError, ValueError):  # built-ins may have no signature to read
-        return
-    if len(parameters) >= 2 and parameters[1] in ("t", "time") and parameters[0] in _STATE_NAMES:
-        first, second = parameters[:2]
+    order = odeint_order(fun)
+    if order is not None:
+        first, second = order
         called = getattr(fun, "__name__", "")
         fix = (f"def {called}(t, {first}, ...), or wrap it: lambda t, {first}: "
                f"{called}({first}, t)" if called.isidentifier() else f"lambda t, {first}: ...")
