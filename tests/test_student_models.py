@@ -156,3 +156,21 @@ def test_a_custom_panel_that_exits_while_set_up_raises_an_ordinary_error():
         with pytest.raises((StudentCodeError, TypeError)) as caught:
             explorer(model)
         assert words in str(caught.value) and custom.__name__ in str(caught.value)
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize("name", ["sys.exit(3)", "swallows the timeout around a sleep"])
+@CALLBACK
+def test_a_frame_sent_ahead_for_the_bad_value_carries_the_message(callback, name):
+    """Frames ahead (made in the kernel's idle time) run the same functions: the frame for
+    k = BAD_K shows the message, and the figure goes back to the current values' curves."""
+    misbehave, words = MISBEHAVIOURS[name]
+    model, function = spring_model(callback, misbehave)
+    e = explorer(model).explorer
+    shown = e.artists["x"].get_ydata().copy()
+    display = {**e._display(), "k": BAD_K}
+    frame, _points = e._frame_ahead(display, e._key(display))
+    message = " ".join(text["s"] for text in frame["texts"])
+    assert words in message and function in message
+    assert e.error is None and e.message.get_text() == ""
+    np.testing.assert_array_equal(e.artists["x"].get_ydata(), shown)

@@ -234,6 +234,8 @@ class Explorer:
         self.canvas = _canvas.attach(self.fig)
         self.frames_ahead = FramesAhead(
             self.canvas, self.sliders, key=self._key, display=self._display,
+            # the controls off for the current values, as the model's disabled() said
+            # (it is not called again here: _solve runs it, under run_student)
             disabled=lambda: self._off, rests_in=self._rests_in, make_frame=self._frame_ahead)
         self.backgrounds = _canvas.Backgrounds(self.fig)
         self.canvas.controls = dict(self.sliders)
@@ -317,7 +319,7 @@ class Explorer:
 
     def _si(self, display: dict) -> dict:
         v = dict(self.fixed)
-        for name, value in display.items():
+        for name, value in display.items():  # (Parameter's own method, vdlab's code)
             v[name] = self.model.parameters[name].from_display(value)
         v.update({name: w.value for name, w in self.choices.items()})
         return v
