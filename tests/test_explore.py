@@ -390,6 +390,19 @@ def test_rerunning_a_cell_releases_the_explorer_it_replaces(monkeypatch):
     assert explorers[-1]() is not None
 
 
+def test_one_run_of_a_cell_keeps_every_explorer_it_makes(monkeypatch):
+    """A loop in one cell (the lecture notebook's) keeps all its explorers; the cell's next
+    run closes them all."""
+    monkeypatch.setattr(engine, "_cell_id", lambda: "the loop's cell")
+    monkeypatch.setattr(engine, "_run_id", lambda: "run 1")
+    first = [getattr(explore, name)() for name in explore.EXPLORERS]
+    assert [box.comm is not None for box in first] == [True] * len(first)  # all open
+    monkeypatch.setattr(engine, "_run_id", lambda: "run 2")
+    again = explore.pendulum()
+    assert [box.comm is None for box in first] == [True] * len(first)  # (closed: no comm)
+    assert again.comm is not None
+
+
 def test_static_export_falls_back_to_a_picture_of_the_default_state():
     """Without a widget manager (nbconvert HTML) the explorer shows a PNG of its figure."""
     import base64

@@ -8,10 +8,9 @@ corpus. These tests copy the package, its tests and notebooks to a temporary fol
 add the six files and the README line, run `python -m vdlab.student` there (`make
 student`) and then, in a new Python that imports the copy, vdlab's own discovery and
 the registry-driven tests: the new explorer, exercise, parameter table and notebook
-must be found and tested with nothing else edited. The lecture notebook is the one
-place that needs an edit (a cell per explorer, CONTRIBUTING.md step 7): its test must
-ask for the toy's cell by name. (pytest does not collect tests/toy_session/ itself:
-tests/conftest.py leaves it out.)
+must be found and tested with nothing else edited, the lecture notebook's explorers
+included. (pytest does not collect tests/toy_session/ itself: tests/conftest.py leaves
+it out.)
 """
 
 from __future__ import annotations
@@ -136,13 +135,10 @@ def test_the_registry_driven_tests_pick_the_new_session_up_and_pass(copy):
     assert ran.returncode == 0, ran.stdout[-6000:] + ran.stderr[-2000:]
 
 
-def test_the_lecture_notebook_check_names_the_new_explorer_and_its_cell(copy):
-    """The one edit the six files cannot make: the lecture notebook has a cell per
-    explorer (a loop in one cell would close all but the last in JupyterLab), so the
-    toy's explorer is not there until its cell is added, and tests/test_voila.py's
-    registry check says so, naming the explorer and the cell (CONTRIBUTING.md, step 7)."""
+def test_the_lecture_notebook_shows_the_new_explorer(copy):
+    """The lecture notebook loops over the registry: run in the copy, it shows the toy's
+    explorer too (tests/test_voila.py's check, there, counts four)."""
     ran = _run(copy, "-m", "pytest", "-p", "no:xdist", "-p", "no:cacheprovider", "-q",
-               "tests/test_voila.py", "-k", "every_registered_explorer", timeout=120)
-    assert ran.returncode == 1, ran.stdout[-3000:] + ran.stderr[-2000:]
-    assert "shows no explorer for ['spring']" in ran.stdout, ran.stdout[-3000:]
-    assert "vdlab.explore.spring(scale=scale)" in ran.stdout, ran.stdout[-3000:]
+               "tests/test_voila.py", "-k", "every_registered_explorer", timeout=300)
+    assert ran.returncode == 0, ran.stdout[-3000:] + ran.stderr[-2000:]
+    assert "1 passed" in ran.stdout, ran.stdout[-3000:]

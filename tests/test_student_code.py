@@ -333,3 +333,28 @@ def test_exit_in_an_explorer_leaves_a_real_kernel_running():
     finally:
         kc.stop_channels()
         km.shutdown_kernel(now=True)
+
+
+@pytest.mark.timeout(30)
+def test_garbage_is_not_finalized_inside_the_students_code():
+    """The cycle collector would run any garbage's finalizer in whatever frame is running:
+    inside the student's code, at the deepest point of a recursion, it cannot start."""
+    import gc
+
+    inside = []  # for each finalizer run: was the student's code on the stack?
+
+    class Garbage:
+        def __del__(self):
+            inside.append(any(f.f_code is allocate.__code__ for f in _frames(sys._getframe())))
+
+    def allocate():
+        return len([[i] for i in range(20_000)])  # far past the collector's threshold
+
+    loop = Garbage()
+    loop.me = loop  # a reference cycle: only the collector frees it
+    del loop
+    assert gc.isenabled()
+    assert run_student(allocate, limit=LIMIT) == 20_000
+    assert gc.isenabled()  # switched on again
+    gc.collect()
+    assert inside == [False]  # finalized once, after the student's code

@@ -1,12 +1,10 @@
 """Lecture mode: `make present` (Voila) shows every registered explorer, no code.
 
-First, without a browser: the lecture notebook calls each explorer of the registry, in
-a cell of its own (an explorer made in a cell closes the one that cell made before, so
-a loop over the registry in one cell would leave only the last one in JupyterLab).
-Then Voila is started on notebooks/lecture/explorers.ipynb on 127.0.0.1 (as `make
-present` does) and the page opened in headless Chromium; a slider is moved with the
-keyboard and the mouse: the readout and the figure's pixels must change. Voila is
-stopped by its PID."""
+First, without a browser: run in a kernel, the lecture notebook shows every explorer of
+the registry (vdlab.explore.EXPLORERS), each under its heading. Then Voila is started
+on notebooks/lecture/explorers.ipynb on 127.0.0.1 (as `make present` does) and the page
+opened in headless Chromium; a slider is moved with the keyboard and the mouse: the
+readout and the figure's pixels must change. Voila is stopped by its PID."""
 
 from __future__ import annotations
 
@@ -40,29 +38,23 @@ def voila_url():
         server.stop()
 
 
-def _lecture_calls() -> list[list[str]]:
-    """The explorers each code cell of the lecture notebook calls, by registered name."""
+@pytest.mark.timeout(300)
+def test_the_lecture_notebook_shows_every_registered_explorer():
+    """Run in a kernel, the lecture notebook heads and shows each of vdlab.explore.EXPLORERS
+    (one loop over the registry: a new session's explorer appears with no edit)."""
     import nbformat
+    from nbclient import NotebookClient
 
     notebook = nbformat.read(bs.LECTURE, as_version=4)
-    return [[name for name in explore.EXPLORERS if f"explore.{name}(" in cell.source]
-            for cell in notebook.cells if cell.cell_type == "code"]
-
-
-@pytest.mark.timeout(30)
-def test_the_lecture_notebook_shows_every_registered_explorer_one_per_cell():
-    """Each of vdlab.explore.EXPLORERS is called in a cell of its own (the registry, so a
-    new session's explorer not in the lecture is named here)."""
-    calls = _lecture_calls()
-    crowded = [names for names in calls if len(names) > 1]
-    assert not crowded, (f"{bs.LECTURE.name}: cells call {crowded}; one explorer per cell "
-                         "(a second explorer made in a cell closes the first)")
-    shown = [name for names in calls for name in names]
-    missing = [name for name in explore.EXPLORERS if name not in shown]
-    assert not missing, (
-        f"{bs.LECTURE.name} shows no explorer for {missing}: add, for each, a markdown "
-        "heading and a code cell of its own: "
-        + ", ".join(f"vdlab.explore.{name}(scale=scale)" for name in missing))
+    NotebookClient(notebook, timeout=240, kernel_name="python3",
+                   resources={"metadata": {"path": str(bs.LECTURE.parent)}}).execute()
+    headings = [output["data"]["text/markdown"] for cell in notebook.cells
+                for output in cell.get("outputs", []) if "text/markdown" in output.get("data", {})]
+    views = [output for cell in notebook.cells for output in cell.get("outputs", [])
+             if "application/vnd.jupyter.widget-view+json" in output.get("data", {})]
+    titles = [model.title for model in explore.MODELS.values()]
+    assert headings == [f"## {title}" for title in titles], headings
+    assert len(views) == len(titles)  # an explorer under each heading
 
 
 def _frames(canvas) -> int:

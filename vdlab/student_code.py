@@ -22,6 +22,7 @@ still passes through as StudentCodeTimeout: its owner reports it.
 from __future__ import annotations
 
 import contextlib
+import gc
 import linecache
 import signal
 import sys
@@ -53,7 +54,7 @@ def run_student(fn: Callable, *args, limit: float = TIME_LIMIT, what: str = "You
     StudentCodeError (an Exception) for anything that is not an ordinary Exception."""
     interrupted = _Interrupt()
     try:
-        with _no_kernel_exit(), interrupted.noted(), time_limit(limit, what):
+        with _no_kernel_exit(), interrupted.noted(), _collector_waits(), time_limit(limit, what):
             value = fn(*args, **kwargs)
             _checkpoint()  # a late time limit's exception arrives here, in the block
         return value
@@ -126,6 +127,21 @@ def student_line(error: BaseException) -> str | None:
         line = linecache.getline(filename, tb.tb_lineno or 0).strip()
         return (line if len(line) <= 100 else line[:99] + "…") or None
     return None
+
+
+@contextlib.contextmanager
+def _collector_waits() -> Iterator[None]:
+    """Python's cycle collector runs the finalizers of any garbage in whatever frame is
+    running. In the student's code that can be the deepest point of a recursion, where a
+    finalizer cannot even start ("Exception ignored", its clean-up skipped), or under the
+    time limit: so the collector waits until the student's code has returned."""
+    was_on = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_on:
+            gc.enable()
 
 
 class _ExitCalled(SystemExit):

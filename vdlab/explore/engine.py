@@ -59,9 +59,10 @@ GHOST = {"color": "0.6", "alpha": 0.5, "lw": 1.0}
 MESSAGE_STYLE = {"ha": "center", "va": "center", "fontsize": 11, "color": "C3", "wrap": True,
                  "bbox": {"fc": "white", "ec": "C3"}}
 
-# The live explorers by the notebook cell that made them: running a cell again closes
-# the explorer it made before, so re-running never piles up figures in the kernel.
-_BY_CELL: dict[str, weakref.ref] = {}
+# The live explorers by the notebook cell that made them, with the run of the cell (the
+# request's message id): running a cell again closes the explorers its last run made, so
+# re-running never piles up figures in the kernel, while one run may make several (a loop).
+_BY_CELL: dict[str, tuple[str | None, list[weakref.ref]]] = {}
 # Where the front end sends no cell id, the explorer made longest ago is closed once there
 # are more than this many (each keeps about 2 MiB while its widgets are registered).
 KEEP_WITHOUT_CELL = 10
@@ -698,6 +699,12 @@ def _cell_id() -> str | None:
     return (header.get("metadata") or {}).get("cellId")
 
 
+def _run_id() -> str | None:
+    """Which run of the cell this is: the id of the request that runs it, if any."""
+    parent = getattr(get_ipython(), "parent_header", None) or {}
+    return (parent.get("header") or {}).get("msg_id")
+
+
 def explorer(model: Model, *, scale: float = 1.0, t_end: float | None = None,
              **values: object) -> ExplorerBox:
     """A live explorer of ``model``: its sliders, choices, Reset, Pin and the figure.
@@ -726,10 +733,14 @@ def explorer(model: Model, *, scale: float = 1.0, t_end: float | None = None,
     box = _layout(e, model.title, scale)
     cell = _cell_id()
     if cell is not None:
-        old = _BY_CELL.pop(cell, None)
-        if old is not None and old() is not None:
-            old().close()
-        _BY_CELL[cell] = weakref.ref(box)
+        run = _run_id()
+        last_run, made = _BY_CELL.get(cell, (None, []))
+        if run is None or run != last_run:  # a new run of the cell: close what the last made
+            for ref in made:
+                if ref() is not None:
+                    ref().close()
+            made = []
+        _BY_CELL[cell] = (run, [*made, weakref.ref(box)])
     elif get_ipython() is not None:  # (a script or a test keeps what it makes)
         _WITHOUT_CELL.append(weakref.ref(box))
         while len(_WITHOUT_CELL) > KEEP_WITHOUT_CELL:
