@@ -45,13 +45,13 @@ from vdlab.explore import _canvas
 from vdlab.explore.ahead import FramesAhead, step_number
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.parameters import Parameter
-from vdlab.student_code import StudentCodeError, run_student, student_line
+from vdlab.student_code import TIME_LIMIT, StudentCodeError, run_student, student_line
 
 __all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits", "nice_limit",
            "who_runs"]
 
-# A frame may take this long; then the figure says what was stopped (a student's endless loop).
-TIME_LIMIT = 2.0  # [s]
+# A frame may take TIME_LIMIT (student_code's); then the figure says what was stopped (a
+# student's endless loop).
 # While a slider moves, the axes keep their limits (and no frames are sent ahead); they
 # grow this long after the last move.
 SETTLE = 0.5  # [s]
