@@ -30,19 +30,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vdlab import _validate
+from vdlab import _validate, wheel
 from vdlab.parameters import Parameter, ParameterTable
 from vdlab.solver import ODEResult, event, solve
 
-# The wheel's equations and table, shared with vdlab.tyre (which re-exports this module's
-# names): public names of vdlab.wheel, under the short names this module uses.
+# The wheel's equations and table live in vdlab.wheel, shared by vdlab.tyre and vdlab.braking.
 from vdlab.wheel import BRAKING, peak_slip
-from vdlab.wheel import check_parameters as _check
-from vdlab.wheel import slip_scalar as _slip_scalar
-from vdlab.wheel import slip_scale_for_solve as _slip_scale_for_solve
-from vdlab.wheel import solver_options as _solver_options
-from vdlab.wheel import tyre_force as _fx
-from vdlab.wheel import wheel_rhs as _wheel_rhs
 
 _BRAKE = BRAKING.defaults()
 
@@ -178,7 +171,8 @@ def _check_stop(T, V0, m, J, R, B, C, D, E, scale: float, brake: str, atol) -> N
             f"least {by_brake:.3g} s"
         )
     reach = 1.0 if brake != "torque" else math.inf
-    grip = D if peak_slip(B, C, E) / scale <= reach else abs(_fx(1.0, B, C, D, E, scale))
+    locked = abs(wheel.tyre_force(1.0, B, C, D, E, scale))  # the force at sx = 1
+    grip = D if peak_slip(B, C, E) / scale <= reach else locked
     by_grip = math.inf if grip == 0 else m * V0 / grip
     if by_grip > longest:
         raise ValueError(
@@ -265,8 +259,8 @@ def brake_to_stop(
             "T = 300 N*m for braking, but its code uses -300: with +300 the car never stops.)"
         )
     _validate.positive("V0", V0, "m/s")
-    _check(T=T, V0=V0, m=m, J=J, R=R, B=B, C=C, D=D, E=E)
-    scale = _slip_scale_for_solve(slip, B)
+    wheel.check_parameters(T=T, V0=V0, m=m, J=J, R=R, B=B, C=C, D=D, E=E)
+    scale = wheel.slip_scale_for_solve(slip, B)
     if brake not in _BRAKES:
         raise ValueError(f"brake must be one of {_BRAKES}, got brake = {brake!r}")
     ABS.check(abs_tau=abs_tau, abs_speed=abs_speed)
@@ -274,7 +268,7 @@ def brake_to_stop(
                            or abs_speed != _ABS["abs_speed"]):
         raise ValueError(f"abs_slip, abs_tau and abs_speed set the ABS controller: give "
                          f"brake='abs' with them (got brake = {brake!r})")
-    options = _solver_options(accurate, solver_options, "brake_to_stop")
+    options = wheel.solver_options(accurate, solver_options, "brake_to_stop")
     _check_stop(T, V0, m, J, R, B, C, D, E, scale, brake, options.get("atol", 1e-6))
 
     def constant(Vx, omega, fx):
@@ -293,7 +287,7 @@ def brake_to_stop(
     slow = event(lambda t, z: z[1] - abs_speed, terminal=True, direction=-1)
     events = [stop] if brake == "torque" else [stop, lock] if law is constant else [
         stop, lock, slow]
-    fx_locked = _fx(1.0, B, C, D, E, scale)  # omega = 0 < Vx: sx = 1
+    fx_locked = wheel.tyre_force(1.0, B, C, D, E, scale)  # omega = 0 < Vx: sx = 1
     # The wheel's fastest rate [1/s]: the Magic Formula's steepest slope, D B C (1 + |E|)
     # per unit of s, over the speed that divides the slip, times 1/m + R^2/J.
     slope = D * B * scale * C * (1 + abs(E))
@@ -309,10 +303,10 @@ def brake_to_stop(
     torque = [np.array([law(V0, V0 / R, 0.0)])]
     solvers, t_lock = [], None
     while True:
-        rhs = _wheel_rhs(m, J, R, B, C, D, E, scale, law)
+        rhs = wheel.wheel_rhs(m, J, R, B, C, D, E, scale, law)
         t_new, Z_new, sol, fired = _run(rhs, t[-1], Z[-1], window, events, options, rate)
         t, Z = np.concatenate([t, t_new[1:]]), np.concatenate([Z, Z_new[1:]])
-        torque.append([law(Vx, w, _fx(_slip_scalar(Vx, w, R), B, C, D, E, scale))
+        torque.append([law(Vx, w, wheel.tyre_force(wheel.slip_scalar(Vx, w, R), B, C, D, E, scale))
                        for Vx, w in Z_new[1:, 1:]])
         solvers.append(sol.method)
         if fired == 2:  # below abs_speed the ABS hands over to the plain brake

@@ -44,21 +44,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vdlab import _validate
+from vdlab import _validate, wheel
 from vdlab.braking import ABS, BrakingResult, brake_to_stop
 from vdlab.parameters import ParameterTable
 from vdlab.solver import ODEResult, solve
 
-# The wheel's equations and its table live in vdlab.wheel, shared with vdlab.braking.
+# The wheel's equations and table live in vdlab.wheel, shared by vdlab.tyre and vdlab.braking.
 from vdlab.wheel import BRAKING, peak_slip
-from vdlab.wheel import FORMULA as _FORMULA
-from vdlab.wheel import check_parameters as _check
-from vdlab.wheel import slip_scalar as _slip_scalar
-from vdlab.wheel import slip_scale as _slip_scale
-from vdlab.wheel import slip_scale_for_solve as _slip_scale_for_solve
-from vdlab.wheel import solver_options as _solver_options
-from vdlab.wheel import tyre_force as _fx
-from vdlab.wheel import wheel_rhs as _wheel_rhs
 
 __all__ = [
     "ABS",
@@ -82,7 +74,7 @@ _BRAKE = BRAKING.defaults()
 _DRIVE = DRIVING.defaults()
 
 # The equation of motion's check, positional and fast: it runs at every step of a solve.
-_check_eom_fast = ParameterTable("", *_FORMULA.values(), BRAKING["E"]).checker(
+_check_eom_fast = ParameterTable("", *wheel.FORMULA.values(), BRAKING["E"]).checker(
     "m", "J", "R", "B", "C", "D", "T", "E")
 
 
@@ -104,9 +96,9 @@ def slip_ratio(Vx, omega, R: float):
 
     Vx [m/s] and omega [rad/s] may be numbers or arrays (broadcast together).
     """
-    _check(formula=True, R=R)
+    wheel.check_parameters(formula=True, R=R)
     if _is_number(Vx) and _is_number(omega):
-        return _slip_scalar(_validate.finite("Vx", Vx), _validate.finite("omega", omega), R)
+        return wheel.slip_scalar(_validate.finite("Vx", Vx), _validate.finite("omega", omega), R)
     Vx_a = _validate.array("Vx", Vx, "speeds in m/s")
     omega_a = _validate.array("omega", omega, "wheel speeds in rad/s")
     try:
@@ -135,10 +127,10 @@ def magic_formula(sx, B: float, C: float, D: float, E: float = _BRAKE["E"], *,
     (E <= 1; 0 gives the handout's fx = -D sin(C atan(B sx))). The sign is the
     handout's: positive slip (braking) gives a negative, retarding force.
     """
-    _check(formula=True, B=B, C=C, D=D, E=E)
-    scale = _slip_scale(slip)
+    wheel.check_parameters(formula=True, B=B, C=C, D=D, E=E)
+    scale = wheel.slip_scale(slip)
     if _is_number(sx):
-        return _fx(_validate.finite("sx", sx), B, C, D, E, scale)
+        return wheel.tyre_force(_validate.finite("sx", sx), B, C, D, E, scale)
     Bs = B * (scale * _validate.array("sx", sx, "slip ratios"))
     if E:
         Bs = Bs - E * (Bs - np.arctan(Bs))
@@ -163,9 +155,10 @@ def tyre_forces_eom(
     try:
         _check_eom_fast(m, J, R, B, C, D, T, E)
     except ValueError:  # say it again with the reason the range ends where it does
-        _check(formula=True, m=m, J=J, R=R, B=B, C=C, D=D, T=T, E=E)
+        wheel.check_parameters(formula=True, m=m, J=J, R=R, B=B, C=C, D=D, T=T, E=E)
         raise
-    fx = _fx(_slip_scalar(float(Vx), float(omega), R), B, C, D, E, _slip_scale(slip))
+    sx = wheel.slip_scalar(float(Vx), float(omega), R)
+    fx = wheel.tyre_force(sx, B, C, D, E, wheel.slip_scale(slip))
     return np.array([Vx, fx / m, T / J - (R / J) * fx])
 
 
@@ -216,10 +209,10 @@ def accelerate(
     T = _validate.finite("T", T)
     t_end = _validate.positive("t_end", t_end, "s")
     V0 = _validate.nonnegative("V0", V0, "m/s")
-    _check(T=T, t_end=t_end, V0=V0, m=m, J=J, R=R, B=B, C=C, D=D, E=E)
-    scale = _slip_scale_for_solve(slip, B)
-    options = _solver_options(accurate, solver_options, "accelerate")
-    rhs = _wheel_rhs(m, J, R, B, C, D, E, scale, lambda Vx, omega, fx: T)
+    wheel.check_parameters(T=T, t_end=t_end, V0=V0, m=m, J=J, R=R, B=B, C=C, D=D, E=E)
+    scale = wheel.slip_scale_for_solve(slip, B)
+    options = wheel.solver_options(accurate, solver_options, "accelerate")
+    rhs = wheel.wheel_rhs(m, J, R, B, C, D, E, scale, lambda Vx, omega, fx: T)
     sol = solve(rhs, [0.0, t_end], [0.0, V0, V0 / R], **options)
     if sol.status != 0:
         raise RuntimeError(f"the solve did not reach t_end = {t_end} s: {sol.message}")
