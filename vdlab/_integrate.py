@@ -135,13 +135,18 @@ def wrap_derivative(fun: Callable, n: int, caller: str) -> Callable[[float, list
 
     def on_solver_array(t: float, y: np.ndarray) -> np.ndarray:
         out = on_array(float(t), y.copy())  # a copy: the student never holds LSODA's state
-        if not all(-math.inf < v < math.inf for v in out.tolist()):  # LSODA would not stop
+        if not _finite(out.tolist()):  # LSODA would not stop
             raise _non_finite(out.tolist(), float(t), y.tolist())
         return out  # LSODA copies it into its own work arrays at once
 
     rhs.calls = calls  # type: ignore[attr-defined]
     rhs.array = on_solver_array  # type: ignore[attr-defined]
     return rhs
+
+
+def _finite(values: list) -> bool:
+    """No NaN and no inf among the floats (a generator over Python floats: the fast test)."""
+    return all(-math.inf < v < math.inf for v in values)
 
 
 def _raise_if_aliasing(exc: ValueError, t: float) -> None:
@@ -198,7 +203,7 @@ def _as_derivative(out: object, t: float, n: int) -> np.ndarray:
 def check_first_call(rhs: Callable, t0: float, z0: list) -> list:
     """Call fun once at the start, so a mistake is reported in plain words; return f(t0, z0)."""
     value = rhs(t0, z0)
-    if not all(-math.inf < v < math.inf for v in value):
+    if not _finite(value):
         raise ValueError(
             f"fun returned non-finite values {value} at t = {t0:.6g} s, z = {z0}: "
             "look for a division by zero or a parameter that is NaN"
@@ -348,10 +353,9 @@ def _over_budget(run: _Run, t: float, step_size: float, steps_here: int,
         predicted += min(by_size, by_pace)
         if predicted <= budget:
             return None
-    o = run.opts
-    if np.any(np.asarray(o["rtol"]) < 1e-3) or np.any(np.asarray(o["atol"]) < 1e-6):
-        tolerances = (f"loosen rtol/atol (now {show(run.opts['rtol'])}/"
-                      f"{show(run.opts['atol'])}), ")
+    rtol, atol = run.opts["rtol"], run.opts["atol"]
+    if np.any(np.asarray(rtol) < 1e-3) or np.any(np.asarray(atol) < 1e-6):
+        tolerances = f"loosen rtol/atol (now {show(rtol)}/{show(atol)}), "
     else:  # MATLAB's defaults are not what holds the step down: do not send anyone there
         tolerances = ""
     hint = (" If the equations are stiff (a very stiff spring, a tiny mass or inertia), "
@@ -397,7 +401,7 @@ def _finite_only(rhs: Callable) -> Callable[[float, list], list]:
     """rhs that raises, naming t and z, as soon as fun returns NaN or inf."""
     def checked(t: float, y: list) -> list:
         value = rhs(t, y)
-        if not all(-math.inf < v < math.inf for v in value):
+        if not _finite(value):
             raise _non_finite(value, t, y)
         return value
 
@@ -617,14 +621,14 @@ def _switch(run: _Run, to: str, t: float, why: str) -> None:
                          "finishes the piece")
 
 
-def _piece(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None, h0: float | None,
-           mode: str, requested, fractions) -> list:
+def _piece(run: _Run, rhs: Callable, piece: tuple, is_last: bool, y: list, f: list | None,
+           h0: float | None, mode: str, requested, fractions) -> list:
     """Integrate one piece between breakpoints: the one stepping loop. Returns the end state.
 
     ``mode``: "ode45" (never switch), "auto" (ode45, LSODA when it pays) or
     "LSODA" (from the start).
     """
-    (start, end, t_begin, t_bound), is_last = piece
+    start, end, t_begin, t_bound = piece
     direction = 1.0 if t_bound >= t_begin else -1.0
     keep_stages = bool(fractions.size) or requested is not None
     if mode == "LSODA":
@@ -712,21 +716,19 @@ def run(caller: str, fun: Callable, ts: np.ndarray, z0: np.ndarray, opts: dict,
                 f"(The call fun({t0:g}, z0) failed with: {exc})") from exc
         raise
     r = _Run(caller, events, opts, float(ts[-1]), t_out=[ts[:1]], z_out=[z0[None, :]],
-             t_events=[[] for _ in range(len(events))],
-             z_events=[[] for _ in range(len(events))])
-    r.g_old = list(events.first)
+             t_events=[[] for _ in events.names], z_events=[[] for _ in events.names],
+             g_old=list(events.first), method="LSODA" if mode == "LSODA" else "ode45")
     requested = ts if ts.size > 2 else None
     fractions = np.arange(1, opts["refine"]) / opts["refine"]  # refine points in a step
     y = z0.tolist()
-    r.method = "LSODA" if mode == "LSODA" else "ode45"
-    for k, (start, end, t_begin, t_bound) in enumerate(pieces):
-        piece = ((start, end, t_begin, t_bound), k == len(pieces) - 1)
+    for k, piece in enumerate(pieces):
+        t_begin, t_bound = piece[2], piece[3]
         first = opts["first_step"]
         h0 = None if (first is None or k > 0) else min(first, abs(t_bound - t_begin))
         # once solve() has gone over to LSODA (and kept it), the later pieces start there
         piece_mode = "LSODA" if (mode == "auto" and r.mode == "LSODA") else mode
-        y = _piece(r, rhs, piece, y, f if k == 0 else None, h0, piece_mode, requested,
-                   fractions)
+        y = _piece(r, rhs, piece, k == len(pieces) - 1, y, f if k == 0 else None, h0,
+                   piece_mode, requested, fractions)
         if r.status != 0:
             break
     message = " ".join([r.message, *(note + "." for note in r.notes)])

@@ -196,13 +196,12 @@ def use_or_reference(name: str, student_function: object) -> Callable:
         _provenance.own_work(name)
         return _guarded(_exercise(name), student_function)
     if _is_vdlab_function(student_function) or result.message.startswith(_own_work.WRAPPER):
-        why = "is vdlab's own function, not yours"
+        why, state = "is vdlab's own function, not yours", "not your own work"
     elif result.message.startswith(_run.NOT_DONE):
-        why = "is not finished yet"
+        why, state = "is not finished yet", "not done yet"
     else:
-        why = "does not pass the check"
-    _provenance.fell_back(name, {"is not finished yet": "not done yet"}.get(
-        why, "not right yet" if why.startswith("does not") else "not your own work"))
+        why, state = "does not pass the check", "not right yet"
+    _provenance.fell_back(name, state)
     problems = result.message.split("\n• ")[1:] or [result.message]  # its bullet points
     reason = " ".join(problems[0].split())  # on one line
     if len(problems) > 1:

@@ -39,14 +39,10 @@ def _road_parameter(func: Callable) -> bool:
         return False
 
 
-def _takes_road(ex: Exercise) -> bool:
-    return bool(ex.roads)
-
-
 def road_signature_problem(ex: Exercise, func: Callable) -> str | None:
     """Exercise 2.3's function (named ..._road) without a road input."""
     name = getattr(func, "__name__", "")
-    if not _takes_road(ex) or name != f"{ex.name}_road" or _road_parameter(func):
+    if not ex.roads or name != f"{ex.name}_road" or _road_parameter(func):
         return None
     return (f"Your {name} has no road input, so it cannot run on any road but the one "
             f"written inside it. Exercise 2.3 makes the road an input: add `road=...` as "
@@ -55,7 +51,7 @@ def road_signature_problem(ex: Exercise, func: Callable) -> str | None:
 
 
 def road_words(ex: Exercise, func: Callable) -> str:
-    if _takes_road(ex) and _road_parameter(func):
+    if ex.roads and _road_parameter(func):
         return f" and on {len(ex.roads) + 1} roads"
     return ""
 
@@ -71,7 +67,7 @@ def problem(ex: Exercise, func: Callable, seconds: float) -> str | None:
                     "working the result out itself: what it returns is vdlab's work, not "
                     f"yours, so there is nothing of yours to check. Write the handout's "
                     f"equations in your {ex.name}.")
-        if _takes_road(ex) and _road_parameter(func):
+        if ex.roads and _road_parameter(func):
             return _road_problem(ex, func, budget)
     return None
 

@@ -46,13 +46,11 @@ def fresh(args: tuple) -> tuple:
 
 def read_only(args: tuple) -> tuple:
     """Copies of the input arrays that raise on a write: student code gets these."""
-    out = []
-    for a in args:
+    copies = fresh(args)
+    for a in copies:
         if isinstance(a, np.ndarray):
-            a = np.array(a)
             a.setflags(write=False)
-        out.append(a)
-    return tuple(out)
+    return copies
 
 
 def is_aliasing(error: BaseException) -> bool:
@@ -233,7 +231,6 @@ def short(text: str, length: int = 60) -> str:
 # Errors raised by the function
 # --------------------------------------------------------------------------------------
 
-# numpy and vdlab itself: frames there are not the student's code
 def _has_placeholder(func: Callable) -> bool:
     """True if the function's code still has a `... # YOUR CODE HERE` line in it."""
     try:

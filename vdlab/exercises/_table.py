@@ -17,6 +17,8 @@ from vdlab.exercises._words import describe
 
 RTOL = 1e-9  # results agree if |yours - reference| <= RTOL |reference| + ATOL (1 + size)
 ATOL = 1e-10
+
+
 @dataclass(frozen=True)
 class Table:
     """The samples of an exercise and what the reference and the hand-written mistakes give."""
