@@ -84,9 +84,9 @@ def step(rhs: Rhs, t: float, y: list, f: list, h_abs: float, t_bound: float, max
     """One accepted step from (t, y), where f = rhs(t, y).
 
     Tries h_abs (within max_step), shrinking it after each rejected try.
-    Returns (t_new, y_new, f_new, K, h_abs for the next step, h_abs first
-    tried), K being the 7 stages; or None when the step size fell below what
-    floating point can resolve at t (the step size "collapsed").
+    Returns (t_new, y_new, f_new, K, h_abs for the next step), K being the 7
+    stages; or None when the step size fell below what floating point can
+    resolve at t (the step size "collapsed").
 
     The stages are written out one by one: for 2 to 4 states this is several
     times faster than a loop over the tableau, and it reads like the method.
@@ -96,7 +96,6 @@ def step(rhs: Rhs, t: float, y: list, f: list, h_abs: float, t_bound: float, max
         h_abs = max_step
     elif h_abs < min_step:
         h_abs = min_step
-    tried = h_abs
     rejected = False
     k1 = f
     while True:
@@ -128,7 +127,7 @@ def step(rhs: Rhs, t: float, y: list, f: list, h_abs: float, t_bound: float, max
             factor = MAX_FACTOR if error == 0 else min(MAX_FACTOR, SAFETY * error**EXPONENT)
             if rejected:
                 factor = min(1.0, factor)
-            return t_new, y_new, k7, [k1, k2, k3, k4, k5, k6, k7], h_abs * factor, tried
+            return t_new, y_new, k7, [k1, k2, k3, k4, k5, k6, k7], h_abs * factor
         h_abs *= max(MIN_FACTOR, SAFETY * error**EXPONENT)
         rejected = True
 

@@ -250,43 +250,6 @@ def _dense_values(t_old, h, y_old, K, times) -> np.ndarray:
     return y_old + h[:, None] * np.einsum("inp,ip->in", Q, powers)
 
 
-def _stretch_output(t_begin, ends, ys, fractions, requested, direction, t_limit,
-                    at_times, at_fractions, after) -> tuple[np.ndarray, np.ndarray]:
-    """Output times and states for a stretch of accepted steps.
-
-    ``ys`` (steps, n) are the states at the step ends ``ends``. ``requested`` is
-    None for a two-element tspan (step ends plus refine points), else the array
-    of requested times, of which those after ``after`` are this stretch's (a
-    piece starting one number past a breakpoint b owns the times after b).
-    ``t_limit`` cuts the output at a terminal event.
-    ``at_times(step, times)`` interpolates inside the given steps;
-    ``at_fractions(inner_t)`` gives the refine points, shape (steps, refine-1, n).
-    """
-    starts = np.concatenate([[t_begin], ends[:-1]])
-    limit = ends[-1] if t_limit is None else t_limit
-    if requested is not None:
-        inside = (direction * (requested - after) > 0) & (direction * (requested - limit) <= 0)
-        times = requested[inside]
-        if t_limit is not None:
-            times = times[times != t_limit]  # the event point is appended by the caller
-        if times.size == 0:
-            return times, np.empty((0, ys.shape[1]))
-        step = np.searchsorted(direction * ends, direction * times, side="left")
-        step = np.minimum(step, ends.size - 1)
-        return times, at_times(step, times)
-    if fractions.size == 0:
-        times, states = ends, ys
-    else:
-        inner_t = starts[:, None] + (ends - starts)[:, None] * fractions[None, :]
-        inner_z = at_fractions(inner_t)
-        times = np.concatenate([inner_t, ends[:, None]], axis=1).ravel()
-        states = np.concatenate([inner_z, ys[:, None, :]], axis=1).reshape(-1, ys.shape[1])
-    if t_limit is not None:
-        keep = direction * (times - t_limit) < 0
-        times, states = times[keep], states[keep]
-    return times, states
-
-
 def _handle_events(run: _Run, t_old: float, t_new: float, y_new: list,
                    dense: Callable[[], Callable], direction: float):
     """Record zero crossings inside the step just taken.
@@ -442,19 +405,71 @@ def _fail(run: _Run, rhs: Callable, t: float, y: list, h_try: float, direction: 
     warnings.warn(run.message, RuntimeWarning, stacklevel=5)
 
 
-class _Ode45:
+class _Stepper:
+    """What both steppers keep of their steps, and the output made from it.
+
+    A stepper's ``interpolants(starts, ends, ys, fractions)`` gives ``at_times(step,
+    times)``, the states at times inside the given steps, and ``at_fractions(inner_t)``,
+    the refine points of every step, shape (steps, refine-1, n).
+    """
+
+    name = ""
+
+    def __init__(self, t: float, y: list, t_bound: float):
+        self.direction = 1.0 if t_bound >= t else -1.0
+        self.t = self.t_old = self.t_begin = self.after = t
+        self.y = y
+        self.ends: list[float] = []
+        self.states: list = []
+
+    def output(self, ends: np.ndarray, requested, fractions, t_limit):
+        """Output times and states for the stretch of accepted steps ending at ``ends``.
+
+        ``requested`` is None for a two-element tspan (step ends plus refine points),
+        else the requested times, of which those after ``self.after`` are this
+        stretch's (a piece starting one number past a breakpoint b owns the times
+        after b). ``t_limit`` cuts the output at a terminal event.
+        """
+        direction, ys = self.direction, np.array(self.states)
+        starts = np.concatenate([[self.t_begin], ends[:-1]])
+        at_times, at_fractions = self.interpolants(starts, ends, ys, fractions)
+        limit = ends[-1] if t_limit is None else t_limit
+        if requested is not None:
+            ahead = direction * requested
+            inside = (ahead > direction * self.after) & (ahead <= direction * limit)
+            times = requested[inside]
+            if t_limit is not None:
+                times = times[times != t_limit]  # the event point is appended by the caller
+            if times.size == 0:
+                return times, np.empty((0, ys.shape[1]))
+            step = np.searchsorted(direction * ends, direction * times, side="left")
+            step = np.minimum(step, ends.size - 1)
+            return times, at_times(step, times)
+        if fractions.size == 0:
+            times, states = ends, ys
+        else:
+            inner_t = starts[:, None] + (ends - starts)[:, None] * fractions[None, :]
+            inner_z = at_fractions(inner_t)
+            times = np.concatenate([inner_t, ends[:, None]], axis=1).ravel()
+            states = np.concatenate([inner_z, ys[:, None, :]], axis=1).reshape(-1, ys.shape[1])
+        if t_limit is not None:
+            keep = direction * (times - t_limit) < 0
+            times, states = times[keep], states[keep]
+        return times, states
+
+
+class _Ode45(_Stepper):
     """Dormand-Prince steps from (t, y): what the loop needs of ode45."""
 
     name = "ode45"
 
     def __init__(self, run: _Run, rhs: Callable, t: float, y: list, f: list | None,
                  h0: float | None, t_bound: float, keep_stages: bool):
+        super().__init__(t, y, t_bound)
         o, n = run.opts, len(y)
         self.rhs, self.t_bound, self.max_step = rhs, t_bound, o["max_step"]
         self.rtol, self.atol = _per_state(o["rtol"], n), _per_state(o["atol"], n)
-        self.direction = 1.0 if t_bound >= t else -1.0
-        self.t = self.t_old = self.t_begin = self.after = t
-        self.y = self.y_begin = y
+        self.y_begin = y
         self.f = rhs(t, y) if f is None else f
         if h0 is None:
             h0 = _dopri.initial_step(rhs, t, y, self.f, t_bound, self.max_step, self.direction,
@@ -462,8 +477,6 @@ class _Ode45:
         self.h_abs = h0
         self.K: list = []
         self.keep_stages = keep_stages
-        self.ends: list[float] = []
-        self.states: list[list] = []
         self.stages: list[list] = []
 
     def step(self) -> bool:
@@ -473,7 +486,7 @@ class _Ode45:
         if result is None:
             return False
         self.t_old, self.y_old = self.t, self.y
-        self.t, self.y, self.f, self.K, self.h_abs, _tried = result
+        self.t, self.y, self.f, self.K, self.h_abs = result
         self.ends.append(self.t)
         self.states.append(self.y)
         if self.keep_stages:
@@ -490,11 +503,9 @@ class _Ode45:
     def h_try(self) -> float:
         return min(self.h_abs, self.max_step)
 
-    def output(self, t_ends: np.ndarray, requested, fractions, t_stop):
-        ys = np.array(self.states)
-        starts = np.concatenate([[self.t_begin], t_ends[:-1]])
+    def interpolants(self, starts, ends, ys, fractions) -> tuple[Callable, Callable]:
         y_starts = np.concatenate([np.array(self.y_begin)[None, :], ys[:-1]])
-        h = t_ends - starts
+        h = ends - starts
         K = np.array(self.stages) if self.stages else None
 
         def at_times(step, times):
@@ -508,28 +519,23 @@ class _Ode45:
             return y_starts[:, None, :] + h[:, None, None] * (
                 K.transpose(0, 2, 1) @ weights).transpose(0, 2, 1)
 
-        return _stretch_output(self.t_begin, t_ends, ys, fractions, requested, self.direction,
-                               t_stop, at_times, at_fractions, self.after)
+        return at_times, at_fractions
 
 
-class _Lsoda:
+class _Lsoda(_Stepper):
     """SciPy's LSODA from (t, y), behind the same interface as _Ode45."""
 
     name = "LSODA"
 
     def __init__(self, run: _Run, rhs: Callable, t: float, y: list, t_bound: float,
                  requested: np.ndarray | None):
+        super().__init__(t, y, t_bound)
         o = run.opts
         self.solver = LSODA(rhs.array, t, np.array(y), t_bound, max_step=o["max_step"],
                             rtol=o["rtol"], atol=o["atol"])
-        self.direction = 1.0 if t_bound >= t else -1.0
         # the output times along the direction of integration, to know which steps need
         # their interpolant (making one costs more than a step of a small system)
         self.ahead = None if requested is None else self.direction * requested
-        self.t = self.t_old = self.t_begin = self.after = t
-        self.y = y
-        self.ends: list[float] = []
-        self.states: list[np.ndarray] = []
         self.denses: list[Callable] = []
 
     def step(self) -> bool:
@@ -558,7 +564,7 @@ class _Lsoda:
     def h_try(self) -> float:
         return max(self.solver.step_size or 0.0, 1e-3 * abs(self.solver.t_bound - self.t))
 
-    def output(self, t_ends: np.ndarray, requested, fractions, t_stop):
+    def interpolants(self, starts, ends, ys, fractions) -> tuple[Callable, Callable]:
         denses = self.denses
 
         def at_times(step, times):
@@ -571,9 +577,7 @@ class _Lsoda:
         def at_fractions(inner_t):
             return np.stack([denses[s](inner_t[s]).T for s in range(len(denses))])
 
-        return _stretch_output(self.t_begin, t_ends, np.array(self.states), fractions,
-                               requested, self.direction, t_stop, at_times, at_fractions,
-                               self.after)
+        return at_times, at_fractions
 
 
 def _stiff_or_slow(counts: list, stepper: _Ode45, steps: int, t_bound: float) -> str | None:
