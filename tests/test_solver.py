@@ -603,6 +603,21 @@ def test_solve_van_der_pol_matches_radau():
     assert np.abs(result.Z[:, 0] - ref.y[0]).max() < 1e-4  # |z1| ~ 2
 
 
+@pytest.mark.timeout(60)
+def test_solve_hands_over_when_ode45_sits_at_its_stability_limit():
+    """y' = -lam (y - cos t), lam = 1e3: too few steps to be "slow", so the switch is Hairer's
+    stiffness test (|h lam| at the boundary); the result matches the exact solution."""
+    lam = 1e3
+    times = np.linspace(0.0, 1.0, 51)
+    # MATLAB's default tolerances: tighter ones make accuracy, not stability, hold the step
+    result = solve(lambda t, y: [-lam * (y[0] - np.cos(t))], times, [0.0])
+    assert result.method.startswith("ode45, then LSODA")
+    assert "stability limit" in result.message
+    exact = (lam**2 * np.cos(times) + lam * np.sin(times) - lam**2 * np.exp(-lam * times)) / (
+        lam**2 + 1)
+    assert np.abs(result.Z[:, 0] - exact).max() < 2e-3  # rtol = 1e-3 of |y| <= 1
+
+
 def test_ode45_on_a_stiff_problem_fails_fast_and_names_solve():
     """ode45 itself stays Dormand-Prince; on van der Pol it stops at once with advice."""
     with pytest.raises(RuntimeError, match=r"max_steps = 50000.*vdlab\.solve"):
