@@ -23,17 +23,22 @@ import numpy as np
 
 from vdlab._validate import show
 
-__all__ = ["EventSet"]
+__all__ = ["EventSet", "as_array"]
 
 ReadOnly = Callable[[np.ndarray], np.ndarray]
 
 
+def as_array(x: object) -> np.ndarray:
+    """What student code returned as an array; a ragged list becomes an object array."""
+    try:
+        return np.asarray(x)
+    except ValueError:  # numpy refuses ragged lists
+        return np.asarray(x, dtype=object)
+
+
 def _flat(name: str, part: str, x: object) -> np.ndarray:
     """One part of MATLAB's (value, isterminal, direction) as a flat float array."""
-    try:
-        arr = np.asarray(x)
-    except ValueError:  # ragged
-        arr = np.asarray(x, dtype=object)
+    arr = as_array(x)
     if arr.dtype.kind == "b":
         arr = arr.astype(float)
     if arr.dtype.kind not in "fiu" or arr.size == 0:
@@ -121,10 +126,7 @@ class EventSet:
         if isinstance(out, bool | np.bool_ | str | bytes):
             raise TypeError(f"{name} must return a number (the value that crosses zero), got "
                             f"{show(out)} at t = {t:.6g} s")
-        try:
-            arr = np.asarray(out)
-        except ValueError:
-            arr = np.asarray(out, dtype=object)
+        arr = as_array(out)
         if arr.dtype.kind not in "fiu" or arr.size != 1:
             what = "a list" if isinstance(out, list) else show(out)
             raise TypeError(

@@ -36,7 +36,7 @@ from scipy.integrate import LSODA
 from scipy.optimize import brentq
 
 from vdlab import _dopri
-from vdlab._events import EventSet
+from vdlab._events import EventSet, as_array
 from vdlab._validate import ALIASING_MESSAGE, show
 
 # Stiffness test (Hairer & Wanner, Solving ODEs II, section IV.2): at the end of
@@ -178,10 +178,7 @@ def _as_derivative(out: object, t: float, n: int) -> np.ndarray:
     where = f"at t = {t:.6g} s"
     if out is None:
         raise TypeError(f"fun returned None {where}: does your function end with `return zdot`?")
-    try:
-        arr = np.asarray(out)
-    except ValueError:  # ragged lists
-        arr = np.asarray(out, dtype=object)
+    arr = as_array(out)
     if arr.dtype.kind == "c":
         raise TypeError(
             f"fun returned complex values {show(out)} {where}: the derivative must be real "
