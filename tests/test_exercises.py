@@ -7,9 +7,11 @@ with a message that names its mistake, without giving the answer away.
 """
 
 import importlib
+import re
 import sys
 import threading
 import time
+from importlib.resources import files
 from pathlib import Path
 
 import numpy as np
@@ -504,8 +506,15 @@ def test_check_result_displays():
     good = check("pendulum_eom", pendulum_ok)
     bad = check("pendulum_eom", pendulum_cos)
     assert isinstance(good, CheckResult)
-    assert "✓" in good._repr_html_() and "#e8f5e9" in good._repr_html_()
-    assert "✗" in bad._repr_html_() and "#ffebee" in bad._repr_html_()
+    assert "✓" in good._repr_html_() and 'class="vdlab-check vdlab-check-passed"' in (
+        good._repr_html_())
+    assert "✗" in bad._repr_html_() and 'class="vdlab-check vdlab-check-failed"' in (
+        bad._repr_html_())
+    # the shipped stylesheet, carried in the output, colours each class: green and red
+    css = (files("vdlab.exercises") / "check_result.css").read_text(encoding="utf-8")
+    assert f"<style>{css}</style>" in good._repr_html_()
+    rules = dict(re.findall(r"\.(vdlab-check-\w+) \{([^}]*)\}", css))
+    assert "#e8f5e9" in rules["vdlab-check-passed"] and "#ffebee" in rules["vdlab-check-failed"]
     assert repr(bad) == str(bad) == f"✗ {bad.message}"
     with pytest.raises(AttributeError):
         good.passed = False  # frozen

@@ -50,6 +50,7 @@ import inspect
 import pkgutil
 from collections.abc import Callable
 from dataclasses import dataclass
+from importlib.resources import files
 from types import MappingProxyType
 
 import numpy as np
@@ -78,6 +79,7 @@ __all__ = [
 TIME_LIMIT = 2.0  # [s] for all the calls of the student's function in one check, and per call
 EXERCISES = MappingProxyType(_spec.REGISTRY)  # name -> Exercise, read-only
 ANSWERS = MappingProxyType(_answers.REGISTRY)  # name -> Answer, read-only
+_STYLE = (files("vdlab.exercises") / "check_result.css").read_text(encoding="utf-8")
 
 
 @dataclass(frozen=True, repr=False)
@@ -102,16 +104,9 @@ class CheckResult:
         return str(self)
 
     def _repr_html_(self) -> str:
-        if self.passed:
-            border, background, colour = "#2e7d32", "#e8f5e9", "#1b5e20"
-        else:
-            border, background, colour = "#c62828", "#ffebee", "#b71c1c"
+        verdict = "passed" if self.passed else "failed"
         text = html.escape(str(self)).replace("\n", "<br>")
-        return (
-            f'<div style="border: 1px solid {border}; border-left: 6px solid {border}; '
-            f"background: {background}; color: {colour}; padding: 6px 10px; "
-            f'border-radius: 4px; font-family: sans-serif; line-height: 1.4">{text}</div>'
-        )
+        return f'<div class="vdlab-check vdlab-check-{verdict}"><style>{_STYLE}</style>{text}</div>'
 
 
 def check(name: str, student_function: object, *, hidden: bool = False) -> CheckResult:
