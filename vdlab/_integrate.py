@@ -357,17 +357,6 @@ def _non_finite(value: list, t: float, y: list) -> ValueError:
     )
 
 
-def _finite_only(rhs: Callable) -> Callable[[float, list], list]:
-    """rhs that raises, naming t and z, as soon as fun returns NaN or inf."""
-    def checked(t: float, y: list) -> list:
-        value = rhs(t, y)
-        if not _finite(value):
-            raise _non_finite(value, t, y)
-        return value
-
-    return checked
-
-
 def _diagnose_failure(rhs: Callable, t: float, y: list, h_try: float, direction: float,
                       tolerances: tuple, caller: str) -> str:
     """Turn a collapsed step size into a sentence that says what went wrong.
@@ -376,7 +365,12 @@ def _diagnose_failure(rhs: Callable, t: float, y: list, h_try: float, direction:
     and shrink the step until it gives up, so one trial step is re-run with the
     step size that was first tried, to find and name the culprit.
     """
-    checked = _finite_only(rhs)
+    def checked(t: float, y: list) -> list:  # rhs, raising at the first NaN or inf
+        value = rhs(t, y)
+        if not _finite(value):
+            raise _non_finite(value, t, y)
+        return value
+
     rtol, atol = tolerances
     _dopri.step(checked, t, y, checked(t, y), h_try, t + direction * 2 * h_try, math.inf,
                 direction, rtol, atol)
