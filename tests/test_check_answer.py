@@ -284,13 +284,9 @@ def test_a_new_answer_takes_a_few_lines():
 # --------------------------------------------------------------------------------------
 
 
-@pytest.fixture(autouse=True)
+@pytest.fixture
 def fallbacks():
-    """The session's record of fallbacks, emptied before and after every test here.
-
-    Autouse: a use_or_reference that fell back in another test file of the same
-    process (tests/test_exercises.py) would otherwise leave task2.3 "not checked".
-    """
+    """The session's record of fallbacks, emptied before and after the test."""
     from vdlab.exercises import _provenance
     _provenance.FALLBACKS.clear()
     yield _provenance.FALLBACKS
