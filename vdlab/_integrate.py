@@ -35,7 +35,7 @@ from scipy.integrate import LSODA
 from scipy.optimize import brentq
 
 from vdlab import _dopri
-from vdlab._events import EventSet
+from vdlab._events import EventSet, as_array
 from vdlab._validate import ALIASING_MESSAGE, odeint_order, show
 
 # Stiffness test (Hairer & Wanner, Solving ODEs II, section IV.2): at the end of
@@ -134,13 +134,18 @@ def wrap_derivative(fun: Callable, n: int, caller: str) -> Callable[[float, list
 
     def on_solver_array(t: float, y: np.ndarray) -> np.ndarray:
         out = on_array(float(t), y.copy())  # a copy: the student never holds LSODA's state
-        if not all(-math.inf < v < math.inf for v in out.tolist()):  # LSODA would not stop
+        if not _finite(out.tolist()):  # LSODA would not stop
             raise _non_finite(out.tolist(), float(t), y.tolist())
         return out  # LSODA copies it into its own work arrays at once
 
     rhs.calls = calls  # type: ignore[attr-defined]
     rhs.array = on_solver_array  # type: ignore[attr-defined]
     return rhs
+
+
+def _finite(values: list) -> bool:
+    """No NaN and no inf among the floats (a generator over Python floats: the fast test)."""
+    return all(-math.inf < v < math.inf for v in values)
 
 
 def _raise_if_aliasing(exc: ValueError, t: float) -> None:
@@ -172,10 +177,7 @@ def _as_derivative(out: object, t: float, n: int) -> np.ndarray:
     where = f"at t = {t:.6g} s"
     if out is None:
         raise TypeError(f"fun returned None {where}: does your function end with `return zdot`?")
-    try:
-        arr = np.asarray(out)
-    except ValueError:  # ragged lists
-        arr = np.asarray(out, dtype=object)
+    arr = as_array(out)
     if arr.dtype.kind == "c":
         raise TypeError(
             f"fun returned complex values {show(out)} {where}: the derivative must be real "
@@ -197,7 +199,7 @@ def _as_derivative(out: object, t: float, n: int) -> np.ndarray:
 def check_first_call(rhs: Callable, t0: float, z0: list) -> list:
     """Call fun once at the start, so a mistake is reported in plain words; return f(t0, z0)."""
     value = rhs(t0, z0)
-    if not all(-math.inf < v < math.inf for v in value):
+    if not _finite(value):
         raise ValueError(
             f"fun returned non-finite values {value} at t = {t0:.6g} s, z = {z0}: "
             "look for a division by zero or a parameter that is NaN"
@@ -235,43 +237,6 @@ def _dense_values(t_old, h, y_old, K, times) -> np.ndarray:
     powers = np.stack([sigma**p for p in range(1, _dopri.P.shape[1] + 1)], axis=1)
     Q = np.einsum("ikn,kp->inp", K, _dopri.P)
     return y_old + h[:, None] * np.einsum("inp,ip->in", Q, powers)
-
-
-def _stretch_output(t_begin, ends, ys, fractions, requested, direction, t_limit,
-                    at_times, at_fractions, after) -> tuple[np.ndarray, np.ndarray]:
-    """Output times and states for a stretch of accepted steps.
-
-    ``ys`` (steps, n) are the states at the step ends ``ends``. ``requested`` is
-    None for a two-element tspan (step ends plus refine points), else the array
-    of requested times, of which those after ``after`` are this stretch's (a
-    piece starting one number past a breakpoint b owns the times after b).
-    ``t_limit`` cuts the output at a terminal event.
-    ``at_times(step, times)`` interpolates inside the given steps;
-    ``at_fractions(inner_t)`` gives the refine points, shape (steps, refine-1, n).
-    """
-    starts = np.concatenate([[t_begin], ends[:-1]])
-    limit = ends[-1] if t_limit is None else t_limit
-    if requested is not None:
-        inside = (direction * (requested - after) > 0) & (direction * (requested - limit) <= 0)
-        times = requested[inside]
-        if t_limit is not None:
-            times = times[times != t_limit]  # the event point is appended by the caller
-        if times.size == 0:
-            return times, np.empty((0, ys.shape[1]))
-        step = np.searchsorted(direction * ends, direction * times, side="left")
-        step = np.minimum(step, ends.size - 1)
-        return times, at_times(step, times)
-    if fractions.size == 0:
-        times, states = ends, ys
-    else:
-        inner_t = starts[:, None] + (ends - starts)[:, None] * fractions[None, :]
-        inner_z = at_fractions(inner_t)
-        times = np.concatenate([inner_t, ends[:, None]], axis=1).ravel()
-        states = np.concatenate([inner_z, ys[:, None, :]], axis=1).reshape(-1, ys.shape[1])
-    if t_limit is not None:
-        keep = direction * (times - t_limit) < 0
-        times, states = times[keep], states[keep]
-    return times, states
 
 
 def _handle_events(run: _Run, t_old: float, t_new: float, y_new: list,
@@ -340,10 +305,9 @@ def _over_budget(run: _Run, t: float, step_size: float, steps_here: int,
         predicted += min(by_size, by_pace)
         if predicted <= budget:
             return None
-    o = run.opts
-    if np.any(np.asarray(o["rtol"]) < 1e-3) or np.any(np.asarray(o["atol"]) < 1e-6):
-        tolerances = (f"loosen rtol/atol (now {show(run.opts['rtol'])}/"
-                      f"{show(run.opts['atol'])}), ")
+    rtol, atol = run.opts["rtol"], run.opts["atol"]
+    if np.any(np.asarray(rtol) < 1e-3) or np.any(np.asarray(atol) < 1e-6):
+        tolerances = f"loosen rtol/atol (now {show(rtol)}/{show(atol)}), "
     else:  # MATLAB's defaults are not what holds the step down: do not send anyone there
         tolerances = ""
     hint = (" If the equations are stiff (a very stiff spring, a tiny mass or inertia), "
@@ -385,17 +349,6 @@ def _non_finite(value: list, t: float, y: list) -> ValueError:
     )
 
 
-def _finite_only(rhs: Callable) -> Callable[[float, list], list]:
-    """rhs that raises, naming t and z, as soon as fun returns NaN or inf."""
-    def checked(t: float, y: list) -> list:
-        value = rhs(t, y)
-        if not all(-math.inf < v < math.inf for v in value):
-            raise _non_finite(value, t, y)
-        return value
-
-    return checked
-
-
 def _diagnose_failure(rhs: Callable, t: float, y: list, h_try: float, direction: float,
                       tolerances: tuple, caller: str) -> str:
     """Turn a collapsed step size into a sentence that says what went wrong.
@@ -404,7 +357,12 @@ def _diagnose_failure(rhs: Callable, t: float, y: list, h_try: float, direction:
     and shrink the step until it gives up, so one trial step is re-run with the
     step size that was first tried, to find and name the culprit.
     """
-    checked = _finite_only(rhs)
+    def checked(t: float, y: list) -> list:  # rhs, raising at the first NaN or inf
+        value = rhs(t, y)
+        if not _finite(value):
+            raise _non_finite(value, t, y)
+        return value
+
     rtol, atol = tolerances
     _dopri.step(checked, t, y, checked(t, y), h_try, t + direction * 2 * h_try, math.inf,
                 direction, rtol, atol)
@@ -430,19 +388,71 @@ def _fail(run: _Run, rhs: Callable, t: float, y: list, h_try: float, direction: 
     warnings.warn(run.message, RuntimeWarning, stacklevel=5)
 
 
-class _Ode45:
+class _Stepper:
+    """What both steppers keep of their steps, and the output made from it.
+
+    A stepper's ``interpolants(starts, ends, ys, fractions)`` gives ``at_times(step,
+    times)``, the states at times inside the given steps, and ``at_fractions(inner_t)``,
+    the refine points of every step, shape (steps, refine-1, n).
+    """
+
+    name = ""
+
+    def __init__(self, t: float, y: list, t_bound: float):
+        self.direction = 1.0 if t_bound >= t else -1.0
+        self.t = self.t_old = self.t_begin = self.after = t
+        self.y = y
+        self.ends: list[float] = []
+        self.states: list = []
+
+    def output(self, ends: np.ndarray, requested, fractions, t_limit):
+        """Output times and states for the stretch of accepted steps ending at ``ends``.
+
+        ``requested`` is None for a two-element tspan (step ends plus refine points),
+        else the requested times, of which those after ``self.after`` are this
+        stretch's (a piece starting one number past a breakpoint b owns the times
+        after b). ``t_limit`` cuts the output at a terminal event.
+        """
+        direction, ys = self.direction, np.array(self.states)
+        starts = np.concatenate([[self.t_begin], ends[:-1]])
+        at_times, at_fractions = self.interpolants(starts, ends, ys, fractions)
+        limit = ends[-1] if t_limit is None else t_limit
+        if requested is not None:
+            ahead = direction * requested
+            inside = (ahead > direction * self.after) & (ahead <= direction * limit)
+            times = requested[inside]
+            if t_limit is not None:
+                times = times[times != t_limit]  # the event point is appended by the caller
+            if times.size == 0:
+                return times, np.empty((0, ys.shape[1]))
+            step = np.searchsorted(direction * ends, direction * times, side="left")
+            step = np.minimum(step, ends.size - 1)
+            return times, at_times(step, times)
+        if fractions.size == 0:
+            times, states = ends, ys
+        else:
+            inner_t = starts[:, None] + (ends - starts)[:, None] * fractions[None, :]
+            inner_z = at_fractions(inner_t)
+            times = np.concatenate([inner_t, ends[:, None]], axis=1).ravel()
+            states = np.concatenate([inner_z, ys[:, None, :]], axis=1).reshape(-1, ys.shape[1])
+        if t_limit is not None:
+            keep = direction * (times - t_limit) < 0
+            times, states = times[keep], states[keep]
+        return times, states
+
+
+class _Ode45(_Stepper):
     """Dormand-Prince steps from (t, y): what the loop needs of ode45."""
 
     name = "ode45"
 
     def __init__(self, run: _Run, rhs: Callable, t: float, y: list, f: list | None,
                  h0: float | None, t_bound: float, keep_stages: bool):
+        super().__init__(t, y, t_bound)
         o, n = run.opts, len(y)
         self.rhs, self.t_bound, self.max_step = rhs, t_bound, o["max_step"]
         self.rtol, self.atol = _per_state(o["rtol"], n), _per_state(o["atol"], n)
-        self.direction = 1.0 if t_bound >= t else -1.0
-        self.t = self.t_old = self.t_begin = self.after = t
-        self.y = self.y_begin = y
+        self.y_begin = y
         self.f = rhs(t, y) if f is None else f
         if h0 is None:
             h0 = _dopri.initial_step(rhs, t, y, self.f, t_bound, self.max_step, self.direction,
@@ -450,8 +460,6 @@ class _Ode45:
         self.h_abs = h0
         self.K: list = []
         self.keep_stages = keep_stages
-        self.ends: list[float] = []
-        self.states: list[list] = []
         self.stages: list[list] = []
 
     def step(self) -> bool:
@@ -461,7 +469,7 @@ class _Ode45:
         if result is None:
             return False
         self.t_old, self.y_old = self.t, self.y
-        self.t, self.y, self.f, self.K, self.h_abs, _tried = result
+        self.t, self.y, self.f, self.K, self.h_abs = result
         self.ends.append(self.t)
         self.states.append(self.y)
         if self.keep_stages:
@@ -478,11 +486,9 @@ class _Ode45:
     def h_try(self) -> float:
         return min(self.h_abs, self.max_step)
 
-    def output(self, t_ends: np.ndarray, requested, fractions, t_stop):
-        ys = np.array(self.states)
-        starts = np.concatenate([[self.t_begin], t_ends[:-1]])
+    def interpolants(self, starts, ends, ys, fractions) -> tuple[Callable, Callable]:
         y_starts = np.concatenate([np.array(self.y_begin)[None, :], ys[:-1]])
-        h = t_ends - starts
+        h = ends - starts
         K = np.array(self.stages) if self.stages else None
 
         def at_times(step, times):
@@ -496,28 +502,23 @@ class _Ode45:
             return y_starts[:, None, :] + h[:, None, None] * (
                 K.transpose(0, 2, 1) @ weights).transpose(0, 2, 1)
 
-        return _stretch_output(self.t_begin, t_ends, ys, fractions, requested, self.direction,
-                               t_stop, at_times, at_fractions, self.after)
+        return at_times, at_fractions
 
 
-class _Lsoda:
+class _Lsoda(_Stepper):
     """SciPy's LSODA from (t, y), behind the same interface as _Ode45."""
 
     name = "LSODA"
 
     def __init__(self, run: _Run, rhs: Callable, t: float, y: list, t_bound: float,
                  requested: np.ndarray | None):
+        super().__init__(t, y, t_bound)
         o = run.opts
         self.solver = LSODA(rhs.array, t, np.array(y), t_bound, max_step=o["max_step"],
                             rtol=o["rtol"], atol=o["atol"])
-        self.direction = 1.0 if t_bound >= t else -1.0
         # the output times along the direction of integration, to know which steps need
         # their interpolant (making one costs more than a step of a small system)
         self.ahead = None if requested is None else self.direction * requested
-        self.t = self.t_old = self.t_begin = self.after = t
-        self.y = y
-        self.ends: list[float] = []
-        self.states: list[np.ndarray] = []
         self.denses: list[Callable] = []
 
     def step(self) -> bool:
@@ -546,7 +547,7 @@ class _Lsoda:
     def h_try(self) -> float:
         return max(self.solver.step_size or 0.0, 1e-3 * abs(self.solver.t_bound - self.t))
 
-    def output(self, t_ends: np.ndarray, requested, fractions, t_stop):
+    def interpolants(self, starts, ends, ys, fractions) -> tuple[Callable, Callable]:
         denses = self.denses
 
         def at_times(step, times):
@@ -559,9 +560,7 @@ class _Lsoda:
         def at_fractions(inner_t):
             return np.stack([denses[s](inner_t[s]).T for s in range(len(denses))])
 
-        return _stretch_output(self.t_begin, t_ends, np.array(self.states), fractions,
-                               requested, self.direction, t_stop, at_times, at_fractions,
-                               self.after)
+        return at_times, at_fractions
 
 
 def _stiff_or_slow(counts: list, stepper: _Ode45, steps: int, t_bound: float) -> str | None:
@@ -609,14 +608,14 @@ def _switch(run: _Run, to: str, t: float, why: str) -> None:
                          "finishes the piece")
 
 
-def _piece(run: _Run, rhs: Callable, piece: tuple, y: list, f: list | None, h0: float | None,
-           mode: str, requested, fractions) -> list:
+def _piece(run: _Run, rhs: Callable, piece: tuple, is_last: bool, y: list, f: list | None,
+           h0: float | None, mode: str, requested, fractions) -> list:
     """Integrate one piece between breakpoints: the one stepping loop. Returns the end state.
 
     ``mode``: "ode45" (never switch), "auto" (ode45, LSODA when it pays) or
     "LSODA" (from the start).
     """
-    (start, end, t_begin, t_bound), is_last = piece
+    start, end, t_begin, t_bound = piece
     direction = 1.0 if t_bound >= t_begin else -1.0
     keep_stages = bool(fractions.size) or requested is not None
     if mode == "LSODA":
@@ -704,21 +703,19 @@ def run(caller: str, fun: Callable, ts: np.ndarray, z0: np.ndarray, opts: dict,
                 f"(The call fun({t0:g}, z0) failed with: {exc})") from exc
         raise
     r = _Run(caller, events, opts, float(ts[-1]), t_out=[ts[:1]], z_out=[z0[None, :]],
-             t_events=[[] for _ in range(len(events))],
-             z_events=[[] for _ in range(len(events))])
-    r.g_old = list(events.first)
+             t_events=[[] for _ in events.names], z_events=[[] for _ in events.names],
+             g_old=list(events.first), method="LSODA" if mode == "LSODA" else "ode45")
     requested = ts if ts.size > 2 else None
     fractions = np.arange(1, opts["refine"]) / opts["refine"]  # refine points in a step
     y = z0.tolist()
-    r.method = "LSODA" if mode == "LSODA" else "ode45"
-    for k, (start, end, t_begin, t_bound) in enumerate(pieces):
-        piece = ((start, end, t_begin, t_bound), k == len(pieces) - 1)
+    for k, piece in enumerate(pieces):
+        t_begin, t_bound = piece[2], piece[3]
         first = opts["first_step"]
         h0 = None if (first is None or k > 0) else min(first, abs(t_bound - t_begin))
         # once solve() has gone over to LSODA (and kept it), the later pieces start there
         piece_mode = "LSODA" if (mode == "auto" and r.mode == "LSODA") else mode
-        y = _piece(r, rhs, piece, y, f if k == 0 else None, h0, piece_mode, requested,
-                   fractions)
+        y = _piece(r, rhs, piece, k == len(pieces) - 1, y, f if k == 0 else None, h0,
+                   piece_mode, requested, fractions)
         if r.status != 0:
             break
     message = " ".join([r.message, *(note + "." for note in r.notes)])
