@@ -15,7 +15,7 @@ import sys
 
 import numpy as np
 import pytest
-from test_student_code import GRACE, MISBEHAVIOURS, WHAT, WHERE, answered
+from test_student_code import GRACE, MISBEHAVIOURS, WHERE, answered
 
 from vdlab.explore import Line, Model, Panel, engine, explorer
 from vdlab.parameters import Parameter, ParameterTable
@@ -71,6 +71,13 @@ def spring_model(callback: str, misbehave=lambda: None) -> tuple[Model, str]:
 
 
 CALLBACK = pytest.mark.parametrize("callback", ["disabled", "summary", "panel update"])
+# Every way of misbehaving that ends at once, and one of those that run until the time
+# limit (the strongest: a loop in `except StudentCodeTimeout`). All of them, each time
+# limit included, go through run_student, which tests/test_student_code.py tries with
+# every one, in an explorer too: here each callback has to show that it is run by it.
+SAMPLE = pytest.mark.parametrize("name", [name for name, (_, words) in MISBEHAVIOURS.items()
+                                          if words != "was stopped after"]
+                                 + ["loops in except StudentCodeTimeout"])
 
 
 def _at_bad_value_then_next(model: Model) -> tuple:
@@ -84,7 +91,7 @@ def _at_bad_value_then_next(model: Model) -> tuple:
 
 @pytest.mark.timeout(60)
 @WHERE
-@WHAT
+@SAMPLE
 @CALLBACK
 def test_a_misbehaving_model_function_is_named_and_the_explorer_goes_on(callback, where, name):
     misbehave, words = MISBEHAVIOURS[name]
