@@ -31,7 +31,8 @@ from collections.abc import Callable, Iterator
 
 from vdlab.timelimit import StudentCodeTimeout, is_library_code, time_limit
 
-__all__ = ["TIME_LIMIT", "StudentCodeError", "StudentCodeTimeout", "run_student"]
+__all__ = ["TIME_LIMIT", "StudentCodeError", "StudentCodeTimeout", "raised", "run_student",
+           "student_line"]
 
 TIME_LIMIT = 2.0  # [s] the usual limit for one call
 
@@ -104,6 +105,14 @@ def _message(what: str, error: BaseException) -> str:
         return (f"{what} calls itself again and again without end{where} (RecursionError: "
                 "maximum recursion depth exceeded). Does it call itself where it should "
                 "call another function?")
+    return raised(what, error)
+
+
+def raised(what: str, error: BaseException) -> str:
+    """"Your eom raised KeyError: 'omega' in the line `...`.": what the student's code
+    raised, and in which of its lines."""
+    line = student_line(error)
+    where = f" in the line `{line}`" if line else ""
     return f"{what} raised {type(error).__name__}{_args(error)}{where}."
 
 

@@ -45,7 +45,7 @@ from vdlab.explore import _canvas
 from vdlab.explore.ahead import FramesAhead, step_number
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.parameters import Parameter
-from vdlab.student_code import TIME_LIMIT, StudentCodeError, run_student, student_line
+from vdlab.student_code import TIME_LIMIT, StudentCodeError, raised, run_student
 
 __all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits", "nice_limit",
            "who_runs"]
@@ -293,14 +293,13 @@ class Explorer:
     def _setup_custom(ax, panel: Panel) -> Callable[[dict | None, bool], str | None]:
         """A custom panel (perhaps a student's): set up now, where an error reaches the
         cell; its update runs under run_student and gives back what went wrong, if anything."""
-        name = getattr(panel.custom, "__name__", "custom")
+        name = _name(panel.custom)
         what = f"The custom panel function {name}(ax) of Panel({panel.ylabel!r})"
         update = run_student(panel.custom, ax, limit=TIME_LIMIT, what=what)
         if not callable(update):
             raise TypeError(f"{what} must return its update(result, autoscale) function, "
                             f"got {update!r}")
-        what = (f"The update(result, autoscale) function {getattr(update, '__name__', '')} "
-                f"that {name}(ax) returned")
+        what = f"The update(result, autoscale) function {_name(update)} that {name}(ax) returned"
 
         def checked(result: dict | None, autoscale: bool) -> str | None:
             if result is None:
@@ -607,10 +606,7 @@ def _call_model(function: Callable, *args, what: str) -> tuple[object, str | Non
     except StudentCodeError as problem:
         return None, str(problem)
     except Exception as problem:  # (run_student turns everything else into one)
-        line = student_line(problem)
-        return None, (f"{what} raised {type(problem).__name__}"
-                      + (f": {problem}" if str(problem) else "")
-                      + (f" in the line `{line}`" if line else ""))
+        return None, raised(what, problem)
 
 
 def _explain(problem: Exception) -> str:
