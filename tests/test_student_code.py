@@ -264,15 +264,23 @@ def test_a_library_s_clean_up_runs_when_the_code_is_stopped(where):
 def test_a_timer_someone_else_set_rings_on_time():
     """pytest-timeout (and others) use SIGALRM too: their timer keeps its time and handler."""
     rang = []  # for each ring: was the student's code running?
+    running = [False]
 
     def theirs(signum, frame):
-        rang.append(any(f.f_code is _swallow_sleep.__code__ for f in _frames(frame)))
+        rang.append(running[0])
+
+    def student():
+        running[0] = True
+        try:
+            _swallow_sleep()
+        finally:
+            running[0] = False
 
     previous = signal.signal(signal.SIGALRM, theirs)
     try:
         signal.setitimer(signal.ITIMER_REAL, 0.4)
         with pytest.raises(StudentCodeError):
-            run_student(_swallow_sleep, limit=0.8)
+            run_student(student, limit=0.8)
         assert rang == [True]  # it rang once, during the student's code
         before_set = time.perf_counter()
         signal.setitimer(signal.ITIMER_REAL, 3.0)
@@ -281,8 +289,10 @@ def test_a_timer_someone_else_set_rings_on_time():
         before_read = time.perf_counter()
         left, _ = signal.getitimer(signal.ITIMER_REAL)
         after_read = time.perf_counter()
-        # given back with the time it had left (the kernel's timer went on meanwhile)
-        assert 3.0 - (after_read - before_set) - 0.01 <= left <= 3.0 - (before_read - after_set)
+        # given back with the time it had left (the kernel's timer went on meanwhile; it
+        # counts in its own ticks, hence 0.01 s either way)
+        assert 3.0 - (after_read - before_set) - 0.01 <= left \
+            <= 3.0 - (before_read - after_set) + 0.01
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
