@@ -4,8 +4,7 @@ kernel (nbclient), with every matplotlib Figure they create recorded, and axe-co
 ``executed(tmp)`` runs each solution notebook with one extra cell after its first
 (which holds the ``%matplotlib`` line): it records every Figure created from then on,
 and a last extra cell reports, for each figure, the style of its lines. The executed
-notebooks (without the extra cells) are written to ``tmp`` for the HTML export and the
-browser scans.
+notebooks (without the extra cells) are written to ``tmp`` for the HTML export.
 """
 
 from __future__ import annotations
@@ -72,16 +71,10 @@ def execute(path: Path, out_dir: Path) -> tuple[Path, list]:
     return out, figures
 
 
-_EXECUTED: dict = {}
-
-
-def executed_notebooks(tmp_factory) -> dict:
-    """Every solution notebook executed (execute()), once per test process: both
-    accessibility test files use them. {name: (executed path, figures)}"""
-    if not _EXECUTED:
-        out = tmp_factory.mktemp("executed")
-        _EXECUTED.update({p.name: execute(p, out) for p in SOLUTIONS})
-    return _EXECUTED
+def executed_notebooks(out_dir: Path) -> dict:
+    """Every solution notebook executed (execute()) into ``out_dir``:
+    {name: (executed path, figures)}."""
+    return {p.name: execute(p, out_dir) for p in SOLUTIONS}
 
 
 def images(nb_path: Path) -> list[tuple[str, str]]:

@@ -1,12 +1,13 @@
 """Every figure says what it shows in words, and no two compared curves differ by colour
-alone (issue 22, items 1 and 4), checked in real kernels."""
+alone (issue 22, items 1 and 4), checked in real kernels. The course notebooks' own
+figures are checked in test_accessibility_pages.py, on the executed notebooks it exports
+(one execution of each, not two)."""
 
 from __future__ import annotations
 
 import html
 import re
 
-import accessibility_support as acc
 import nbformat
 import numpy as np
 import pytest
@@ -84,47 +85,3 @@ def test_inline_figures_carry_alt_text_in_a_real_kernel(tmp_path):
         (shown,) = [o["data"] for o in cell.outputs if "image/png" in o.get("data", {})]
         # the very picture of the <img> (one drawing per figure, not two)
         assert f'src="data:image/png;base64,{shown["image/png"].strip()}"' in shown["text/html"]
-
-
-@pytest.fixture(scope="module")
-def executed(tmp_path_factory):
-    """The solution notebooks executed once (accessibility_support.execute)."""
-    return acc.executed_notebooks(tmp_path_factory)
-
-
-@pytest.mark.timeout(900)
-def test_no_figure_in_the_notebooks_has_an_empty_or_placeholder_alt(executed):
-    for name, (path, _figs) in executed.items():
-        shown = acc.images(path)
-        assert shown, f"{name}: no figure output at all"
-        bad = [(cell, alt) for cell, alt in shown
-               if len(alt.strip()) < 20 or acc.PLACEHOLDER in alt]
-        assert not bad, f"{name}: figures without a real alt text: {bad}"
-
-
-def _compared(ax: dict) -> list[dict]:
-    """The curves of an axes (a diagram with its axis off has none): visible lines of
-    several points."""
-    if not ax["axison"]:
-        return []
-    return [line for line in ax["lines"] if line["visible"] and line["n"] >= 3]
-
-
-@pytest.mark.timeout(900)
-def test_no_two_compared_curves_differ_by_colour_alone(executed):
-    """Every Figure the notebooks create: in each axes, two curves of different colours
-    also differ in line style or marker."""
-    problems, checked = [], 0
-    for name, (_path, figs) in executed.items():
-        for fig in figs:
-            for ax in fig["axes"]:
-                lines = _compared(ax)
-                for i, a in enumerate(lines):
-                    for b in lines[i + 1:]:
-                        checked += 1
-                        if a["color"] != b["color"] and (a["ls"], a["marker"]) == \
-                                (b["ls"], b["marker"]):
-                            problems.append(f"{name}: {fig['title'] or ax['title'] or ax['ylabel']}"
-                                            f": {a['label']} vs {b['label']} ({a['ls']})")
-    assert checked > 10, f"only {checked} pairs of curves found: the walk saw no figures"
-    assert not problems, "curves told apart by colour alone:\n" + "\n".join(problems)

@@ -2,12 +2,16 @@
 Chromium, and driven by the keyboard alone (issue 22).
 
 * the exported pages (`make html`'s template, on the executed solution notebooks):
-  no violation, and every image has a real alt text;
+  no violation, and every image has a real alt text; the same executed notebooks: no
+  figure output without a real alt text, no two curves told apart by colour alone;
 * the animations as standalone pages: no violation; Space plays and pauses, the arrow
   keys step a frame, the time is announced on pause;
 * the lecture page (Voila, as `make present`): no violation; Tab reaches each
   explorer's first slider, the arrow keys change its value, the frame and the figure's
   aria-label; Enter on Pin adds ghost curves, Enter on Reset puts the slider back.
+
+The notebooks' outputs in JupyterLab are scanned in test_browser.py, during its own run
+of each notebook there (one run of each in a real Lab, not two).
 
 axe-core comes from npm (package.json at the repository root; `npm ci`).
 """
@@ -41,7 +45,7 @@ def _assert_clean(page, what: str, include: list[str] | None = None) -> None:
 
 # ------------------------------------------------------------------------- exported pages
 @pytest.fixture(scope="module")
-def exported(tmp_path_factory):
+def exported(tmp_path_factory, executed):
     """The executed solution notebooks as `make html` writes them (its template)."""
     from nbconvert import HTMLExporter
 
@@ -49,7 +53,7 @@ def exported(tmp_path_factory):
     exporter = HTMLExporter(template_name="vdlab_html",
                             extra_template_basedirs=[str(ROOT / "vdlab" / "templates")])
     pages = {}
-    for name, (path, _figures) in acc.executed_notebooks(tmp_path_factory).items():
+    for name, (path, _figures) in executed.items():
         body, _resources = exporter.from_filename(str(path))
         pages[name] = out / (path.stem + ".html")
         pages[name].write_text(body, encoding="utf-8")
@@ -72,6 +76,51 @@ def test_exported_pages_pass_axe_and_every_image_has_a_real_alt(browser, exporte
             _assert_clean(page, f"{name} exported")
     finally:
         page.close()
+
+
+@pytest.fixture(scope="module")
+def executed(tmp_path_factory):
+    """The solution notebooks executed once (accessibility_support.execute), for
+    the figure checks below and the exported pages."""
+    return acc.executed_notebooks(tmp_path_factory.mktemp("executed"))
+
+
+@pytest.mark.timeout(900)
+def test_no_figure_in_the_notebooks_has_an_empty_or_placeholder_alt(executed):
+    for name, (path, _figs) in executed.items():
+        shown = acc.images(path)
+        assert shown, f"{name}: no figure output at all"
+        bad = [(cell, alt) for cell, alt in shown
+               if len(alt.strip()) < 20 or acc.PLACEHOLDER in alt]
+        assert not bad, f"{name}: figures without a real alt text: {bad}"
+
+
+def _compared(ax: dict) -> list[dict]:
+    """The curves of an axes (a diagram with its axis off has none): visible lines of
+    several points."""
+    if not ax["axison"]:
+        return []
+    return [line for line in ax["lines"] if line["visible"] and line["n"] >= 3]
+
+
+@pytest.mark.timeout(900)
+def test_no_two_compared_curves_differ_by_colour_alone(executed):
+    """Every Figure the notebooks create: in each axes, two curves of different colours
+    also differ in line style or marker."""
+    problems, checked = [], 0
+    for name, (_path, figs) in executed.items():
+        for fig in figs:
+            for ax in fig["axes"]:
+                lines = _compared(ax)
+                for i, a in enumerate(lines):
+                    for b in lines[i + 1:]:
+                        checked += 1
+                        if a["color"] != b["color"] and (a["ls"], a["marker"]) == \
+                                (b["ls"], b["marker"]):
+                            problems.append(f"{name}: {fig['title'] or ax['title'] or ax['ylabel']}"
+                                            f": {a['label']} vs {b['label']} ({a['ls']})")
+    assert checked > 10, f"only {checked} pairs of curves found: the walk saw no figures"
+    assert not problems, "curves told apart by colour alone:\n" + "\n".join(problems)
 
 
 # ------------------------------------------------------------------------- animations
@@ -208,48 +257,3 @@ def test_every_explorer_works_from_the_keyboard_alone(lecture):
         # the next explorer's controls come after this one's
         _tab_to(page, i, "Clear pins")
         page.keyboard.press("Enter")
-
-
-# ------------------------------------------------------------------------- JupyterLab
-LAB_NOTEBOOKS = [str(p.relative_to(ROOT / "notebooks")) for p in (*acc.SOLUTIONS, bs.LECTURE)]
-# JupyterLab's own chrome (menus, toolbars, side bars) is not vdlab's: only the outputs
-# are scanned. What axe finds in the whole page is printed for the record (pytest -s).
-OUTPUTS = ".jp-NotebookPanel:not(.lm-mod-hidden) .jp-OutputArea-output"
-
-
-@pytest.fixture(scope="module")
-def lab_page(browser, tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("a11y-lab")
-    server = bs.JupyterLab(bs.copy_notebooks(tmp), tmp / "lab").start()
-    page = browser.new_page(viewport={"width": 1400, "height": 900})
-    try:
-        page.goto(f"{server.base}/lab?reset&token={server.token}", timeout=90_000)
-        page.wait_for_function("() => window.jupyterapp && window.jupyterapp.started",
-                               timeout=90_000)
-        page.evaluate("async () => { await window.jupyterapp.started; "
-                      "await window.jupyterapp.restored; }")
-        yield page, server
-    finally:
-        page.close()
-        server.stop()
-
-
-@pytest.mark.timeout(900)
-@pytest.mark.parametrize("path", LAB_NOTEBOOKS)
-def test_notebook_outputs_in_jupyterlab_pass_axe(lab_page, path):
-    page, server = lab_page
-    nb = bs.Notebook(page, server, path).open_in_app()
-    try:
-        nb.run_all()
-        page.wait_for_timeout(1000)  # the last widgets and figures drawn
-        assert not nb.errors(), nb.errors()
-        images = page.evaluate(f"() => [...document.querySelectorAll('{OUTPUTS} img')]"
-                               ".map(i => i.getAttribute('alt') || '')")
-        assert images or "lecture" in path, f"{path}: no figure in the outputs"
-        assert all(len(a) >= 20 for a in images), f"{path}: images without alt text {images}"
-        chrome = acc.axe_scan(page)
-        print(f"\n{path}: axe in the whole JupyterLab page: {acc.summary(chrome)}")
-        _assert_clean(page, f"{path} outputs in JupyterLab", [OUTPUTS])
-    finally:
-        page.evaluate(bs.JS_CLOSE_ALL)
-        server.shutdown_kernels()

@@ -20,7 +20,10 @@ import vdlab
 from vdlab import animate
 from vdlab.animate import Animation, pendulum_animation, quarter_car_animation, wheel_animation
 
-CLICKS = 50  # first clicks on play per animation, the page loaded again before each
+# First clicks on play per animation, the page loaded again before each. The bug froze
+# about 1 click in 3: 20 clean clicks of each animation would all have missed it with a
+# chance of (2/3)**60, about 3e-11.
+CLICKS = 20
 
 
 def _pendulum() -> Animation:

@@ -5,7 +5,10 @@ opens a notebook in a private JupyterLab (a throw-away copy of notebooks/), runs
 JupyterLab's own "Run All Cells", and looks at the page: no error output, the widgets
 and the explorers' live canvases drawn, the animation players alive; then it drives
 each explorer's slider with the keyboard and with a mouse drag and checks that new
-frames reach the canvas and its pixels change.
+frames reach the canvas and its pixels change. The same run of each notebook is also
+scanned by axe-core (WCAG 2.1 A and AA, issue 22): its outputs, not JupyterLab's own
+chrome, and every figure's alt text. The other pages vdlab renders are scanned in
+test_accessibility_pages.py.
 
 The Lab app is loaded once per module in one page (loading it costs Chromium about 7 s
 of CPU), and each test opens its notebook there as File > Open does; afterwards every
@@ -26,6 +29,7 @@ import re
 import time
 from pathlib import Path
 
+import accessibility_support as acc
 import browser_support as bs
 import pytest
 
@@ -87,7 +91,7 @@ def _unavailable(reason: str):
 @pytest.fixture(scope="module")
 def lab(tmp_path_factory):
     """A private JupyterLab on a temporary copy of notebooks/, stopped by its PID."""
-    reason = bs.browser_unavailable()
+    reason = bs.browser_unavailable() or acc.have_axe()
     if reason:
         _unavailable(reason)
     tmp = tmp_path_factory.mktemp("browser")
@@ -255,6 +259,24 @@ def _check_players(page, n_calls: int) -> None:
         assert p["after"] != p["before"], f"player {p['id']} script did not run: {p}"
 
 
+# JupyterLab's own chrome (menus, toolbars, side bars) is not vdlab's: only the outputs
+# are scanned. What axe finds in the whole page is printed for the record (pytest -s).
+OUTPUTS = ".jp-NotebookPanel:not(.lm-mod-hidden) .jp-OutputArea-output"
+
+
+def _check_outputs_pass_axe(page, path: str) -> None:
+    """The notebook's outputs pass axe-core's WCAG 2.1 A and AA rules, and every figure
+    in them has a real alt text (the lecture notebook's figures are live canvases)."""
+    images = page.evaluate(f"() => [...document.querySelectorAll('{OUTPUTS} img')]"
+                           ".map(i => i.getAttribute('alt') || '')")
+    assert images or path == LECTURE, f"{path}: no figure in the outputs"
+    bad = [a for a in images if len(a.strip()) < 20 or acc.PLACEHOLDER in a]
+    assert not bad, f"{path}: images without a real alt text {bad}"
+    print(f"\n{path}: axe in the whole JupyterLab page: {acc.summary(acc.axe_scan(page))}")
+    found = acc.axe_scan(page, [OUTPUTS])
+    assert not found, f"{path} outputs in JupyterLab: axe-core finds {acc.summary(found)}"
+
+
 def _number(readout: str) -> float:
     """A slider readout as a number (d3-format writes a Unicode minus sign)."""
     return float(readout.strip().replace("\u2212", "-"))
@@ -309,6 +331,7 @@ def test_notebook_runs_clean_in_jupyterlab(page, lab, path):
             _check_explorers_rendered(page, n_explorers)
         if n_players:
             _check_players(page, n_players)
+        _check_outputs_pass_axe(page, path)
         nb.screenshot_full(_shot_path(path))
 
 
@@ -372,6 +395,11 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
     with _screenshot_on_failure(nb, "explorers"):
         _open_and_run(nb)
         _check_explorers_rendered(page, len(EXPLORERS))
+        _check_outputs_pass_axe(page, LECTURE)
+        # The kernel sends no frames ahead after a solve slower than AHEAD_SLOW, which a
+        # busy machine can make any solve (a quiet CI run lost the quarter car's this way):
+        # this test is about the frames ahead, so they are sent however long a solve took.
+        nb.execute("import math\nfrom vdlab.explore import ahead\nahead.AHEAD_SLOW = math.inf")
         any_asked = False
         for name in EXPLORERS:
             box = page.locator(EXPLORER_OUTPUT).filter(has_text=TITLES[name]).first

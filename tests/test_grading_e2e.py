@@ -50,8 +50,12 @@ SUBMISSIONS = {  # student -> {grade id of a solution cell: its source}
     "wrong_sign": {"pendulum_eom": EOM.format(z2dot=DAMPING_SIGN),
                    "period-small-angle": PERIOD.format("-2 * np.pi * np.sqrt(L / g)")},
     "blank": None,  # the release as it is
+    # A loop that never ends. It sleeps, so the cell that --cell-timeout stops (the
+    # handout's direct call of the function) waits out its 30 s without taking a core from
+    # the other tests; a busy loop is stopped the same way (tests/test_student_code.py).
     "hang_in_check": {"pendulum_eom": EOM.format(z2dot="0.0").replace(
-        "    z1 = z[0]", "    while True:\n        pass\n    z1 = z[0]")},
+        "    z1 = z[0]",
+        "    import time\n    while True:\n        time.sleep(0.01)\n    z1 = z[0]")},
     "hang_at_top": {"period-reading": "import time\nwhile True:\n    time.sleep(0.1)"},
     "crash": {"period-reading": "import os\nos._exit(1)"},
     "wrapper": {"pendulum_eom": "def pendulum_eom(t, z, g, L, b, m):\n"

@@ -122,17 +122,16 @@ NOTEBOOKS = ["notebooks/solutions/04_spring.ipynb", "notebooks/student/04_spring
 def test_the_registry_driven_tests_pick_the_new_session_up_and_pass(copy):
     """Every file above has tests of the spring, and they pass, as do both notebooks
     under nbval with tests/conftest.py's second run and key answers."""
-    args = ["-m", "pytest", "-p", "no:xdist", "-p", "no:cacheprovider", "-q", "--nbval-lax",
-            "--nbval-current-env", "--nbval-cell-timeout=300", *REGISTRY_TESTS, *NOTEBOOKS,
-            "-k", "spring"]
-    listed = _run(copy, *args, "--collect-only", timeout=300)
-    assert listed.returncode == 0, listed.stdout[-3000:] + listed.stderr[-3000:]
-    ids = [line for line in listed.stdout.splitlines() if "::" in line]
-    for path in REGISTRY_TESTS + NOTEBOOKS:
-        assert any(i.startswith(path + "::") for i in ids), f"{path} does not test the spring"
-    assert any(i.endswith("::key answers") for i in ids)
-    ran = _run(copy, *args)
+    ran = _run(copy, "-m", "pytest", "-p", "no:xdist", "-p", "no:cacheprovider", "-q", "-rA",
+               "--nbval-lax", "--nbval-current-env", "--nbval-cell-timeout=300",
+               *REGISTRY_TESTS, *NOTEBOOKS, "-k", "spring")
     assert ran.returncode == 0, ran.stdout[-6000:] + ran.stderr[-2000:]
+    # -rA lists every test that passed, one "PASSED <node id>" line each
+    passed = [line.removeprefix("PASSED ") for line in ran.stdout.splitlines()
+              if line.startswith("PASSED ")]
+    for path in REGISTRY_TESTS + NOTEBOOKS:
+        assert any(i.startswith(path + "::") for i in passed), f"{path} does not test the spring"
+    assert any(i.endswith("::key answers") for i in passed)
 
 
 def test_the_lecture_notebook_shows_the_new_explorer(copy):

@@ -27,8 +27,17 @@ from vdlab.explore import engine, study
 from vdlab.student_code import StudentCodeError, run_student
 from vdlab.timelimit import StudentCodeTimeout, time_limit
 
-LIMIT = 0.5  # [s] the limits of run_student here (the explorers' and check's are their own)
+LIMIT = 0.5  # [s] run_student's, the explorers' and parameter_study's here (check's is its own)
 GRACE = 10.0  # [s] "stopped and answered": generous, for a loaded machine
+
+
+@pytest.fixture(autouse=True)
+def _short_explorer_limits(monkeypatch):
+    """The explorers and parameter_study give a solve student_code's TIME_LIMIT (2 s); here
+    LIMIT, so a misbehaviour that runs into the limit costs a quarter of the time. What these
+    tests ask is that the code is stopped and answered, not how long the limit is."""
+    monkeypatch.setattr(engine, "TIME_LIMIT", LIMIT)
+    monkeypatch.setattr(study, "TIME_LIMIT", LIMIT)
 
 
 def _recurse(depth=0):
