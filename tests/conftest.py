@@ -164,3 +164,17 @@ def _no_fallbacks_from_earlier_tests():
     provenance = sys.modules.get("vdlab.exercises._provenance")
     if provenance is not None:
         provenance.FALLBACKS.clear()
+
+
+@pytest.fixture
+def short_explorer_limits(monkeypatch):
+    """The explorers and parameter_study give a solve student_code's TIME_LIMIT (2 s); with
+    this fixture 0.5 s (test_student_code.LIMIT), so a misbehaviour that runs into the limit
+    costs a quarter of the time. The tests that use it ask that the code is stopped and
+    answered, not how long the limit is."""
+    from test_student_code import LIMIT
+
+    from vdlab.explore import engine, study
+
+    monkeypatch.setattr(engine, "TIME_LIMIT", LIMIT)
+    monkeypatch.setattr(study, "TIME_LIMIT", LIMIT)

@@ -14,9 +14,10 @@ The Lab app is loaded once per module in one page (loading it costs Chromium abo
 of CPU), and each test opens its notebook there as File > Open does; afterwards every
 document is closed and every kernel shut down.
 
-Screenshots go to test-artifacts/browser/ (git-ignored), one per notebook and
-explorer, also when a test fails. Needs /usr/bin/chromium and Python playwright (no
-downloaded browser): without them the tests are skipped, or fail when CI=true.
+Screenshots go to test-artifacts/browser/ (git-ignored) when a test fails, and with
+VDLAB_SCREENSHOTS=1 one of each notebook and explorer after a clean run too. Needs
+/usr/bin/chromium and Python playwright (no downloaded browser): without them the tests
+are skipped, or fail when CI=true.
 """
 
 from __future__ import annotations
@@ -37,6 +38,9 @@ from vdlab import animate, explore
 
 ROOT = bs.ROOT
 ARTIFACTS = ROOT / "test-artifacts" / "browser"
+# Screenshots of clean runs, for a person to look at (a whole notebook costs Chromium about
+# 3 s): only when asked for. A failure always leaves one.
+SCREENSHOTS = os.environ.get("VDLAB_SCREENSHOTS") == "1"
 # The solution notebooks run in the real Lab. Their student copies are generated from
 # them with the same explorer and animation calls, and nbval executes every student
 # cell in a kernel; a second browser run of each (about 90 s) would add little.
@@ -332,7 +336,8 @@ def test_notebook_runs_clean_in_jupyterlab(page, lab, path):
         if n_players:
             _check_players(page, n_players)
         _check_outputs_pass_axe(page, path)
-        nb.screenshot_full(_shot_path(path))
+        if SCREENSHOTS:
+            nb.screenshot_full(_shot_path(path))
 
 
 def _frames(canvas) -> int:
@@ -459,7 +464,8 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
                 shot = _settled_shot(canvas)
                 box.get_by_role("button", name="sine", exact=True).click()
                 _wait_new_pixels(canvas, shot, "quarter car: the sine road was chosen")
-            box.screenshot(path=str(_shot_path(f"explorer-{name}")))
+            if SCREENSHOTS:
+                box.screenshot(path=str(_shot_path(f"explorer-{name}")))
         nb.wait_settled()
         assert not nb.errors(), nb.errors()
         # the page asked for some of the drags' frames (so the check above ran), and code

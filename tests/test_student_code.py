@@ -30,14 +30,8 @@ from vdlab.timelimit import StudentCodeTimeout, time_limit
 LIMIT = 0.5  # [s] run_student's, the explorers' and parameter_study's here (check's is its own)
 GRACE = 10.0  # [s] "stopped and answered": generous, for a loaded machine
 
-
-@pytest.fixture(autouse=True)
-def _short_explorer_limits(monkeypatch):
-    """The explorers and parameter_study give a solve student_code's TIME_LIMIT (2 s); here
-    LIMIT, so a misbehaviour that runs into the limit costs a quarter of the time. What these
-    tests ask is that the code is stopped and answered, not how long the limit is."""
-    monkeypatch.setattr(engine, "TIME_LIMIT", LIMIT)
-    monkeypatch.setattr(study, "TIME_LIMIT", LIMIT)
+# the explorers and parameter_study stop a solve after LIMIT, not 2 s (tests/conftest.py)
+pytestmark = pytest.mark.usefixtures("short_explorer_limits")
 
 
 def _recurse(depth=0):
@@ -182,9 +176,12 @@ def test_the_explorer_shows_what_the_code_did_and_goes_on(where, name):
 @pytest.mark.timeout(60)
 @WHERE
 @WHAT
-def test_check_answers_with_what_the_code_did(where, name):
-    """(With check's own limit: 40 calls that recurse 1000 deep need more than 0.5 s.)"""
+def test_check_answers_with_what_the_code_did(where, name, monkeypatch):
+    """With check's own limit (40 calls that recurse 1000 deep need more than 0.5 s), but
+    for the code that always runs into it, which is stopped after 1 s here."""
     misbehave, words = MISBEHAVIOURS[name]
+    if words == "was stopped after":
+        monkeypatch.setattr(exercises, "TIME_LIMIT", 1.0)
 
     def student(t, z, g, L, b, m):
         misbehave()

@@ -21,6 +21,9 @@ from vdlab.explore import Line, Model, Panel, engine, explorer
 from vdlab.parameters import Parameter, ParameterTable
 from vdlab.student_code import StudentCodeError
 
+# the explorer stops a frame after LIMIT, not 2 s (tests/conftest.py)
+pytestmark = pytest.mark.usefixtures("short_explorer_limits")
+
 BAD_K = 400.0  # [N/m] the slider value where the student's function misbehaves
 
 TABLE = ParameterTable(
