@@ -9,12 +9,13 @@ close to its limit the code is stopped is measured by benchmarks/timelimit.py.
 from __future__ import annotations
 
 import signal
+import sys
 import threading
 import time
 
 import pytest
 
-from vdlab.timelimit import StudentCodeTimeout, time_limit
+from vdlab.timelimit import StudentCodeTimeout, alarm, time_limit
 
 pytestmark = pytest.mark.timeout(120)
 
@@ -123,6 +124,20 @@ def test_fast_code_runs_and_everything_is_put_back():
     assert signal.getsignal(signal.SIGALRM) is previous
     assert signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
     time.sleep(LIMIT + 0.1)  # no late alarm arrives
+
+
+def test_a_ring_as_the_block_is_left_does_nothing():
+    """The timer repeats once a deadline has passed, and a ring can come while the last
+    block is being left: after its __exit__ has marked it no longer inside, before end()
+    stops the timer. With no deadline left, that ring stops the timer and raises nothing
+    (it used to ask for a timer in infinity: OverflowError out of the student's block)."""
+    limit = time_limit(LONG)
+    with limit:
+        limit.inside = False  # the state the first line of __exit__ leaves
+        alarm._on_alarm(signal.SIGALRM, sys._getframe())
+        assert signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
+        limit.inside = True
+    assert signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
 
 
 def test_an_outer_limit_is_not_extended_by_an_inner_one():

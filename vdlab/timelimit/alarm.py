@@ -63,6 +63,11 @@ class _Alarm:
 
 
 def ring_in(delay: float) -> None:
+    """Ring in ``delay`` s, then every AGAIN s; not at all if no deadline is left (inf: a
+    ring that came as the last block was being left, before its end() stopped the timer)."""
+    if delay == math.inf:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        return
     signal.setitimer(signal.ITIMER_REAL, max(delay, 1e-4), AGAIN)
 
 
