@@ -97,6 +97,11 @@ def images(nb_path: Path) -> list[tuple[str, str]]:
     return found
 
 
+def real_alt(alt: str) -> bool:
+    """An alt text that says something: 20 characters or more, and not Jupyter's placeholder."""
+    return len(alt.strip()) >= 20 and PLACEHOLDER not in alt
+
+
 def have_axe() -> str | None:
     """Why axe-core cannot run here, or None."""
     if not AXE.exists():
@@ -125,3 +130,9 @@ def axe_scan(page, include: list[str] | None = None) -> list[dict]:
 def summary(violations: list[dict]) -> str:
     return "; ".join(f"{v['id']} ({v['impact']}, {len(v['nodes'])}): {v['nodes'][:2]}"
                      for v in violations) or "none"
+
+
+def assert_clean(page, what: str, include: list[str] | None = None) -> None:
+    """No axe-core violation on the page (or inside the ``include`` selectors)."""
+    found = axe_scan(page, include)
+    assert not found, f"{what}: axe-core finds {summary(found)}"

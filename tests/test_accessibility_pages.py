@@ -38,11 +38,6 @@ def browser():
         yield chromium
 
 
-def _assert_clean(page, what: str, include: list[str] | None = None) -> None:
-    found = acc.axe_scan(page, include)
-    assert not found, f"{what}: axe-core finds {acc.summary(found)}"
-
-
 # ------------------------------------------------------------------------- exported pages
 @pytest.fixture(scope="module")
 def exported(tmp_path_factory, executed):
@@ -70,10 +65,10 @@ def test_exported_pages_pass_axe_and_every_image_has_a_real_alt(browser, exporte
             assert len(images) >= 5, f"{name}: {len(images)} images"
             for img in images:
                 alt = img.get("alt") or ""
-                assert len(alt.strip()) >= 20 and acc.PLACEHOLDER not in alt, \
+                assert acc.real_alt(alt), \
                     f"{name}: an image with alt {alt!r}"
             page.goto(path.as_uri())
-            _assert_clean(page, f"{name} exported")
+            acc.assert_clean(page, f"{name} exported")
     finally:
         page.close()
 
@@ -90,8 +85,7 @@ def test_no_figure_in_the_notebooks_has_an_empty_or_placeholder_alt(executed):
     for name, (path, _figs) in executed.items():
         shown = acc.images(path)
         assert shown, f"{name}: no figure output at all"
-        bad = [(cell, alt) for cell, alt in shown
-               if len(alt.strip()) < 20 or acc.PLACEHOLDER in alt]
+        bad = [(cell, alt) for cell, alt in shown if not acc.real_alt(alt)]
         assert not bad, f"{name}: figures without a real alt text: {bad}"
 
 
@@ -131,7 +125,7 @@ def test_an_animation_page_passes_axe_and_plays_from_the_keyboard(browser, tmp_p
     with bs.page_recording_errors(browser) as page:
         page.goto(path.as_uri())
         assert page.title() and page.get_attribute("html", "lang") == "en"
-        _assert_clean(page, f"{name} animation page")
+        acc.assert_clean(page, f"{name} animation page")
         scrub = page.locator('[data-part="scrub"]')
         status = page.locator('[data-part="status"]')
         page.keyboard.press("Tab")  # the first control: play
@@ -172,7 +166,7 @@ def lecture(browser):
 @pytest.mark.timeout(300)
 def test_the_lecture_page_passes_axe(lecture):
     lecture.wait_for_timeout(500)
-    _assert_clean(lecture, "the Voila lecture page")
+    acc.assert_clean(lecture, "the Voila lecture page")
     names = lecture.evaluate("() => [...document.querySelectorAll('.noUi-handle')]"
                              ".map(h => h.getAttribute('aria-label'))")
     assert len(names) >= bs.lecture_sliders() and all(names), names
@@ -189,7 +183,7 @@ def test_the_projector_mode_passes_axe(browser, monkeypatch):
             bs.open_lecture(page, server.url)
             # the projector's layout, in every explorer
             assert page.locator(".vdlab-large").count() >= len(explore.EXPLORERS)
-            _assert_clean(page, "the lecture page in projector mode")
+            acc.assert_clean(page, "the lecture page in projector mode")
         finally:
             page.close()
 

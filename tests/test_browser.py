@@ -274,11 +274,10 @@ def _check_outputs_pass_axe(page, path: str) -> None:
     images = page.evaluate(f"() => [...document.querySelectorAll('{OUTPUTS} img')]"
                            ".map(i => i.getAttribute('alt') || '')")
     assert images or path == LECTURE, f"{path}: no figure in the outputs"
-    bad = [a for a in images if len(a.strip()) < 20 or acc.PLACEHOLDER in a]
+    bad = [a for a in images if not acc.real_alt(a)]
     assert not bad, f"{path}: images without a real alt text {bad}"
     print(f"\n{path}: axe in the whole JupyterLab page: {acc.summary(acc.axe_scan(page))}")
-    found = acc.axe_scan(page, [OUTPUTS])
-    assert not found, f"{path} outputs in JupyterLab: axe-core finds {acc.summary(found)}"
+    acc.assert_clean(page, f"{path} outputs in JupyterLab", [OUTPUTS])
 
 
 def _number(readout: str) -> float:
