@@ -28,10 +28,10 @@ import warnings
 
 import numpy as np
 
-from vdlab.braking import brake_to_stop
-from vdlab.pendulum import PARAMETERS as PENDULUM
-from vdlab.pendulum import pendulum_period
-from vdlab.quarter_car import (
+from vdlab.ode.solver import ode45
+from vdlab.sessions.pendulum.pendulum import PARAMETERS as PENDULUM
+from vdlab.sessions.pendulum.pendulum import pendulum_period
+from vdlab.sessions.quarter_car.quarter_car import (
     PARAMETERS_1MASS,
     PARAMETERS_2MASS,
     frequency_response_2mass,
@@ -41,9 +41,9 @@ from vdlab.quarter_car import (
     rms_2mass,
     static_equilibrium_2mass,
 )
-from vdlab.roads import iso8608_road
-from vdlab.solver import ode45
-from vdlab.tyre import BRAKING, accelerate
+from vdlab.sessions.quarter_car.roads import iso8608_road
+from vdlab.sessions.tyre.braking import brake_to_stop
+from vdlab.sessions.tyre.tyre import BRAKING, accelerate
 
 Q1 = PARAMETERS_1MASS.defaults()
 Q2 = PARAMETERS_2MASS.defaults()

@@ -16,7 +16,7 @@ For each of the handout's five cases the same equations are solved by
     inf       the same solve_ivp call at its own default max_step=inf (for information)
     on RK45   vdlab's checked equations, given a read-only copy of z as ode45 gives
               them, on solve_ivp's RK45 with naive's settings: what vdlab would cost
-              without its own Dormand-Prince stepper (vdlab._dopri, Python floats).
+              without its own Dormand-Prince stepper (vdlab.ode._dopri, Python floats).
               The stepper stays only while RK45/naive is above 1.11 (0.9x the speed)
     Octave    the handout's MATLAB code (benchmarks/octave/*.m) under GNU Octave's
               ode45, if `octave-cli` is on the PATH (Debian package `octave`)
@@ -48,10 +48,10 @@ from scipy.integrate import solve_ivp
 
 import vdlab
 from vdlab import ode45, pendulum_eom, quarter_1mass_eom, quarter_2mass_eom, tyre_forces_eom
-from vdlab.pendulum import PARAMETERS as PEND
-from vdlab.quarter_car import PARAMETERS_1MASS as ONE
-from vdlab.quarter_car import PARAMETERS_2MASS as TWO
-from vdlab.tyre import BRAKING, DRIVING
+from vdlab.sessions.pendulum.pendulum import PARAMETERS as PEND
+from vdlab.sessions.quarter_car.quarter_car import PARAMETERS_1MASS as ONE
+from vdlab.sessions.quarter_car.quarter_car import PARAMETERS_2MASS as TWO
+from vdlab.sessions.tyre.tyre import BRAKING, DRIVING
 
 TSPAN = (0.0, 10.0)  # every handout case runs for 10 s
 RTOL, ATOL = 1e-3, 1e-6  # MATLAB's RelTol and AbsTol, ode45's defaults

@@ -17,7 +17,7 @@ import statistics
 import threading
 import time
 
-from vdlab.timelimit import StudentCodeTimeout, time_limit
+from vdlab.sandbox.timelimit import StudentCodeTimeout, time_limit
 
 LIMIT = 0.2  # [s]
 

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from vdlab import pendulum
+from vdlab.sessions.pendulum import pendulum
 
 # --------------------------------------------------------------------------------------
 # The notebook's key answers (tests/test_notebooks.py reads them from its kernel)

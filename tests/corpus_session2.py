@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from vdlab import quarter_car, roads
+from vdlab.sessions.quarter_car import quarter_car, roads
 
 # --------------------------------------------------------------------------------------
 # The notebook's key answers (tests/test_notebooks.py reads them from its kernel)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from handout_code import handout_slip
 
-from vdlab import tyre
+from vdlab.sessions.tyre import tyre
 
 # --------------------------------------------------------------------------------------
 # The notebook's key answers (tests/test_notebooks.py reads them from its kernel)

@@ -36,8 +36,8 @@ from vdlab import (
     step_road,
 )
 from vdlab._validate import ALIASING_MESSAGE
+from vdlab.ode.solver import odeset, solve
 from vdlab.parameters import Parameter, ParameterTable
-from vdlab.solver import odeset, solve
 
 NAN, INF = math.nan, math.inf
 PEND = (9.81, 3.0, 1.0, 1.0)  # g, L, b, m

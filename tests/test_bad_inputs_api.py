@@ -37,10 +37,10 @@ from vdlab import (
     suspension_travel_1mass,
 )
 from vdlab.animate import pendulum_animation
-from vdlab.braking import brake_to_stop
-from vdlab.quarter_car import body_acceleration
-from vdlab.solver import ode45, solve
-from vdlab.tyre import accelerate, handout_stop, magic_formula, tyre_forces_eom
+from vdlab.ode.solver import ode45, solve
+from vdlab.sessions.quarter_car.quarter_car import body_acceleration
+from vdlab.sessions.tyre.braking import brake_to_stop
+from vdlab.sessions.tyre.tyre import accelerate, handout_stop, magic_formula, tyre_forces_eom
 
 PEND = (9.81, 3.0, 1.0, 1.0)  # g, L, b, m
 WHEEL = (0.0, 100 / 3.6, 100 / 3.6 / 0.3)
@@ -79,7 +79,7 @@ def _wheel_eom(t, z):
 
 def _event_stop():
     """The student's way: ode45 with a terminal event on Vx = 0, then the handout's stop."""
-    from vdlab.solver import event
+    from vdlab.ode.solver import event
 
     sol = ode45(_wheel_eom, [0.0, 20.0], list(WHEEL), rtol=1e-10, atol=1e-12,
                 events=event(lambda t, z: z[1], terminal=True, direction=-1))
@@ -232,7 +232,7 @@ def _copy_and_write():
 
 
 def _solver_hints_odeint() -> bool:
-    """Whether ode45 tells an odeint-style f(z, t) apart (vdlab/_integrate.py, the solver's)."""
+    """Whether ode45 tells an odeint-style f(z, t) apart (vdlab/ode/_integrate.py, the solver's)."""
     try:
         ode45(_odeint_pendulum, [0, 1], [0.5, 0.0])
     except Exception as error:  # noqa: BLE001 - only its words matter here
@@ -241,9 +241,9 @@ def _solver_hints_odeint() -> bool:
 
 
 # ode45's own hint comes with the solver helper's branch (its first call, in
-# vdlab/_integrate.py); on a branch without it these rows are expected to fail.
+# vdlab/ode/_integrate.py); on a branch without it these rows are expected to fail.
 SOLVER_HINT = pytest.mark.xfail(not _solver_hints_odeint(), strict=True,
-                                reason="ode45's odeint hint lives in vdlab/_integrate.py")
+                                reason="ode45's odeint hint lives in vdlab/ode/_integrate.py")
 
 
 MESSAGES = [

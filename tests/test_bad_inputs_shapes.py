@@ -40,8 +40,8 @@ from vdlab import (
     suspension_travel_2mass,
 )
 from vdlab.animate import pendulum_animation, quarter_car_animation, wheel_animation
-from vdlab.roads import iso8608_psd
-from vdlab.tyre import handout_stop, magic_formula, slip_ratio
+from vdlab.sessions.quarter_car.roads import iso8608_psd
+from vdlab.sessions.tyre.tyre import handout_stop, magic_formula, slip_ratio
 
 ONE = (440.0, 22000.0, 2800.0)  # m, K, c
 TWO = (40.0, 400.0, 22000.0, 190000.0, 2800.0)  # mu, ms, K, kt, c

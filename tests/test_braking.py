@@ -18,8 +18,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
-from vdlab import tyre
-from vdlab.tyre import (
+from vdlab.sessions.tyre import tyre
+from vdlab.sessions.tyre.tyre import (
     ABS,
     BRAKING,
     accelerate,

@@ -15,10 +15,10 @@ from scipy.integrate import solve_ivp
 
 from vdlab.exercises import ANSWERS, Answer, Value, check_answer, register_answer
 from vdlab.exercises._answers import REGISTRY
-from vdlab.pendulum import PARAMETERS as PENDULUM
-from vdlab.quarter_car import PARAMETERS_1MASS, PARAMETERS_2MASS
-from vdlab.roads import PARAMETERS as ROADS
-from vdlab.tyre import BRAKING, DRIVING
+from vdlab.sessions.pendulum.pendulum import PARAMETERS as PENDULUM
+from vdlab.sessions.quarter_car.quarter_car import PARAMETERS_1MASS, PARAMETERS_2MASS
+from vdlab.sessions.quarter_car.roads import PARAMETERS as ROADS
+from vdlab.sessions.tyre.tyre import BRAKING, DRIVING
 
 
 def _wheel(table, T):

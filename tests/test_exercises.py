@@ -23,7 +23,7 @@ import vdlab
 from vdlab import exercises
 from vdlab._validate import ALIASING_MESSAGE
 from vdlab.exercises import EXERCISES, CheckResult, check, reference, use_or_reference
-from vdlab.timelimit import StudentCodeTimeout
+from vdlab.sandbox.timelimit import StudentCodeTimeout
 
 
 def _corpora() -> dict:
@@ -637,7 +637,7 @@ def test_use_or_reference_flattens_a_column_result_for_the_solver(capsys):
 def test_a_limit_around_check_belongs_to_its_owner(monkeypatch):
     """An explorer's time limit around check() is reported by the explorer, not swallowed."""
     monkeypatch.setattr(exercises, "TIME_LIMIT", 5.0)
-    from vdlab.timelimit import time_limit
+    from vdlab.sandbox.timelimit import time_limit
 
     with pytest.raises(StudentCodeTimeout, match="The explorer"), \
             time_limit(0.3, "The explorer"):
@@ -646,7 +646,7 @@ def test_a_limit_around_check_belongs_to_its_owner(monkeypatch):
 
 def test_a_time_limit_inside_the_student_function_is_theirs():
     """A limit the student's own code sets (say, around a helper) is their function's error."""
-    from vdlab.timelimit import time_limit
+    from vdlab.sandbox.timelimit import time_limit
 
     def guarded_helper(t, z, g, L, b, m):
         with time_limit(0.01, "My helper"):

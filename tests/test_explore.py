@@ -28,9 +28,9 @@ TIGHT = {"method": "DOP853", "rtol": 1e-10, "atol": 1e-12}
 NAMES = list(explore.MODELS)  # the registry: every built-in model has an explorer
 # The handout's values, from the tables (a changed value changes the expected answers too);
 # the explorer's step road and the two tables in their EOMs' argument order.
-ONE = vdlab.quarter_car.PARAMETERS_1MASS.defaults()
-TWO = vdlab.quarter_car.PARAMETERS_2MASS.defaults()
-STEP = vdlab.roads.PARAMETERS["height"].default
+ONE = vdlab.sessions.quarter_car.quarter_car.PARAMETERS_1MASS.defaults()
+TWO = vdlab.sessions.quarter_car.quarter_car.PARAMETERS_2MASS.defaults()
+STEP = vdlab.sessions.quarter_car.roads.PARAMETERS["height"].default
 
 
 def _rest_2mass(**changed: float) -> tuple[float, float]:

@@ -21,7 +21,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from vdlab import explore
-from vdlab.explore.quarter_car_model import quarter_car_model
+from vdlab.sessions.quarter_car.explorer import quarter_car_model
 
 G1, G2 = 9.8, 9.81  # the handout's g for the one- and two-mass models (quarter_car_model)
 

@@ -26,9 +26,9 @@ from scipy.integrate import solve_ivp
 import vdlab
 from vdlab import explore
 from vdlab.explore.solve import integrate
-from vdlab.explore.tyre_model import tyre_model
-from vdlab.solver import event
-from vdlab.tyre import BRAKING
+from vdlab.ode.solver import event
+from vdlab.sessions.tyre.explorer import tyre_model
+from vdlab.sessions.tyre.tyre import BRAKING
 
 REFERENCE_STOP = 1e-6  # [m/s] the reference ends here (see the module's docstring)
 

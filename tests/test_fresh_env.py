@@ -145,5 +145,5 @@ print(json.dumps({"imported": names, "test_packages_here": missing}))
     assert result.returncode == 0, result.stderr[-3000:]
     report = json.loads(result.stdout.splitlines()[-1])
     assert report["test_packages_here"] == []  # the fresh venv really lacks the extras
-    assert {"vdlab.explore.engine", "vdlab.student", "vdlab.server", "vdlab.wheel"} <= \
-        set(report["imported"])
+    assert {"vdlab.explore.engine", "vdlab.student", "vdlab.server",
+            "vdlab.sessions.tyre.wheel"} <= set(report["imported"])

@@ -16,7 +16,10 @@ from pathlib import Path
 import vdlab
 
 ROOT = Path(__file__).resolve().parents[1]
-LAZY = ["animate", "exercises", "explore", "plots", "solver", "tyre"]
+LAZY = ["animate", "exercises", "explore", "plots", "ode", "sandbox", "sessions"]
+# each session's physics, by its short name (vdlab.tyre is vdlab.sessions.tyre.tyre)
+PHYSICS = {"pendulum": "vdlab.sessions.pendulum.pendulum",
+           "tyre": "vdlab.sessions.tyre.tyre"}
 # The widget stack and plotting (over half a second to import, and a script that only
 # evaluates an equation needs none of it); SciPy comes with the solvers.
 HEAVY = ["ipywidgets", "anywidget", "ipympl", "IPython", "PIL", "matplotlib", "matplotlib.pyplot",
@@ -40,7 +43,8 @@ def _fresh_python(code: str) -> dict:
 def test_import_vdlab_loads_no_widget_stack():
     loaded = _fresh_python(
         "import vdlab\n"
-        "report({m: m in sys.modules for m in HEAVY + ['vdlab.' + n for n in LAZY]})"
+        f"report({{m: m in sys.modules for m in HEAVY + ['vdlab.' + n for n in LAZY]"
+        f" + {list(PHYSICS.values())!r}}})"
     )
     assert [m for m, is_loaded in loaded.items() if is_loaded] == []
 
@@ -56,10 +60,12 @@ def test_lazy_submodules_load_on_first_use():
         "report({'before': before, 'after': 'vdlab.explore' in sys.modules,\n"
         "        'modules': [animate.__name__, plots.__name__],\n"
         "        'functions': [callable(f) for f in (study, check, ode45, vdlab.brake_to_stop)],\n"
-        "        'bound': [getattr(vdlab, n).__name__ for n in LAZY]})"
+        "        'bound': [getattr(vdlab, n).__name__ for n in LAZY],\n"
+        f"        'physics': [getattr(vdlab, n).__name__ for n in {list(PHYSICS)!r}]}})"
     )
     assert state == {"before": False, "after": True, "modules": ["vdlab.animate", "vdlab.plots"],
-                     "functions": [True] * 4, "bound": [f"vdlab.{n}" for n in LAZY]}
+                     "functions": [True] * 4, "bound": [f"vdlab.{n}" for n in LAZY],
+                     "physics": list(PHYSICS.values())}
 
 
 def test_lazy_submodules_are_listed():

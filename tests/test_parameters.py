@@ -10,7 +10,10 @@ import pkgutil
 import pytest
 
 import vdlab
-from vdlab import exercises, parameters, pendulum, quarter_car, roads, tyre
+from vdlab import exercises, parameters
+from vdlab.sessions.pendulum import pendulum
+from vdlab.sessions.quarter_car import quarter_car, roads
+from vdlab.sessions.tyre import tyre
 
 
 def _course_tables() -> list:

@@ -12,8 +12,13 @@ import math
 import numpy as np
 import pytest
 
-from vdlab.pendulum import PARAMETERS, pendulum_eom, pendulum_linear_eom, pendulum_period
-from vdlab.solver import event, ode45
+from vdlab.ode.solver import event, ode45
+from vdlab.sessions.pendulum.pendulum import (
+    PARAMETERS,
+    pendulum_eom,
+    pendulum_linear_eom,
+    pendulum_period,
+)
 
 P = PARAMETERS.defaults()
 g, L = P["g"], P["L"]

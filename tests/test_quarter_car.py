@@ -29,7 +29,7 @@ from vdlab import (
     suspension_travel_1mass,
     suspension_travel_2mass,
 )
-from vdlab.quarter_car import ImpulseDroppedWarning
+from vdlab.sessions.quarter_car.quarter_car import ImpulseDroppedWarning
 
 TIGHT = {"rtol": 1e-10, "atol": 1e-12}
 

@@ -11,7 +11,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from vdlab import _validate, event, ode45, pendulum_eom, tyre_forces_eom
-from vdlab.solver import odeset, solve
+from vdlab.ode.solver import odeset, solve
 
 # Session 1's damped pendulum: g = 9.81 m/s^2, L = 3 m, b = 1 N*m*s, m = 1 kg, 30 degrees.
 PEND_ARGS = (9.81, 3.0, 1.0, 1.0)
@@ -798,10 +798,10 @@ def test_own_dormand_prince_steps_like_scipys_rk45():
 
 @pytest.mark.timeout(30)
 def test_own_tableau_is_dormand_prince_as_scipy_has_it():
-    """vdlab._dopri's named constants are the Dormand-Prince tableau SciPy's RK45 uses."""
+    """vdlab.ode._dopri's named constants are the Dormand-Prince tableau SciPy's RK45 uses."""
     from scipy.integrate import RK45
 
-    from vdlab import _dopri as d
+    from vdlab.ode import _dopri as d
 
     A = np.zeros((6, 5))
     for i, row in enumerate([(), (d.A21,), (d.A31, d.A32), (d.A41, d.A42, d.A43),
@@ -964,7 +964,7 @@ def test_a_large_but_resolvable_t0_gives_the_shifted_answer():
 
 @pytest.mark.timeout(30)
 def test_ode_options_maps_matlab_names_and_names_the_caller():
-    from vdlab.solver import ode_options
+    from vdlab.ode.solver import ode_options
 
     assert ode_options({"RelTol": 1e-8, "ABSTOL": 1e-10, "Refine": 4.0}, "brake_to_stop") == \
         {"rtol": 1e-8, "atol": 1e-10, "refine": 4}

@@ -1,4 +1,4 @@
-"""Student code cannot take the notebook down or outlast its limit (vdlab.student_code).
+"""Student code cannot take the notebook down or outlast its limit (vdlab.sandbox.student_code).
 
 Each misbehaviour a student's function can show (sys.exit(), exit(), raise SystemExit,
 raise KeyboardInterrupt, swallowing the time limit's exception, recursing forever, looping
@@ -24,8 +24,8 @@ from test_timelimit import in_thread
 import vdlab
 from vdlab import exercises, explore
 from vdlab.explore import engine, study
-from vdlab.student_code import StudentCodeError, run_student
-from vdlab.timelimit import StudentCodeTimeout, time_limit
+from vdlab.sandbox.student_code import StudentCodeError, run_student
+from vdlab.sandbox.timelimit import StudentCodeTimeout, time_limit
 
 LIMIT = 0.5  # [s] run_student's, the explorers' and parameter_study's here (check's is its own)
 GRACE = 10.0  # [s] "stopped and answered": generous, for a loaded machine

@@ -19,7 +19,7 @@ from test_student_code import GRACE, MISBEHAVIOURS, WHERE, answered
 
 from vdlab.explore import Line, Model, Panel, engine, explorer
 from vdlab.parameters import Parameter, ParameterTable
-from vdlab.student_code import StudentCodeError
+from vdlab.sandbox.student_code import StudentCodeError
 
 # the explorer stops a frame after LIMIT, not 2 s (tests/conftest.py)
 pytestmark = pytest.mark.usefixtures("short_explorer_limits")

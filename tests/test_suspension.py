@@ -7,7 +7,8 @@ steady state of long ode45 solves on sine roads.
 import numpy as np
 import pytest
 
-from vdlab.quarter_car import (
+from vdlab.ode.solver import ode45
+from vdlab.sessions.quarter_car.quarter_car import (
     PARAMETERS_1MASS,
     PARAMETERS_2MASS,
     frequency_response_1mass,
@@ -23,8 +24,7 @@ from vdlab.quarter_car import (
     static_equilibrium_1mass,
     static_equilibrium_2mass,
 )
-from vdlab.roads import sine_road
-from vdlab.solver import ode45
+from vdlab.sessions.quarter_car.roads import sine_road
 
 P1 = PARAMETERS_1MASS.defaults()
 P2 = PARAMETERS_2MASS.defaults()

@@ -1,4 +1,4 @@
-"""vdlab.timelimit: a runaway function is stopped, and the message is true (the main thread,
+"""vdlab.sandbox.timelimit: a runaway function is stopped, and the message is true (the main thread,
 where the alarm notices the deadline; tests/test_timelimit_watchdog.py has the fallback).
 
 Upper bounds on time only tell "stopped" from "not stopped": GRACE is far above any delay a
@@ -15,7 +15,7 @@ import time
 
 import pytest
 
-from vdlab.timelimit import StudentCodeTimeout, alarm, time_limit
+from vdlab.sandbox.timelimit import StudentCodeTimeout, alarm, time_limit
 
 pytestmark = pytest.mark.timeout(120)
 

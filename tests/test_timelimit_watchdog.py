@@ -1,4 +1,4 @@
-"""vdlab.timelimit's fallback where no signal handler can be set (another thread, Windows):
+"""vdlab.sandbox.timelimit's fallback where no signal handler can be set (another thread, Windows):
 the watchdog thread and the hooks. As in tests/test_timelimit.py, upper bounds on time only
 tell "stopped" from "not stopped".
 """
@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 from test_timelimit import GRACE, LIMIT, LONG, in_thread, recurse_then_loop, spin, stopped
 
-from vdlab.timelimit import StudentCodeTimeout, alarm, time_limit
+from vdlab.sandbox.timelimit import StudentCodeTimeout, alarm, time_limit
 
 pytestmark = pytest.mark.timeout(120)
 
@@ -109,8 +109,8 @@ ROOT = Path(__file__).resolve().parents[1]
 
 _AFTER_NESTED_LIMITS_IN_THREADS = """
 import sys, threading, time
-import vdlab.timelimit.alarm
-from vdlab.timelimit import StudentCodeTimeout, time_limit
+import vdlab.sandbox.timelimit.alarm
+from vdlab.sandbox.timelimit import StudentCodeTimeout, time_limit
 
 def spin():
     x = 0
@@ -136,7 +136,7 @@ if AFTERWARDS == "settrace":
     result = sum([i * i for i in range(10)])  # (a list comprehension is a call: traced)
     sys.settrace(None)
 else:  # a limit as on Windows, where the main thread has the fallback of the threads
-    vdlab.timelimit.alarm.usable = lambda: False
+    vdlab.sandbox.timelimit.alarm.usable = lambda: False
     try:
         with time_limit(2.0, "the fast code"):
             result = sum([i * i for i in range(10)])

@@ -41,7 +41,7 @@ from vdlab import (
     tyre,
     tyre_forces_eom,
 )
-from vdlab._integrate import refine_weights
+from vdlab.ode._integrate import refine_weights
 
 NAN, INF = math.nan, math.inf
 

@@ -14,7 +14,7 @@ table (``pendulum.PARAMETERS``, ``quarter_car.PARAMETERS_1MASS`` and
 ``PARAMETERS_2MASS``, ``tyre.PARAMETERS``).
 
 Every table with a title is also in ``TABLES``, by the module that made it and
-its title ("vdlab.pendulum: Pendulum"), so the tests check a new session's table
+its title ("vdlab.sessions.pendulum.pendulum: Pendulum"), so the tests check a new session's table
 without a list to keep.
 
 Units: every value in the API is SI (radians, m/s). A parameter may name a

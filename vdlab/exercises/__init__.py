@@ -47,7 +47,6 @@ import functools
 import html
 import importlib
 import inspect
-import pkgutil
 from collections.abc import Callable
 from dataclasses import dataclass
 from importlib.resources import files
@@ -55,6 +54,7 @@ from types import MappingProxyType
 
 import numpy as np
 
+from vdlab import sessions
 from vdlab.exercises import _answers, _diagnose, _own_work, _provenance, _run, _spec
 from vdlab.exercises._answers import Answer, Value, register_answer
 from vdlab.exercises._spec import (
@@ -68,7 +68,7 @@ from vdlab.exercises._spec import (
     unregister,
 )
 from vdlab.exercises._words import describe
-from vdlab.timelimit import StudentCodeTimeout, time_limit
+from vdlab.sandbox.timelimit import StudentCodeTimeout, time_limit
 
 __all__ = [
     "ANSWERS", "EXERCISES", "TIME_LIMIT", "Answer", "CheckResult", "Exercise", "Mistake",
@@ -241,8 +241,9 @@ def _is_vdlab_function(func: object) -> bool:
     """vdlab's own functions (a reference, or functools.partial of one)."""
     func = getattr(func, "func", func)
     module = getattr(func, "__module__", "") or ""
-    return callable(func) and (module == "vdlab" or module.startswith("vdlab.")) and not (
-        module.startswith("vdlab.exercises."))  # (a spec's mistakes are checked in tests)
+    specs = {s.module(s.exercises) for s in sessions.SESSIONS.values()}
+    return callable(func) and (module == "vdlab" or module.startswith("vdlab.")) and (
+        module not in specs)  # (a spec's mistakes are checked in tests)
 
 
 def _find_problem(ex: Exercise, func: object) -> str | None:
@@ -325,13 +326,10 @@ def _guarded(ex: Exercise, func: Callable) -> Callable:
 
 
 def _register_sessions() -> None:
-    """Import every ``session*.py`` module here: each registers its exercises and answers.
-
-    A new session's spec module is found by its name alone; nothing else to edit.
-    """
-    for info in sorted(pkgutil.iter_modules(__path__), key=lambda i: i.name):
-        if info.name.startswith("session"):
-            importlib.import_module(f"{__name__}.{info.name}")
+    """Import every session's exercise module (vdlab.sessions.SESSIONS): each registers its
+    exercises and answers. A new session's specs are found through its record alone."""
+    for session in sessions.SESSIONS.values():
+        importlib.import_module(session.module(session.exercises))
 
 
 _register_sessions()

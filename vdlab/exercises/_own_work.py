@@ -22,12 +22,12 @@ from collections.abc import Callable
 
 import numpy as np
 
-from vdlab import student_code
 from vdlab.exercises._provenance import calls_reference
 from vdlab.exercises._run import Budget, quietly, run_student, run_trusted
 from vdlab.exercises._spec import Exercise
 from vdlab.exercises._table import agree, table
 from vdlab.exercises._words import describe
+from vdlab.sandbox import student_code
 
 WRAPPER = "Your function calls vdlab's own"
 
@@ -63,7 +63,8 @@ def problem(ex: Exercise, func: Callable, seconds: float) -> str | None:
     with quietly():
         if calls_reference(ex.reference, lambda: [run_student(ex, func, args, budget)
                                                   for args in samples]):
-            return (f"{WRAPPER} {ex.name} ({ex.reference.__module__}.{ex.name}) instead of "
+            where = ex.reference.__module__.rpartition(".")[2]  # vdlab.<module>, as students see it
+            return (f"{WRAPPER} {ex.name} (vdlab.{where}.{ex.name}) instead of "
                     "working the result out itself: what it returns is vdlab's work, not "
                     f"yours, so there is nothing of yours to check. Write the handout's "
                     f"equations in your {ex.name}.")

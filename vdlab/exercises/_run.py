@@ -2,7 +2,7 @@
 
 Every call of student code here gets read-only copies of its input arrays (a write
 raises, and is explained with vdlab._validate.ALIASING_MESSAGE) and runs under
-vdlab.student_code.run_student. Whatever the function does, the result is either its
+vdlab.sandbox.student_code.run_student. Whatever the function does, the result is either its
 values as a flat float array or a (kind, message) pair for the student.
 """
 
@@ -18,11 +18,11 @@ from collections.abc import Callable
 
 import numpy as np
 
-from vdlab import student_code
 from vdlab._validate import ALIASING_MESSAGE
 from vdlab.exercises._spec import Exercise
-from vdlab.student_code import student_line
-from vdlab.timelimit import StudentCodeTimeout
+from vdlab.sandbox import student_code
+from vdlab.sandbox.student_code import student_line
+from vdlab.sandbox.timelimit import StudentCodeTimeout
 
 NOT_DONE = "Not done yet"  # how every message about a `...` placeholder starts
 

@@ -45,7 +45,7 @@ from vdlab.explore import _canvas
 from vdlab.explore.ahead import FramesAhead, step_number
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.parameters import Parameter
-from vdlab.student_code import TIME_LIMIT, StudentCodeError, raised, run_student
+from vdlab.sandbox.student_code import TIME_LIMIT, StudentCodeError, raised, run_student
 
 __all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits", "nice_limit",
            "who_runs"]

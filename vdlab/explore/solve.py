@@ -1,7 +1,7 @@
 """The explorers' solve paths: one per kind of problem.
 
 * Nonlinear models (the pendulum, the wheel) and every student function:
-  ``integrate``, the course's ODE solver (vdlab.solver.solve).
+  ``integrate``, the course's ODE solver (vdlab.ode.solver.solve).
 * Right-hand sides known to be (or become) stiff, the rolling wheel's, whether
   vdlab's or a student's: ``integrate(..., stiff=True)``, the same solver with
   LSODA from the first step (no ode45 steps spent finding out): the same
@@ -24,8 +24,8 @@ import numpy as np
 import scipy.linalg
 from threadpoolctl import ThreadpoolController
 
-from vdlab import solver
-from vdlab.roads import SineRoad, StepRoad
+from vdlab.ode import solver
+from vdlab.sessions.quarter_car.roads import SineRoad, StepRoad
 
 __all__ = ["RoadPiece", "expm", "integrate", "linear_response", "output_times", "road_pieces"]
 
@@ -38,7 +38,7 @@ STIFF_RTOL, STIFF_ATOL = 1e-4, 1e-6
 def integrate(fun: Callable, times: np.ndarray, z0: Sequence[float], *,
               breakpoints: Sequence[float] = (), events=None,
               stiff: bool = False) -> solver.ODEResult:
-    """Solve dz/dt = fun(t, z) at ``times`` with the course's solver (vdlab.solver.solve).
+    """Solve dz/dt = fun(t, z) at ``times`` with the course's solver (vdlab.ode.solver.solve).
 
     ``fun`` gets a read-only z, so a student's write into z is an error that
     explains Python's aliasing, never a silently wrong curve.

@@ -115,7 +115,7 @@ class Model:
     what        who runs in ``solve``, for the time limit's message ("Your pendulum_eom")
 
     Any of these functions may be a student's: the explorer runs each (and a custom
-    panel's) through vdlab.student_code.run_student, so an error, exit() or an endless
+    panel's) through vdlab.sandbox.student_code.run_student, so an error, exit() or an endless
     loop in one shows a message naming it, and the next slider value is drawn as usual.
     """
 

@@ -3,40 +3,36 @@
 from __future__ import annotations
 
 import importlib
-import pkgutil
 from collections.abc import Callable, Mapping
-from pathlib import Path
 from types import MappingProxyType
 
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from vdlab import _validate
+from vdlab import _validate, sessions
 from vdlab.explore.engine import TIME_LIMIT, ExplorerBox, check_t_end
 from vdlab.explore.spec import Model
 from vdlab.parameters import Parameter
-from vdlab.student_code import StudentCodeError, run_student
+from vdlab.sandbox.student_code import StudentCodeError, run_student
 
 __all__ = ["EXPLORERS", "MODELS", "parameter_study"]
 
 
 def _course_models() -> tuple[dict[str, Model], dict[str, Callable[..., ExplorerBox]]]:
-    """Each ``<name>_model.py`` module here: its ``<name>_model()`` (the Model) and
-    ``<name>()`` (the explorer), both callable with no arguments.
+    """Each session's explorer module (vdlab.sessions.SESSIONS): its ``<name>_model()``
+    (the Model) and ``<name>()`` (the explorer), both callable with no arguments.
 
-    A new session's explorer is found by its file name: nothing else to register.
+    A new session's explorer is found through its record alone: nothing else to register.
     """
     models, explorers = {}, {}
-    for info in sorted(pkgutil.iter_modules([str(Path(__file__).parent)]), key=lambda i: i.name):
-        if info.name.endswith("_model"):
-            name = info.name.removesuffix("_model")
-            module = importlib.import_module(f"vdlab.explore.{info.name}")
-            model = getattr(module, info.name)()
-            if model.name != name:
-                raise ValueError(f"vdlab/explore/{info.name}.py: its model is named "
-                                 f"{model.name!r}, not {name!r} as the file")
-            models[name], explorers[name] = model, getattr(module, name)
+    for name, session in sessions.SESSIONS.items():
+        module = importlib.import_module(session.module(session.explorer))
+        model = getattr(module, f"{name}_model")()
+        if model.name != name:
+            raise ValueError(f"{module.__name__}: its model is named {model.name!r}, not "
+                             f"{name!r} as its session")
+        models[name], explorers[name] = model, getattr(module, name)
     return models, explorers
 
 

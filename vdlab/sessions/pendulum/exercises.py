@@ -15,7 +15,7 @@ from scipy.special import ellipk
 
 from vdlab.exercises._answers import Answer, Value, register_answer
 from vdlab.exercises._spec import Exercise, Mistake, Output, State, Term, register
-from vdlab.pendulum import PARAMETERS, pendulum_eom, pendulum_period
+from vdlab.sessions.pendulum.pendulum import PARAMETERS, pendulum_eom, pendulum_period
 
 
 def _damping(z, L, b, m):

@@ -1,6 +1,6 @@
 """Session 3, Task 3.2 and beyond: braking to a stop with three kinds of brake.
 
-The wheel and the tyre are those of :mod:`vdlab.tyre` (state z = [x, Vx, omega],
+The wheel and the tyre are those of :mod:`vdlab.sessions.tyre.tyre` (state z = [x, Vx, omega],
 m Vxdot = fx, J omegadot = T_brake - R fx, fx from the Magic Formula). What
 differs is what the brake torque T_brake does:
 
@@ -30,12 +30,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vdlab import _validate, wheel
+from vdlab import _validate
+from vdlab.ode.solver import ODEResult, event, solve
 from vdlab.parameters import Parameter, ParameterTable
-from vdlab.solver import ODEResult, event, solve
+from vdlab.sessions.tyre import wheel
 
-# The wheel's equations and table live in vdlab.wheel, shared by vdlab.tyre and vdlab.braking.
-from vdlab.wheel import BRAKING, peak_slip
+# The wheel's equations and table live in wheel.py, shared by tyre.py and braking.py.
+from vdlab.sessions.tyre.wheel import BRAKING, peak_slip
 
 _BRAKE = BRAKING.defaults()
 

@@ -125,7 +125,7 @@ def is_library_code(filename: str) -> bool:
 # the standard library, installed packages, vdlab itself
 _LIBRARIES = tuple({str(Path(sysconfig.get_path(name))) + os.sep
                     for name in ("stdlib", "platstdlib", "purelib", "platlib")}
-                   | {str(Path(__file__).parents[1]) + os.sep})
+                   | {str(Path(__file__).parents[2]) + os.sep})  # vdlab/
 
 
 def _ours(frame) -> bool:

@@ -17,7 +17,7 @@ import sys
 import threading
 import time
 
-from vdlab.timelimit import limits
+from vdlab.sandbox.timelimit import limits
 
 __all__ = ["WATCHDOG"]
 

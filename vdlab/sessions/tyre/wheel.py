@@ -1,11 +1,11 @@
-"""The wheel and tyre equations that vdlab.tyre and vdlab.braking share.
+"""The wheel and tyre equations that vdlab.sessions.tyre.tyre and vdlab.sessions.tyre.braking share.
 
-A wheel carrying a quarter of the car (vdlab.tyre explains the model, state
+A wheel carrying a quarter of the car (vdlab.sessions.tyre.tyre explains the model, state
 z = [x, Vx, omega]): its parameter table, the checks of its parameters, the
 slip ratio and the Magic Formula for one number (the solves' inner loop, no
 checks), the right-hand side the solves integrate, and the Magic Formula's peak.
-One home for each, so the accelerating wheel (vdlab.tyre), the braking one
-(vdlab.braking) and the explorer (vdlab.explore.tyre_model) use the same rule
+One home for each, so the accelerating wheel (vdlab.sessions.tyre.tyre), the braking one
+(vdlab.sessions.tyre.braking) and the explorer (vdlab.sessions.tyre.explorer) use the same rule
 for slip in percent and the same equations.
 """
 
@@ -18,8 +18,8 @@ from dataclasses import replace
 import numpy as np
 from scipy.optimize import brentq
 
+from vdlab.ode.solver import MATLAB_NAMES, odeset
 from vdlab.parameters import Parameter, ParameterTable
-from vdlab.solver import MATLAB_NAMES, odeset
 
 __all__ = ["ACCURATE", "BRAKING", "FORMULA", "SLIP_SCALE", "check_parameters", "peak_slip",
            "slip_scalar", "slip_scale", "slip_scale_for_solve", "solver_options", "tyre_force",

@@ -24,7 +24,7 @@ from vdlab.exercises._spec import (
     random_args,
     register,
 )
-from vdlab.quarter_car import (
+from vdlab.sessions.quarter_car.quarter_car import (
     PARAMETERS_1MASS,
     PARAMETERS_2MASS,
     modes_2mass,
@@ -33,8 +33,8 @@ from vdlab.quarter_car import (
     static_equilibrium_1mass,
     static_equilibrium_2mass,
 )
-from vdlab.roads import PARAMETERS as ROADS
-from vdlab.roads import sine_road, step_road
+from vdlab.sessions.quarter_car.roads import PARAMETERS as ROADS
+from vdlab.sessions.quarter_car.roads import sine_road, step_road
 
 _sine, _step = sine_road(), step_road()
 _a, _w, _h, _t_step = (ROADS[p].default for p in ("amplitude", "omega", "height", "t_step"))
@@ -362,7 +362,7 @@ def _step_ydot_zero(t: float) -> tuple[float, float]:
 
 def _body_at_end(masses: int, road) -> float:
     """The body's position [m] at the end of the handout's run, solved at tight tolerance."""
-    from vdlab.solver import ode45  # the solver only for this answer: spec modules stay light
+    from vdlab.ode.solver import ode45  # the solver only for this answer: spec modules stay light
 
     if masses == 1:
         g, m, K, c = (_one[p] for p in ("g", "m", "K", "c"))

@@ -10,7 +10,7 @@ MATLAB                                          vdlab
 
 What is the same as MATLAB
     * the method: Dormand-Prince 5(4), the pair MATLAB's ode45 uses, stepped
-      exactly as SciPy's ``RK45`` steps it (``vdlab._dopri``);
+      exactly as SciPy's ``RK45`` steps it (``vdlab.ode._dopri``);
     * the default tolerances, ``rtol=1e-3`` and ``atol=1e-6``, and the default
       largest step, a tenth of the time span;
     * the output: for a two-element ``tspan`` every solver step is shown with
@@ -19,7 +19,7 @@ What is the same as MATLAB
     * ``Z`` has one row per time and one column per state;
     * a terminal event ends the output with the event point itself; an event
       function may return MATLAB's ``(value, isterminal, direction)``
-      (numbers, lists or columns; see ``vdlab._events``).
+      (numbers, lists or columns; see ``vdlab.ode._events``).
 
 What differs
     * the first step size is chosen by SciPy's rule, so the number of points
@@ -51,8 +51,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from vdlab import _integrate, _validate
-from vdlab._events import EventSet
+from vdlab import _validate
+from vdlab.ode import _integrate
+from vdlab.ode._events import EventSet
 
 __all__ = ["ODEResult", "event", "ode45", "ode_options", "odeset", "solve",
            "split_at_breakpoints"]
@@ -544,7 +545,7 @@ def solve(
 
 def _checked_solve(caller: str, fun: object, tspan: object, z0: object, opts: dict,
                    mode: str) -> ODEResult:
-    """Check every argument, then hand the solve to the engine (vdlab._integrate)."""
+    """Check every argument, then hand the solve to the engine (vdlab.ode._integrate)."""
     _check_signature(fun, "fun", "fun(t, z)")
     ts = _check_tspan(tspan)
     z_start = _check_z0(z0)

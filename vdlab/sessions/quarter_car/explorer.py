@@ -14,12 +14,12 @@ from collections.abc import Callable
 
 import numpy as np
 
-from vdlab import quarter_car as physics
-from vdlab import roads
 from vdlab.explore.engine import ExplorerBox, check_function, explorer, who_runs
 from vdlab.explore.solve import integrate, linear_response, output_times, road_pieces
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.parameters import DISPLAY_UNITS, ParameterTable
+from vdlab.sessions.quarter_car import quarter_car as physics
+from vdlab.sessions.quarter_car import roads
 
 __all__ = ["quarter_car", "quarter_car_model"]
 
@@ -165,13 +165,13 @@ def quarter_car(eom_1mass: Callable | None = None, eom_2mass: Callable | None = 
     ``masses``: 1 (Task 2.1: the body m on the road) or 2 (Task 2.2: body ms and
     wheel mu). ``road``: "sine" or "step" (default: the handout's road for the
     model); a step with ``rise_time`` > 0 rises along a half-cosine, so the
-    one-mass damper feels its kick (see vdlab.roads).
+    one-mass damper feels its kick (see vdlab.sessions.quarter_car.roads).
 
     ``eom_1mass``, ``eom_2mass``: your functions with the handout's signatures
     (``eom=`` is the two-mass one). If a function takes ``road=``, the road
     chosen here drives it; if not, it keeps its own road and the road controls
-    are off. ``values`` start the sliders, in SI units (vdlab.quarter_car's and
-    vdlab.roads' PARAMETERS).
+    are off. ``values`` start the sliders, in SI units (vdlab.sessions.quarter_car.quarter_car's and
+    vdlab.sessions.quarter_car.roads' PARAMETERS).
     """
     if eom is not None:
         if eom_2mass is not None:

@@ -29,7 +29,7 @@ import numpy as np
 
 from vdlab import _validate
 from vdlab.parameters import Parameter, ParameterTable
-from vdlab.roads import SineRoad, StepRoad, sine_road, step_road
+from vdlab.sessions.quarter_car.roads import SineRoad, StepRoad, sine_road, step_road
 
 __all__ = [
     "PARAMETERS_1MASS",

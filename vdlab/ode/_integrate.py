@@ -1,12 +1,12 @@
 """The stepping loop behind ``vdlab.ode45`` and ``vdlab.solve`` (private).
 
-``run`` takes arguments already checked by ``vdlab.solver`` and integrates
+``run`` takes arguments already checked by ``vdlab.ode.solver`` and integrates
 piece by piece (between breakpoints). One loop (``_piece``) takes the steps,
 counts them against the budget, finds the events and decides when to switch
 solver; the steps themselves come from one of two steppers with the same small
 interface:
 
-* ``_Ode45``: Dormand-Prince 5(4), MATLAB's ode45 (``vdlab._dopri``, the
+* ``_Ode45``: Dormand-Prince 5(4), MATLAB's ode45 (``vdlab.ode._dopri``, the
   method on Python floats);
 * ``_Lsoda``: SciPy's LSODA, an implicit method once it sees stiffness.
 
@@ -34,9 +34,9 @@ import numpy as np
 from scipy.integrate import LSODA
 from scipy.optimize import brentq
 
-from vdlab import _dopri
-from vdlab._events import EventSet, as_array
 from vdlab._validate import ALIASING_MESSAGE, odeint_order, show
+from vdlab.ode import _dopri
+from vdlab.ode._events import EventSet, as_array
 
 # Stiffness test (Hairer & Wanner, Solving ODEs II, section IV.2): at the end of
 # a Dormand-Prince step, |f(y1) - f(y6)| / |y1 - y6| estimates |lambda|, both
@@ -62,7 +62,7 @@ _F64 = np.dtype(float)
 
 @dataclass
 class Outcome:
-    """Everything ``run`` found; ``vdlab.solver`` turns it into an ODEResult."""
+    """Everything ``run`` found; ``vdlab.ode.solver`` turns it into an ODEResult."""
 
     t: np.ndarray
     Z: np.ndarray

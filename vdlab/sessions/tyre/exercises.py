@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from vdlab.braking import brake_to_stop
 from vdlab.exercises._answers import Answer, Value, register_answer
 from vdlab.exercises._spec import (
     Exercise,
@@ -27,7 +26,8 @@ from vdlab.exercises._spec import (
     random_args,
     register,
 )
-from vdlab.tyre import (
+from vdlab.sessions.tyre.braking import brake_to_stop
+from vdlab.sessions.tyre.tyre import (
     BRAKING,
     DRIVING,
     accelerate,

@@ -7,11 +7,11 @@ from collections.abc import Callable
 
 import numpy as np
 
-from vdlab import pendulum as physics
 from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit, who_runs
 from vdlab.explore.solve import integrate
 from vdlab.explore.spec import Line, Model, Panel
 from vdlab.parameters import DISPLAY_UNITS
+from vdlab.sessions.pendulum import pendulum as physics
 
 __all__ = ["pendulum", "pendulum_model"]
 
@@ -80,7 +80,7 @@ def pendulum(eom: Callable | None = None, *, scale: float = 1.0, t_end: float | 
 
     ``eom``: your function with the handout's signature ``eom(t, z, g, L, b, m)``
     (default vdlab's ``pendulum_eom``). ``values`` start the sliders, in SI
-    units as in ``vdlab.pendulum.PARAMETERS`` (``theta0`` in radians), e.g.
+    units as in ``vdlab.sessions.pendulum.pendulum.PARAMETERS`` (``theta0`` in radians), e.g.
     ``pendulum(L=1.0, theta0=np.radians(60))``. ``scale=1.6`` for a projector.
     """
     return explorer(pendulum_model(eom), scale=scale, t_end=t_end, **values)

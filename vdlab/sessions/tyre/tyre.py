@@ -28,7 +28,7 @@ Facts worth knowing (all follow from the equations):
   without limit (Task 3.1) or, with the handout's constant torque, drive it
   backwards (Task 3.2). With slip in percent the peak sits at sx = 9.6 %.
 * A real brake cannot turn a wheel backwards: ``brake_to_stop(brake="friction")``
-  (vdlab.braking) locks it instead, and ``brake="abs"`` holds the slip near the peak.
+  (vdlab.sessions.tyre.braking) locks it instead, and ``brake="abs"`` holds the slip near the peak.
 
 Ranges: the equations (slip_ratio, magic_formula, tyre_forces_eom) take any
 positive parameters (the handout's check call has C = 4). The solves
@@ -44,13 +44,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vdlab import _validate, wheel
-from vdlab.braking import ABS, BrakingResult, brake_to_stop
+from vdlab import _validate
+from vdlab.ode.solver import ODEResult, solve
 from vdlab.parameters import ParameterTable
-from vdlab.solver import ODEResult, solve
+from vdlab.sessions.tyre import wheel
+from vdlab.sessions.tyre.braking import ABS, BrakingResult, brake_to_stop
 
-# The wheel's equations and table live in vdlab.wheel, shared by vdlab.tyre and vdlab.braking.
-from vdlab.wheel import BRAKING, peak_slip
+# The wheel's equations and table live in wheel.py, shared by tyre.py and braking.py.
+from vdlab.sessions.tyre.wheel import BRAKING, peak_slip
 
 __all__ = [
     "ABS",

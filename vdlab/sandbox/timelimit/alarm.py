@@ -18,7 +18,7 @@ import signal
 import threading
 import time
 
-from vdlab.timelimit import limits
+from vdlab.sandbox.timelimit import limits
 
 __all__ = ["AGAIN", "ALARM", "usable"]
 

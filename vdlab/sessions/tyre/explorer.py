@@ -13,13 +13,13 @@ from collections.abc import Callable
 
 import numpy as np
 
-from vdlab import tyre as physics
-from vdlab import wheel
-from vdlab.braking import ABS, brake_to_stop
 from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit, who_runs
 from vdlab.explore.solve import integrate
 from vdlab.explore.spec import Choice, Line, Model, Panel
-from vdlab.solver import event
+from vdlab.ode.solver import event
+from vdlab.sessions.tyre import tyre as physics
+from vdlab.sessions.tyre import wheel
+from vdlab.sessions.tyre.braking import ABS, brake_to_stop
 
 __all__ = ["tyre", "tyre_model"]
 
@@ -202,6 +202,6 @@ def tyre(eom: Callable | None = None, *, scale: float = 1.0, t_end: float | None
     brake_to_stop); T >= 0 drives for t_end seconds. The slip toggle feeds the
     Magic Formula the slip ratio (the handout) or the slip in percent. ``eom``: your
     ``tyre_forces_eom(t, z, m, J, R, B, C, D, T)``. ``values`` start the sliders
-    or set m, J, R, in SI units as in ``vdlab.tyre.BRAKING`` (V0 in m/s).
+    or set m, J, R, in SI units as in ``vdlab.sessions.tyre.tyre.BRAKING`` (V0 in m/s).
     """
     return explorer(tyre_model(eom), scale=scale, t_end=t_end, **values)

@@ -12,7 +12,7 @@ message says what the student's code did:
   variable lost) once the cell or the slider's callback returns;
 * ``raise KeyboardInterrupt`` and other BaseExceptions (a real Interrupt
   pressed while the code runs still interrupts, as the user wants);
-* running past ``limit`` seconds (vdlab.timelimit: it cannot be swallowed);
+* running past ``limit`` seconds (vdlab.sandbox.timelimit: it cannot be swallowed);
 * RecursionError: the function calls itself without end.
 
 A time limit of code around this call (an explorer's around a check, say)
@@ -29,7 +29,7 @@ import sys
 import threading
 from collections.abc import Callable, Iterator
 
-from vdlab.timelimit import StudentCodeTimeout, is_library_code, time_limit
+from vdlab.sandbox.timelimit import StudentCodeTimeout, is_library_code, time_limit
 
 __all__ = ["TIME_LIMIT", "StudentCodeError", "StudentCodeTimeout", "raised", "run_student",
            "student_line"]

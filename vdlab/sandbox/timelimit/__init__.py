@@ -28,8 +28,8 @@ from __future__ import annotations
 
 import math
 
-from vdlab.timelimit import alarm, watchdog
-from vdlab.timelimit.limits import Limit, StudentCodeTimeout, is_library_code
+from vdlab.sandbox.timelimit import alarm, watchdog
+from vdlab.sandbox.timelimit.limits import Limit, StudentCodeTimeout, is_library_code
 
 __all__ = ["StudentCodeTimeout", "is_library_code", "time_limit"]
 

@@ -1,0 +1,86 @@
+"""The course's sessions: each one folder here that declares itself once.
+
+A session is a folder ``vdlab/sessions/<name>/`` whose ``__init__.py`` holds one
+:class:`Session` record, ``SESSION``; the folder also holds the session's physics
+(the equations, with their parameter tables), its exercise specs and its
+explorer's model. The engines (``vdlab.exercises``, ``vdlab.explore``) know no
+session: they read this registry, ``SESSIONS``, and import the modules its records
+name. ``vdlab.<name>`` finds a session's physics module (``vdlab.pendulum``,
+``vdlab.roads``) and ``vdlab.<function>`` its public functions
+(``vdlab.pendulum_eom``), also through this registry.
+
+Importing this registry imports each folder's ``__init__.py`` only: a record is
+names, not modules, so ``import vdlab`` stays light (the physics of Session 3
+needs SciPy; it is imported when first used).
+"""
+
+from __future__ import annotations
+
+import importlib
+import pkgutil
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+from types import MappingProxyType, ModuleType
+
+__all__ = ["SESSIONS", "Session", "physics_modules"]
+
+
+@dataclass(frozen=True)
+class Session:
+    """One session of the course, as its folder declares it.
+
+    number      its place in the handout (1, 2, ...); unique
+    name        the folder's name, which is also the explorer's model name
+                (``vdlab.explore.<name>()``, ``parameter_study("<name>", ...)``)
+    title       what it is about, for people ("The damped pendulum")
+    physics     the folder's modules with the equations, in the order ``vdlab.<function>``
+                looks in them; each lists its public functions in ``__all__``
+    exercises   the module of its exercise specs (it registers them when imported)
+    explorer    the module of its explorer: ``<name>_model()`` gives its Model and
+                ``<name>()`` the explorer, both callable with no arguments
+    notebook    its solution notebook in notebooks/solutions/ (``NN_<...>.ipynb``)
+    """
+
+    number: int
+    name: str
+    title: str
+    physics: tuple[str, ...]
+    notebook: str
+    exercises: str = "exercises"
+    explorer: str = "explorer"
+
+    def module(self, part: str) -> str:
+        """The dotted name of one of the folder's modules: ``module("exercises")``."""
+        return f"{__name__}.{self.name}.{part}"
+
+
+def _found() -> dict[str, Session]:
+    """Every folder here with its record, in the order of the session numbers."""
+    found: dict[str, Session] = {}
+    for info in pkgutil.iter_modules(__path__):
+        if not info.ispkg:
+            continue
+        package = importlib.import_module(f"{__name__}.{info.name}")
+        session = getattr(package, "SESSION", None)
+        where = f"vdlab/sessions/{info.name}/__init__.py"
+        if not isinstance(session, Session):
+            raise TypeError(f"{where} must define SESSION = Session(...), got {session!r}")
+        if session.name != info.name:
+            raise ValueError(f"{where}: its session is named {session.name!r}, "
+                             f"not {info.name!r} as its folder")
+        twin = [s.name for s in found.values() if s.number == session.number]
+        if twin:
+            raise ValueError(f"{where}: Session {session.number} is already "
+                             f"vdlab/sessions/{twin[0]}/: give each session its own number")
+        found[session.name] = session
+    return dict(sorted(found.items(), key=lambda item: item[1].number))
+
+
+SESSIONS: Mapping[str, Session] = MappingProxyType(_found())  # name -> Session, by number
+
+
+def physics_modules() -> Iterator[tuple[str, ModuleType]]:
+    """(short name, module) of every session's physics, imported as they are reached."""
+    for session in SESSIONS.values():
+        for part in session.physics:
+            yield part, importlib.import_module(session.module(part))

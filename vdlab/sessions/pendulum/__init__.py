@@ -1,0 +1,6 @@
+"""Session 1: the damped pendulum (``pendulum.py``), its exercises and its explorer."""
+
+from vdlab.sessions import Session
+
+SESSION = Session(number=1, name="pendulum", title="The damped pendulum",
+                  physics=("pendulum",), notebook="01_pendulum.ipynb")

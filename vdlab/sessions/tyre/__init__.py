@@ -1,0 +1,7 @@
+"""Session 3: the longitudinal tyre force (``tyre.py``), braking (``braking.py``) and the
+wheel's shared equations (``wheel.py``), its exercises and its explorer."""
+
+from vdlab.sessions import Session
+
+SESSION = Session(number=3, name="tyre", title="Tyre force, acceleration and braking",
+                  physics=("tyre", "braking"), notebook="03_tyre_braking.ipynb")
