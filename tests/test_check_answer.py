@@ -12,135 +12,28 @@ import math
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
+from session_tests import corpora, corpus
 
 from vdlab.exercises import ANSWERS, Answer, Value, check_answer, register_answer
 from vdlab.exercises._answers import REGISTRY
 from vdlab.sessions.pendulum.pendulum import PARAMETERS as PENDULUM
-from vdlab.sessions.quarter_car.quarter_car import PARAMETERS_1MASS, PARAMETERS_2MASS
+from vdlab.sessions.quarter_car.quarter_car import PARAMETERS_2MASS
 from vdlab.sessions.quarter_car.roads import PARAMETERS as ROADS
 from vdlab.sessions.tyre.tyre import BRAKING, DRIVING
 
-
-def _wheel(table, T):
-    m, J, R, B, C, D = (table[p].default for p in ("m", "J", "R", "B", "C", "D"))
-
-    def rhs(t, z):  # the handout's Eq. 3.9 with its slip ratio, written out again
-        x, Vx, omega = z
-        wR = omega * R
-        if Vx == wR:
-            sx = 0.0
-        elif Vx * omega < 0:
-            sx = (Vx - wR) / abs(Vx)
-        else:
-            sx = (Vx - wR) / max(abs(Vx), abs(wR))
-        fx = -D * math.sin(C * math.atan(B * sx))
-        return [Vx, fx / m, T / J - R * fx / J]
-
-    return rhs, R
-
-
-def _drive():
-    rhs, _ = _wheel(DRIVING, DRIVING["T"].default)
-    sol = solve_ivp(rhs, [0, DRIVING["t_end"].default], [0, 0, 0], method="LSODA",
-                    rtol=1e-10, atol=1e-10)
-    return sol.y[0, -1], sol.y[1, -1]
-
-
-def _stop():
-    rhs, R = _wheel(BRAKING, BRAKING["T"].default)
-    V0 = BRAKING["V0"].default
-
-    def stopped(t, z):
-        return z[1]
-
-    stopped.terminal, stopped.direction = True, -1
-    sol = solve_ivp(rhs, [0, 20], [0, V0, V0 / R], method="LSODA", events=stopped,
-                    rtol=1e-10, atol=1e-10)
-    return sol.t_events[0][0], sol.y_events[0][0][0]
-
-
-def _rest_2mass():
-    g, mu, ms, K, kt = (PARAMETERS_2MASS[p].default for p in ("g", "mu", "ms", "K", "kt"))
-    xu = -(ms + mu) * g / kt  # the tyre carries both masses
-    return xu - ms * g / K, xu  # the suspension carries the body
-
-
-def _period_measured(L: float, b: float = 0.0) -> float:
-    """Task 4: the time between the first two upward zero crossings, by events (DOP853)."""
-    g, m, theta0 = (PENDULUM[p].default for p in ("g", "m", "theta0"))
-
-    def up(t, z):
-        return z[0]
-
-    up.direction = 1
-    sol = solve_ivp(lambda t, z: [z[1], -(g / L) * math.sin(z[0]) - b / (m * L**2) * z[1]],
-                    [0, 10], [theta0, 0.0], method="DOP853", events=up, rtol=1e-11, atol=1e-12)
-    return float(np.diff(sol.t_events[0][:2])[0])
-
-
-def _swap():
-    """Task 2.3 swapped: one mass on the step (ydot = 0), two masses on the sine, at 10 s."""
-    g1, m, K, c = (PARAMETERS_1MASS[p].default for p in ("g", "m", "K", "c"))
-    g2, mu, ms, kt = (PARAMETERS_2MASS[p].default for p in ("g", "mu", "ms", "kt"))
-    h = ROADS["height"].default
-    tight = {"method": "DOP853", "rtol": 1e-11, "atol": 1e-12}
-
-    def one(y):
-        return lambda t, z: [z[1], -g1 - K / m * (z[0] - y) - c / m * z[1]]
-
-    before = solve_ivp(one(0.0), [0, 2], [0, 0], **tight)
-    after = solve_ivp(one(h), [2, 10], before.y[:, -1], **tight)
-
-    def two(t, z):
-        y = 0.1 * math.sin(math.pi * t)
-        s = K * (z[0] - z[2]) + c * (z[1] - z[3])
-        return [z[1], -g2 - s / ms, z[3], -g2 - kt / mu * (z[2] - y) + s / mu]
-
-    sine = solve_ivp(two, [0, 10], [0, 0, 0, 0], **tight)
-    return after.y[0, -1], sine.y[0, -1]
-
-def _natural_frequencies():
-    """|λ|/2π of M ẍ + C ẋ + K x = 0 for [xs, xu], written out again."""
-    mu, ms, K, kt, c = (PARAMETERS_2MASS[p].default for p in ("mu", "ms", "K", "kt", "c"))
-    M = np.diag([ms, mu])
-    Kmat = np.array([[K, -K], [-K, K + kt]])
-    Cmat = np.array([[c, -c], [-c, c]])
-    A = np.block([[np.zeros((2, 2)), np.eye(2)],
-                  [-np.linalg.solve(M, Kmat), -np.linalg.solve(M, Cmat)]])
-    f = np.sort(np.unique(np.round(np.abs(np.linalg.eigvals(A)) / (2 * np.pi), 9)))
-    return tuple(f)
-
-
-def _peak_slip_percent():  # C atan(B 100 s) = π/2
-    return (math.tan(math.pi / (2 * BRAKING["C"].default)) / (100 * BRAKING["B"].default),)
-
-
-def _ideal_abs():
-    """An ideal ABS brakes with the tyre's peak force D all the way: x = V0² m / (2 D).
-    vdlab's controller (its lag, its hand-over below 5 km/h) stops within 0.6 % of it."""
-    V0, m, D = (BRAKING[p].default for p in ("V0", "m", "D"))
-    return (V0**2 * m / (2 * D),)
-
-
-INDEPENDENT = {  # name -> the right values, from outside vdlab's answers
-    "pendulum_period": lambda: (2 * math.pi * math.sqrt(PENDULUM["L"].default
-                                                        / PENDULUM["g"].default),),
-    "rest_1mass": lambda: (-PARAMETERS_1MASS["m"].default * PARAMETERS_1MASS["g"].default
-                           / PARAMETERS_1MASS["K"].default,),
-    "rest_2mass": _rest_2mass,
-    "task3.1_drive": _drive,
-    "task3.2_stop": _stop,
-    "task4_period": lambda: (_period_measured(0.5),),
-    "task2.3_swap": _swap,
-    "natural_frequencies_2mass": _natural_frequencies,
-    "peak_slip_percent": _peak_slip_percent,
-    "abs_stop": _ideal_abs,
-}
+# Every session's INDEPENDENT (tests/sessions/<name>/corpus.py): name -> the right values,
+# from outside vdlab's answers. A new session's answers need no line here.
+INDEPENDENT = {name: right for c in corpora().values() for name, right in c.INDEPENDENT.items()}
+_PENDULUM, _TYRE = corpus("pendulum"), corpus("tyre")
+_period_measured, _wheel = _PENDULUM.period_measured, _TYRE.wheel_rhs
+_drive, _stop = INDEPENDENT["task3.1_drive"], INDEPENDENT["task3.2_stop"]
 HANDOUT_ANSWERS = tuple(ANSWERS)
 
 
 def test_every_answer_has_an_independent_reference():
     assert set(HANDOUT_ANSWERS) <= set(INDEPENDENT)
+    given = [name for c in corpora().values() for name in c.INDEPENDENT]
+    assert len(given) == len(set(given)), "an answer has references in two sessions' corpora"
 
 
 def test_task_3_2_stops_when_the_invariant_says():
@@ -314,7 +207,7 @@ def test_values_computed_with_vdlab_s_stop_are_not_checked(fallbacks, capsys):
 
 @pytest.mark.timeout(60)
 def test_values_are_checked_again_once_the_student_s_own_function_passes(fallbacks):
-    from corpus_session3 import stop_ok
+    stop_ok = _TYRE.stop_ok
 
     from vdlab.exercises import use_or_reference
 
@@ -326,7 +219,7 @@ def test_values_are_checked_again_once_the_student_s_own_function_passes(fallbac
 
 @pytest.mark.timeout(60)
 def test_task_3_1_with_vdlab_s_wheel_is_not_checked(fallbacks):
-    from corpus_session3 import tyre_wraps_vdlab
+    tyre_wraps_vdlab = _TYRE.tyre_wraps_vdlab
 
     from vdlab.exercises import use_or_reference
 

@@ -1,23 +1,20 @@
 """Tests of the exercise checkers (vdlab.exercises), over every registered exercise.
 
-The student functions (tests/corpus_session*.py) are written the way a student
+The student functions (tests/sessions/<name>/corpus.py) are written the way a student
 would write them in a notebook: plain numpy, the road hard-coded inside, one
 mistake each (a few have two). The right ones must pass; each wrong one must fail
 with a message that names its mistake, without giving the answer away.
 """
 
-import importlib
 import re
 import sys
 import threading
 import time
 from importlib.resources import files
-from pathlib import Path
 
 import numpy as np
 import pytest
-from corpus_session1 import pendulum_cos, pendulum_ok, pendulum_ok_math
-from corpus_session2 import quarter1_damping_sign, quarter1_ok, quarter2_body_and_wheel, quarter2_ok
+from session_tests import corpora, corpus
 
 import vdlab
 from vdlab import exercises
@@ -25,17 +22,15 @@ from vdlab._validate import ALIASING_MESSAGE
 from vdlab.exercises import EXERCISES, CheckResult, check, reference, use_or_reference
 from vdlab.sandbox.timelimit import StudentCodeTimeout
 
-
-def _corpora() -> dict:
-    """Every tests/corpus_session*.py's CORPUS, found by its file name: a new session's
-    corpus needs no import here."""
-    corpus = {}
-    for path in sorted(Path(__file__).parent.glob("corpus_session*.py")):
-        corpus.update(importlib.import_module(path.stem).CORPUS)
-    return corpus
-
-
-CORPUS = _corpora()
+# Every session's CORPUS, found through the registry: a new session's corpus needs no
+# import here.
+CORPUS = {name: entry for c in corpora().values() for name, entry in c.CORPUS.items()}
+_PENDULUM, _QUARTER_CAR = corpus("pendulum"), corpus("quarter_car")
+pendulum_cos, pendulum_ok, pendulum_ok_math = (
+    _PENDULUM.pendulum_cos, _PENDULUM.pendulum_ok, _PENDULUM.pendulum_ok_math)
+quarter1_damping_sign, quarter1_ok = _QUARTER_CAR.quarter1_damping_sign, _QUARTER_CAR.quarter1_ok
+quarter2_body_and_wheel, quarter2_ok = (_QUARTER_CAR.quarter2_body_and_wheel,
+                                        _QUARTER_CAR.quarter2_ok)
 
 
 @pytest.fixture(autouse=True)
@@ -61,7 +56,7 @@ WRONG = [(name, f, expected) for name in HANDOUT_EXERCISES
 
 @pytest.mark.parametrize("name", HANDOUT_EXERCISES)
 def test_every_exercise_has_a_corpus(name):
-    assert name in CORPUS, f"{name} has no right and wrong answers in tests/corpus_session*.py"
+    assert name in CORPUS, f"{name} has no right and wrong answers in its session's corpus.py"
     right, wrong = CORPUS[name]
     assert len(right) >= 2
     assert len({f for f, _ in wrong}) >= 10

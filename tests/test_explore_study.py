@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import toy_session
 
-from vdlab import explore
+from vdlab import explore, sessions
 from vdlab.explore import Line, Model, Panel, explorer, parameter_study
 
 # ----------------------------------------------------------------------------- a toy model
@@ -131,14 +131,13 @@ def test_an_unknown_model_is_named():
         parameter_study(unknown, L=[1, 2])
 
 
-def test_every_explorer_module_is_in_the_registry_with_its_explorer_function():
-    """Each vdlab/explore/<name>_model.py gives MODELS[name] and vdlab.explore.<name>, and
-    each session's exercises (vdlab/exercises/session<N>_<name>.py) have an explorer."""
-    folder = Path(explore.__file__).parent
-    names = {p.stem.removesuffix("_model") for p in folder.glob("*_model.py")}
-    sessions = {p.stem.partition("_")[2]
-                for p in (folder.parent / "exercises").glob("session*_*.py")}
-    assert sessions and sessions <= names == set(explore.MODELS), (sessions, names)
+def test_every_session_s_explorer_is_in_the_registry_with_its_explorer_function():
+    """Each session folder (vdlab/sessions/<name>/) gives MODELS[name] and
+    vdlab.explore.<name> from its explorer module; the engine holds no model of its own."""
+    folders = {p.parent.name for p in Path(sessions.__file__).parent.glob("*/__init__.py")}
+    assert folders and folders == set(sessions.SESSIONS) == set(explore.MODELS), folders
+    engine = Path(explore.__file__).parent
+    assert not list(engine.glob("*_model.py")), "a model lives in its session's folder"
     for name in explore.MODELS:
         assert explore.MODELS[name].name == name
         assert getattr(explore, name) is explore.EXPLORERS[name] and name in dir(explore)

@@ -11,14 +11,15 @@ that "Run All" works twice in a row in one kernel with the key answers right.
 
 from __future__ import annotations
 
-import importlib
 import re
 from pathlib import Path
 
 import nbformat
 import pytest
+from session_tests import corpus, session_of_notebook
 
 from vdlab import student
+from vdlab.sessions import SESSIONS
 
 ROOT = Path(__file__).resolve().parents[1]
 SOLUTIONS = sorted((ROOT / "notebooks" / "solutions").glob("*.ipynb"))
@@ -36,13 +37,16 @@ def _pairs():
 
 
 def test_one_notebook_per_session_in_order():
-    """Sessions 1, 2, 3, ... each have a solution notebook NN_<model>.ipynb, numbered in
-    handout order with no gap, and a corpus tests/corpus_sessionN.py."""
+    """The registry's sessions are numbered 1, 2, 3, ... in handout order with no gap; each
+    has its solution notebook NN_<...>.ipynb with its number, and a tests folder with a
+    corpus (tests/sessions/<name>/corpus.py); there is no notebook of no session."""
     assert {"01_pendulum.ipynb", "02_quarter_car.ipynb", "03_tyre_braking.ipynb"} <= set(NAMES)
-    numbers = [int(name.partition("_")[0]) for name in NAMES]
-    assert numbers == list(range(1, len(NAMES) + 1)), NAMES
-    for number in numbers:
-        assert (ROOT / "tests" / f"corpus_session{number}.py").exists()
+    numbers = [s.number for s in SESSIONS.values()]
+    assert numbers == list(range(1, len(numbers) + 1)), numbers
+    assert sorted(s.notebook for s in SESSIONS.values()) == NAMES
+    for name, session in SESSIONS.items():
+        assert int(session.notebook.partition("_")[0]) == session.number, session
+        assert (ROOT / "tests" / "sessions" / name / "corpus.py").exists()
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -51,6 +55,14 @@ def test_student_version_is_up_to_date(name):
     wanted = student._render(student.student_notebook(_read(ROOT / "notebooks/solutions" / name)))
     committed = (STUDENT_DIR / name).read_text(encoding="utf-8")
     assert committed == wanted, f"notebooks/student/{name} is stale: run `make student`"
+
+
+def test_the_readme_s_sessions_table_is_the_registry_s():
+    """README.md lists every session of vdlab.sessions, as `make student` writes it."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    assert student.with_sessions_table(readme) == readme, "README.md is stale: run `make student`"
+    for session in SESSIONS.values():
+        assert f"| {session.number} | {session.title} |" in readme
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -213,11 +225,10 @@ RERUN_SUFFIX = " (Run All again)"
 
 
 def _session_corpus(name: str):
-    """The corpus of a notebook's session: NN_*.ipynb -> tests/corpus_sessionN.py, which
-    holds the key answers (KEY_ANSWERS, the expression the kernel prints, and
-    check_key_answers) besides the right and wrong student functions."""
-    number = int(name.partition("_")[0])
-    return importlib.import_module(f"corpus_session{number}")
+    """The corpus of a notebook's session (the registry's record names its notebook):
+    tests/sessions/<session>/corpus.py holds the key answers (KEY_ANSWERS, the expression
+    the kernel prints, and check_key_answers) besides the right and wrong functions."""
+    return corpus(session_of_notebook(name))
 
 
 KEY_ANSWERS = {name: getattr(_session_corpus(name), "KEY_ANSWERS", "{}") for name in NAMES}

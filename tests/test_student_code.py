@@ -26,6 +26,7 @@ from vdlab import exercises, explore
 from vdlab.explore import engine, study
 from vdlab.sandbox.student_code import StudentCodeError, run_student
 from vdlab.sandbox.timelimit import StudentCodeTimeout, time_limit
+from vdlab.sessions.pendulum.explorer import pendulum_model
 
 LIMIT = 0.5  # [s] run_student's, the explorers' and parameter_study's here (check's is its own)
 GRACE = 10.0  # [s] "stopped and answered": generous, for a loaded machine
@@ -198,7 +199,7 @@ def test_check_answers_with_what_the_code_did(where, name, monkeypatch):
 @WHERE
 @WHAT
 def test_a_parameter_study_stops_and_names_the_value(where, name):
-    model = explore.pendulum_model.pendulum_model(pendulum_eom_that(name))
+    model = pendulum_model(pendulum_eom_that(name))
 
     def run():
         with pytest.raises(StudentCodeError) as caught:

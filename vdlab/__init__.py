@@ -37,6 +37,7 @@ for the widget stack.
 
 import importlib
 import sys
+from pathlib import Path
 from types import ModuleType
 
 __version__ = "0.1.0"
@@ -81,12 +82,19 @@ def __getattr__(name: str):
         value = getattr(importlib.import_module(f"vdlab.{_LAZY_NAMES[name]}"), name)
     elif name == "__all__":
         value = sorted({*_LAZY_MODULES, *_LAZY_NAMES, *_session_names()})
-    elif name.startswith("__"):  # (copy, pickle and IPython ask for such names)
+    elif name.startswith("_") or _is_submodule(name):
+        # a private name, or a module of vdlab's own not imported yet: `from vdlab import
+        # _validate` asks here first and imports the module only after this refusal
         raise AttributeError(f"module 'vdlab' has no attribute {name!r}")
     else:
         value = _from_sessions(name)
     globals()[name] = value  # later look-ups are plain attribute reads
     return value
+
+
+def _is_submodule(name: str) -> bool:
+    here = Path(__file__).parent
+    return (here / f"{name}.py").is_file() or (here / name / "__init__.py").is_file()
 
 
 def _session_names() -> set[str]:

@@ -45,6 +45,7 @@ from pathlib import Path
 
 import nbformat
 
+from vdlab import sessions
 from vdlab.grading import cells
 
 BEGIN = "### BEGIN SOLUTION"
@@ -187,6 +188,20 @@ def execute(path: Path, timeout: int = 600) -> None:
     nbformat.write(clean_outputs(nb), path)
 
 
+TABLE_START = "<!-- the sessions, from vdlab.sessions: `make student` writes this table -->"
+TABLE_END = "<!-- end of the sessions -->"
+
+
+def with_sessions_table(readme: str) -> str:
+    """The README with its sessions table (between TABLE_START and TABLE_END) rewritten
+    from the registry, so that a new session's folder is its line too."""
+    start, end = readme.find(TABLE_START), readme.find(TABLE_END)
+    if start < 0 or end < start:
+        raise ValueError(f"the README has no sessions table: put the lines {TABLE_START!r} "
+                         f"and {TABLE_END!r} where it goes")
+    return readme[:start + len(TABLE_START)] + "\n" + sessions.table() + readme[end:]
+
+
 def _render(nb) -> str:
     return nbformat.writes(nb) + "\n"
 
@@ -196,6 +211,8 @@ def main(argv: list[str] | None = None) -> int:
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--solutions", type=Path, default=Path("notebooks/solutions"))
     parser.add_argument("--student", type=Path, default=Path("notebooks/student"))
+    parser.add_argument("--readme", type=Path, default=Path("README.md"),
+                        help="whose sessions table to write from vdlab.sessions")
     parser.add_argument("--check", action="store_true", help="only report stale files")
     parser.add_argument("--execute", action="store_true",
                         help="run the solution notebooks first and store their check outputs")
@@ -206,6 +223,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"no notebooks in {args.solutions}", file=sys.stderr)
         return 2
     stale = []
+    targets = []
+    readme = args.readme.read_text(encoding="utf-8") if args.readme.exists() else ""
+    if TABLE_START in readme:
+        targets.append((args.readme, with_sessions_table(readme)))
+    elif readme:
+        print(f"note: {args.readme} has no sessions table ({TABLE_START}), left alone",
+              file=sys.stderr)
     for src in sources:
         solution = cells.with_grade_cells(nbformat.read(src, as_version=4))
         if args.execute:
@@ -213,17 +237,18 @@ def main(argv: list[str] | None = None) -> int:
             nbformat.write(solution, src)
             execute(src)
             solution = nbformat.read(src, as_version=4)
-        targets = [(src, _render(solution)), (args.student / src.name,
-                                              _render(student_notebook(solution)))]
-        for target, wanted in targets:  # the solution's nbgrader cells, the student copy
-            current = target.read_text(encoding="utf-8") if target.exists() else None
-            if current == wanted:
-                continue
-            stale.append(target)
-            if not args.check:
-                target.parent.mkdir(parents=True, exist_ok=True)
-                target.write_text(wanted, encoding="utf-8")
-                print(f"wrote {target}")
+        # the solution's nbgrader cells, the student copy
+        targets += [(src, _render(solution)),
+                    (args.student / src.name, _render(student_notebook(solution)))]
+    for target, wanted in targets:
+        current = target.read_text(encoding="utf-8") if target.exists() else None
+        if current == wanted:
+            continue
+        stale.append(target)
+        if not args.check:
+            target.parent.mkdir(parents=True, exist_ok=True)
+            target.write_text(wanted, encoding="utf-8")
+            print(f"wrote {target}")
     if args.check and stale:
         for target in stale:
             print(f"out of date: {target} (run `make student`)", file=sys.stderr)

@@ -22,7 +22,7 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from types import MappingProxyType, ModuleType
 
-__all__ = ["SESSIONS", "Session", "physics_modules"]
+__all__ = ["SESSIONS", "Session", "physics_modules", "table"]
 
 
 @dataclass(frozen=True)
@@ -84,3 +84,11 @@ def physics_modules() -> Iterator[tuple[str, ModuleType]]:
     for session in SESSIONS.values():
         for part in session.physics:
             yield part, importlib.import_module(session.module(part))
+
+
+def table() -> str:
+    """The sessions as the README's Markdown table (``make student`` writes it there)."""
+    rows = ["| session | what | its folder | its notebook |", "|---|---|---|---|"]
+    rows += [f"| {s.number} | {s.title} | `vdlab/sessions/{s.name}/` | "
+             f"`notebooks/solutions/{s.notebook}` |" for s in SESSIONS.values()]
+    return "\n".join(rows) + "\n"

@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+from scipy.integrate import solve_ivp
 
 from vdlab.sessions.quarter_car import quarter_car, roads
 
@@ -19,6 +20,62 @@ def check_key_answers(answers: dict) -> None:
     xu_rest = step - (p["ms"] + p["mu"]) * p["g"] / p["kt"]
     assert answers["xu_end"] == pytest.approx(xu_rest, abs=2e-3)
     assert answers["xs_end"] == pytest.approx(xu_rest - p["ms"] * p["g"] / p["K"], abs=5e-3)
+
+
+# --------------------------------------------------------------------------------------
+# The right values of the session's numeric answers, from outside vdlab's answers
+# (tests/test_check_answer.py checks every registered answer against them)
+# --------------------------------------------------------------------------------------
+def _rest_2mass():
+    g, mu, ms, K, kt = (quarter_car.PARAMETERS_2MASS[p].default
+                        for p in ("g", "mu", "ms", "K", "kt"))
+    xu = -(ms + mu) * g / kt  # the tyre carries both masses
+    return xu - ms * g / K, xu  # the suspension carries the body
+
+
+def _swap():
+    """Task 2.3 swapped: one mass on the step (ydot = 0), two masses on the sine, at 10 s."""
+    g1, m, K, c = (quarter_car.PARAMETERS_1MASS[p].default for p in ("g", "m", "K", "c"))
+    g2, mu, ms, kt = (quarter_car.PARAMETERS_2MASS[p].default for p in ("g", "mu", "ms", "kt"))
+    h = roads.PARAMETERS["height"].default
+    tight = {"method": "DOP853", "rtol": 1e-11, "atol": 1e-12}
+
+    def one(y):
+        return lambda t, z: [z[1], -g1 - K / m * (z[0] - y) - c / m * z[1]]
+
+    before = solve_ivp(one(0.0), [0, 2], [0, 0], **tight)
+    after = solve_ivp(one(h), [2, 10], before.y[:, -1], **tight)
+
+    def two(t, z):
+        y = 0.1 * math.sin(math.pi * t)
+        s = K * (z[0] - z[2]) + c * (z[1] - z[3])
+        return [z[1], -g2 - s / ms, z[3], -g2 - kt / mu * (z[2] - y) + s / mu]
+
+    sine = solve_ivp(two, [0, 10], [0, 0, 0, 0], **tight)
+    return after.y[0, -1], sine.y[0, -1]
+
+
+def _natural_frequencies():
+    """|λ|/2π of M ẍ + C ẋ + K x = 0 for [xs, xu], written out again."""
+    mu, ms, K, kt, c = (quarter_car.PARAMETERS_2MASS[p].default
+                        for p in ("mu", "ms", "K", "kt", "c"))
+    M = np.diag([ms, mu])
+    Kmat = np.array([[K, -K], [-K, K + kt]])
+    Cmat = np.array([[c, -c], [-c, c]])
+    A = np.block([[np.zeros((2, 2)), np.eye(2)],
+                  [-np.linalg.solve(M, Kmat), -np.linalg.solve(M, Cmat)]])
+    f = np.sort(np.unique(np.round(np.abs(np.linalg.eigvals(A)) / (2 * np.pi), 9)))
+    return tuple(f)
+
+
+INDEPENDENT = {  # answer name -> the right values
+    "rest_1mass": lambda: (-quarter_car.PARAMETERS_1MASS["m"].default
+                           * quarter_car.PARAMETERS_1MASS["g"].default
+                           / quarter_car.PARAMETERS_1MASS["K"].default,),
+    "rest_2mass": _rest_2mass,
+    "task2.3_swap": _swap,
+    "natural_frequencies_2mass": _natural_frequencies,
+}
 
 # --------------------------------------------------------------------------------------
 # Session 2.1: quarter_1mass_eom(t, z, g, m, K, c), road y = 0.1 sin(pi t)

@@ -1,4 +1,4 @@
-"""Session 4's exercise (the toy of tests/test_new_session.py): the spring's equation.
+"""The toy session's exercise (tests/test_new_session.py): the spring's equation.
 
     z1dot = v,     z2dot = -(k/m) x
 
@@ -8,8 +8,8 @@ energy law catches what the term alone cannot.
 
 from __future__ import annotations
 
-from vdlab.exercises import Exercise, Output, Property, State, Term, register
-from vdlab.spring import PARAMETERS, spring_mass_eom
+from vdlab.exercises._spec import Exercise, Output, Property, State, Term, register
+from vdlab.sessions.spring.spring import PARAMETERS, spring_mass_eom
 
 
 def _energy_rate(args, out) -> float:

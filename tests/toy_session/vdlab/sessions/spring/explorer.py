@@ -1,4 +1,4 @@
-"""The spring explorer (Session 4, the toy of tests/test_new_session.py): x(t) and v(t)."""
+"""The spring explorer (the toy session of tests/test_new_session.py): x(t) and v(t)."""
 
 from __future__ import annotations
 
@@ -7,10 +7,11 @@ from collections.abc import Callable
 
 import numpy as np
 
-import vdlab
-from vdlab import spring as physics
 from vdlab.explore.engine import ExplorerBox, check_function, explorer, who_runs
 from vdlab.explore.spec import Line, Model, Panel
+from vdlab.ode import solve as ode_solve
+from vdlab.sessions.spring import SESSION
+from vdlab.sessions.spring import spring as physics
 
 __all__ = ["spring", "spring_model"]
 
@@ -22,16 +23,18 @@ def spring_model(eom: Callable | None = None) -> Model:
 
     def solve(v: dict) -> dict:
         times = np.linspace(0.0, v["t_end"], 400)
-        t, Z = vdlab.solve(lambda t, z: rhs(t, z, v["k"], v["m"]), times, [v["x0"], 0.0],
-                           rtol=1e-9, atol=1e-12)
+        t, Z = ode_solve(lambda t, z: rhs(t, z, v["k"], v["m"]), times, [v["x0"], 0.0],
+                         rtol=1e-9, atol=1e-12)
         return {"t": t, "x": Z[:, 0], "v": Z[:, 1]}
 
     def summary(v: dict, _r: dict) -> str:
         return f"period 2π√(m/k) = <b>{2 * math.pi * math.sqrt(v['m'] / v['k']):.2f} s</b>"
 
-    return Model("spring", "Spring explorer — Session 4", physics.PARAMETERS, ("k", "m", "x0"),
-                 solve, panels=(Panel("x (m)", (Line("x", label="x"),), ylim=(-0.1, 0.1)),
-                                Panel("v (m/s)", (Line("v"),), symmetric=True)),
+    # the title's number is the record's: the toy is numbered after the last real session
+    return Model("spring", f"Spring explorer — Session {SESSION.number}", physics.PARAMETERS,
+                 ("k", "m", "x0"), solve,
+                 panels=(Panel("x (m)", (Line("x", label="x"),), ylim=(-0.1, 0.1)),
+                         Panel("v (m/s)", (Line("v"),), symmetric=True)),
                  study=("x", "v"), summary=summary, what=who_runs(eom))
 
 

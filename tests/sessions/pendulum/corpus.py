@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 import pytest
+from scipy.integrate import solve_ivp
 
 from vdlab.sessions.pendulum import pendulum
 
@@ -21,6 +22,30 @@ def check_key_answers(answers: dict) -> None:
     handout = pendulum.PARAMETERS.defaults()
     assert answers["L"] == handout["L"] and answers["n"] > 20
     assert answers["theta0"] == pytest.approx(handout["theta0"])
+
+
+# --------------------------------------------------------------------------------------
+# The right values of the session's numeric answers, from outside vdlab's answers
+# (tests/test_check_answer.py checks every registered answer against them)
+# --------------------------------------------------------------------------------------
+def period_measured(L: float, b: float = 0.0) -> float:
+    """Task 4: the time between the first two upward zero crossings, by events (DOP853)."""
+    g, m, theta0 = (pendulum.PARAMETERS[p].default for p in ("g", "m", "theta0"))
+
+    def up(t, z):
+        return z[0]
+
+    up.direction = 1
+    sol = solve_ivp(lambda t, z: [z[1], -(g / L) * math.sin(z[0]) - b / (m * L**2) * z[1]],
+                    [0, 10], [theta0, 0.0], method="DOP853", events=up, rtol=1e-11, atol=1e-12)
+    return float(np.diff(sol.t_events[0][:2])[0])
+
+
+INDEPENDENT = {  # answer name -> the right values
+    "pendulum_period": lambda: (2 * math.pi * math.sqrt(pendulum.PARAMETERS["L"].default
+                                                        / pendulum.PARAMETERS["g"].default),),
+    "task4_period": lambda: (period_measured(0.5),),
+}
 
 # --------------------------------------------------------------------------------------
 # Session 1: pendulum_eom(t, z, g, L, b, m)

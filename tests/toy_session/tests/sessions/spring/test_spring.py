@@ -1,4 +1,4 @@
-"""Session 4's physics (the toy of tests/test_new_session.py) against the analytic solution."""
+"""The toy session's physics (tests/test_new_session.py) against the analytic solution."""
 
 import math
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from vdlab.spring import PARAMETERS, spring_mass_eom
+from vdlab.sessions.spring.spring import PARAMETERS, spring_mass_eom
 
 
 def test_released_from_rest_it_oscillates_as_a_cosine():

@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 from handout_code import handout_slip
+from scipy.integrate import solve_ivp
 
 from vdlab.sessions.tyre import tyre
 
@@ -23,6 +24,68 @@ def check_key_answers(answers: dict) -> None:
     # concave curve: the distance lies between the constant-deceleration triangle and
     # V0 * t_stop.
     assert 0.5 * p["V0"] * t_exact < answers["x_stop"] < p["V0"] * t_exact
+
+
+# --------------------------------------------------------------------------------------
+# The right values of the session's numeric answers, from outside vdlab's answers
+# (tests/test_check_answer.py checks every registered answer against them)
+# --------------------------------------------------------------------------------------
+def wheel_rhs(table, T):
+    m, J, R, B, C, D = (table[p].default for p in ("m", "J", "R", "B", "C", "D"))
+
+    def rhs(t, z):  # the handout's Eq. 3.9 with its slip ratio, written out again
+        x, Vx, omega = z
+        wR = omega * R
+        if Vx == wR:
+            sx = 0.0
+        elif Vx * omega < 0:
+            sx = (Vx - wR) / abs(Vx)
+        else:
+            sx = (Vx - wR) / max(abs(Vx), abs(wR))
+        fx = -D * math.sin(C * math.atan(B * sx))
+        return [Vx, fx / m, T / J - R * fx / J]
+
+    return rhs, R
+
+
+def _drive():
+    rhs, _ = wheel_rhs(tyre.DRIVING, tyre.DRIVING["T"].default)
+    sol = solve_ivp(rhs, [0, tyre.DRIVING["t_end"].default], [0, 0, 0], method="LSODA",
+                    rtol=1e-10, atol=1e-10)
+    return sol.y[0, -1], sol.y[1, -1]
+
+
+def _stop():
+    rhs, R = wheel_rhs(tyre.BRAKING, tyre.BRAKING["T"].default)
+    V0 = tyre.BRAKING["V0"].default
+
+    def stopped(t, z):
+        return z[1]
+
+    stopped.terminal, stopped.direction = True, -1
+    sol = solve_ivp(rhs, [0, 20], [0, V0, V0 / R], method="LSODA", events=stopped,
+                    rtol=1e-10, atol=1e-10)
+    return sol.t_events[0][0], sol.y_events[0][0][0]
+
+
+def _peak_slip_percent():  # C atan(B 100 s) = π/2
+    B, C = tyre.BRAKING["B"].default, tyre.BRAKING["C"].default
+    return (math.tan(math.pi / (2 * C)) / (100 * B),)
+
+
+def _ideal_abs():
+    """An ideal ABS brakes with the tyre's peak force D all the way: x = V0² m / (2 D).
+    vdlab's controller (its lag, its hand-over below 5 km/h) stops within 0.6 % of it."""
+    V0, m, D = (tyre.BRAKING[p].default for p in ("V0", "m", "D"))
+    return (V0**2 * m / (2 * D),)
+
+
+INDEPENDENT = {  # answer name -> the right values
+    "task3.1_drive": _drive,
+    "task3.2_stop": _stop,
+    "peak_slip_percent": _peak_slip_percent,
+    "abs_stop": _ideal_abs,
+}
 
 # --------------------------------------------------------------------------------------
 # Session 3: slip_ratio(Vx, omega, R)

@@ -1,8 +1,9 @@
-"""Session 4's wrong-answer corpus (the toy of tests/test_new_session.py): spring_mass_eom.
+"""The toy session's wrong-answer corpus (tests/test_new_session.py): spring_mass_eom.
 
 Each wrong function has one mistake and the words its message must contain, written as
 a student would. KEY_ANSWERS is what the notebook's kernel prints after Run All, and
-check_key_answers compares it with the analytic solution.
+check_key_answers compares it with the analytic solution. INDEPENDENT is empty: the
+toy's exercises module registers no numeric Answer.
 """
 
 import math
@@ -10,7 +11,7 @@ import math
 import numpy as np
 import pytest
 
-from vdlab.spring import PARAMETERS
+from vdlab.sessions.spring.spring import PARAMETERS
 
 HANDOUT = PARAMETERS.defaults()
 
@@ -28,7 +29,7 @@ def check_key_answers(answers: dict) -> None:
 
 
 # --------------------------------------------------------------------------------------
-# Session 4: spring_mass_eom(t, z, k, m)
+# The toy session: spring_mass_eom(t, z, k, m)
 # --------------------------------------------------------------------------------------
 
 
@@ -114,3 +115,9 @@ SPRING_WRONG = [
 ]
 
 CORPUS = {"spring_mass_eom": ([spring_ok, spring_ok_force], SPRING_WRONG)}
+
+# --------------------------------------------------------------------------------------
+# Independent values of the numeric answers (tests/session_tests.py): one zero-argument
+# function per Answer the exercises module registers. The toy registers none.
+# --------------------------------------------------------------------------------------
+INDEPENDENT = {}

@@ -1,4 +1,4 @@
-"""Session 4 (a toy, for tests/test_new_session.py): a mass on a spring.
+"""The toy session's physics (tests/test_new_session.py): a mass on a spring.
 
     m xddot = -k x,   state z = [x, v]:   z1dot = v,   z2dot = -(k/m) x
 
@@ -16,7 +16,7 @@ __all__ = ["PARAMETERS", "spring_mass_eom"]
 
 # In the order of spring_mass_eom's arguments, then the run's.
 PARAMETERS = ParameterTable(
-    "Mass on a spring (Session 4)",
+    "Mass on a spring",
     Parameter("k", 100.0, "N/m", "spring stiffness", minimum=0.0, strict=True,
               slider=(10.0, 1000.0, 10.0)),
     Parameter("m", 2.0, "kg", "mass", minimum=0.0, strict=True, slider=(0.5, 10.0, 0.1)),
