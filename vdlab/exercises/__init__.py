@@ -36,7 +36,9 @@ check_answer does not check an answer that uses one of them (Answer.uses).
 
 Adding an exercise: write an ``Exercise`` spec and ``register`` it; adding a
 numeric answer: an ``Answer`` and ``register_answer``. vdlab/exercises/_spec.py
-says how, step by step; session1_pendulum.py is the shortest real spec.
+says how, step by step; vdlab/sessions/pendulum/exercises.py is the shortest real spec.
+The engine knows no session: it imports each session's exercise module through the
+registry, vdlab.sessions.SESSIONS.
 """
 
 from __future__ import annotations

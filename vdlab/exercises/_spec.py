@@ -22,8 +22,8 @@ on a spring, ``spring_mass_eom(t, z, k, m)``):
 4. Add a ``Property`` for a law the answer must obey (a momentum balance), and a
    ``Mistake`` only for a misconception the terms cannot name.
 5. ``register(spec)``; ``check("spring_mass_eom", f)`` works. Put the handout's
-   exercises in the session's spec module (session1_pendulum.py, ...), and add
-   right and wrong student answers to tests/corpus_session*.py.
+   exercises in the session's spec module (vdlab/sessions/<name>/exercises.py), and
+   add right and wrong student answers to tests/sessions/<name>/corpus.py.
 """
 
 from __future__ import annotations

@@ -18,10 +18,10 @@ with a mass on a spring) and call ``explorer(model)`` or
 
 Modules: ``spec`` (the declaration), ``engine`` (sliders, pins, frames),
 ``ahead`` (frames sent ahead), ``solve`` (the solve paths), ``study``
-(parameter studies, and the registry of the course's models), one module per
-model (``pendulum_model``, ``quarter_car_model``, ``tyre_model``: each
-``<name>_model.py`` found by its name gives ``vdlab.explore.<name>``), and
-``_canvas``, the only one that knows how the browser draws.
+(parameter studies, and the registry of the course's models: each session's
+``explorer.py``, found through vdlab.sessions.SESSIONS, gives
+``vdlab.explore.<name>``), and ``_canvas``, the only one that knows how the
+browser draws. The models themselves live in their sessions' folders.
 """
 
 from vdlab.explore.engine import ExplorerBox, explorer

@@ -1,19 +1,18 @@
 """The explorers' solve paths: one per kind of problem.
 
-* Nonlinear models (the pendulum, the wheel) and every student function:
-  ``integrate``, the course's ODE solver (vdlab.ode.solver.solve).
-* Right-hand sides known to be (or become) stiff, the rolling wheel's, whether
+* Nonlinear models and every student function: ``integrate``, the course's ODE
+  solver (vdlab.ode.solver.solve).
+* Right-hand sides known to be (or become) stiff (a rolling wheel's), whether
   vdlab's or a student's: ``integrate(..., stiff=True)``, the same solver with
   LSODA from the first step (no ode45 steps spent finding out): the same
   output rules, events and read-only z.
-* The quarter car, linear between the road's breakpoints: ``linear_response``,
-  exact on the output grid (no step-size control, no tolerance): each piece of
-  the road is a constant plus a sinusoid, for which zdot = A z + B u(t) + d has
-  a closed-form solution.
+* Linear models whose input is piecewise a constant plus a sinusoid (a road's
+  sine or step): ``linear_response``, exact on the output grid (no step-size
+  control, no tolerance), since zdot = A z + B u(t) + d has a closed-form
+  solution on each piece. The model's explorer cuts its input into the pieces.
 
-``output_times`` is the grid the quarter car is shown on: even, plus finer
-points where the road has breakpoints (a step, a ramp), so that the peaks the
-notebook teaches appear in the explorer too.
+``output_times`` is a grid for such a model: even, plus finer points after the
+input's breakpoints (a step, a ramp), so that the peaks they kick appear.
 """
 
 from __future__ import annotations
@@ -25,9 +24,8 @@ import scipy.linalg
 from threadpoolctl import ThreadpoolController
 
 from vdlab.ode import solver
-from vdlab.sessions.quarter_car.roads import SineRoad, StepRoad
 
-__all__ = ["RoadPiece", "expm", "integrate", "linear_response", "output_times", "road_pieces"]
+__all__ = ["InputPiece", "expm", "integrate", "linear_response", "output_times"]
 
 # The stiff path's tolerances: rtol ten times tighter than ode45's default 1e-3, which
 # costs LSODA few steps and keeps the curves' error far below a pixel (tests measure it);
@@ -55,29 +53,10 @@ def integrate(fun: Callable, times: np.ndarray, z0: Sequence[float], *,
     return solver.solve(fun, times, z0, breakpoints=breakpoints, events=events)
 
 
-# A piece of road input on (start, end]:
-#   u(t) = u0 + us sin(w (t - t_ref)) + uc cos(w (t - t_ref)),   u = [y, ydot]
-RoadPiece = tuple[float, float, float, float, np.ndarray, np.ndarray, np.ndarray]
-
-
-def road_pieces(road: SineRoad | StepRoad, t_end: float) -> list[RoadPiece]:
-    """The road as pieces that are each a constant plus one sinusoid."""
-    zero = np.zeros(2)
-    if isinstance(road, SineRoad):
-        a, w = road.amplitude, road.omega
-        return [(0.0, t_end, 0.0, w, zero, np.array([a, 0.0]), np.array([0.0, a * w]))]
-    if not isinstance(road, StepRoad):
-        raise TypeError(f"the exact quarter-car solve needs a vdlab sine or step road, "
-                        f"got {road!r}")
-    h, t0, tau = road.height, road.t_step, road.rise_time
-    pieces = [(0.0, t0, 0.0, 0.0, zero, zero, zero)]
-    if tau > 0:  # half-cosine rise: y = h/2 (1 - cos(pi (t - t0) / tau))
-        w = np.pi / tau
-        pieces.append((t0, t0 + tau, t0, w, np.array([h / 2, 0.0]),
-                       np.array([0.0, h / 2 * w]), np.array([-h / 2, 0.0])))
-    # An ideal step's ydot is an impulse no function can carry: dropped, as the EOMs do.
-    pieces.append((t0 + tau, max(t_end, t0 + tau), 0.0, 0.0, np.array([h, 0.0]), zero, zero))
-    return [p for p in pieces if p[1] > p[0]]
+# A piece of the input on (start, end], as (start, end, t_ref, w, u0, us, uc):
+#   u(t) = u0 + us sin(w (t - t_ref)) + uc cos(w (t - t_ref))
+# (a model's explorer cuts its input into such pieces: the quarter car's road, u = [y, ydot])
+InputPiece = tuple[float, float, float, float, np.ndarray, np.ndarray, np.ndarray]
 
 
 _BLAS: list[ThreadpoolController] = []  # made once: finding the BLAS libraries takes ms
@@ -178,8 +157,8 @@ def _propagate(A: np.ndarray, e: np.ndarray, steps: np.ndarray,
 
 
 def linear_response(A: np.ndarray, B: np.ndarray, d: np.ndarray, z0: Sequence[float],
-                    times: np.ndarray, pieces: list[RoadPiece]) -> np.ndarray:
-    """Exact z(times) of zdot = A z + B u(t) + d, u given as road pieces; times increasing.
+                    times: np.ndarray, pieces: list[InputPiece]) -> np.ndarray:
+    """Exact z(times) of zdot = A z + B u(t) + d, u given as pieces; times increasing.
 
     On each piece z = zp + e, where zp(t) is the steady response to the
     piece's constant and sinusoid (A must be invertible, and i w not one of its

@@ -15,7 +15,7 @@ from collections.abc import Callable
 import numpy as np
 
 from vdlab.explore.engine import ExplorerBox, check_function, explorer, who_runs
-from vdlab.explore.solve import integrate, linear_response, output_times, road_pieces
+from vdlab.explore.solve import InputPiece, integrate, linear_response, output_times
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.parameters import DISPLAY_UNITS, ParameterTable
 from vdlab.sessions.quarter_car import quarter_car as physics
@@ -38,6 +38,28 @@ TRAVEL_UNIT, TRAVEL_FACTOR = DISPLAY_UNITS["mm"]
 HANDOUT_ROAD = {1: "sine", 2: "step"}
 CALLS = {1: "quarter_1mass_eom(t, z, g, m, K, c)",
          2: "quarter_2mass_eom(t, z, g, mu, ms, K, kt, c)"}
+
+
+
+def road_pieces(road: roads.SineRoad | roads.StepRoad, t_end: float) -> list[InputPiece]:
+    """The road as pieces that are each a constant plus one sinusoid (for the exact solve,
+    vdlab.explore.solve.linear_response), u = [y, ydot]."""
+    zero = np.zeros(2)
+    if isinstance(road, roads.SineRoad):
+        a, w = road.amplitude, road.omega
+        return [(0.0, t_end, 0.0, w, zero, np.array([a, 0.0]), np.array([0.0, a * w]))]
+    if not isinstance(road, roads.StepRoad):
+        raise TypeError(f"the exact quarter-car solve needs a vdlab sine or step road, "
+                        f"got {road!r}")
+    h, t0, tau = road.height, road.t_step, road.rise_time
+    pieces = [(0.0, t0, 0.0, 0.0, zero, zero, zero)]
+    if tau > 0:  # half-cosine rise: y = h/2 (1 - cos(pi (t - t0) / tau))
+        w = np.pi / tau
+        pieces.append((t0, t0 + tau, t0, w, np.array([h / 2, 0.0]),
+                       np.array([0.0, h / 2 * w]), np.array([-h / 2, 0.0])))
+    # An ideal step's ydot is an impulse no function can carry: dropped, as the EOMs do.
+    pieces.append((t0 + tau, max(t_end, t0 + tau), 0.0, 0.0, np.array([h, 0.0]), zero, zero))
+    return [p for p in pieces if p[1] > p[0]]
 
 
 def _road(v: dict, kind: str):
