@@ -190,19 +190,6 @@ def test_each_scope_has_samples_on_both_sides(name, scope):
     assert any(inside) and not all(inside)
 
 
-ROADS = [(n, words, road) for n in HANDOUT_EXERCISES for words, road in EXERCISES[n].roads]
-
-
-@pytest.mark.timeout(60)
-@pytest.mark.parametrize("name, words, road", ROADS, ids=[f"{n}-{w[:12]}" for n, w, _ in ROADS])
-def test_each_extra_road_changes_the_reference_s_answer(name, words, road):
-    """A road a function is checked on must tell apart a function that ignores it."""
-    ex = EXERCISES[name]
-    moved = [not np.allclose(ex.reference(*args, road=road), ex.reference(*args))
-             for args in samples_of(ex)]
-    assert any(moved), words
-
-
 def _key(args: tuple) -> tuple:
     return tuple(np.round(np.concatenate([np.ravel(np.asarray(a, dtype=float)) for a in args]),
                           12))

@@ -27,8 +27,9 @@ How a check works
        term, or a term that scales wrongly with a parameter ("should scale like
        1/(m·L²)"), and physical laws the answer breaks.
     4. A function that matches is still checked for being your own work: one that
-       calls vdlab's reference inside it is told so, and one that takes the road
-       as an input (Exercise 2.3) is run on other roads too (_own_work.py).
+       calls vdlab's reference inside it is told so, and one that takes a function
+       as an input (Exercise 2.3's road) is run on other inputs too, as its spec's
+       InputCheck says (_own_work.py).
 
 Values computed from vdlab's reference are never praised: use_or_reference
 remembers, for the session, which exercises fell back to vdlab's function, and
@@ -144,7 +145,7 @@ def check(name: str, student_function: object, *, hidden: bool = False) -> Check
         count = len(_diagnose.table(ex).samples)
         note = _own_work.shape_note(ex, student_function, TIME_LIMIT)
         return CheckResult(name, True, f"{name} matches the reference at {count} {ex.tested}"
-                                       f"{_own_work.road_words(ex, student_function)}. "
+                                       f"{_own_work.extra_words(ex, student_function)}. "
                                        f"Well done!{note}")
     return CheckResult(name, False, message)
 
@@ -256,7 +257,7 @@ def _find_problem(ex: Exercise, func: object) -> str | None:
         return (f"This is vdlab's own {getattr(func, '__name__', 'function')}, not a function "
                 f"you wrote, so there is nothing of yours to check. Define your own {ex.name} "
                 "in a cell, run that cell, and check it.")
-    return (_signature_problem(ex, func) or _own_work.road_signature_problem(ex, func)
+    return (_signature_problem(ex, func) or _own_work.signature_problem(ex, func)
             or _diagnose.compare(ex, func, TIME_LIMIT)
             or _own_work.problem(ex, func, TIME_LIMIT))
 

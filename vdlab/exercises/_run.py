@@ -273,9 +273,8 @@ _NUMPY_NAMES = {
 def _name_hint(ex: Exercise, missing: str) -> str:
     """A hint for `name '...' is not defined`."""
     params = ex.params
-    if missing == "k" and "K" in params:
-        return ("The handout writes lowercase k here, but the parameter is K: Python tells "
-                "capital and small letters apart.")
+    if missing in ex.name_hints:  # the exercise's own (its spec's)
+        return ex.name_hints[missing]
     same_letters = [p for p in params if p.lower() == missing.lower()]
     if same_letters:
         return f"Python tells capital and small letters apart: the parameter is {same_letters[0]}."
@@ -291,16 +290,9 @@ def _name_hint(ex: Exercise, missing: str) -> str:
                 "`end` lines. (MATLAB's elseif is elif in Python.)")
     if missing in ("true", "false"):
         return "In Python these are written True and False."
-    if missing in ("y", "ydot"):
-        return ("Work out the road (y and ydot) inside your function before you use it, as "
-                "the handout does.")
     if re.fullmatch(r"z\d", missing):
         return ("Take the entries out of z first, e.g. z1 = z[0] and z2 = z[1] (Python counts "
                 "from 0).")
-    if missing in ("x", "Vx", "omega") and "z" in params:
-        return "Take the entries out of z first: x = z[0], Vx = z[1], omega = z[2]."
-    if missing in ("sx", "fx", "wR"):
-        return f"Compute {missing} inside your function before you use it."
     inputs = ", ".join(params)
     return (f"A typo? Inside your function you can use its inputs ({inputs}) and what you "
             "define in it before you use it.")

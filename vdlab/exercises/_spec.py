@@ -36,7 +36,7 @@ import numpy as np
 
 from vdlab.parameters import ParameterTable
 
-__all__ = ["Exercise", "Mistake", "Output", "Property", "Scope", "State", "Term"]
+__all__ = ["Exercise", "InputCheck", "Mistake", "Output", "Property", "Scope", "State", "Term"]
 
 
 @dataclass(frozen=True)
@@ -124,6 +124,26 @@ class Mistake:
     message: str
 
 
+class InputCheck:
+    """More checks for an exercise whose function takes a function as an input (the
+    quarter car's road): the samples call it with its default only. The engine asks an
+    InputCheck three things; a session's spec module defines what they mean.
+    """
+
+    def signature_problem(self, ex: Exercise, func: Callable) -> str | None:
+        """A message if ``func`` cannot take the input at all; else None."""
+        return None
+
+    def words(self, ex: Exercise, func: Callable) -> str:
+        """What check() adds to "matches the reference at 40 samples" ("and on 3 roads")."""
+        return ""
+
+    def problem(self, ex: Exercise, func: Callable, budget) -> str | None:
+        """A message if ``func``, which matches the reference at the samples, mishandles
+        its input; else None. ``budget`` (exercises._run.Budget) is the time it has."""
+        return None
+
+
 @dataclass(frozen=True, eq=False)  # compared and hashed by identity: a cache key
 class Exercise:
     """Everything the checker knows about one exercise.
@@ -145,8 +165,10 @@ class Exercise:
     points      what it is worth when graded (nbgrader's autograded test cell)
     variants    names of the notebook's other functions graded against this spec, each
                 for ``points`` (Exercise 2.3's quarter_1mass_eom_road)
-    roads       [(words, road), ...]: other roads the function is checked on when it
-                takes the road as an input (road=...), besides its default one
+    input_check an InputCheck: what more to check when the function takes a function
+                as an input (Exercise 2.3's road), which the samples do not vary
+    name_hints  {name: hint}: what to tell a student whose function uses ``name``
+                without defining it ("Work out the road (y and ydot) inside ...")
     scopes      [Scope(...)]: parts of the inputs where a partly right answer is right
     """
 
@@ -173,7 +195,8 @@ class Exercise:
     what: str = ""
     points: float = 1.0
     variants: tuple[str, ...] = ()
-    roads: tuple[tuple[str, Callable], ...] = ()
+    input_check: InputCheck | None = None
+    name_hints: Mapping[str, str] = field(default_factory=dict)
     scopes: tuple[Scope, ...] = ()
 
     @property

@@ -22,7 +22,7 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from types import MappingProxyType, ModuleType
 
-__all__ = ["SESSIONS", "Session", "physics_modules", "table"]
+__all__ = ["SESSIONS", "Session", "find", "names", "physics_modules", "table"]
 
 
 @dataclass(frozen=True)
@@ -39,6 +39,10 @@ class Session:
     explorer    the module of its explorer: ``<name>_model()`` gives its Model and
                 ``<name>()`` the explorer, both callable with no arguments
     notebook    its solution notebook in notebooks/solutions/ (``NN_<...>.ipynb``)
+    diagram     the module of its diagrams (``draw_...`` functions), if it has one: they
+                are also ``vdlab.plots.draw_...``
+    animation   the module of its animations (``..._animation`` functions), if it has
+                one: they are also ``vdlab.animate.<...>_animation``
     """
 
     number: int
@@ -48,6 +52,8 @@ class Session:
     notebook: str
     exercises: str = "exercises"
     explorer: str = "explorer"
+    diagram: str | None = None
+    animation: str | None = None
 
     def module(self, part: str) -> str:
         """The dotted name of one of the folder's modules: ``module("exercises")``."""
@@ -84,6 +90,24 @@ def physics_modules() -> Iterator[tuple[str, ModuleType]]:
     for session in SESSIONS.values():
         for part in session.physics:
             yield part, importlib.import_module(session.module(part))
+
+
+def find(part: str, name: str, where: str) -> object:
+    """The function ``name`` from the sessions' ``part`` modules ("diagram", "animation"),
+    for a module's ``__getattr__`` (``where``: its name, for the error)."""
+    for session in SESSIONS.values():
+        module_name = getattr(session, part)
+        if module_name is not None:
+            module = importlib.import_module(session.module(module_name))
+            if name in module.__all__:
+                return getattr(module, name)
+    raise AttributeError(f"module {where!r} has no attribute {name!r}")
+
+
+def names(part: str) -> list[str]:
+    """Every public name of the sessions' ``part`` modules (for ``__dir__``)."""
+    return [n for s in SESSIONS.values() if getattr(s, part) is not None
+            for n in importlib.import_module(s.module(getattr(s, part))).__all__]
 
 
 def table() -> str:

@@ -33,6 +33,7 @@ from vdlab.sessions.quarter_car.quarter_car import (
     static_equilibrium_1mass,
     static_equilibrium_2mass,
 )
+from vdlab.sessions.quarter_car.road_input import RoadInput
 from vdlab.sessions.quarter_car.roads import PARAMETERS as ROADS
 from vdlab.sessions.quarter_car.roads import sine_road, step_road
 
@@ -42,6 +43,14 @@ _NEWTON = "Newton's law gives the acceleration as the force divided by the mass 
 _GRAVITY = "x is measured upwards, and gravity pulls the body down."
 _VELOCITY = ("{0} is wrong: it is the rate of change of {1}, {2}, which is already in the "
              "state z.")
+# what a student is told whose function uses one of these names without defining it
+_HINTS = {
+    "k": ("The handout writes lowercase k here, but the parameter is K: Python tells capital "
+          "and small letters apart."),
+    "y": "Work out the road (y and ydot) inside your function before you use it, as the "
+         "handout does.",
+}
+_HINTS["ydot"] = _HINTS["y"]
 
 
 def _q1(t, z, g, m, K, c, y=None, ydot=None):
@@ -145,8 +154,9 @@ QUARTER_1MASS_EOM = register(Exercise(
     seed=201,
     label="Exercise 2.1",
     variants=("quarter_1mass_eom_road",),
-    roads=(("the step road (0.15 m at t = 2 s)", _road_step),
-           ("a ramp road (y = 0.02·t m, ydot = 0.02 m/s)", _road_ramp)),
+    input_check=RoadInput((("the step road (0.15 m at t = 2 s)", _road_step),
+                           ("a ramp road (y = 0.02·t m, ydot = 0.02 m/s)", _road_ramp))),
+    name_hints=_HINTS,
 ))
 
 
@@ -173,6 +183,7 @@ STATIC_EQUILIBRIUM_1MASS = register(Exercise(
     tested="masses, stiffnesses and values of g",
     seed=251,
     label="Exercise 2.1b",
+    name_hints=_HINTS,
 ))
 
 
@@ -306,8 +317,9 @@ QUARTER_2MASS_EOM = register(Exercise(
     seed=301,
     label="Exercise 2.2",
     variants=("quarter_2mass_eom_road",),
-    roads=(("the sine road (0.1 sin(πt) m)", _road_sine),
-           ("a ramp road (y = 0.02·t m, ydot = 0.02 m/s)", _road_ramp)),
+    input_check=RoadInput((("the sine road (0.1 sin(πt) m)", _road_sine),
+                           ("a ramp road (y = 0.02·t m, ydot = 0.02 m/s)", _road_ramp))),
+    name_hints=_HINTS,
 ))
 
 

@@ -202,6 +202,13 @@ _FORWARD_ONLY = (
     "divides by the larger size (abs), and has a case for Vx and omega of opposite signs.")
 
 
+# what a student is told whose function uses one of these names without defining it
+_HINTS = {name: f"Compute {name} inside your function before you use it."
+          for name in ("sx", "fx", "wR")}
+_EOM_HINTS = {**_HINTS, **{name: "Take the entries out of z first: x = z[0], Vx = z[1], "
+                                 "omega = z[2]." for name in ("x", "Vx", "omega")}}
+
+
 SLIP_RATIO = register(Exercise(
     name="slip_ratio",
     reference=slip_ratio,
@@ -219,6 +226,7 @@ SLIP_RATIO = register(Exercise(
     tested="speeds covering every case of the slip ratio",
     seed=401,
     label="Exercise A",
+    name_hints=_HINTS,
     what="slip ratio",
     scopes=(Scope(lambda Vx, omega, R: Vx >= 0 and omega >= 0, _FORWARD_ONLY),),
 ))
@@ -326,6 +334,7 @@ TYRE_FORCES_EOM = register(Exercise(
     case_hint=" Check that case of your slip ratio.",
     seed=501,
     label="Exercise B",
+    name_hints=_EOM_HINTS,
     what="wheel and car equations",
     scopes=(Scope(lambda t, z, *args: z[1] >= 0 and z[2] >= 0,
                   "The slip ratio inside your tyre_forces_eom handles forward motion only: "
@@ -480,6 +489,7 @@ HANDOUT_STOP = register(Exercise(
     tested="braking runs (crossings between samples, exact zeros, two dips)",
     seed=601,
     label="Exercise C",
+    name_hints=_HINTS,
     what="stop",
 ))
 
