@@ -71,6 +71,7 @@ from vdlab.exercises._spec import (
     unregister,
 )
 from vdlab.exercises._words import describe
+from vdlab.sandbox import student_code
 from vdlab.sandbox.timelimit import StudentCodeTimeout, time_limit
 
 __all__ = [
@@ -79,7 +80,9 @@ __all__ = [
     "register", "register_answer", "unregister", "use_or_reference",
 ]
 
-TIME_LIMIT = 2.0  # [s] for all the calls of the student's function in one check, and per call
+# [s] for all the calls of the student's function in one check, and per call: the sandbox's
+# usual limit, one number for the checkers and the explorers
+TIME_LIMIT = student_code.TIME_LIMIT
 EXERCISES = MappingProxyType(_spec.REGISTRY)  # name -> Exercise, read-only
 ANSWERS = MappingProxyType(_answers.REGISTRY)  # name -> Answer, read-only
 _STYLE = (files("vdlab.exercises") / "check_result.css").read_text(encoding="utf-8")
