@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 import vdlab
-from vdlab import animate
+from vdlab import animate, sessions
 from vdlab.animate import Animation, pendulum_animation, quarter_car_animation, wheel_animation
 
 # First clicks on play per animation, the page loaded again before each. The bug froze
@@ -58,10 +58,11 @@ def saved(name: str, folder: Path) -> Path:
 
 @pytest.mark.timeout(30)
 def test_every_animation_vdlab_offers_is_played_here():
-    """Each ``*_animation`` in vdlab.animate's public names has a builder above (and so
-    is played here and scanned in test_accessibility_pages.py)."""
-    offered = {name.removesuffix("_animation") for name in animate.__all__
-               if name.endswith("_animation")}
+    """Each ``*_animation`` of the sessions' animation modules (``vdlab.animate.<name>``)
+    has a builder above (and so is played here and scanned in test_accessibility_pages.py)."""
+    names = [name for name in sessions.names("animation") if name.endswith("_animation")]
+    assert all(callable(getattr(animate, name)) for name in names)
+    offered = {name.removesuffix("_animation") for name in names}
     assert offered == set(ANIMATIONS), f"offered {sorted(offered)}, built {sorted(ANIMATIONS)}"
 
 

@@ -34,7 +34,7 @@ import accessibility_support as acc
 import browser_support as bs
 import pytest
 
-from vdlab import animate, explore
+from vdlab import explore, sessions
 
 ROOT = bs.ROOT
 ARTIFACTS = ROOT / "test-artifacts" / "browser"
@@ -51,9 +51,10 @@ LECTURE = str(bs.LECTURE.relative_to(ROOT / "notebooks"))
 EXPLORERS = tuple(explore.EXPLORERS)  # the registry
 TITLES = {name: model.title for name, model in explore.MODELS.items()}
 # A call that shows an explorer or an animation player, from the registries: every
-# vdlab.explore.<name>( and every public *_animation( of vdlab.animate.
+# vdlab.explore.<name>( and every public *_animation( of the sessions' animation modules
+# (vdlab.animate.<name>).
 EXPLORE_CALL = re.compile(rf"\bexplore\.({'|'.join(map(re.escape, EXPLORERS))})\(")
-ANIMATIONS = [name for name in animate.__all__ if name.endswith("_animation")]
+ANIMATIONS = [name for name in sessions.names("animation") if name.endswith("_animation")]
 ANIMATION_CALL = re.compile(rf"\b({'|'.join(ANIMATIONS)})\(")
 # Every explorer shows at least as many sliders as the registered model with fewest.
 FEWEST_SLIDERS = min(len(model.sliders) for model in explore.MODELS.values())

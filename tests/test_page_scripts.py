@@ -19,7 +19,7 @@ SCRIPTS = sorted((ROOT / "vdlab").rglob("*.js"))
 
 
 def test_there_are_page_scripts_and_no_script_is_left_in_a_python_string():
-    assert {p.name for p in SCRIPTS} >= {"canvas.js", "animate.js"}
+    assert {p.name for p in SCRIPTS} >= {"canvas.js", "animate.js", "animation.js"}
     for module in (ROOT / "vdlab").rglob("*.py"):
         text = module.read_text(encoding="utf-8")
         for sign in ("requestAnimationFrame", "function render(", "addEventListener(",
@@ -48,13 +48,19 @@ def test_node_check_finds_a_syntax_error(tmp_path):
 
 def test_the_scripts_are_read_from_the_installed_package():
     """Package data: what the modules load is found through importlib.resources."""
-    from vdlab import animate
+    from vdlab import animate, sessions
     from vdlab.explore import _canvas
 
     assert _canvas.PAGE_SCRIPT == (files("vdlab.explore") / "canvas.js").read_text()
     assert "VDLAB_DRAW" in (files("vdlab") / "animate.js").read_text()
-    assert "vdlab-anim-data" in animate.pendulum_animation([0, 1], [0, 0], [0, 1], [0, 0],
-                                                           [-1, -1]).data
+    page = animate.pendulum_animation([0, 1], [0, 0], [0, 1], [0, 0], [-1, -1]).data
+    assert "vdlab-anim-data" in page
+    # each session's "update the artists" script (vdlab/sessions/<name>/animation.js)
+    assert (files("vdlab.sessions.pendulum") / "animation.js").read_text().strip() in page
+    for session in sessions.SESSIONS.values():
+        if session.animation is not None:
+            draw = files(f"vdlab.sessions.{session.name}") / f"{session.animation}.js"
+            assert "VDLAB_DRAW." in draw.read_text()
 
 
 @pytest.mark.timeout(60)

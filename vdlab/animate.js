@@ -2,7 +2,8 @@
 // readout and a real-time clock. It is a classic script, written into the page right
 // after the animation's HTML: it finds its animation as its own parent element, reads
 // the frames from the <script type="application/json"> beside it, and moves the SVG's
-// parts (data-part="...") with the draw function named by the data's "kind".
+// parts (data-part="...") with the draw function named by the data's "kind", which the
+// animation's session brings (its animation.js, written in below).
 // Several animations in one page each bring this script: everything is inside one
 // function call, so nothing is declared twice.
 (function () {
@@ -22,41 +23,16 @@
     return pts.map((p) => p.join(",")).join(" ");
   }
 
-  // "Update the artists" for frame k, one function per animation: `part(name)` is the SVG
-  // element with data-part=name, `D` the frames' data, `g` the geometry given by Python.
-  const VDLAB_DRAW = {
-    pendulum(part, D, k, g, reduced) {
-      part("rod").setAttribute("x2", D.px[k]); part("rod").setAttribute("y2", D.py[k]);
-      part("bob").setAttribute("cx", D.px[k]); part("bob").setAttribute("cy", D.py[k]);
-      const pts = [];  // the last two seconds of the path (none if motion is to be reduced)
-      for (let j = reduced ? k : Math.max(0, k - g.trail); j <= k; j++) {
-        pts.push(D.px[j] + "," + D.py[j]);
-      }
-      part("trail").setAttribute("points", pts.join(" "));
-      part("label").textContent = "\u03B8 = " + vdlabFormat(D.th[k], 1) + "\u00B0   d\u03B8/dt = "
-        + vdlabFormat(D.om[k], 0) + "\u00B0/s";
-    },
-    quarter_car(part, D, k, g) {
-      part("road").setAttribute("transform", "translate(" + D.shift[k] + ",0)");
-      part("body").setAttribute("y", D.body[k] - g.body_height);
-      const low = D.wheel ? D.wheel[k] - g.wheel_half : D.ground[k];
-      part("spring").setAttribute("points", vdlabZigzag(g.spring_x, D.body[k], low, g.spring_width));
-      part("rod").setAttribute("y1", D.body[k]);
-      part("rod").setAttribute("y2", (D.body[k] + low) / 2);
-      part("pot").setAttribute("y", (D.body[k] + low) / 2 - 6);
-      if (D.wheel) {
-        part("wheel").setAttribute("y", D.wheel[k] - g.wheel_half);
-        part("tyre").setAttribute("points",
-          vdlabZigzag(g.tyre_x, D.wheel[k] + g.wheel_half, D.ground[k], g.tyre_width));
-      }
-    },
-    wheel(part, D, k) {
-      part("spokes").setAttribute("transform", "rotate(" + D.ang[k] + ")");
-      part("ground").setAttribute("transform", "translate(" + D.shift[k] + ",0)");
-      part("label").textContent = "Vx = " + vdlabFormat(D.vx[k], 2) + " m/s   \u03C9R = "
-        + vdlabFormat(D.wr[k], 2) + " m/s";
-    },
-  };
+  // "Update the artists" for frame k, one function per animation kind: each session's
+  // animation.js (vdlab/sessions/<name>/animation.js) registers its own in VDLAB_DRAW as
+  // VDLAB_DRAW.<kind> = function (part, D, k, g, reduced, lib) {...}. vdlab/animate.py
+  // writes the animation's one draw script in place of the marker line below, so it runs
+  // inside this function too: nothing of it is declared in the page. `part(name)` is the
+  // SVG element with data-part=name, `D` the frames' data, `g` the geometry given by
+  // Python, `reduced` whether motion is to be reduced, and `lib` the helpers above.
+  const VDLAB_DRAW = {};
+  const VDLAB_LIB = { format: vdlabFormat, zigzag: vdlabZigzag };
+  /* vdlab: the draw script */
 
   const root = document.currentScript.parentElement;
   const config = JSON.parse(root.querySelector("script.vdlab-anim-data").textContent);
@@ -65,7 +41,7 @@
   const play = part("play"), scrub = part("scrub"), status = part("status");
   const reduced = window.matchMedia && window.matchMedia("(prefers-reduced-motion: reduce)").matches;
   function draw(k) {
-    drawArtists(part, D, k, config.geometry, reduced);
+    drawArtists(part, D, k, config.geometry, reduced, VDLAB_LIB);
     const time = "t = " + vdlabFormat(D.t[k], 2) + " s";
     part("time").textContent = time;
     scrub.value = k;

@@ -10,9 +10,17 @@ Each animation is written in two halves, as in a matplotlib animation:
 "build the artists" (the SVG elements, drawn at frame 0) and "update the
 artists" (the ``draw(k)`` JavaScript that moves them to frame k).
 
+Each session's animations live in its folder: ``vdlab/sessions/<name>/animation.py``
+(the module its Session record names as ``animation``) builds the artists, and
+``animation.js`` beside it updates them. They are found here by name, as before:
+
     pendulum_animation(theta, dot_theta, t, x, y)   # Session 1, the handout's call
     quarter_car_animation(t, Z, road)               # Session 2, 1 or 2 masses
     wheel_animation(t, Z, R)                        # Session 3, braking or driving
+
+This module keeps what they share: the player (animate.js: play/pause, a time scrub, a
+readout), the page (:class:`Animation`, :func:`animation_html`) and the checks and
+resampling of their inputs (:func:`check_fps`, :func:`series`, :func:`frames`).
 """
 
 from __future__ import annotations
@@ -25,17 +33,30 @@ from importlib.resources import files
 import numpy as np
 from IPython.display import HTML
 
-from vdlab import _validate
+from vdlab import _validate, sessions
 
-__all__ = ["Animation", "pendulum_animation", "quarter_car_animation", "wheel_animation"]
+__all__ = ["Animation", "animation_html", "check_fps", "described", "frames", "series"]
 
-# The player (play/pause, a time scrub, a readout, a real-time clock) and each animation's
-# "update the artists" function are in animate.js; the page's style in animate.css.
+# The player (play/pause, a time scrub, a readout, a real-time clock) is animate.js, the
+# page's style animate.css; each animation's "update the artists" function is its
+# session's animation.js, which animation_html writes into the player at _DRAW_HERE.
 _PLAYER = (files("vdlab") / "animate.js").read_text(encoding="utf-8")
 _STYLE = (files("vdlab") / "animate.css").read_text(encoding="utf-8")
+_DRAW_HERE = "/* vdlab: the draw script */"
+if _PLAYER.count(_DRAW_HERE) != 1:
+    raise RuntimeError(f"vdlab/animate.js must hold the line {_DRAW_HERE} once")
 
 
-def _frames(t: np.ndarray, fps: float) -> np.ndarray:
+def __getattr__(name: str) -> object:
+    """A session's animation (``pendulum_animation``), from its folder's animation module."""
+    return sessions.find("animation", name, __name__)
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(sessions.names("animation")))
+
+
+def frames(t: np.ndarray, fps: float) -> np.ndarray:
     """Evenly spaced frame times, so playback runs at real speed."""
     return np.arange(t[0], t[-1] + 0.5 / fps, 1.0 / fps)
 
@@ -60,18 +81,25 @@ class Animation(HTML):
             out.write(self.page())
 
 
-def _html(kind: str, svg: str, data: dict, fps: float, width: int,
-          geometry: dict | None = None) -> Animation:
+def animation_html(kind: str, svg: str, data: dict, fps: float, width: int,
+                   geometry: dict | None = None, *, title: str, draw: str) -> Animation:
     """The animation's HTML: its drawing, the controls, its frames as JSON and the player.
 
-    ``kind`` names the draw function in animate.js; ``geometry`` gives it the drawing's
-    fixed sizes (pixels), so each number has one home: here, where the SVG is built.
+    ``svg`` is the drawing at frame 0 (``described``), ``data`` the frames' series (one
+    value per frame; ``data["t"]`` the frame times), ``width`` the drawing's width in
+    pixels and ``title`` the animation's name (its page's title). ``draw`` is the source
+    of its session's animation.js, which registers the draw function ``VDLAB_DRAW.<kind>``
+    (see animate.js); ``geometry`` gives that function the drawing's fixed sizes (pixels),
+    so each number has one home: where the SVG is built.
     """
+    if "</script" in draw.lower():
+        raise ValueError("a draw script must not contain </script: it would end the page's "
+                         "<script> early")
     pid = "vd" + uuid.uuid4().hex[:10]
     rounded = {k: np.round(np.asarray(v, dtype=float), 3).tolist() for k, v in data.items()}
     config = {"kind": kind, "fps": float(fps), "geometry": geometry or {}, "data": rounded}
     # "</" cannot end the script early: JSON allows "<\/" for "</"
-    frames = json.dumps(config, separators=(",", ":")).replace("</", "<\\/")
+    config_json = json.dumps(config, separators=(",", ":")).replace("</", "<\\/")
     controls = (
         '<div class="vdlab-anim-controls">'
         f'<button type="button" id="{pid}-play" data-part="play">'
@@ -84,28 +112,26 @@ def _html(kind: str, svg: str, data: dict, fps: float, width: int,
         '<span class="vdlab-anim-status" role="status" aria-live="polite" '
         'data-part="status"></span></div>'
     )
+    player = _PLAYER.replace(_DRAW_HERE, draw.strip())
     return Animation(f'<div id="{pid}" class="vdlab-anim"><style>{_STYLE}</style>{svg}{controls}'
-                f'<script type="application/json" class="vdlab-anim-data">{frames}</script>'
-                f"<script>{_PLAYER}</script></div>", _TITLES[kind])
+                f'<script type="application/json" class="vdlab-anim-data">{config_json}</script>'
+                f"<script>{player}</script></div>", title)
 
 
-_TITLES = {"pendulum": "Pendulum animation", "quarter_car": "Quarter car animation",
-           "wheel": "Wheel animation"}
-
-
-def _described(svg: str, about: str) -> str:
+def described(svg: str, about: str) -> str:
     """The drawing as one image for a screen reader, described in words."""
     return svg.replace("<svg ", f'<svg role="img" aria-label="{html.escape(about)}" ', 1)
 
 
-def _check_fps(fps: float) -> float:
+def check_fps(fps: float) -> float:
+    """``fps``, checked: a positive number of frames per second, at most 60."""
     fps = _validate.positive("fps", fps, "frames per second")
     if fps > 60:
         raise ValueError(f"fps must be at most 60 frames per second, got {fps!r}")
     return fps
 
 
-def _series(t, names_values: dict) -> tuple[np.ndarray, dict]:
+def series(t, names_values: dict) -> tuple[np.ndarray, dict]:
     """t and the series to animate, in increasing time.
 
     t and a series of one value per time may be any vector (a list, a MATLAB column
@@ -132,145 +158,3 @@ def _series(t, names_values: dict) -> tuple[np.ndarray, dict]:
         raise ValueError(f"t must not repeat a time: t[{k}] = t[{k + 1}] = {t[k]:g} s "
                          "(an animation shows one state per time)")
     return t, out
-
-
-# ----------------------------------------------------------------------------- pendulum
-def pendulum_animation(theta, dot_theta, t, x, y, *, fps: float = 25) -> Animation:
-    """Animate the pendulum, with the handout's arguments and order.
-
-    ``pendulum_animation(theta, dot_theta, t, x, y)``: theta [rad], dot_theta
-    [rad/s], t [s], and the mass's position x, y [m] (pivot at the origin).
-    """
-    fps = _check_fps(fps)
-    t, s = _series(t, {"theta": theta, "dot_theta": dot_theta, "x": x, "y": y})
-    frames = _frames(t, fps)
-    L = float(np.max(np.hypot(s["x"], s["y"]))) or 1.0
-    scale = 140.0 / L  # pixels per metre; the pivot sits at (170, 30)
-    px = 170 + scale * np.interp(frames, t, s["x"])
-    py = 30 - scale * np.interp(frames, t, s["y"])
-    data = {"t": frames, "px": px, "py": py,
-            "th": np.degrees(np.interp(frames, t, s["theta"])),
-            "om": np.degrees(np.interp(frames, t, s["dot_theta"]))}
-
-    # Build the artists (drawn at frame 0).
-    svg = f"""<svg width="340" height="200" viewBox="0 0 340 200">
-  <line x1="120" y1="30" x2="220" y2="30" stroke="#333" stroke-width="5"/>
-  <line x1="170" y1="30" x2="170" y2="185" stroke="#bbb" stroke-dasharray="4 4"/>
-  <polyline data-part="trail" fill="none" stroke="#1f77b4" stroke-opacity="0.4" points=""/>
-  <line data-part="rod" x1="170" y1="30" x2="{px[0]:.1f}" y2="{py[0]:.1f}" stroke="#222"
-        stroke-width="2"/>
-  <circle data-part="bob" cx="{px[0]:.1f}" cy="{py[0]:.1f}" r="10" fill="#d62728"/>
-  <text data-part="label" x="8" y="190" font-size="12" font-family="sans-serif"></text>
-</svg>"""
-    # Update the artists for frame k: animate.js, VDLAB_DRAW.pendulum.
-    about = (f"Pendulum animation, {frames[-1] - frames[0]:.1f} s: the bob swings from "
-             f"theta = {data['th'][0]:.1f} degrees; the largest angle in the last second is "
-             f"{np.max(np.abs(data['th'][frames >= frames[-1] - 1])):.1f} degrees.")
-    return _html("pendulum", _described(svg, about), data, fps, 340,
-                 geometry={"trail": int(round(2 * fps))})
-
-
-# ----------------------------------------------------------------------------- quarter car
-def quarter_car_animation(t, Z, road, *, fps: float = 25, exaggerate: float = 1.0) -> Animation:
-    """Animate the quarter car riding over its road.
-
-    ``t`` [s] and ``Z`` from ode45: 2 columns [x, xdot] (one mass) or 4
-    [xs, xsdot, xu, xudot] (two masses). ``road(t) -> (y, ydot)``, as given to
-    the EOM. The road scrolls past at a steady speed while the body, the wheel
-    and the springs move; ``exaggerate`` magnifies the vertical motion.
-    """
-    fps = _check_fps(fps)
-    exaggerate = _validate.positive("exaggerate", exaggerate)
-    _validate.check_road(road)
-    t, s = _series(t, {"Z": Z})
-    Z = s["Z"]
-    if Z.ndim != 2 or Z.shape[1] not in (2, 4):
-        raise ValueError(f"Z must have 2 or 4 columns (one or two masses), got shape {Z.shape}")
-    two = Z.shape[1] == 4
-    frames = _frames(t, fps)
-    k_px = 300.0 * exaggerate  # pixels per metre, vertically
-    body = 110 - k_px * np.interp(frames, t, Z[:, 0])
-    wheel = 175 - k_px * np.interp(frames, t, Z[:, 2]) if two else None
-    # The road as a long profile that scrolls left at `speed` pixels per second.
-    speed = 80.0
-    fine = np.linspace(t[0] - 2.5, t[-1] + 2.5, int((t[-1] - t[0] + 5) * 40) + 1)
-    try:
-        road_y = 225 - k_px * _validate.road_on_times(road, fine)[0]
-    except Exception:  # noqa: BLE001 - a road made for t >= t0 only (sqrt(t)): flat before
-        road_y = 225 - k_px * _validate.road_on_times(road, np.maximum(fine, t[0]))[0]
-    road_path = " ".join(f"{speed * (ti - t[0]):.1f},{yi:.1f}" for ti, yi in zip(fine, road_y,
-                                                                               strict=True))
-    data = {"t": frames, "body": body, "shift": 170 - speed * (frames - t[0]),
-            "ground": 225 - k_px * _validate.road_on_times(road, frames)[0]}
-    if two:
-        data["wheel"] = wheel
-
-    # Build the artists.
-    wheel_svg = """<rect data-part="wheel" x="150" y="0" width="40" height="30" rx="6"
-        fill="#ff7f0e" stroke="#333"/>
-  <polyline data-part="tyre" fill="none" stroke="#333" stroke-width="2"
-        points=""/>""" if two else ""
-    svg = f"""<svg width="340" height="260" viewBox="0 0 340 260">
-  <g data-part="road"><polyline fill="none" stroke="#555" stroke-width="3"
-        points="{road_path}"/></g>
-  <polyline data-part="spring" fill="none" stroke="#333" stroke-width="2" points=""/>
-  <line data-part="rod" x1="200" x2="200" stroke="#333" stroke-width="2"/>
-  <rect data-part="pot" x="192" width="16" height="26" fill="none" stroke="#333" stroke-width="2"/>
-  {wheel_svg}
-  <rect data-part="body" x="120" y="{body[0] - 40:.1f}" width="100" height="40" rx="4"
-        fill="#1f77b4" stroke="#333"/>
-  <text x="8" y="18" font-size="12" font-family="sans-serif">vertical motion x{exaggerate:g}</text>
-</svg>"""
-    # Update the artists: animate.js, VDLAB_DRAW.quarter_car, with the drawing's sizes.
-    geometry = {"body_height": 40, "wheel_half": 15, "spring_x": 145, "spring_width": 16,
-                "tyre_x": 170, "tyre_width": 10}
-    travel = 1000 * (Z[:, 0].max() - Z[:, 0].min())
-    about = (f"Quarter car animation with {'two masses' if two else 'one mass'}, "
-             f"{frames[-1] - frames[0]:.1f} s: the body moves over {travel:.0f} mm "
-             f"(drawn x{exaggerate:g}) as the road scrolls past.")
-    return _html("quarter_car", _described(svg, about), data, fps, 340, geometry)
-
-
-# ----------------------------------------------------------------------------- wheel
-def wheel_animation(t, Z, R: float, *, fps: float = 25) -> Animation:
-    """Animate the wheel of Session 3: rotation against translation.
-
-    ``t`` [s], ``Z`` = [x, Vx, omega] from ode45, R [m]. The camera follows the
-    wheel, so the ground marks show the car's speed and the spokes the wheel's:
-    when they turn together the tyre rolls; a wheel turning slower (or
-    backwards) than the ground passes by is slipping.
-    """
-    fps = _check_fps(fps)
-    R = _validate.positive("R", R, "m")
-    t, s = _series(t, {"Z": Z})
-    Z = s["Z"]
-    if Z.ndim != 2 or Z.shape[1] != 3:
-        raise ValueError(f"Z must have 3 columns [x, Vx, omega], got shape {Z.shape}")
-    frames = _frames(t, fps)
-    # Wheel angle: the integral of omega (trapezoidal rule), in degrees clockwise.
-    angle = np.concatenate([[0.0], np.cumsum(0.5 * (Z[1:, 2] + Z[:-1, 2]) * np.diff(t))])
-    r_px = 70.0
-    data = {"t": frames, "ang": np.degrees(np.interp(frames, t, angle)) % 360,
-            "shift": -(np.interp(frames, t, Z[:, 0]) / R * r_px) % 30,
-            "vx": np.interp(frames, t, Z[:, 1]), "wr": R * np.interp(frames, t, Z[:, 2])}
-    marks = "".join(f'<line x1="{x}" y1="172" x2="{x - 12}" y2="186" stroke="#555"/>'
-                    for x in range(-60, 420, 30))
-    spokes = "".join(
-        f'<line x1="0" y1="0" x2="{r_px * np.cos(a):.1f}" y2="{r_px * np.sin(a):.1f}" '
-        f'stroke="{"#d62728" if i == 0 else "#333"}" stroke-width="{4 if i == 0 else 2}"/>'
-        for i, a in enumerate(np.linspace(0, 2 * np.pi, 6, endpoint=False)))
-
-    # Build the artists.
-    svg = f"""<svg width="340" height="200" viewBox="0 0 340 200">
-  <line x1="0" y1="170" x2="340" y2="170" stroke="#333" stroke-width="2"/>
-  <g data-part="ground">{marks}</g>
-  <g transform="translate(170,{170 - r_px})"><circle r="{r_px}" fill="#ddd" stroke="#333"
-        stroke-width="3"/><g data-part="spokes">{spokes}</g></g>
-  <text data-part="label" x="8" y="18" font-size="12" font-family="sans-serif"></text>
-</svg>"""
-    # Update the artists: spokes turn with the wheel, ground marks slide with the car
-    # (animate.js, VDLAB_DRAW.wheel).
-    about = (f"Wheel animation, {frames[-1] - frames[0]:.1f} s: car speed Vx from "
-             f"{data['vx'][0]:.2f} to {data['vx'][-1]:.2f} m/s, wheel speed omega R from "
-             f"{data['wr'][0]:.2f} to {data['wr'][-1]:.2f} m/s.")
-    return _html("wheel", _described(svg, about), data, fps, 340)

@@ -95,6 +95,8 @@ def physics_modules() -> Iterator[tuple[str, ModuleType]]:
 def find(part: str, name: str, where: str) -> object:
     """The function ``name`` from the sessions' ``part`` modules ("diagram", "animation"),
     for a module's ``__getattr__`` (``where``: its name, for the error)."""
+    if name.startswith("_"):  # (copy, pickle and IPython probe such names: none is a session's)
+        raise AttributeError(f"module {where!r} has no attribute {name!r}")
     for session in SESSIONS.values():
         module_name = getattr(session, part)
         if module_name is not None:
