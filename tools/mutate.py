@@ -92,7 +92,7 @@ MUTANTS = [
     Mutant("explore: exact quarter car, a power of expm(A h) off by one", "explore/solve.py",
            "powers[m:2 * m] = powers[:m] @ (powers[m - 1] @ powers[1])",
            "powers[m:2 * m] = powers[:m] @ powers[m - 1]",
-           (*EXPLORE, "tests/test_explore_resolution.py")),
+           (*EXPLORE, "tests/sessions/quarter_car/test_explore_resolution.py")),
     Mutant("explore: frames never sent", "explore/engine.py",
            "_canvas.send_frame(self.canvas, self.fig, background)", "pass", EXPLORE),
 ]

@@ -2,7 +2,8 @@
 
 Where things live
     sessions     one folder per session, each declaring itself once (vdlab.sessions
-                 says how): its physics, exercise specs and explorer model
+                 says how): its physics, exercise specs, explorer model, diagram and
+                 animation
                  pendulum/     Session 1: pendulum_eom, pendulum_xy, pendulum_energy;
                                beyond the handout: pendulum_period, pendulum_linear_eom
                  quarter_car/  Session 2: quarter_1mass_eom, quarter_2mass_eom, equilibria,
@@ -16,9 +17,10 @@ Where things live
     sandbox      running student code: run_student and its time limit
     exercises    check(name, function), check_answer(name, *values): the checker engine
     explore      live slider explorers: explore.pendulum(), .quarter_car(), .tyre()
-    plots        diagrams of the three models
+    plots        the diagrams' shared parts; vdlab.plots.draw_<model> from the sessions
     figures      alt text for every figure, the colour-blind-safe palette
-    animate      animations that play anywhere: pendulum, quarter car, wheel
+    animate      the player of animations that play anywhere; vdlab.animate.<model>_animation
+                 from the sessions
     student      python -m vdlab.student: student notebooks from the solutions
 
 Every session's public functions are vdlab's too (``vdlab.pendulum_eom``, ``from
