@@ -83,9 +83,10 @@ student: $(STAMP)
 	$(PY) -m vdlab.student
 
 # Re-run the solution notebooks, store their NBVAL_CHECK_OUTPUT outputs (no other output,
-# no widget state), then regenerate the student notebooks.
+# no widget state), then regenerate the student notebooks. `make notebooks NB=02_quarter_car.ipynb`
+# re-runs that one notebook only (NB may list several, separated by spaces).
 notebooks: $(STAMP)
-	$(PY) -m vdlab.student --execute
+	$(PY) -m vdlab.student --execute $(foreach nb,$(NB),--only $(nb))
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis node_modules

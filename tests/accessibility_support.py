@@ -41,7 +41,7 @@ def _vdlab_line(line):
     return {"label": line.get_label(), "color": _hex(line.get_color()),
             "ls": str(line.get_linestyle()), "marker": str(line.get_marker()),
             "n": len(line.get_xdata()), "visible": line.get_visible()}
-print(_json.dumps([{"title": (f._suptitle.get_text() if f._suptitle else ""),
+print(_json.dumps([{"title": f.get_suptitle(),
                     "axes": [{"title": ax.get_title(), "ylabel": ax.get_ylabel(),
                               "axison": ax.axison,
                               "lines": [_vdlab_line(l) for l in ax.get_lines()]}

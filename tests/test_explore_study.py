@@ -50,7 +50,7 @@ def test_a_toy_model_gets_a_parameter_study_with_units():
     ax = fig.axes[0]
     assert [line.get_label() for line in ax.lines] == ["k = 100 N/m", "k = 400 N/m"]
     assert ax.get_ylabel() == "x: x (m)" and ax.get_xlabel() == "t (s)"
-    assert "effect of k (N/m)" in fig._suptitle.get_text()
+    assert "effect of k (N/m)" in fig.get_suptitle()
     t, x = ax.lines[1].get_data()
     np.testing.assert_allclose(x, X0 * np.cos(math.sqrt(400.0 / M) * t), atol=1e-12)
 
@@ -84,7 +84,7 @@ def test_pendulum_study_overlays_one_curve_per_value_with_a_legend():
 
 def test_study_title_names_the_fixed_values_with_units():
     fig = parameter_study("pendulum", L=1.0, b=[1, 5, 10])
-    title = fig._suptitle.get_text()
+    title = fig.get_suptitle()
     assert "effect of b (N m s/rad)" in title and "L = 1 m" in title
 
 
@@ -99,7 +99,7 @@ def test_tyre_study_takes_V0_in_metres_per_second():
 
 def test_quarter_car_study_takes_the_choices():
     fig = parameter_study("quarter_car", masses=1, road="sine", c=[1400, 2800])
-    assert len(fig.axes[0].lines) == 2 and "masses = 1" in fig._suptitle.get_text()
+    assert len(fig.axes[0].lines) == 2 and "masses = 1" in fig.get_suptitle()
 
 
 @pytest.mark.parametrize(("kwargs", "error", "words"), [

@@ -12,6 +12,7 @@ that "Run All" works twice in a row in one kernel with the key answers right.
 from __future__ import annotations
 
 import re
+import shutil
 from pathlib import Path
 
 import nbformat
@@ -210,6 +211,29 @@ def test_strip_code_keeps_a_runnable_placeholder():
     namespace: dict = {}
     exec(compile(out, "<cell>", "exec"), namespace)
     assert namespace["f"](3) is Ellipsis
+
+
+def test_make_notebooks_nb_runs_that_notebook_only(tmp_path, monkeypatch):
+    """`make notebooks NB=...` (vdlab.student --execute --only ...) runs the notebook named and
+    no other, and still writes every student copy. (The kernel run itself is recorded, not
+    made: nbval runs every notebook anyway.)"""
+    solutions, copies = tmp_path / "solutions", tmp_path / "student"
+    shutil.copytree(ROOT / "notebooks" / "solutions", solutions)
+    ran = []
+    monkeypatch.setattr(student, "execute", lambda path, timeout=600: ran.append(path.name))
+    only = NAMES[1]
+    assert student.main(["--solutions", str(solutions), "--student", str(copies), "--readme",
+                         str(tmp_path / "README.md"), "--execute", "--only", only]) == 0
+    assert ran == [only]
+    assert sorted(p.name for p in copies.glob("*.ipynb")) == NAMES
+
+
+def test_make_notebooks_names_an_unknown_notebook(tmp_path, capsys):
+    code = student.main(["--solutions", str(ROOT / "notebooks" / "solutions"), "--student",
+                         str(tmp_path), "--execute", "--only", "2_quarter_car.ipynb"])
+    assert code == 2
+    error = capsys.readouterr().err
+    assert "'2_quarter_car.ipynb'" in error and "02_quarter_car.ipynb" in error
 
 
 def test_strip_code_rejects_unbalanced_markers():

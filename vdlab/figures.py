@@ -114,7 +114,7 @@ def alt_text(fig) -> str:
     parts = []
     if fig in _LESSONS:
         parts.append(_LESSONS[fig])
-    title = fig._suptitle.get_text() if getattr(fig, "_suptitle", None) else ""
+    title = fig.get_suptitle()
     if title:
         parts.append(_plain(title) + ".")
     axes = [ax for ax in fig.axes if ax.get_visible()]

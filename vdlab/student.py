@@ -33,6 +33,9 @@ Usage::
     python -m vdlab.student            # the grade cells, and notebooks/student/ from solutions/
     python -m vdlab.student --check    # exit 1 if either is out of date
     python -m vdlab.student --execute  # first run the solutions and store check outputs
+    python -m vdlab.student --execute --only 02_quarter_car.ipynb   # run that one only
+
+It also writes the README's sessions table from vdlab.sessions (``--readme``).
 """
 
 from __future__ import annotations
@@ -216,12 +219,22 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--check", action="store_true", help="only report stale files")
     parser.add_argument("--execute", action="store_true",
                         help="run the solution notebooks first and store their check outputs")
+    parser.add_argument("--only", action="append", default=[], metavar="NOTEBOOK",
+                        help="with --execute, run only this solution notebook (its file name, "
+                             "e.g. 02_quarter_car.ipynb; may be given more than once)")
     args = parser.parse_args(argv)
 
     sources = sorted(args.solutions.glob("*.ipynb"))
     if not sources:
         print(f"no notebooks in {args.solutions}", file=sys.stderr)
         return 2
+    names = [src.name for src in sources]
+    unknown = [name for name in args.only if Path(name).name not in names]
+    if unknown:
+        print(f"no solution notebook {unknown[0]!r} in {args.solutions}; the notebooks are: "
+              f"{', '.join(names)}", file=sys.stderr)
+        return 2
+    run = {Path(name).name for name in args.only} or set(names)
     stale = []
     targets = []
     readme = args.readme.read_text(encoding="utf-8") if args.readme.exists() else ""
@@ -232,7 +245,7 @@ def main(argv: list[str] | None = None) -> int:
               file=sys.stderr)
     for src in sources:
         solution = cells.with_grade_cells(nbformat.read(src, as_version=4))
-        if args.execute:
+        if args.execute and src.name in run:
             print(f"executing {src}")
             nbformat.write(solution, src)
             execute(src)
