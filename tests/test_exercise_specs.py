@@ -3,6 +3,7 @@ and a new exercise registered from a spec gets a working checker."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -12,6 +13,7 @@ import toy_session
 from vdlab.exercises import (
     EXERCISES,
     Exercise,
+    Mistake,
     Term,
     check,
     register,
@@ -111,6 +113,19 @@ def spring_exercise():
     register(SPRING_MASS)
     yield "spring_mass_eom"
     unregister("spring_mass_eom")
+
+
+def test_a_mistake_that_always_raises_is_refused_when_registered():
+    """A Mistake calling the reference with a value outside its table's range raises at every
+    sample and would never match: register() names it instead."""
+    def k_negative(t, z, k, m):  # as a vdlab function would, the table refuses k < 0
+        return spring_mass_eom(t, z, SPRING["k"].check(-k), m)
+
+    spec = dataclasses.replace(SPRING_MASS, mistakes=(Mistake(k_negative, "a pushing spring"),))
+    with pytest.raises(ValueError, match=r"mistake 1 \('a pushing spring'...\) raises at every "
+                                         r"sample, so it never matches: ValueError: k must be"):
+        register(spec)
+    assert "spring_mass_eom" not in EXERCISES
 
 
 def test_a_registered_exercise_checks_a_right_answer(spring_exercise):

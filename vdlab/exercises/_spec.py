@@ -29,6 +29,7 @@ on a spring, ``spring_mass_eom(t, z, k, m)``):
 from __future__ import annotations
 
 import inspect
+import warnings
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
@@ -318,3 +319,33 @@ def _check_spec(ex: Exercise) -> None:
         problems.append("the function takes a state z: describe its entries in states")
     if problems:
         raise ValueError(f"exercise {ex.name!r}: " + "; ".join(problems))
+    problems = _mistakes_that_always_raise(ex)
+    if problems:
+        raise ValueError(f"exercise {ex.name!r}: " + "; ".join(problems))
+
+
+def _mistakes_that_always_raise(ex: Exercise) -> list[str]:
+    """A Mistake that raises at every sample where the reference does not can never match
+    a student's function (the checker counts its values as NaN there): say so, with the
+    first error, instead of the checker never naming it. (Raising at some samples is
+    fine: a student's function divides by zero where its mistake does.)"""
+    samples = samples_of(ex)
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # (a mistake may divide by zero: its student's would)
+        fine = [args for args in samples if _raises(ex.reference, args) is None]
+        problems = []
+        for k, mistake in enumerate(ex.mistakes):
+            errors = [_raises(mistake.function, args) for args in fine]
+            if fine and all(errors):
+                problems.append(f"mistake {k + 1} ({mistake.message[:40]!r}...) raises at "
+                                f"every sample, so it never matches: {errors[0]}")
+    return problems
+
+
+def _raises(function: Callable, args: tuple) -> str | None:
+    """The error ``function(*args)`` raises, in words, or None (on copies of the arrays)."""
+    try:
+        function(*(np.array(a) if isinstance(a, np.ndarray) else a for a in args))
+    except Exception as error:
+        return f"{type(error).__name__}: {error}"
+    return None
