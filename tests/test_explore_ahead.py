@@ -24,7 +24,7 @@ from scipy.integrate import solve_ivp
 
 import vdlab
 from vdlab import explore
-from vdlab.explore import ahead, engine
+from vdlab.explore import ahead, controls, engine
 
 NAMES = list(explore.MODELS)
 pytestmark = pytest.mark.timeout(120)
@@ -115,7 +115,7 @@ def _display(e, key: str) -> dict:
     for part in key.split(","):
         name, k = part.split(":")
         s = e.sliders[name]
-        out[name] = engine._round(s.min + int(k) * s.step)
+        out[name] = controls._round(s.min + int(k) * s.step)
     return out
 
 
@@ -180,7 +180,7 @@ def test_frames_ahead_go_nearest_first_two_the_way_the_hand_moves_for_one_back()
     async def run():
         e, sent = _build(explore.pendulum)
         s = e.sliders["L"]
-        _request(e, 1, L=engine._round(s.value + s.step))
+        _request(e, 1, L=controls._round(s.value + s.step))
         await _drain(e)
         return e, sent
 
@@ -378,7 +378,7 @@ def test_no_frames_ahead_while_a_hand_drags_and_they_come_when_it_rests(monkeypa
         e.clock = clock = Clock()  # the hand's 20 ms between moves, however slow the solves
         s = e.sliders["L"]
         for i in range(1, 6):  # five moves, 20 ms apart
-            _request(e, i, L=engine._round(s.value + i * s.step))
+            _request(e, i, L=controls._round(s.value + i * s.step))
             clock.now += 0.02
             await asyncio.sleep(0.25)  # a put-off plan comes back, sees the hand drag
         during = len(sent)

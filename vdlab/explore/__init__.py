@@ -16,7 +16,9 @@ Your own model: declare it with :class:`Model` (vdlab.explore.spec explains it
 with a mass on a spring) and call ``explorer(model)`` or
 ``parameter_study(model, k=[...])``.
 
-Modules: ``spec`` (the declaration), ``engine`` (sliders, pins, frames),
+Modules: ``spec`` (the declaration), ``engine`` (the explorer, put together from
+``controls``: sliders, choices, pins; ``solving``: the model's functions under the
+time limit; ``drawing``: the figure; ``live``: the page's link, frames),
 ``ahead`` (frames sent ahead), ``solve`` (the solve paths), ``study``
 (parameter studies, and the registry of the course's models: each session's
 ``explorer.py``, found through vdlab.sessions.SESSIONS, gives

@@ -81,7 +81,7 @@ class LiveCanvas(anywidget.AnyWidget):
     # a frame answers (see the script: at most IN_FLIGHT requests wait for a frame).
     controls = traitlets.Dict().tag(sync=True, **widgets.widget_serialization)
     # What the page needs to name a frame by the sliders' values as the kernel does
-    # (engine._key), and to name each slider for a screen reader: each slider's name,
+    # (Explorer._key), and to name each slider for a screen reader: each slider's name,
     # minimum, step, accessible label and unit, in the sliders' order. Set from
     # `controls`, so the page never reads them from ipywidgets' own slider models.
     key_steps = traitlets.List().tag(sync=True)
