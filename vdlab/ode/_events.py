@@ -20,10 +20,11 @@ import math
 from collections.abc import Callable
 
 import numpy as np
+from scipy.optimize import brentq
 
 from vdlab._validate import show
 
-__all__ = ["EventSet", "as_array"]
+__all__ = ["EventSet", "as_array", "crossings"]
 
 ReadOnly = Callable[[np.ndarray], np.ndarray]
 
@@ -169,3 +170,41 @@ class EventSet:
                     "NaN or inf, so events after this would be missed. Look for a 0/0 or a "
                     "square root of a negative number in the event function")
         return out
+
+
+def crossings(events: EventSet, t_old: float, g_old: list, t_new: float, g_new: list,
+              dense: Callable[[], Callable], direction: float) -> list[tuple[float, int]]:
+    """The zero crossings inside a step from t_old to t_new, in the order they happen:
+    (time, event number), each in its event's direction. ``g_old`` and ``g_new`` are the
+    events' values at the step's ends, ``dense()`` the step's interpolant z(t)."""
+    found: list[tuple[float, int]] = []
+    for k, (a, b) in enumerate(zip(g_old, g_new, strict=True)):
+        up = a < 0 <= b
+        down = a > 0 >= b
+        if (up and events.direction[k] >= 0) or (down and events.direction[k] <= 0):
+            if b == 0:
+                t_root = t_new
+            else:
+                t_root = brentq(_bracketed(events, k, dense(), t_old, a, t_new, b), t_old, t_new,
+                                xtol=4 * np.finfo(float).eps * max(1.0, abs(t_new)))
+            found.append((t_root, k))
+    found.sort(key=lambda item: direction * item[0])
+    return found
+
+
+def _bracketed(events, k: int, z: Callable, t_old: float, a: float, t_new: float,
+               b: float) -> Callable[[float], float]:
+    """Event k along the step's interpolant, with its ends pinned to the values seen there.
+
+    An interpolant (LSODA's in particular) need not reproduce the step's end states to
+    the last bit, so the event's value on it at an end can have the other sign; pinned
+    ends keep the sign change that found the crossing, and brentq always has a bracket.
+    """
+    def g(t: float) -> float:
+        if t == t_old:
+            return a
+        if t == t_new:
+            return b
+        return events.values(t, z(t))[k]
+
+    return g

@@ -32,11 +32,17 @@ from functools import lru_cache
 
 import numpy as np
 from scipy.integrate import LSODA
-from scipy.optimize import brentq
 
-from vdlab._validate import ALIASING_MESSAGE, odeint_order, show
+from vdlab._validate import ALIASING_MESSAGE, show
 from vdlab.ode import _dopri
-from vdlab.ode._events import EventSet, as_array
+from vdlab.ode._events import EventSet, crossings
+from vdlab.ode._rhs import (
+    check_first_call,
+    finite,
+    non_finite,
+    wrap_derivative,
+    written_for_odeint,
+)
 
 # Stiffness test (Hairer & Wanner, Solving ODEs II, section IV.2): at the end of
 # a Dormand-Prince step, |f(y1) - f(y6)| / |y1 - y6| estimates |lambda|, both
@@ -57,7 +63,6 @@ PREDICT_AFTER = 1000  # steps in a piece before the step budget is extrapolated
 # ode45 spent in the same piece (at least TRIAL_CALLS): LSODA's first steps are
 # small while it learns the problem, so an earlier verdict would be unfair.
 TRIAL_CALLS = 600
-_F64 = np.dtype(float)
 
 
 @dataclass
@@ -96,130 +101,6 @@ class _Run:
     mode: str = ""  # the solver a piece ended with
 
 
-def read_only(z: np.ndarray) -> np.ndarray:
-    """A view of z that raises on any write (student code gets this, never the solver's array)."""
-    view = z.view()
-    view.flags.writeable = False
-    return view
-
-
-def wrap_derivative(fun: Callable, n: int, caller: str) -> Callable[[float, list], list]:
-    """fun(t, z) as the steppers call it: a list of floats in, a list of n floats out.
-
-    ``fun`` receives a new read-only array: a write into it raises with
-    ALIASING_MESSAGE, the course's rule for all student code (in SciPy the
-    same write would change the solver's state). The wrapper counts its calls
-    in ``rhs.calls[0]``; ``rhs.array(t, z)`` is the same with arrays in and
-    out, for SciPy's LSODA.
-    """
-    shape = (n,)
-    calls = [0]
-
-    def on_array(t: float, z: np.ndarray) -> np.ndarray:
-        calls[0] += 1
-        z.setflags(write=False)
-        try:
-            out = fun(t, z)
-        except ValueError as exc:
-            _raise_if_aliasing(exc, t)
-            if not np.isfinite(z).all():
-                raise _overflow(caller, t, z) from exc
-            raise
-        if type(out) is np.ndarray and out.dtype is _F64 and out.shape == shape:
-            return out  # the usual case, checked in a few hundred nanoseconds
-        return _as_derivative(out, t, n)
-
-    def rhs(t: float, values: list) -> list:
-        return on_array(t, np.array(values)).tolist()
-
-    def on_solver_array(t: float, y: np.ndarray) -> np.ndarray:
-        out = on_array(float(t), y.copy())  # a copy: the student never holds LSODA's state
-        if not _finite(out.tolist()):  # LSODA would not stop
-            raise _non_finite(out.tolist(), float(t), y.tolist())
-        return out  # LSODA copies it into its own work arrays at once
-
-    rhs.calls = calls  # type: ignore[attr-defined]
-    rhs.array = on_solver_array  # type: ignore[attr-defined]
-    return rhs
-
-
-def _finite(values: list) -> bool:
-    """No NaN and no inf among the floats (a generator over Python floats: the fast test)."""
-    return all(-math.inf < v < math.inf for v in values)
-
-
-def _raise_if_aliasing(exc: ValueError, t: float) -> None:
-    """numpy's "assignment destination is read-only", told as Python's aliasing rule."""
-    if "read-only" in str(exc):
-        raise ValueError(f"{ALIASING_MESSAGE} (at t = {t:.6g} s)").with_traceback(
-            exc.__traceback__) from None
-
-
-def call_student(fun: Callable, t: float, z: np.ndarray) -> object:
-    """fun(t, z) for student code other than the derivative (events): same aliasing message."""
-    try:
-        return fun(t, z)
-    except ValueError as exc:
-        _raise_if_aliasing(exc, t)
-        raise
-
-
-def _overflow(caller: str, t: float, y: np.ndarray) -> ValueError:
-    return ValueError(
-        f"{caller}'s trial state z = {y} at t = {t:.6g} s is not finite: the derivatives are "
-        "too large to integrate. A parameter is probably far outside its physical range, "
-        "or the solution grows without bound."
-    )
-
-
-def _as_derivative(out: object, t: float, n: int) -> np.ndarray:
-    """The slow path: lists, columns and every kind of wrong answer, explained."""
-    where = f"at t = {t:.6g} s"
-    if out is None:
-        raise TypeError(f"fun returned None {where}: does your function end with `return zdot`?")
-    arr = as_array(out)
-    if arr.dtype.kind == "c":
-        raise TypeError(
-            f"fun returned complex values {show(out)} {where}: the derivative must be real "
-            "(a square root or power of a negative number?); the imaginary part would be lost"
-        )
-    if arr.dtype.kind not in "fiu":
-        raise TypeError(f"fun must return {n} numbers, got {show(out)} {where}")
-    if arr.shape != (n,):
-        if arr.size == n and arr.ndim == 2 and 1 in arr.shape:  # a MATLAB column (n, 1)
-            arr = arr.reshape(n)
-        else:
-            raise ValueError(
-                f"fun returned shape {arr.shape} {where}, but z0 has {n} states: the "
-                f"derivative must have the same length as the state (got {show(out)})"
-            )
-    return arr.astype(float)
-
-
-def check_first_call(rhs: Callable, t0: float, z0: list) -> list:
-    """Call fun once at the start, so a mistake is reported in plain words; return f(t0, z0)."""
-    value = rhs(t0, z0)
-    if not _finite(value):
-        raise ValueError(
-            f"fun returned non-finite values {value} at t = {t0:.6g} s, z = {z0}: "
-            "look for a division by zero or a parameter that is NaN"
-        )
-    return value
-
-
-def _written_for_odeint(fun: Callable, t0: float, z0: np.ndarray) -> bool:
-    """fun looks like odeint's f(z, t): named (z, t), or it works when called that way."""
-    if odeint_order(fun) is not None:
-        return True
-    if z0.size < 2:  # with one state, a number and a state look alike
-        return False
-    try:
-        out = np.asarray(fun(read_only(z0.copy()), t0), dtype=float)
-    except Exception:  # noqa: BLE001 - any failure means "not odeint's order either"
-        return False
-    return out.shape == z0.shape and bool(np.isfinite(out).all())
-
-
 @lru_cache(maxsize=16)
 def refine_weights(refine: int) -> np.ndarray:
     """Interpolation weights (stages x refine-1) for points at k/refine of a step."""
@@ -248,18 +129,7 @@ def _handle_events(run: _Run, t_old: float, t_new: float, y_new: list,
     """
     events = run.events
     g_new = events.values(t_new, np.array(y_new))
-    found: list[tuple[float, int]] = []
-    for k, (a, b) in enumerate(zip(run.g_old, g_new, strict=True)):
-        up = a < 0 <= b
-        down = a > 0 >= b
-        if (up and events.direction[k] >= 0) or (down and events.direction[k] <= 0):
-            if b == 0:
-                t_root = t_new
-            else:
-                t_root = brentq(_bracketed(events, k, dense(), t_old, a, t_new, b), t_old, t_new,
-                                xtol=4 * np.finfo(float).eps * max(1.0, abs(t_new)))
-            found.append((t_root, k))
-    found.sort(key=lambda item: direction * item[0])
+    found = crossings(events, t_old, run.g_old, t_new, g_new, dense, direction)
     run.g_old[:] = g_new
     for t_root, k in found:
         z_root = np.array(y_new) if t_root == t_new else dense()(t_root)
@@ -268,24 +138,6 @@ def _handle_events(run: _Run, t_old: float, t_new: float, y_new: list,
         if events.terminal[k]:
             return t_root, z_root  # later crossings in this step never happen
     return None, None
-
-
-def _bracketed(events, k: int, z: Callable, t_old: float, a: float, t_new: float,
-               b: float) -> Callable[[float], float]:
-    """Event k along the step's interpolant, with its ends pinned to the values seen there.
-
-    An interpolant (LSODA's in particular) need not reproduce the step's end states to
-    the last bit, so the event's value on it at an end can have the other sign; pinned
-    ends keep the sign change that found the crossing, and brentq always has a bracket.
-    """
-    def g(t: float) -> float:
-        if t == t_old:
-            return a
-        if t == t_new:
-            return b
-        return events.values(t, z(t))[k]
-
-    return g
 
 
 def _over_budget(run: _Run, t: float, step_size: float, steps_here: int,
@@ -342,13 +194,6 @@ def _lsoda_loses(run: _Run, pace45: tuple, spent: int, covered: float, t: float,
             f"second, ode45 {calls45 / max(seconds45, 1e-300):.3g}")
 
 
-def _non_finite(value: list, t: float, y: list) -> ValueError:
-    return ValueError(
-        f"fun returned non-finite values {value} at t = {t:.6g} s, z = {y}: "
-        "the solution blew up or the equations divide by zero there"
-    )
-
-
 def _diagnose_failure(rhs: Callable, t: float, y: list, h_try: float, direction: float,
                       tolerances: tuple, caller: str) -> str:
     """Turn a collapsed step size into a sentence that says what went wrong.
@@ -359,8 +204,8 @@ def _diagnose_failure(rhs: Callable, t: float, y: list, h_try: float, direction:
     """
     def checked(t: float, y: list) -> list:  # rhs, raising at the first NaN or inf
         value = rhs(t, y)
-        if not _finite(value):
-            raise _non_finite(value, t, y)
+        if not finite(value):
+            raise non_finite(value, t, y)
         return value
 
     rtol, atol = tolerances
@@ -696,7 +541,7 @@ def run(caller: str, fun: Callable, ts: np.ndarray, z0: np.ndarray, opts: dict,
     try:
         f = check_first_call(rhs, t0, z0.tolist())
     except (TypeError, ValueError, IndexError) as exc:
-        if ALIASING_MESSAGE not in str(exc) and _written_for_odeint(fun, t0, z0):
+        if ALIASING_MESSAGE not in str(exc) and written_for_odeint(fun, t0, z0):
             raise TypeError(
                 f"{caller} calls fun(t, z), t first, like MATLAB; scipy's odeint calls f(z, t). "
                 f"Your function looks written for odeint: swap its arguments, def f(t, z). "

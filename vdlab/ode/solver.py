@@ -52,7 +52,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from vdlab import _validate
-from vdlab.ode import _integrate
+from vdlab.ode import _integrate, _rhs
 from vdlab.ode._events import EventSet
 
 __all__ = ["ODEResult", "event", "ode45", "ode_options", "odeset", "solve",
@@ -394,7 +394,7 @@ def _check_events(events: object, t0: float, z0: np.ndarray) -> EventSet:
             events = list(events)
             for k, ev in enumerate(events):
                 _check_signature(ev, f"events[{k}]", f"events[{k}](t, z)")
-    return EventSet(events, t0, z0, _integrate.call_student, _integrate.read_only)
+    return EventSet(events, t0, z0, _rhs.call_student, _rhs.read_only)
 
 
 Piece = tuple[float, float, float, float]
