@@ -650,3 +650,64 @@ def test_a_time_limit_inside_the_student_function_is_theirs():
 
     message = check("pendulum_eom", guarded_helper).message
     assert message.startswith("My helper was stopped after 0.")
+
+
+# --------------------------------------------------------------------------------------
+# A function wrong in one case of the inputs only is told that case
+# --------------------------------------------------------------------------------------
+
+
+def slip_locked_in_percent(Vx, omega, R):
+    """The handout's chain, but a locked wheel "slides at 100 %": the slip in percent there."""
+    wR = omega * R
+    if Vx == wR:
+        return 0.0
+    if omega == 0:
+        return 100.0 if Vx > 0 else -100.0
+    if Vx * omega < 0:
+        return (Vx - wR) / abs(Vx)
+    return (Vx - wR) / max(abs(Vx), abs(wR))
+
+
+def slip_spin_over_speed(Vx, omega, R):
+    """The handout's chain, but wheel spin on a moving car divides by |Vx|, not |omega R|."""
+    wR = omega * R
+    if Vx == wR:
+        return 0.0
+    if Vx * omega < 0:
+        return (Vx - wR) / abs(Vx)
+    if Vx == 0:
+        return -wR / abs(wR)
+    return (Vx - wR) / abs(Vx)
+
+
+@pytest.mark.timeout(120)
+@pytest.mark.parametrize(("function", "wrong_at"), [
+    (slip_locked_in_percent, (10.0, 0.0, 0.3)),  # a locked wheel, braking forwards
+    (slip_spin_over_speed, (10.0, 50.0, 0.3)),  # wheel spin, |omega R| = 15 > |Vx| = 10
+])
+def test_a_slip_ratio_wrong_in_one_case_only_is_told_that_case(function, wrong_at):
+    """The slip ratio's spec names a case for each input (its `case` function); a function
+    right in every case but one must hear "It is wrong only in this case: <that case>.",
+    which points the student at one branch of their if/elif chain.
+
+    The premise is checked against the handout's own if/elseif chain
+    (tests/handout_code.py), not vdlab's reference: at the checker's samples the function
+    is wrong in that one case only. That case includes forward motion (Vx, omega >= 0),
+    so the "right only while moving forwards" scope does not speak instead, and neither
+    function is one of the hand-written mistakes (the check would name that instead)."""
+    from handout_code import handout_slip
+
+    from vdlab.exercises._spec import samples_of
+
+    ex = EXERCISES["slip_ratio"]
+    case = ex.case(*wrong_at)
+    assert not np.isclose(function(*wrong_at), handout_slip(*wrong_at))
+    wrong_cases = {ex.case(*args) for args in samples_of(ex)
+                   if not np.isclose(function(*args), handout_slip(*args), rtol=1e-9,
+                                     atol=1e-10)}
+    assert wrong_cases == {case}
+    result = check("slip_ratio", function)
+    assert not result.passed
+    assert f"It is wrong only in this case: {case}." in result.message, result.message
+    assert ex.case_hint.strip() in result.message

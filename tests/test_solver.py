@@ -1045,3 +1045,51 @@ def test_a_requested_time_one_float_past_a_breakpoint_is_in_the_output():
             solve(ramp_after_two, times, [0.0], stiff=stiff, **options)
         assert np.array_equal(result.t, times)
         assert np.abs(result.Z[:, 0] - np.maximum(0.0, times - 2.0)).max() < 1e-12
+
+
+# ------------------------------------- 13. solve() leaves a quick non-stiff run to ode45
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize(("t0", "T", "rtol", "atol"), [
+    (0.0, 101.0, 1e-8, 1e-8),  # tight tolerances, ~16 periods
+    (0.0, 902.0, 1e-3, 1e-6),  # MATLAB's defaults, ~144 periods
+    (1000.0, 101.0, 1e-8, 1e-8),  # the first case started late: remaining is not t_bound
+])
+def test_solve_leaves_an_oscillator_to_ode45_when_its_whole_run_is_under_slow_steps(
+        t0, T, rtol, atol):
+    """The harmonic oscillator is not stiff, and at these spans ode45 needs fewer than
+    SLOW_STEPS steps in all, so it can never have more than SLOW_STEPS still to go: the
+    "slow" hand-over must not fire and solve() must step exactly as SciPy's RK45 does.
+
+    The runs sit just under the threshold (~935 steps), so a wrong remaining-time term
+    in the hand-over's prediction (say |t_bound + t| for |t_bound - t|) predicts >1000
+    steps still to go at the step-100 check and hands over to LSODA (with t0 = 1000, so
+    does |t_bound| alone). The reference is
+    SciPy, not vdlab: RK45 at the same rtol/atol and max_step (vdlab's default max_step
+    is a tenth of the span), and the analytic cos(t - t0), -sin(t - t0).
+    """
+    from vdlab.ode._integrate import SLOW_STEPS
+
+    span = [t0, t0 + T]
+    ref = solve_ivp(oscillator, span, [1.0, 0.0], method="RK45", rtol=rtol, atol=atol,
+                    max_step=T / 10)
+    assert ref.success
+    # the premise: the whole run, by SciPy's count, is under the "slow" threshold
+    assert len(ref.t) - 1 < SLOW_STEPS
+    result = solve(oscillator, span, [1.0, 0.0], rtol=rtol, atol=atol, refine=1)
+    assert result.method == "ode45", result.message
+    # vdlab's Dormand-Prince is SciPy's RK45 step for step (see the test above): the same
+    # step count, and step ends and states that agree closely. Not to rounding: SciPy's
+    # error norm goes through the BLAS build (its nrm2 kernel depends on the CPU), and at
+    # rtol = 1e-8 the first step's error estimate is mostly rounding, so the second step
+    # differs by ~3e-9 s with some kernels (OPENBLAS_CORETYPE=SkylakeX), ~5e-11 s with
+    # others; the step count is the same with all of them.
+    assert result.nsteps == len(ref.t) - 1
+    assert np.abs(result.t - ref.t).max() < 1e-7
+    assert np.abs(result.Z - ref.y.T).max() < 1e-7  # |z| <= 1
+    # and the answer is the oscillator's: the global error of a method whose local error
+    # per unit time is held to ~rtol grows about linearly, to ~rtol * T at the end
+    assert np.abs(result.Z - oscillator_exact(result.t - t0)).max() < rtol * T
+    # ode45 itself, which never hands over, takes the same steps
+    assert ode45(oscillator, span, [1.0, 0.0], rtol=rtol, atol=atol).nsteps == result.nsteps

@@ -96,6 +96,13 @@ MUTANTS = [
     Mutant("explore: frames never sent", "explore/drawing.py",
            "_canvas.send_frame(self.canvas, self.fig, background, answered, summary,\n"
            "                           self._solved_key, self.frames_ahead.gen)", "pass", EXPLORE),
+    Mutant("solver: slow hand-over's remaining time |t_bound + t|", "ode/_integrate.py",
+           "remaining, h_last = abs(t_bound - t), abs(t - stepper.t_old)",
+           "remaining, h_last = abs(t_bound + t), abs(t - stepper.t_old)",
+           ("tests/test_solver.py",)),
+    Mutant("checker: 'wrong only in this case' sentence dropped", "exercises/_table.py",
+           """    return f" It is wrong only in {these}: {'; '.join(bad)}.{ex.case_hint}\"""",
+           '    return ""', ("tests/test_exercises.py",)),
 ]
 
 
