@@ -34,12 +34,14 @@ from vdlab.sessions.pendulum.pendulum import pendulum_period
 from vdlab.sessions.quarter_car.quarter_car import (
     PARAMETERS_1MASS,
     PARAMETERS_2MASS,
+    quarter_2mass_eom,
+    static_equilibrium_2mass,
+)
+from vdlab.sessions.quarter_car.ride import (
     frequency_response_2mass,
     modes_1mass,
     modes_2mass,
-    quarter_2mass_eom,
     rms_2mass,
-    static_equilibrium_2mass,
 )
 from vdlab.sessions.quarter_car.roads import iso8608_road
 from vdlab.sessions.tyre.braking import brake_to_stop

@@ -21,6 +21,7 @@ from vdlab import (
     quarter_1mass_eom,
     quarter_2mass_eom,
     quarter_car,
+    ride,
     rms_1mass,
     rms_2mass,
     sine_road,
@@ -94,7 +95,7 @@ test_the_options_by_name_still_work = habit_test(HABITS)
 
 
 def _public_functions():
-    for module in (quarter_car, pendulum):
+    for module in (quarter_car, ride, pendulum):
         for name in module.__all__:
             function = getattr(module, name)
             if inspect.isfunction(function) and function.__module__ == module.__name__:
@@ -104,8 +105,8 @@ def _public_functions():
 @pytest.mark.timeout(30)
 @pytest.mark.parametrize("function", list(_public_functions()))
 def test_no_number_option_can_be_given_by_position(function):
-    """The root of the habit: in vdlab.quarter_car and vdlab.pendulum an option whose
-    default is a number is keyword-only; positional options are functions (roads)."""
+    """The root of the habit: in vdlab.quarter_car, vdlab.ride and vdlab.pendulum an option
+    whose default is a number is keyword-only; positional options are functions (roads)."""
     for p in inspect.signature(function).parameters.values():
         if p.kind is p.POSITIONAL_OR_KEYWORD and p.default is not p.empty:
             assert callable(p.default), f"{function.__name__}: {p.name}={p.default!r}"

@@ -16,11 +16,10 @@ from scipy.signal import welch
 from vdlab.ode.solver import ode45
 from vdlab.sessions.quarter_car.quarter_car import (
     PARAMETERS_2MASS,
-    frequency_response_2mass,
     quarter_2mass_eom,
-    rms_2mass,
     static_equilibrium_2mass,
 )
+from vdlab.sessions.quarter_car.ride import frequency_response_2mass, rms_2mass
 from vdlab.sessions.quarter_car.roads import ISO8608_BAND, iso8608_psd, iso8608_road
 
 N0 = 0.1  # cycles/m

@@ -11,18 +11,20 @@ from vdlab.ode.solver import ode45
 from vdlab.sessions.quarter_car.quarter_car import (
     PARAMETERS_1MASS,
     PARAMETERS_2MASS,
+    quarter_1mass_eom,
+    quarter_2mass_eom,
+    static_equilibrium_1mass,
+    static_equilibrium_2mass,
+)
+from vdlab.sessions.quarter_car.ride import (
     frequency_response_1mass,
     frequency_response_2mass,
     modes_1mass,
     modes_2mass,
-    quarter_1mass_eom,
-    quarter_2mass_eom,
     rms_1mass,
     rms_2mass,
     state_space_1mass,
     state_space_2mass,
-    static_equilibrium_1mass,
-    static_equilibrium_2mass,
 )
 from vdlab.sessions.quarter_car.roads import sine_road
 

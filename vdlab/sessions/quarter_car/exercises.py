@@ -27,12 +27,12 @@ from vdlab.exercises._spec import (
 from vdlab.sessions.quarter_car.quarter_car import (
     PARAMETERS_1MASS,
     PARAMETERS_2MASS,
-    modes_2mass,
     quarter_1mass_eom,
     quarter_2mass_eom,
     static_equilibrium_1mass,
     static_equilibrium_2mass,
 )
+from vdlab.sessions.quarter_car.ride import modes_2mass
 from vdlab.sessions.quarter_car.road_input import RoadInput
 from vdlab.sessions.quarter_car.roads import PARAMETERS as ROADS
 from vdlab.sessions.quarter_car.roads import sine_road, step_road

@@ -19,7 +19,7 @@ from vdlab.explore.solve import InputPiece, integrate, linear_response, output_t
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.parameters import DISPLAY_UNITS, ParameterTable
 from vdlab.sessions.quarter_car import quarter_car as physics
-from vdlab.sessions.quarter_car import roads
+from vdlab.sessions.quarter_car import ride, roads
 
 __all__ = ["quarter_car", "quarter_car_model"]
 
@@ -83,7 +83,7 @@ def _arguments(n: int, v: dict) -> tuple:
 
 
 def _state_space(n: int, v: dict):
-    return (physics.state_space_1mass if n == 1 else physics.state_space_2mass)(*_arguments(n, v))
+    return (ride.state_space_1mass if n == 1 else ride.state_space_2mass)(*_arguments(n, v))
 
 
 def _times(n: int, v: dict, road) -> np.ndarray:
