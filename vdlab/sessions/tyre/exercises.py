@@ -1,4 +1,5 @@
-"""Session 3's exercises and answers: the slip ratio, the wheel and the car, the stop.
+"""Session 3's exercises: the slip ratio, the wheel and the car, the stop (and, from
+answers.py, its numeric answers).
 
     sx = (Vx - omega R) / (|Vx| or |omega R|, by the handout's if/elseif chain)
     fx = -D sin(C atan(B sx)),   xdot = Vx,   Vxdot = fx / m,   omegadot = T / J - (R / J) fx
@@ -13,7 +14,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from vdlab.exercises._answers import Answer, Value, register_answer
 from vdlab.exercises._spec import (
     Exercise,
     Mistake,
@@ -26,13 +26,10 @@ from vdlab.exercises._spec import (
     random_args,
     register,
 )
-from vdlab.sessions.tyre.braking import brake_to_stop
 from vdlab.sessions.tyre.tyre import (
     BRAKING,
     DRIVING,
-    accelerate,
     handout_stop,
-    peak_slip,
     slip_ratio,
     tyre_forces_eom,
 )
@@ -494,118 +491,6 @@ HANDOUT_STOP = register(Exercise(
 ))
 
 
-# --- the answers: Task 3.1's drive and Task 3.2's stop ---------------------------------
-
-_T_DRIVE, _T_END = DRIVING["T"].default, DRIVING["t_end"].default
-_T_BRAKE = BRAKING["T"].default
-
-
-def _drive() -> tuple[float, float]:
-    run = accelerate(accurate=True)
-    return run.x_end, run.Vx_end
-
-
-def _stop() -> tuple[float, float]:
-    run = brake_to_stop(accurate=True)
-    return run.t_stop, run.x_stop
-
-
-def _stop_from_100_m_per_s() -> tuple[float, float]:
-    run = brake_to_stop(V0=_V0 * 3.6)  # the handout's 100, taken as m/s
-    return run.t_stop, run.x_stop
-
-
-_KMH_AS_MS = ("is what you get when the car starts at 100 m/s: the handout's 100 is in km/h, "
-              "and the solver needs m/s (divide by 3.6).")
-
-def _drive_in_percent() -> tuple[float, float]:
-    run = accelerate(slip="percent", accurate=True)
-    return run.x_end, run.Vx_end
-
-
-def _braking_stop(**model) -> tuple[float, float]:
-    run = brake_to_stop(accurate=True, **model)
-    return run.t_stop, run.x_stop
-
-
-_PERCENT = ("your values are what the car does with the slip read in percent "
-            "(slip=\"percent\"): {0} reads it as a ratio, as the handout does. Use your own "
-            "tyre_forces_eom, or vdlab's with slip=\"ratio\" (the default).")
-_FRICTION = ("is the stop with a friction brake (brake=\"friction\": the wheel locks). Task "
-             "3.2 is the handout's constant torque (brake=\"torque\", the default), which "
-             "turns the wheel backwards.")
-
-
-def _drive_one_based() -> tuple[float, float]:
-    run = accelerate(accurate=True)
-    return run.Vx_end, run.omega_end
-
-
-register_answer(Answer(
-    name="task3.1_drive",
-    question=f"Task 3.1 (driving from rest with T = {_T_DRIVE:g} N·m for {_T_END:g} s)",
-    values=(
-        Value("x", "the distance travelled", "m", 0.005),
-        Value("Vx", "the car's speed at the end", "m/s", 0.005, slips=(
-            (lambda Vx: accelerate(accurate=True).omega_end * _R,
-             "is the wheel's rim speed ω·R. With this much torque the wheel spins (its rim "
-             "runs faster than the car moves), so the car's speed is Vx, not ω·R."),
-        )),
-    ),
-    solve=_drive,
-    uses=("tyre_forces_eom",),
-    together=((_drive_one_based,
-               "your x is the speed Vx and your Vx is the wheel speed omega: the columns of "
-               "Z1 one to the right. Python counts from 0, so MATLAB's Z(end, 1) and "
-               "Z(end, 2) are Python's Z1[-1, 0] (x) and Z1[-1, 1] (Vx)."),
-              (_drive_in_percent, _PERCENT.format("Task 3.1"))),
-))
-
-register_answer(Answer(
-    name="task3.2_stop",
-    question=f"Task 3.2 (braking from {_V0 * 3.6:g} km/h with T = {_T_BRAKE:g} N·m)",
-    values=(
-        Value("t_stop", "the stopping time", "s", 0.005,
-              slips=((lambda t: _stop_from_100_m_per_s()[0], _KMH_AS_MS),
-                     (lambda t: _braking_stop(brake="friction")[0], _FRICTION))),
-        Value("x_stop", "the stopping distance", "m", 0.005,
-              slips=((lambda x: _stop_from_100_m_per_s()[1], _KMH_AS_MS),
-                     (lambda x: _braking_stop(brake="friction")[1], _FRICTION))),
-    ),
-    solve=_stop,
-    uses=("tyre_forces_eom", "handout_stop"),
-    together=((lambda: _braking_stop(slip="percent"), _PERCENT.format("Task 3.2")),),
-))
-
-
-# --- going further (bonus points): the Magic Formula's peak, ABS ----------------------
-
-_B, _C = BRAKING["B"].default, BRAKING["C"].default
-_T_HARD = -1500.0  # [N*m] G3's hard stop
-
-register_answer(Answer(
-    name="peak_slip_percent",
-    question="G1 (the slip, as a ratio, where the Magic Formula read in percent gives its "
-             "largest force)",
-    values=(Value("s_peak", "the slip ratio at the peak force", "-", 0.005, slips=(
-        (lambda s: peak_slip(_B, _C, slip="ratio"),
-         "is the peak of the slip read as a ratio (B·sx in the formula); the question reads it "
-         "in percent (B·100·sx)."),
-    )),),
-    solve=lambda: (peak_slip(_B, _C, slip="percent"),),
-    bonus=True,
-))
-
-register_answer(Answer(
-    name="abs_stop",
-    question=f"G3 (the stopping distance with ABS, T = {_T_HARD:g} N·m, slip in percent)",
-    values=(Value("x_abs", "the stopping distance with ABS", "m", 0.01, slips=(
-        (lambda x: _braking_stop(T=_T_HARD, brake="friction", slip="percent")[1],
-         "is the locked wheel's distance (brake=\"friction\"): ABS keeps the wheel turning "
-         "near the peak slip (brake=\"abs\")."),
-        (lambda x: _braking_stop(T=_T_HARD, brake="abs", slip="ratio")[1],
-         "is ABS with the slip read as a ratio: G3 reads it in percent (slip=\"percent\")."),
-    )),),
-    solve=lambda: (_braking_stop(T=_T_HARD, brake="abs", slip="percent")[1],),
-    bonus=True,
-))
+# The session's numeric answers (Task 3.1, Task 3.2, the bonus ones) register themselves
+# there: imported here, the one module the session's record names.
+from vdlab.sessions.tyre import answers  # noqa: E402, F401
