@@ -22,7 +22,7 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from types import MappingProxyType, ModuleType
 
-__all__ = ["SESSIONS", "Session", "find", "names", "physics_modules", "table"]
+__all__ = ["SESSIONS", "Session", "find", "found", "names", "physics_modules", "table"]
 
 
 @dataclass(frozen=True)
@@ -60,15 +60,17 @@ class Session:
         return f"{__name__}.{self.name}.{part}"
 
 
-def _found() -> dict[str, Session]:
-    """Every folder here with its record, in the order of the session numbers."""
+def found(path: list[str], package_name: str) -> dict[str, Session]:
+    """Every session folder of the package ``package_name`` (at ``path``) with its record,
+    in the order of the session numbers; a folder with no record, a record named other
+    than its folder or a number taken twice is refused, naming the folders."""
     found: dict[str, Session] = {}
-    for info in pkgutil.iter_modules(__path__):
+    for info in pkgutil.iter_modules(path):
         if not info.ispkg:
             continue
-        package = importlib.import_module(f"{__name__}.{info.name}")
+        package = importlib.import_module(f"{package_name}.{info.name}")
         session = getattr(package, "SESSION", None)
-        where = f"vdlab/sessions/{info.name}/__init__.py"
+        where = f"{package_name.replace('.', '/')}/{info.name}/__init__.py"
         if not isinstance(session, Session):
             raise TypeError(f"{where} must define SESSION = Session(...), got {session!r}")
         if session.name != info.name:
@@ -77,12 +79,12 @@ def _found() -> dict[str, Session]:
         twin = [s.name for s in found.values() if s.number == session.number]
         if twin:
             raise ValueError(f"{where}: Session {session.number} is already "
-                             f"vdlab/sessions/{twin[0]}/: give each session its own number")
+                             f"{twin[0]}'s: give each session its own number")
         found[session.name] = session
     return dict(sorted(found.items(), key=lambda item: item[1].number))
 
 
-SESSIONS: Mapping[str, Session] = MappingProxyType(_found())  # name -> Session, by number
+SESSIONS: Mapping[str, Session] = MappingProxyType(found(__path__, __name__))  # by number
 
 
 def physics_modules() -> Iterator[tuple[str, ModuleType]]:
@@ -92,15 +94,18 @@ def physics_modules() -> Iterator[tuple[str, ModuleType]]:
             yield part, importlib.import_module(session.module(part))
 
 
+def _modules(part: str) -> Iterator[ModuleType]:
+    """The sessions' ``part`` modules ("diagram", "animation"), of those that have one."""
+    for session in SESSIONS.values():
+        if getattr(session, part) is not None:
+            yield importlib.import_module(session.module(getattr(session, part)))
+
+
 def find(part: str, name: str, where: str) -> object:
     """The function ``name`` from the sessions' ``part`` modules ("diagram", "animation"),
     for a module's ``__getattr__`` (``where``: its name, for the error)."""
-    if name.startswith("_"):  # (copy, pickle and IPython probe such names: none is a session's)
-        raise AttributeError(f"module {where!r} has no attribute {name!r}")
-    for session in SESSIONS.values():
-        module_name = getattr(session, part)
-        if module_name is not None:
-            module = importlib.import_module(session.module(module_name))
+    if not name.startswith("_"):  # (copy, pickle and IPython probe such names: none is ours)
+        for module in _modules(part):
             if name in module.__all__:
                 return getattr(module, name)
     raise AttributeError(f"module {where!r} has no attribute {name!r}")
@@ -108,8 +113,7 @@ def find(part: str, name: str, where: str) -> object:
 
 def names(part: str) -> list[str]:
     """Every public name of the sessions' ``part`` modules (for ``__dir__``)."""
-    return [n for s in SESSIONS.values() if getattr(s, part) is not None
-            for n in importlib.import_module(s.module(getattr(s, part))).__all__]
+    return [name for module in _modules(part) for name in module.__all__]
 
 
 def table() -> str:
