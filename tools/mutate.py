@@ -71,7 +71,7 @@ MUTANTS = [
            "    x = x_lock + V * s - 0.5 * a * s**2\n    x[-1] = x_lock + V**2 / (2 * a)",
            "    x = x_lock + V * s - 0.25 * a * s**2\n    x[-1] = x_lock + V**2 / (4 * a)",
            ("tests/sessions/tyre/test_braking.py",)),
-    Mutant("modes: damping ratio off by a factor 2", "sessions/quarter_car/quarter_car.py",
+    Mutant("modes: damping ratio off by a factor 2", "sessions/quarter_car/ride.py",
            "-(a + b).real / (2 * omega_n)", "-(a + b).real / omega_n",
            ("tests/sessions/quarter_car/test_suspension.py",)),
     Mutant("roads: ISO 8608 class step 2x instead of 4x", "sessions/quarter_car/roads.py",
