@@ -148,7 +148,7 @@ def check(name: str, student_function: object, *, hidden: bool = False) -> Check
         count = len(_diagnose.table(ex).samples)
         note = _own_work.shape_note(ex, student_function, TIME_LIMIT)
         return CheckResult(name, True, f"{name} matches the reference at {count} {ex.tested}"
-                                       f"{_own_work.extra_words(ex, student_function)}. "
+                                       f"{ex.input_check.words(ex, student_function)}. "
                                        f"Well done!{note}")
     return CheckResult(name, False, message)
 
@@ -260,7 +260,7 @@ def _find_problem(ex: Exercise, func: object) -> str | None:
         return (f"This is vdlab's own {getattr(func, '__name__', 'function')}, not a function "
                 f"you wrote, so there is nothing of yours to check. Define your own {ex.name} "
                 "in a cell, run that cell, and check it.")
-    return (_signature_problem(ex, func) or _own_work.signature_problem(ex, func)
+    return (_signature_problem(ex, func) or ex.input_check.signature_problem(ex, func)
             or _diagnose.compare(ex, func, TIME_LIMIT)
             or _own_work.problem(ex, func, TIME_LIMIT))
 

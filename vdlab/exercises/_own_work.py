@@ -28,15 +28,6 @@ from vdlab.sandbox import student_code
 WRAPPER = "Your function calls vdlab's own"
 
 
-def signature_problem(ex: Exercise, func: Callable) -> str | None:
-    """A function that cannot take its exercise's function input (the spec's InputCheck)."""
-    return ex.input_check.signature_problem(ex, func) if ex.input_check else None
-
-
-def extra_words(ex: Exercise, func: Callable) -> str:
-    return ex.input_check.words(ex, func) if ex.input_check else ""
-
-
 def problem(ex: Exercise, func: Callable, seconds: float) -> str | None:
     """None if the function (which matches the reference) is the student's own work."""
     budget = Budget(seconds, f"Your {ex.name}")
@@ -49,9 +40,7 @@ def problem(ex: Exercise, func: Callable, seconds: float) -> str | None:
                     "working the result out itself: what it returns is vdlab's work, not "
                     f"yours, so there is nothing of yours to check. Write the handout's "
                     f"equations in your {ex.name}.")
-        if ex.input_check:
-            return ex.input_check.problem(ex, func, budget)
-    return None
+        return ex.input_check.problem(ex, func, budget)
 
 
 def shape_note(ex: Exercise, func: Callable, seconds: float) -> str:

@@ -19,7 +19,7 @@ from collections.abc import Callable
 import numpy as np
 
 from vdlab._validate import ALIASING_MESSAGE
-from vdlab.exercises._spec import Exercise
+from vdlab.exercises._spec import Exercise, fresh
 from vdlab.sandbox import student_code
 from vdlab.sandbox.student_code import student_line
 from vdlab.sandbox.timelimit import StudentCodeTimeout
@@ -37,11 +37,6 @@ def quietly():
         stack.enter_context(contextlib.redirect_stdout(io.StringIO()))
         stack.enter_context(contextlib.redirect_stderr(io.StringIO()))
         yield
-
-
-def fresh(args: tuple) -> tuple:
-    """A copy of the inputs, so no function can change the samples."""
-    return tuple(np.array(a) if isinstance(a, np.ndarray) else a for a in args)
 
 
 def read_only(args: tuple) -> tuple:

@@ -167,7 +167,8 @@ class Exercise:
     variants    names of the notebook's other functions graded against this spec, each
                 for ``points`` (Exercise 2.3's quarter_1mass_eom_road)
     input_check an InputCheck: what more to check when the function takes a function
-                as an input (Exercise 2.3's road), which the samples do not vary
+                as an input (Exercise 2.3's road), which the samples do not vary; the
+                base class (the default) checks nothing more
     name_hints  {name: hint}: what to tell a student whose function uses ``name``
                 without defining it ("Work out the road (y and ydot) inside ...")
     scopes      [Scope(...)]: parts of the inputs where a partly right answer is right
@@ -196,7 +197,7 @@ class Exercise:
     what: str = ""
     points: float = 1.0
     variants: tuple[str, ...] = ()
-    input_check: InputCheck | None = None
+    input_check: InputCheck = InputCheck()  # the base: no function input, nothing more
     name_hints: Mapping[str, str] = field(default_factory=dict)
     scopes: tuple[Scope, ...] = ()
 
@@ -266,6 +267,11 @@ def standard_samples(rng: np.random.Generator, ex: Exercise) -> list[tuple]:
     while len(samples) < ex.count:
         samples.append(random_args(ex, rng))
     return samples
+
+
+def fresh(args: tuple) -> tuple:
+    """A copy of the inputs, so no function can change the samples."""
+    return tuple(np.array(a) if isinstance(a, np.ndarray) else a for a in args)
 
 
 def samples_of(ex: Exercise) -> list[tuple]:
@@ -345,7 +351,7 @@ def _mistakes_that_always_raise(ex: Exercise) -> list[str]:
 def _raises(function: Callable, args: tuple) -> str | None:
     """The error ``function(*args)`` raises, in words, or None (on copies of the arrays)."""
     try:
-        function(*(np.array(a) if isinstance(a, np.ndarray) else a for a in args))
+        function(*fresh(args))
     except Exception as error:
         return f"{type(error).__name__}: {error}"
     return None
