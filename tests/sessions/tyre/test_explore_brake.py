@@ -87,3 +87,63 @@ def test_a_students_function_with_the_pad_says_whose_model_runs():
 
     e = explore.tyre(eom=mine, brake="friction").explorer
     assert e.error is None and "vdlab's brake_to_stop" in e.summary
+
+
+# ----------------------------------------------------------------------------- issue 29
+# The default run shows every brake's stop: the pad's G2 stop (10.75 s, past the handout's
+# 10 s) and the pad pressed near its lock limit, R |fx(sx = 1)| = 0.3 * 792 = 238 N m.
+_LOCK_LIMIT = 0.3 * 3000 * math.sin(1.5 * math.atan(0.18))  # R D sin(C atan(B)), by hand
+_SLIDER_T = [T for T in np.arange(-1500.0, -229.0, 10.0) if T % 150 == 0 or T > -260]
+
+
+@pytest.mark.timeout(300)
+@pytest.mark.parametrize("brake", ["torque", "friction", "abs"])
+@pytest.mark.parametrize("slip", ["ratio", "percent"])
+def test_the_default_run_shows_the_stop_over_the_brake_slider(brake, slip):
+    """From the slider's hardest brake, -1500 N m, to just below the lock limit (230 N m),
+    each brake's stop is inside the time axis the explorer shows at its default."""
+    assert 225 < _LOCK_LIMIT < 240 and -230.0 in _SLIDER_T and -250.0 in _SLIDER_T
+    e = _explorer(brake=brake, slip=slip)
+    shown = e.fig.axes[0].get_xlim()[1]
+    for T in _SLIDER_T:
+        e.sliders["T"].value = T
+        run = vdlab.brake_to_stop(T=T, brake=brake, slip=slip)
+        assert e.error is None, (T, e.error)
+        assert e.result["stopped"], (T, e.summary)
+        # (the torque brake is the explorer's own solve: the same stop, to the solver's
+        # accuracy where the wheel spins backwards)
+        assert run.t_stop <= shown and e.result["t"][-1] == pytest.approx(run.t_stop,
+                                                                          rel=1e-3), T
+        assert "still moving" not in e.summary
+
+
+@pytest.mark.timeout(60)
+def test_the_friction_brake_of_g2_stops_in_the_default_view():
+    """Notebook 03's G2: the pad at the handout's values stops after 10.75 s and 152.5 m."""
+    e = _explorer(brake="friction")
+    assert e.fig.axes[0].get_xlim()[1] > 10.75
+    assert "stops after <b>10.75 s</b> and <b>152.5 m</b>" in e.summary
+
+
+@pytest.mark.timeout(60)
+def test_a_run_too_short_for_the_stop_says_how_to_see_it():
+    e = _explorer(brake="friction", t_end=10.0)
+    assert "still moving at 10 s" in e.summary
+    t_end = float(e.summary.split("t_end=")[1].split(")")[0])
+    assert _explorer(brake="friction", t_end=t_end).result["stopped"]
+
+
+@pytest.mark.timeout(60)
+def test_vdlabs_reference_is_not_called_yours():
+    """What use_or_reference falls back to is vdlab's reference, never "your function"."""
+    from vdlab.exercises import reference
+    e = explore.tyre(eom=reference("tyre_forces_eom"), brake="friction").explorer
+    assert "vdlab's reference tyre_forces_eom" in e.summary and "your" not in e.summary
+    e = explore.tyre(eom=vdlab.tyre_forces_eom, brake="abs").explorer
+    assert "vdlab's reference tyre_forces_eom" in e.summary and "your" not in e.summary
+
+    def mine(t, z, m, J, R, B, C, D, T):
+        return vdlab.tyre_forces_eom(t, z, m, J, R, B, C, D, T)
+
+    e = explore.tyre(eom=mine, brake="friction").explorer
+    assert "your mine, which applies a constant torque" in e.summary

@@ -13,7 +13,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit, who_runs
+from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit
 from vdlab.explore.solve import integrate
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.ode.solver import event
@@ -57,6 +57,39 @@ def _first_crossing(t: np.ndarray, y: np.ndarray, noise: float) -> float | None:
         return None
     k = below[0]
     return float(t[0]) if k == 0 else float(np.interp(0.0, [-y[k - 1], -y[k]], [t[k - 1], t[k]]))
+
+
+def whose(eom: Callable, name: str = "tyre_forces_eom") -> str:
+    """Whose function runs, in words: "vdlab's reference tyre_forces_eom" for a function of
+    a vdlab module (what use_or_reference falls back to), else "your tyre_forces_eom"."""
+    func = getattr(eom, "func", eom)  # (a functools.partial of it)
+    module = getattr(func, "__module__", "") or ""
+    if module == "vdlab" or module.startswith("vdlab."):
+        return f"vdlab's reference {name}"
+    return f"your {getattr(func, '__name__', name)}"
+
+
+def run_length(values: dict) -> float:
+    """[s] The default run: long enough for the slowest stop of the brakes near ``values``.
+
+    Whatever the tyre does, m R Vxdot + J omegadot is the brake torque, so a stop lowers
+    P = V0 (m R + J / R) to 0 at the rate |T| while the wheel turns and at R |fx(sx = 1)|
+    while it is locked: the pad stops within P / min(|T|, R |fx(1)|) in either reading of
+    the slip (and the handout's torque, car and wheel stopping together, at P / |T|).
+    A quarter more shows a pad pressed a little below its lock limit too, where it rolls
+    to the stop. Driving, or a tyre without grip: the table's t_end.
+    """
+    table = P["t_end"]
+    m, J, R, B, C, D, T, V0 = (values[k] for k in ("m", "J", "R", "B", "C", "D", "T", "V0"))
+    locked = min(abs(wheel.tyre_force(1.0, B, C, D, _E, wheel.slip_scale(slip)))
+                 for slip in SLIP.values)
+    slowest_rate = min(abs(T), R * locked)
+    if not (T < 0 and V0 > 0 and slowest_rate > 0):
+        return table.default
+    slowest = V0 * (m * R + J / R) / slowest_rate
+    step = table.slider[2]
+    return float(min(max(math.ceil(1.25 * slowest / step) * step, table.default),
+                     table.slider[1]))
 
 
 def _takes_slip(eom: Callable) -> bool:
@@ -106,6 +139,7 @@ def tyre_model(eom: Callable | None = None) -> Model:
         eom = check_function(eom, "eom", "tyre_forces_eom(t, z, m, J, R, B, C, D, T)", 9)
 
     takes_slip = eom is None or _takes_slip(eom)
+    runs = "vdlab's model" if eom is None else whose(eom)
 
     def solve(v: dict) -> dict:
         m, J, R, B, C, D, T = (v[k] for k in ("m", "J", "R", "B", "C", "D", "T"))
@@ -150,7 +184,9 @@ def tyre_model(eom: Callable | None = None) -> Model:
         if r["stopped"]:
             text = f"<b>{name}:</b> stops after <b>{t:.2f} s</b> and <b>{x:.1f} m</b>"
         else:
-            text = f"<b>{name}:</b> still moving at {t:g} s (Vx = {Vx:.2f} m/s, x = {x:.1f} m)"
+            longer = max(run_length(v), 2 * v["t_end"])
+            text = (f"<b>{name}:</b> still moving at {t:g} s (Vx = {Vx:.2f} m/s, x = {x:.1f} "
+                    f"m): a longer run shows the stop, e.g. vdlab.explore.tyre(t_end={longer:g})")
         rim_noise = 1e-3  # [m/s] a rim speed this close to 0 at the stop is not turning back
         t_back = (_first_crossing(r["t"], r["wR"], rim_noise) if r["brake"] == "torque"
                   else None)
@@ -164,11 +200,12 @@ def tyre_model(eom: Callable | None = None) -> Model:
         if r["t_lock"] is not None:
             text += f"; the wheel locks at {r['t_lock']:.2f} s and skids"
         if r["brake"] != "torque" and eom is not None:
-            text += " (vdlab's brake_to_stop: your function applies a constant torque)"
+            text += (f" (the pad and ABS are vdlab's brake_to_stop; {runs}, which applies a "
+                     "constant torque, runs for the torque brake)")
         return text
 
     def disabled(v: dict) -> dict[str, str]:
-        off = {} if takes_slip else {"slip": "your function has no slip= argument"}
+        off = {} if takes_slip else {"slip": f"{runs} has no slip= argument"}
         if not (v["T"] < 0 and v["V0"] > 0):
             off["brake"] = "T ≥ 0 drives the wheel: the brakes apply when T < 0"
         return off
@@ -189,7 +226,7 @@ def tyre_model(eom: Callable | None = None) -> Model:
             Panel("fx (kN)", custom=_magic_formula_panel),
         ),
         choices=(SLIP, BRAKE), disabled=disabled, study=("Vx", "wR"), summary=summary,
-        what=who_runs(eom))
+        what="The solve" if eom is None else runs[0].upper() + runs[1:])
 
 
 def tyre(eom: Callable | None = None, *, scale: float = 1.0, t_end: float | None = None,
@@ -203,5 +240,10 @@ def tyre(eom: Callable | None = None, *, scale: float = 1.0, t_end: float | None
     Magic Formula the slip ratio (the handout) or the slip in percent. ``eom``: your
     ``tyre_forces_eom(t, z, m, J, R, B, C, D, T)``. ``values`` start the sliders
     or set m, J, R, in SI units as in ``vdlab.sessions.tyre.tyre.BRAKING`` (V0 in m/s).
+    ``t_end`` by default is long enough for every brake's stop at the starting values
+    (run_length), the pad's near its lock limit too.
     """
+    if t_end is None:
+        start = {**P.defaults(), **{k: v for k, v in values.items() if k in P}}
+        t_end = run_length({k: P[k].check(start[k]) for k in P})
     return explorer(tyre_model(eom), scale=scale, t_end=t_end, **values)
