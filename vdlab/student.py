@@ -42,6 +42,7 @@ from __future__ import annotations
 
 import argparse
 import copy
+import json
 import re
 import sys
 from pathlib import Path
@@ -59,32 +60,95 @@ CODE_PLACEHOLDER = "...  # YOUR CODE HERE"
 ANSWER_PLACEHOLDER = "*YOUR ANSWER HERE* — write your answer in this cell."
 
 _ASSIGNMENT = re.compile(r"^(\s*)([A-Za-z_][A-Za-z_0-9]*)\s*=(?!=)")
+_MARKER_WORDS = re.compile(r"(BEGIN|END) SOLUTION")  # what nbgrader's release looks for
+
+
+class NotebookError(ValueError):
+    """A solution notebook vdlab.student cannot use; the message names the file and why."""
+
+
+def read_notebook(path: Path):
+    """A solution notebook, or a NotebookError naming the file and what is wrong with it."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as error:
+        raise NotebookError(f"{path}: not UTF-8 text (byte {error.object[error.start]:#04x} at "
+                            f"position {error.start}); a notebook is JSON in UTF-8: was it "
+                            "saved in another encoding (latin-1?)") from None
+    except OSError as error:
+        raise NotebookError(f"{path}: cannot be read ({error.strerror})") from None
+    if not text.strip():
+        raise NotebookError(f"{path}: the file is empty, not a notebook")
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as error:
+        raise NotebookError(f"{path}: not JSON ({error.msg} at line {error.lineno}, column "
+                            f"{error.colno}), so not a notebook") from None
+    if not (isinstance(data, dict) and "cells" in data and "nbformat" in data):
+        raise NotebookError(f"{path}: JSON, but not a notebook (a notebook is an object with "
+                            "'cells' and 'nbformat')")
+    try:
+        nb = nbformat.reads(text, as_version=4, capture_validation_error={})
+        nbformat.validate(nb)
+    except Exception as error:  # nbformat's conversion and schema errors, whatever their class
+        reason = getattr(error, "message", None) or str(error)
+        raise NotebookError(f"{path}: not a valid notebook ({reason.splitlines()[0]})") from None
+    return nb
+
+
+def describe_cell(index: int, cell) -> str:
+    """A cell as a person finds it: its number from 1 and its first line."""
+    first = next((line.strip() for line in cell.source.splitlines() if line.strip()), "")
+    return f"cell {index + 1} ({cell.cell_type}, starting {first[:60]!r})"
+
+
+def check_markers(nb, path: Path) -> None:
+    """Refuse a notebook whose solution markers would leak or break: unbalanced, nested,
+    stray (an END with no BEGIN), or in a Markdown cell. The error names notebook and cell."""
+    for index, cell in enumerate(nb.cells):
+        where = f"{path}: {describe_cell(index, cell)}"
+        if cell.cell_type == "code":
+            try:
+                _split(cell.source)
+            except ValueError as error:
+                raise NotebookError(f"{where}: {error}") from None
+        elif _MARKER_WORDS.search(cell.source):
+            raise NotebookError(f"{where}: solution markers in a {cell.cell_type} cell, which "
+                                "vdlab.student leaves as they are (the solution would go to the "
+                                "students): make the cell a written answer (nbgrader.solution) "
+                                "instead")
 
 
 def _split(source: str) -> list[tuple[str | None, list[str]]]:
     """A code cell as pieces: (None, [line]) outside a solution, (indent, lines) for one.
 
-    Raises ValueError for unbalanced or nested BEGIN/END SOLUTION markers.
+    Raises ValueError for unbalanced or nested BEGIN/END SOLUTION markers, and for a
+    line that mentions one without being it (nbgrader would take it for a marker).
     """
     pieces: list[tuple[str | None, list[str]]] = []
     region: list[str] | None = None
-    for line in source.splitlines():
+    for number, line in enumerate(source.splitlines(), start=1):
         stripped = line.strip()
         if stripped == BEGIN:
             if region is not None:
-                raise ValueError(f"nested {BEGIN!r} in cell:\n{source}")
+                raise ValueError(f"line {number}: a nested {BEGIN!r} (the region above it "
+                                 f"has no {END!r} yet)")
             region = []
             pieces.append((line[: len(line) - len(line.lstrip())], region))
         elif stripped == END:
             if region is None:
-                raise ValueError(f"{END!r} without {BEGIN!r} in cell:\n{source}")
+                raise ValueError(f"line {number}: {END!r} without {BEGIN!r} before it")
             region = None
+        elif _MARKER_WORDS.search(line):
+            raise ValueError(f"line {number}: {stripped!r} is not a marker vdlab.student knows, "
+                             f"but nbgrader would take it for one: write {BEGIN!r} or {END!r} "
+                             "alone on its line")
         elif region is None:
             pieces.append((None, [line]))
         else:
             region.append(line)
     if region is not None:
-        raise ValueError(f"{BEGIN!r} without {END!r} in cell:\n{source}")
+        raise ValueError(f"{BEGIN!r} without {END!r} after it")
     return pieces
 
 
@@ -243,8 +307,15 @@ def main(argv: list[str] | None = None) -> int:
     elif readme:
         print(f"note: {args.readme} has no sessions table ({TABLE_START}), left alone",
               file=sys.stderr)
+    try:  # every source read and checked before anything is written
+        notebooks = {src: read_notebook(src) for src in sources}
+        for src, nb in notebooks.items():
+            check_markers(nb, src)
+    except NotebookError as error:
+        print(f"vdlab.student: {error}", file=sys.stderr)
+        return 2
     for src in sources:
-        solution = cells.with_grade_cells(nbformat.read(src, as_version=4))
+        solution = cells.with_grade_cells(notebooks[src])
         if args.execute and src.name in run:
             print(f"executing {src}")
             nbformat.write(solution, src)
