@@ -2,6 +2,8 @@
 
 1. Call it at the exercise's samples (_spec.samples_of) and catch what a call can go
    wrong with: an error, None, text, a write into z, a loop that never ends.
+   A function resting on a student's upstream function that is not right is compared
+   with the reference given that function (_table.resting_on).
 2. Right everywhere: done. Otherwise look for the mistake, most specific first:
    a hand-written misconception; entries or state entries in the wrong order;
    errors and NaN; the handout's numbers typed in instead of the inputs; then, for
@@ -12,7 +14,7 @@
 from __future__ import annotations
 
 import itertools
-from functools import cache
+from functools import lru_cache
 
 import numpy as np
 
@@ -24,6 +26,7 @@ from vdlab.exercises._table import (
     Table,
     agree,
     only_in_cases,
+    resting_on,
     same_slope,
     table,
     trusted_partials,
@@ -40,7 +43,12 @@ _STRUCTURAL = ("not_done", "aliasing", "name", "none", "text", "type", "complex"
 
 
 def compare(ex: Exercise, func, seconds: float) -> str | None:
-    """None if func is right, else a message that says what is wrong."""
+    """None if func is right, else a message that says what is wrong.
+
+    A function that calls the student's own upstream function (Exercise.rests_on), one
+    that is not right, is compared with the reference given that function: its own
+    equations are what is graded here."""
+    ex, _wrong_upstream = resting_on(ex, func, seconds)
     tab = table(ex)
     budget = Budget(seconds, f"Your {ex.name}")
     count, n = len(tab.samples), len(ex.outputs)
@@ -177,7 +185,7 @@ def _order_message(ex: Exercise, tab: Table, student: np.ndarray) -> str | None:
     return None
 
 
-@cache
+@lru_cache(maxsize=256)
 def _reference_with_state_order(ex: Exercise, index: int, order: tuple) -> np.ndarray:
     rows = []
     with quietly():

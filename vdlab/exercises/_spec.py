@@ -136,8 +136,12 @@ class InputCheck:
         return None
 
     def words(self, ex: Exercise, func: Callable) -> str:
-        """What check() adds to "matches the reference at 40 samples" ("and on 3 roads")."""
-        return ""
+        """What check() adds to "matches the reference at 40 samples" ("and on 3 roads").
+        The base says which upstream exercise (Exercise.rests_on) a passing function was
+        compared with the student's own version of, when that one is not right; an
+        InputCheck that says more adds its words to these (super().words)."""
+        from vdlab.exercises._table import upstream_words  # (_table imports this module)
+        return upstream_words(ex, func)
 
     def problem(self, ex: Exercise, func: Callable, budget) -> str | None:
         """A message if ``func``, which matches the reference at the samples, mishandles
@@ -172,6 +176,18 @@ class Exercise:
     name_hints  {name: hint}: what to tell a student whose function uses ``name``
                 without defining it ("Work out the road (y and ydot) inside ...")
     scopes      [Scope(...)]: parts of the inputs where a partly right answer is right
+    rests_on    names of the upstream exercises whose functions this one calls, each by
+                its own name (Exercise B's tyre_forces_eom calls slip_ratio): one mistake
+                upstream costs only the upstream exercise's points
+    given       the reference written with those upstream functions as keyword inputs,
+                ``given(*inputs, slip_ratio=f)``; with the upstream references it is the
+                reference. A function that calls a student's upstream function which is
+                not right is compared with ``given`` of that function: it is graded on
+                its own work (_table.resting_on); so are the hand-written mistakes that
+                take the same keyword-only inputs (a mistake in its own formula), while
+                those that do not stay as written. Names and functions of vdlab, no
+                student code: a grader in another process can pass the student's
+                upstream functions, called by name, the same way.
     """
 
     name: str
@@ -200,6 +216,8 @@ class Exercise:
     input_check: InputCheck = InputCheck()  # the base: no function input, nothing more
     name_hints: Mapping[str, str] = field(default_factory=dict)
     scopes: tuple[Scope, ...] = ()
+    rests_on: tuple[str, ...] = ()
+    given: Callable | None = None
 
     @property
     def title(self) -> str:
@@ -323,11 +341,35 @@ def _check_spec(ex: Exercise) -> None:
                             "it cannot be sampled: give the table or a samples function")
     if "z" in ex.params and ex.samples is None and not ex.states:
         problems.append("the function takes a state z: describe its entries in states")
+    problems += _upstream_problems(ex)
     if problems:
         raise ValueError(f"exercise {ex.name!r}: " + "; ".join(problems))
     problems = _mistakes_that_always_raise(ex)
     if problems:
         raise ValueError(f"exercise {ex.name!r}: " + "; ".join(problems))
+
+
+def _upstream_problems(ex: Exercise) -> list[str]:
+    """rests_on names registered exercises, and given with their references is the reference."""
+    if not ex.rests_on:
+        return ["given is set but rests_on is empty"] if ex.given is not None else []
+    missing = [n for n in ex.rests_on if n not in REGISTRY]
+    if missing or ex.given is None:
+        return [f"rests_on {missing!r}: register those exercises first" if missing else
+                "rests_on is set: give the reference with its upstream functions, given"]
+    references = {n: REGISTRY[n].reference for n in ex.rests_on}
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for args in samples_of(ex)[:10]:
+            ours = np.asarray(ex.reference(*fresh(args)), dtype=float)
+            try:
+                theirs = np.asarray(ex.given(*fresh(args), **references), dtype=float)
+            except Exception as error:
+                return [f"given raises {type(error).__name__}: {error}"]
+            if not np.allclose(ours, theirs, rtol=1e-12, atol=1e-12, equal_nan=True):
+                return [f"given with the references of {', '.join(ex.rests_on)} is not the "
+                        f"reference: {theirs} against {ours}"]
+    return []
 
 
 def _mistakes_that_always_raise(ex: Exercise) -> list[str]:

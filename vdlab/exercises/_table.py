@@ -6,14 +6,23 @@ the student's partial derivatives are worked out only when a message needs them.
 
 from __future__ import annotations
 
+import dataclasses
+import functools
+import inspect
+from collections.abc import Callable
 from dataclasses import dataclass
-from functools import cache
+from functools import lru_cache
 
 import numpy as np
 
 from vdlab.exercises._run import Budget, bad_as_nan, quietly, run_student, run_trusted
-from vdlab.exercises._spec import Exercise, samples_of
+from vdlab.exercises._spec import REGISTRY, Exercise, samples_of
 from vdlab.exercises._words import describe
+from vdlab.sandbox.student_code import TIME_LIMIT
+
+# the registered exercises and their hidden twins stay; the exercises composed with a
+# student's upstream functions (resting_on), one per check, make room in turn
+_CACHED = 256
 
 RTOL = 1e-9  # results agree if |yours - reference| <= RTOL |reference| + ATOL (1 + size)
 ATOL = 1e-10
@@ -31,7 +40,7 @@ class Table:
     changes: list  # for each hand-written mistake, the entries where it differs
 
 
-@cache
+@lru_cache(maxsize=_CACHED)
 def table(ex: Exercise) -> Table:
     samples = samples_of(ex)
     cases = [ex.case(*args) if ex.case else None for args in samples]
@@ -111,7 +120,7 @@ def partials(ex: Exercise, samples, at: tuple, call) -> np.ndarray | None:
     return np.array(rows)
 
 
-@cache
+@lru_cache(maxsize=8 * _CACHED)
 def trusted_partials(ex: Exercise, which: int, at: tuple) -> np.ndarray:
     """Partials of the reference (which = -1) or of hand-written mistake number `which`."""
     func = ex.reference if which < 0 else ex.mistakes[which].function
@@ -132,3 +141,101 @@ def only_in_cases(ex: Exercise, tab: Table, wrong: np.ndarray) -> str:
         return ""
     these = "this case" if len(bad) == 1 else "these cases"
     return f" It is wrong only in {these}: {'; '.join(bad)}.{ex.case_hint}"
+
+
+# --------------------------------------------------------------------------------------
+# Independent points: a function graded on its own work, given the student's upstream
+# --------------------------------------------------------------------------------------
+
+
+def called_names(func, names) -> tuple[str, ...]:
+    """Which of ``names`` the student's ``func`` calls by name: its code uses the name and
+    its module's globals define a function of that name (read there, nothing changed).
+    Data a grading kernel can send with the function (sealed grading)."""
+    inner = inspect.unwrap(getattr(func, "func", func))  # (partial, functools.wraps)
+    code = getattr(inner, "__code__", None)
+    used = set(code.co_names) if code is not None else set()
+    scope = getattr(inner, "__globals__", {})
+    return tuple(n for n in names if n in used and callable(scope.get(n)))
+
+
+def upstream_functions(ex: Exercise, func) -> dict[str, Callable]:
+    """The student's functions of ex.rests_on that ``func`` calls, by name. A function
+    called from another process (sealed grading) brings them as ``vdlab_upstream``,
+    {name: the student's function of that name, called there}; a local one has them in
+    its globals."""
+    if not ex.rests_on:
+        return {}
+    remote = getattr(func, "vdlab_upstream", None)
+    if isinstance(remote, dict):
+        return {n: remote[n] for n in ex.rests_on if callable(remote.get(n))}
+    scope = getattr(inspect.unwrap(getattr(func, "func", func)), "__globals__", {})
+    return {n: scope[n] for n in called_names(func, ex.rests_on)}
+
+
+def _students(up: Exercise, func: Callable, seconds: float) -> Callable:
+    """The student's upstream function as the composed reference calls it: in the
+    sandbox, all its calls within ``seconds``; a failure raises (its values are NaN)."""
+    budget = Budget(seconds, f"Your {up.name}")
+
+    def call(*args):
+        values, problem = run_student(up, func, args, budget)
+        if problem:
+            raise ValueError(f"{up.name}: {problem[1]}")
+        return values[0] if len(values) == 1 else values
+
+    return call
+
+
+def resting_on(ex: Exercise, func, seconds: float = TIME_LIMIT) -> tuple[Exercise, tuple]:
+    """The exercise to compare ``func`` with, and the upstream exercises it rests on that
+    are not right: ``ex`` and () if func calls no student's upstream function that differs
+    from vdlab's at the samples; otherwise ``ex`` with the reference ``ex.given`` of the
+    student's own upstream functions, so one mistake upstream costs only its own points."""
+    theirs = upstream_functions(ex, func)
+    if not theirs:
+        return ex, ()
+    tab = table(ex)
+    wrong = {}
+    for name, upstream in theirs.items():
+        composed = _composed(ex, {name: _students(REGISTRY[name], upstream, seconds)})
+        if not agree(table(composed).reference, tab.reference, tab.scale).all():
+            wrong[name] = upstream
+    if not wrong:
+        return ex, ()
+    students = {n: _students(REGISTRY[n], f, seconds) for n, f in wrong.items()}
+    return _composed(ex, students), tuple(wrong)
+
+
+def _composed(ex: Exercise, upstream: dict[str, Callable]) -> Exercise:
+    """ex with its reference, and each hand-written mistake that takes the rests_on
+    keywords too (a mistake in the formula, not in the upstream), given ``upstream``."""
+    references = {n: REGISTRY[n].reference for n in ex.rests_on}
+    reference = functools.partial(ex.given, **{**references, **upstream})
+    functools.update_wrapper(reference, ex.reference)  # (its name and signature's inputs)
+    mistakes = tuple(
+        dataclasses.replace(m, function=functools.partial(m.function, **upstream))
+        if _takes(m.function, upstream) else m for m in ex.mistakes)
+    return dataclasses.replace(ex, reference=reference, mistakes=mistakes, rests_on=())
+
+
+def _takes(function: Callable, keywords: dict) -> bool:
+    try:
+        parameters = inspect.signature(function).parameters
+    except (TypeError, ValueError):
+        return False
+    return all(k in parameters and parameters[k].kind is parameters[k].KEYWORD_ONLY
+               for k in keywords)
+
+
+def upstream_words(ex: Exercise, func) -> str:
+    """What a pass adds when func rests on an upstream exercise that is not right."""
+    _ex, wrong = resting_on(ex, func)
+    if not wrong:
+        return ""
+    titles = " and ".join(f"your {REGISTRY[n].title}" for n in wrong)
+    them = "it" if len(wrong) == 1 else "them"
+    return (f", given {titles}, which {'is' if len(wrong) == 1 else 'are'} not right yet: "
+            f"your own equations are right, and {ex.name} is graded on them alone. Fix "
+            f"{them} with {'its' if len(wrong) == 1 else 'their'} own check, and the runs "
+            f"that use {ex.name} will be right too")

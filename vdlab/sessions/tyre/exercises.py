@@ -30,6 +30,7 @@ from vdlab.sessions.tyre.tyre import (
     BRAKING,
     DRIVING,
     handout_stop,
+    magic_formula,
     slip_ratio,
     tyre_forces_eom,
 )
@@ -269,8 +270,25 @@ _CAR = "The car's acceleration is the tyre force divided by the car's mass m."
 
 
 def _tyre_mistake(message, **fx):
-    return Mistake(lambda t, z, m, J, R, B, C, D, T: _wheel(z, m, J, R, T, _fx(z, R, B, C, D,
-                                                                               **fx)), message)
+    """A mistake in the Magic Formula. Unless it is the slip's own (slip=), it takes the
+    slip ratio's function as Exercise.given does: with a student's slip ratio that is
+    not right it is still told apart (Mistake functions with the rests_on keywords)."""
+    if "slip" in fx:
+        return Mistake(lambda t, z, m, J, R, B, C, D, T: _wheel(
+            z, m, J, R, T, _fx(z, R, B, C, D, **fx)), message)
+
+    def wrong(t, z, m, J, R, B, C, D, T, *, slip_ratio=_slip):
+        return _wheel(z, m, J, R, T, _fx(z, R, B, C, D, slip=slip_ratio, **fx))
+    return Mistake(wrong, message)
+
+
+def tyre_forces_given(t, z, m, J, R, B, C, D, T, *, slip_ratio) -> np.ndarray:
+    """tyre_forces_eom with the slip ratio's function as an input (Exercise.given): with
+    vdlab's slip_ratio it is the reference; with a student's, what their tyre_forces_eom
+    must give when its own equations are right, so Exercise B is graded on them alone."""
+    Vx, omega = float(z[1]), float(z[2])
+    fx = magic_formula(float(slip_ratio(Vx, omega, R)), B, C, D)
+    return np.array([Vx, fx / m, T / J - (R / J) * fx])
 
 
 def _balance(args, out) -> float:
@@ -333,6 +351,8 @@ TYRE_FORCES_EOM = register(Exercise(
     label="Exercise B",
     name_hints=_EOM_HINTS,
     what="wheel and car equations",
+    rests_on=("slip_ratio",),
+    given=tyre_forces_given,
     scopes=(Scope(lambda t, z, *args: z[1] >= 0 and z[2] >= 0,
                   "The slip ratio inside your tyre_forces_eom handles forward motion only: "
                   "the result is right while Vx ≥ 0 and omega ≥ 0, but not otherwise. " +
