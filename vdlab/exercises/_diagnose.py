@@ -97,6 +97,9 @@ def compare(ex: Exercise, func, seconds: float) -> str | None:
     message = _order_message(ex, tab, student)
     if message:
         return message
+    message = _uncovered_cases(ex, tab, student, right)
+    if message:
+        return message
 
     # 4. Errors and NaN that are no known mistake.
     raised = np.array([p is not None for p in problems])
@@ -135,6 +138,25 @@ def _typed_in(ex: Exercise, tab: Table, student: np.ndarray) -> str | None:
     return (f"Your function returns the same {what} whatever its inputs are: {what} typed in "
             f"(worked out once, by hand or from the handout) instead of computed from the "
             f"inputs ({', '.join(ex.params)}). Write the calculation in the function.")
+
+
+def _uncovered_cases(ex: Exercise, tab: Table, student, right) -> str | None:
+    """Right in some cases and exactly 0 wherever it is wrong: an if/elif chain whose
+    last `else` gives 0 for the cases it has no branch for. Names those cases."""
+    wrong = ~right.all(axis=1)
+    if ex.case is None or wrong.all() or not np.all(student[wrong] == 0):
+        return None
+    first = {}  # the first wrong sample of each case
+    for k in np.flatnonzero(wrong):
+        first.setdefault(tab.cases[k], k)
+    if None in first:
+        return None
+    names = and_([o.name for o in ex.outputs])
+    cases = "this case" if len(first) == 1 else "each of these cases"
+    return (f"Your function gives {names} = 0 where it should not, in {cases}: "
+            f"{'; '.join(where(ex, tab, k) for k in first.values())}. Your if/elif chain "
+            f"has no branch for {'it' if len(first) == 1 else 'them'} (does an `else` give 0 "
+            "for every case not written out?)")
 
 
 def _scope_message(ex: Exercise, tab: Table, values, problems) -> str | None:

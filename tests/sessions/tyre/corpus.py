@@ -591,3 +591,47 @@ def slip_wraps_vdlab_backwards(Vx, omega, R):  # its own code forwards, vdlab's 
 
 
 SLIP_WRONG += [(slip_wraps_vdlab_backwards, "Your function calls vdlab's own slip_ratio")]
+
+
+# --------------------------------------------------------------------------------------
+# Issue 29's messages
+# --------------------------------------------------------------------------------------
+
+
+def slip_forward_branches_else_0(Vx, omega, R):  # the handout's first two branches only
+    wR = omega * R
+    if Vx > 0 and omega > 0 and abs(Vx) > abs(wR):
+        return (Vx - wR) / abs(Vx)
+    elif Vx > 0 and omega > 0 and abs(Vx) < abs(wR):
+        return (Vx - wR) / abs(wR)
+    else:
+        return 0
+
+
+def tyre_arctan_of_B_alone(t, z, m, J, R, B, C, D, T):  # np.arctan(B) * sx
+    Vx, omega = z[1], z[2]
+    fx = -D * np.sin(C * np.arctan(B) * slip_ok_short(Vx, omega, R))
+    return [Vx, fx / m, T / J - R * fx / J]
+
+
+def tyre_slip_forward_only(t, z, m, J, R, B, C, D, T):  # its slip chain: forwards only
+    Vx, omega = z[1], z[2]
+    fx = -D * np.sin(C * np.arctan(B * slip_forward_only(Vx, omega, R)))
+    return [Vx, fx / m, T / J - R * fx / J]
+
+
+SLIP_WRONG += [
+    (slip_forward_branches_else_0, "Your function gives sx = 0 where it should not, in each of "
+                                   "these cases: at Vx = 5, omega = -20, R = 0.25 (the wheel "
+                                   "turns the opposite way to the car)"),
+    (slip_forward_branches_else_0, "(a locked wheel on a moving car, omega = 0)"),
+    (slip_forward_branches_else_0, "at Vx = -20, omega = -50, R = 0.3 (braking"),
+    (slip_forward_branches_else_0, "Your if/elif chain has no branch for them"),
+]
+TYRE_WRONG += [
+    (tyre_arctan_of_B_alone, "np.arctan(B) * sx takes the arctan of B alone: in the Magic "
+                             "Formula the product B·sx goes inside the arctan"),
+    (tyre_slip_forward_only, "the result is right while the car and the wheel move forwards "
+                             "(Vx ≥ 0 and omega ≥ 0), but not otherwise (driving backwards, "
+                             "or the wheel turning the other way to the car). The handout's"),
+]

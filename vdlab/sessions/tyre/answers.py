@@ -6,9 +6,12 @@ session's record names one module for its exercises and answers.
 
 from __future__ import annotations
 
+from functools import cache
+
 from vdlab.exercises._answers import Answer, Value, register_answer
+from vdlab.ode.solver import event, solve
 from vdlab.sessions.tyre.braking import brake_to_stop
-from vdlab.sessions.tyre.tyre import BRAKING, DRIVING, accelerate, peak_slip
+from vdlab.sessions.tyre.tyre import BRAKING, DRIVING, accelerate, peak_slip, tyre_forces_eom
 
 # --- the answers: Task 3.1's drive and Task 3.2's stop ---------------------------------
 
@@ -31,6 +34,20 @@ def _stop_from_100_m_per_s() -> tuple[float, float]:
     run = brake_to_stop(V0=_V0 * 3.6)  # the handout's 100, taken as m/s
     return run.t_stop, run.x_stop
 
+
+@cache  # worked out once, when a student first checks
+def _stop_with_the_wheel_locked() -> tuple[float, float]:
+    """Task 3.2 with omega0 = 0: the handout's torque on a wheel that starts locked."""
+    p = BRAKING.defaults()
+    args = [p[k] for k in ("m", "J", "R", "B", "C", "D", "T")]
+    stopped = event(lambda t, z: z[1], terminal=True, direction=-1)
+    run = solve(lambda t, z: tyre_forces_eom(t, z, *args), [0.0, p["t_end"]],
+                [0.0, _V0, 0.0], events=stopped, stiff=True, rtol=1e-10, atol=1e-12)
+    return float(run.t[-1]), float(run.Z[-1, 0])
+
+
+_LOCKED_START = ("are what you get when the wheel starts locked, omega0 = 0: the car "
+                 "rolls at 100 km/h, so its wheel rolls too, omega0 = Vx0 / R (in rad/s).")
 
 _KMH_AS_MS = ("is what you get when the car starts at 100 m/s: the handout's 100 is in km/h, "
               "and the solver needs m/s (divide by 3.6).")
@@ -91,7 +108,8 @@ register_answer(Answer(
     ),
     solve=_stop,
     uses=("tyre_forces_eom", "handout_stop"),
-    together=((lambda: _braking_stop(slip="percent"), _PERCENT.format("Task 3.2")),),
+    together=((lambda: _braking_stop(slip="percent"), _PERCENT.format("Task 3.2")),
+              (_stop_with_the_wheel_locked, "your values " + _LOCKED_START)),
 ))
 
 

@@ -193,11 +193,12 @@ _SLIP_MISTAKES = (
 )
 
 
-_FORWARD_ONLY = (
-    "Your slip ratio is right while the car and the wheel move forwards (Vx ≥ 0 and "
-    "omega ≥ 0), but not otherwise: driving backwards, or the wheel turning the other way "
-    "to the car. The handout's chain works with sizes: it compares |Vx| with |omega·R| and "
-    "divides by the larger size (abs), and has a case for Vx and omega of opposite signs.")
+_FORWARDS = "while the car and the wheel move forwards (Vx ≥ 0 and omega ≥ 0)"
+_NOT_FORWARDS = "driving backwards, or the wheel turning the other way to the car"
+_SIZES = ("The handout's chain works with sizes: it compares |Vx| with |omega·R| and divides "
+          "by the larger size (abs), and has a case for Vx and omega of opposite signs.")
+_FORWARD_ONLY = (f"Your slip ratio is right {_FORWARDS}, but not otherwise: {_NOT_FORWARDS}. "
+                 + _SIZES)
 
 
 # what a student is told whose function uses one of these names without defining it
@@ -291,6 +292,11 @@ def tyre_forces_given(t, z, m, J, R, B, C, D, T, *, slip_ratio) -> np.ndarray:
     return np.array([Vx, fx / m, T / J - (R / J) * fx])
 
 
+def _arctan_of_B_alone(t, z, m, J, R, B, C, D, T, *, slip_ratio=_slip):
+    sx = slip_ratio(z[1], z[2], R)
+    return _wheel(z, m, J, R, T, -D * np.sin(C * np.arctan(B) * sx))
+
+
 def _balance(args, out) -> float:
     """m·R·Vxdot + J·omegadot - T: zero whatever the tyre does."""
     t, z, m, J, R, B, C, D, T = args
@@ -341,6 +347,10 @@ TYRE_FORCES_EOM = register(Exercise(
         _tyre_mistake(_ARCTAN, inner=lambda x: 1 / np.tan(x)),
         _tyre_mistake(_RADIANS, inner=lambda x: np.degrees(np.arctan(x))),
         _tyre_mistake(_RADIANS, inner=lambda x: np.radians(np.arctan(x))),
+        Mistake(_arctan_of_B_alone,
+                "np.arctan(B) * sx takes the arctan of B alone: in the Magic Formula the "
+                "product B·sx goes inside the arctan, fx = -D sin(C arctan(B sx)), so write "
+                "np.arctan(B * sx)."),
         *(_tyre_mistake("The slip ratio in your function is not right. " + m.message,
                         slip=m.function) for m in _SLIP_MISTAKES),
     ),
@@ -355,8 +365,8 @@ TYRE_FORCES_EOM = register(Exercise(
     given=tyre_forces_given,
     scopes=(Scope(lambda t, z, *args: z[1] >= 0 and z[2] >= 0,
                   "The slip ratio inside your tyre_forces_eom handles forward motion only: "
-                  "the result is right while Vx ≥ 0 and omega ≥ 0, but not otherwise. " +
-                  _FORWARD_ONLY.split(": ", 1)[1]),),
+                  f"the result is right {_FORWARDS}, but not otherwise ({_NOT_FORWARDS}). "
+                  + _SIZES),),
 ))
 
 
