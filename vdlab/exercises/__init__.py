@@ -71,12 +71,14 @@ from vdlab.exercises._spec import (
     unregister,
 )
 from vdlab.exercises._words import describe
+from vdlab.exercises.program import check_program
 from vdlab.sandbox import student_code
 from vdlab.sandbox.timelimit import StudentCodeTimeout, time_limit
 
 __all__ = [
     "ANSWERS", "EXERCISES", "TIME_LIMIT", "Answer", "CheckResult", "Exercise", "Mistake",
-    "Output", "Property", "State", "Term", "Value", "check", "check_answer", "reference",
+    "Output", "Property", "State", "Term", "Value", "check", "check_answer",
+    "check_program", "reference",
     "register", "register_answer", "unregister", "use_or_reference",
 ]
 

@@ -15,7 +15,7 @@ from scipy.special import ellipk
 
 from vdlab.exercises._answers import Answer, Value, register_answer
 from vdlab.exercises._spec import Exercise, Mistake, Output, State, Term, register
-from vdlab.sessions.pendulum.pendulum import PARAMETERS, pendulum_eom, pendulum_period
+from vdlab.sessions.pendulum.pendulum import PARAMETERS, TASK4, pendulum_eom, pendulum_period
 
 
 def _damping(z, L, b, m):
@@ -106,9 +106,12 @@ register_answer(Answer(
 
 
 # --- Task 4's "modify your program" (issue 21): the period the student measures on a run of
-# their own with L = 0.5 m and b = 0. Without friction the measured period is the exact
-# large-swing period (the elliptic-integral formula), so the right value needs no solver.
-_L_SHORT, _L_LONG = 0.5, 2.0
+# their own with L = 0.5 m and b = 0 (pendulum.TASK4), with vdlab.measured_period. Without
+# friction the measured period is the exact large-swing period (the elliptic-integral
+# formula), so the right value needs no solver. With the friction left on (b = 1) the
+# measurement counts only the swings above the solver's noise, and finds the damped
+# period 2 pi / omega_d (issue 29: it found 1.30 s from the noise's crossings).
+_L_SHORT, _L_LONG = TASK4["L"].default, 2.0
 
 
 def _exact_period(L: float) -> float:
@@ -124,7 +127,8 @@ def _damped_small_angle_period(L: float, b: float) -> float:
 
 register_answer(Answer(
     name="task4_period",
-    question=f"Task 4: the period measured on your run with L = {_L_SHORT:g} m and b = 0",
+    question=f"Task 4: the period measured on your run with L = {_L_SHORT:g} m and "
+             f"b = {TASK4['b'].default:g}",
     values=(Value("T", "the period of the 0.5 m pendulum without friction", "s", 0.005, slips=(
         (lambda T: _damped_small_angle_period(_L_SHORT, PARAMETERS["b"].default),
          "is about the period with friction (b = 1 N·m·s/rad): set b to 0 as well."),
@@ -141,3 +145,8 @@ register_answer(Answer(
     solve=lambda: (_exact_period(_L_SHORT),),
     uses=("pendulum_eom",),  # the run is made with eom: no praise for vdlab's fallback
 ))
+
+
+# Task 2's and Task 4's programs (the solve and the figure the student writes) register
+# themselves there: imported here, the one module the session's record names.
+from vdlab.sessions.pendulum import programs  # noqa: E402, F401

@@ -17,7 +17,7 @@ import numpy as np
 from vdlab import _validate
 from vdlab.parameters import Parameter, ParameterTable
 
-__all__ = ["PARAMETERS", "pendulum_energy", "pendulum_eom", "pendulum_xy"]
+__all__ = ["PARAMETERS", "TASK4", "pendulum_energy", "pendulum_eom", "pendulum_xy"]
 
 # The handout's Task 2 values, in the order of pendulum_eom's arguments, then the run's.
 PARAMETERS = ParameterTable(
@@ -37,6 +37,10 @@ PARAMETERS = ParameterTable(
     Parameter("t_end", 10.0, "s", "length of the simulation", minimum=0.0, strict=True,
               slider=(1.0, 30.0, 0.5), symbol=r"t_\mathrm{end}"),
 )
+
+# Task 4's case, "modify your program": the 0.5 m pendulum without friction, the rest as
+# in Task 2 (the handout's study; the notebook's exercise picks this one).
+TASK4 = PARAMETERS.with_defaults("Pendulum, Task 4's case (Session 1)", L=0.5, b=0.0)
 
 _check = PARAMETERS.check
 _check_eom = PARAMETERS.checker("g", "L", "b", "m")
@@ -139,4 +143,37 @@ def pendulum_linear_eom(t: float, z, g: float, L: float, b: float, m: float) -> 
     return np.array([z2, z2dot])
 
 
-__all__ += ["pendulum_linear_eom", "pendulum_period"]
+def measured_period(t, theta, floor: float = 1e-3) -> float:
+    """The period [s] of a swing, measured on a run: the mean time between upward zero
+    crossings of theta, each located by linear interpolation between two samples.
+
+    Only the part of the run where the swing is larger than ``floor`` times its largest
+    is used. A damped swing dies away, and once it is down to the solver's own error
+    (ode45's AbsTol is 1e-6 rad) its zero crossings are the solver's noise, not the
+    pendulum's: with L = 0.5 m and b = 1 N*m*s/rad the swing is 2.5e-5 rad by 5 s, and
+    counting every crossing measures 1.30 s instead of 1.59 s. A thousandth of the
+    release angle keeps the crossings 500 times above that noise at 30 degrees.
+
+    t [s] and theta (any unit) are equal-length 1-D arrays, t increasing. Returns
+    NaN when theta crosses zero upwards fewer than twice in that part of the run (an
+    overdamped swing, or a run shorter than a period).
+    """
+    t = _validate.array("t", t, "times in s")
+    theta = _validate.array("theta", theta, "angles")
+    if t.ndim != 1 or t.shape != theta.shape:
+        raise ValueError(f"t and theta must be 1-D arrays of the same length, got shapes "
+                         f"{t.shape} and {theta.shape}")
+    if not 0 <= floor < 1:
+        raise ValueError(f"floor must be a fraction from 0 to 1, got floor = {floor!r}")
+    if t.size < 2 or not np.any(theta):
+        return math.nan
+    above = np.flatnonzero(np.abs(theta) > floor * np.max(np.abs(theta)))
+    t, theta = t[: above[-1] + 1], theta[: above[-1] + 1]  # up to the last swing above it
+    up = np.flatnonzero((theta[:-1] < 0) & (theta[1:] >= 0))
+    if up.size < 2:
+        return math.nan
+    t_up = t[up] - theta[up] * (t[up + 1] - t[up]) / (theta[up + 1] - theta[up])
+    return float(np.mean(np.diff(t_up)))
+
+
+__all__ += ["measured_period", "pendulum_linear_eom", "pendulum_period"]
