@@ -33,18 +33,37 @@ def _rest_2mass():
     return xu - ms * g / K, xu  # the suspension carries the body
 
 
+def _half_cosine_step(t, rise):
+    """The 0.15 m step at 2 s rising along a half-cosine over ``rise`` s: y, ydot."""
+    h, t0 = roads.PARAMETERS["height"].default, roads.PARAMETERS["t_step"].default
+    if t <= t0:
+        return 0.0, 0.0
+    if t >= t0 + rise:
+        return h, 0.0
+    w = math.pi / rise
+    return h / 2 * (1 - math.cos(w * (t - t0))), h / 2 * w * math.sin(w * (t - t0))
+
+
 def _swap():
-    """Task 2.3 swapped: one mass on the step (ydot = 0), two masses on the sine, at 10 s."""
+    """Task 2.3: the one-mass body's peak acceleration on the 10 ms step, the two-mass body on
+    the sine at 10 s, both from z0 = 0. SciPy in stretches (before, across, after the ramp),
+    the ramp sampled every 10 us, and the acceleration from the equation written out again."""
     g1, m, K, c = (quarter_car.PARAMETERS_1MASS[p].default for p in ("g", "m", "K", "c"))
     g2, mu, ms, kt = (quarter_car.PARAMETERS_2MASS[p].default for p in ("g", "mu", "ms", "kt"))
-    h = roads.PARAMETERS["height"].default
     tight = {"method": "DOP853", "rtol": 1e-11, "atol": 1e-12}
 
-    def one(y):
-        return lambda t, z: [z[1], -g1 - K / m * (z[0] - y) - c / m * z[1]]
+    def one(t, z):
+        y, ydot = _half_cosine_step(t, 0.01)
+        return [z[1], -g1 - K / m * (z[0] - y) - c / m * (z[1] - ydot)]
 
-    before = solve_ivp(one(0.0), [0, 2], [0, 0], **tight)
-    after = solve_ivp(one(h), [2, 10], before.y[:, -1], **tight)
+    z, peak = [0.0, 0.0], -math.inf
+    for span, n in (([0, 2], 2), ([2, 2.01], 1001), ([2.01, 10], 80001)):
+        times = np.linspace(*span, n)
+        part = solve_ivp(one, span, z, t_eval=times, max_step=1e-4 if n == 1001 else 0.01,
+                         **tight)
+        if span[0] >= 2:
+            peak = max(peak, max(one(tk, zk)[1] for tk, zk in zip(part.t, part.y.T, strict=True)))
+        z = part.y[:, -1]
 
     def two(t, z):
         y = 0.1 * math.sin(math.pi * t)
@@ -52,7 +71,7 @@ def _swap():
         return [z[1], -g2 - s / ms, z[3], -g2 - kt / mu * (z[2] - y) + s / mu]
 
     sine = solve_ivp(two, [0, 10], [0, 0, 0, 0], **tight)
-    return after.y[0, -1], sine.y[0, -1]
+    return peak, sine.y[0, -1]
 
 
 def _natural_frequencies():
@@ -566,4 +585,125 @@ QUARTER1_WRONG += [
 QUARTER2_WRONG += [
     (quarter2_road_ignored, "Your function ignores its road input: on the sine road"),
     (quarter_2mass_eom_road, "Your quarter_2mass_eom_road has no road input"),
+]
+
+
+# --------------------------------------------------------------------------------------
+# Task 2.3's check (issue 29): the one-mass body's peak acceleration on the 10 ms step and
+# the two-mass body at 10 s on the sine road, as the notebook's cells compute them: ode45
+# with its defaults, the acceleration from the right-hand side at each sample. Each program
+# gets the student's one-mass function, the road, and c as the notebook passes them.
+# --------------------------------------------------------------------------------------
+
+G1, M1, K1, C1 = (quarter_car.PARAMETERS_1MASS[p].default for p in ("g", "m", "K", "c"))
+G2, MU, MS, KT = (quarter_car.PARAMETERS_2MASS[p].default for p in ("g", "mu", "ms", "kt"))
+
+
+def _xs_end_2():
+    from vdlab import ode45, quarter_2mass_eom
+
+    _t, Z = ode45(lambda t, z: quarter_2mass_eom(t, z, G2, MU, MS, K1, KT, C1, road=road_sine),
+                  [0, 10], [0, 0, 0, 0])
+    return Z[-1, 0]
+
+
+def _kick_vdlab_ode45(eom, road, c=C1, breakpoints=True):
+    """The notebook's solution: ode45 from z0 = 0 with the road's breakpoints, the peak of
+    the acceleration after the step."""
+    from vdlab import ode45
+
+    rhs = lambda t, z: eom(t, z, G1, M1, K1, c, road)  # noqa: E731
+    options = {"breakpoints": getattr(road, "breakpoints", None) or [2.0]} if breakpoints else {}
+    t, Z = ode45(rhs, [0, 10], [0, 0], **options)
+    a = np.array([rhs(tk, zk)[1] for tk, zk in zip(t, Z, strict=True)])
+    return a[t > 2].max(), _xs_end_2()
+
+
+def _kick_solve_ivp(eom, road):
+    """In SciPy's words: solve_ivp with a step limit so the 10 ms ramp is seen, the
+    acceleration from the right-hand side at each sample."""
+    rhs = lambda t, z: eom(t, z, G1, M1, K1, C1, road)  # noqa: E731
+    sol = solve_ivp(rhs, [0, 10], [0, 0], max_step=0.001)
+    a = np.array([rhs(tk, zk)[1] for tk, zk in zip(sol.t, sol.y.T, strict=True)])
+    return a[sol.t > 2].max(), _xs_end_2()
+
+
+def _smooth():
+    return roads.step_road(rise_time=0.01)
+
+
+def quarter1_no_damper(t, z, g, m, K, c, road=road_sine):  # c never used
+    y, _ydot = road(t)
+    return [z[1], -g - (K / m) * (z[0] - y)]
+
+
+def quarter1_damper_without_ydot(t, z, g, m, K, c, road=road_sine):  # the road's ydot dropped
+    y, _ydot = road(t)
+    return [z[1], -g - (K / m) * (z[0] - y) - (c / m) * z[1]]
+
+
+def kick_ok():
+    return _kick_vdlab_ode45(quarter1_ok_road, _smooth())
+
+
+def kick_ok_no_breakpoints():  # ode45 finds the 10 ms ramp by itself
+    return _kick_vdlab_ode45(quarter1_ok_road, _smooth(), breakpoints=False)
+
+
+def kick_ok_solve_ivp():
+    return _kick_solve_ivp(quarter1_ok_road, _smooth())
+
+
+def kick_on_road_step():  # the swap's road_step: ydot = 0, the kick dropped
+    return _kick_vdlab_ode45(quarter1_ok_road, road_step)
+
+
+def kick_on_ideal_step():  # vdlab's ideal step_road(): ydot reported as 0 (it warns)
+    return _kick_vdlab_ode45(quarter1_ok_road, roads.step_road())
+
+
+def kick_damper_without_ydot():
+    return _kick_vdlab_ode45(quarter1_damper_without_ydot, _smooth())
+
+
+def kick_c_blind():  # the damper left out of the function
+    return _kick_vdlab_ode45(quarter1_no_damper, _smooth())
+
+
+def kick_road_blind():  # 2.1's sine lines pasted into the function: the road input ignored
+    return _kick_vdlab_ode45(quarter1_road_ignored, _smooth())
+
+
+def kick_rise_100_ms():  # rise_time=0.1: 10 ms read as 0.1 s
+    return _kick_vdlab_ode45(quarter1_ok_road, roads.step_road(rise_time=0.1))
+
+
+def kick_rise_1_ms():
+    return _kick_vdlab_ode45(quarter1_ok_road, roads.step_road(rise_time=0.001))
+
+
+def kick_in_g():
+    a, xs = kick_ok()
+    return a / G1, xs
+
+
+def kick_at_end():  # the old question's answer: the body's position at 10 s
+    from vdlab import ode45
+
+    _t, Z = ode45(lambda t, z: quarter1_ok_road(t, z, G1, M1, K1, C1, _smooth()), [0, 10],
+                  [0, 0], breakpoints=_smooth().breakpoints)
+    return Z[-1, 0], _xs_end_2()
+
+
+SWAP_RIGHT = [kick_ok, kick_ok_no_breakpoints, kick_ok_solve_ivp]
+SWAP_WRONG = [
+    (kick_on_road_step, "is the peak on a step whose ydot is 0"),
+    (kick_on_ideal_step, "is the peak on a step whose ydot is 0"),
+    (kick_damper_without_ydot, "with the road's velocity ydot left out of the damper"),
+    (kick_c_blind, "is the peak without the damper (c = 0"),
+    (kick_road_blind, "is the peak on the sine road"),
+    (kick_rise_100_ms, "rises over 0.1 s = 100 ms"),
+    (kick_rise_1_ms, "rises over 1 ms"),
+    (kick_in_g, "is it in g?"),
+    (kick_at_end, "is where the one-mass body rests after the step"),
 ]
