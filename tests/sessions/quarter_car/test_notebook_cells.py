@@ -137,4 +137,3 @@ def test_g3_legend_hides_no_data():
         if text.get_window_extent().overlaps(box):
             covered.append((text.get_text(), 1))
     assert not covered, f"the legend covers {covered}"
-    fig.savefig("/tmp/g/g3.png", dpi=80)
