@@ -10,6 +10,7 @@ import pytest
 
 from vdlab import student
 from vdlab.exercises import ANSWERS, EXERCISES
+from vdlab.exercises.program import PROGRAMS
 from vdlab.grading import cells
 from vdlab.grading.autograde import GradeCell, Row, write_csv
 
@@ -45,7 +46,7 @@ def test_regenerating_is_idempotent_and_never_doubles_a_cell(path):
 
 
 @pytest.mark.timeout(60)
-def test_every_exercise_and_answer_is_graded_once_with_its_spec_s_points():
+def test_every_exercise_answer_and_program_is_graded_once_with_its_spec_s_points():
     tests = {}
     for path in SOLUTIONS:
         for gid, cell in _tests(_read(path)).items():
@@ -62,6 +63,10 @@ def test_every_exercise_and_answer_is_graded_once_with_its_spec_s_points():
         if f'check_answer("{answer.name}", ' in text:
             expected[cells.grade_id(answer.name)] = (answer.points, answer.bonus,
                                                      f'check_answer("{answer.name}", ')
+    for program in PROGRAMS.values():  # each program a notebook checks
+        if f'check_program("{program.name}", ' in text:
+            expected[cells.grade_id(program.name)] = (program.points, False,
+                                                      f'check_program("{program.name}", ')
     assert set(tests) == set(expected)
     for gid, (points, bonus, call) in expected.items():
         cell = tests[gid]
@@ -109,6 +114,41 @@ def test_the_student_copies_say_what_is_graded_without_a_test_that_stops_run_all
         assert all(line.startswith("#") for line in cell.source.splitlines())
         assert "point" in cell.source and "hidden" not in cell.source
         assert "nbgrader" not in cell.metadata
+
+
+@pytest.mark.timeout(60)
+def test_every_program_is_checked_and_graded_in_a_notebook():
+    """Each registered program (the student's own solve and figure) is asked for somewhere,
+    and graded there."""
+    text = "\n".join(c.source for path in SOLUTIONS for c in _read(path).cells
+                     if not cells.is_generated(c))
+    graded = {gid for path in SOLUTIONS for gid in _tests(_read(path))}
+    for program in PROGRAMS.values():
+        assert f'check_program("{program.name}", ' in text, program.name
+        assert cells.grade_id(program.name) in graded, program.name
+
+
+@pytest.mark.timeout(60)
+def test_a_check_program_call_gets_a_locked_cell_after_it_with_the_same_inputs():
+    name = next(iter(PROGRAMS))
+    program = PROGRAMS[name]
+    nb = nbformat.v4.new_notebook(cells=[
+        nbformat.v4.new_code_cell("t, Z = 1, 2"),
+        nbformat.v4.new_code_cell(f'check_program("{name}", t_x, Z_x, fig_x)'),
+        nbformat.v4.new_markdown_cell("text"),
+    ])
+    out = cells.with_grade_cells(nb)
+    assert [c.cell_type for c in out.cells] == ["code", "code", "code", "markdown"]
+    test = out.cells[2]
+    meta = test.metadata["nbgrader"]
+    assert meta["grade"] and meta["locked"] and not meta["solution"]
+    assert meta["grade_id"] == cells.grade_id(name) and meta["points"] == program.points
+    assert f'verdict = check_program("{name}", t_x, Z_x, fig_x)' in test.source
+    assert "from vdlab.exercises import check_program" in test.source
+    assert cells.with_grade_cells(out).cells == out.cells  # written once
+    stand_in = cells.student_stand_in(test)
+    assert stand_in.source.startswith("# When your instructor grades with nbgrader")
+    assert f'check_program("{name}", t_x, Z_x, fig_x)' in stand_in.source
 
 
 @pytest.mark.timeout(60)

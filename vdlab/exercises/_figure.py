@@ -130,10 +130,11 @@ _UNIT_WORDS = (("degrees", "deg"), ("degree", "deg"), ("radians", "rad"), ("radi
 
 def plain(text: str) -> str:
     """A label without its LaTeX and Unicode dressing, lower case, spaces kept:
-    "$\\dot{\\theta}$ ($^\\circ$/s)" -> "dottheta (deg/s)"."""
+    "$\\dot{\\theta}$ ($^\\circ$/s)" -> "thetadot (deg/s)"."""
     text = str(text).lower()
     for symbol, word in _SYMBOLS:
         text = text.replace(symbol, word)
+    text = re.sub(r"\\(d?dot)\s*\{?\s*\\?([a-z]+)\s*\}?", r"\2\1", text)  # \dot{x} -> xdot
     text = re.sub(r"\\(mathrm|mathit|text|rm|mbox)\b", "", text)
     text = re.sub(r"\\[,;! ]|\\quad\b", " ", text)
     text = re.sub(r"[\\${}]", "", text).replace("^deg", "deg")
@@ -346,18 +347,20 @@ class _FigureJudge:
 
     def time_axes(self, found: dict[int, _Curve]) -> None:
         time = self.program.time
-        seen = set()
+        example = f'ax.set_xlabel("{time.symbol} ({time.unit})")'
+        unlabelled, seen = [], set()
         for curve in found.values():
             if id(curve.ax) in seen:
                 continue
             seen.add(id(curve.ax))
-            example = f'ax.set_xlabel("{time.symbol} ({time.unit})")'
             if not curve.xlabel:
-                self.problems.append(f"The axes of {self.symbols(found, curve.ax)} has no x "
-                                     f"label: write {example} (plt.xlabel in the plt style).")
+                unlabelled.append(self.symbols(found, curve.ax))
             elif time.unit not in units_in(curve.xlabel, self.known):
                 self.problems.append(f"The x label {_quoted(curve.xlabel)} gives no unit of "
                                      f"time: write {example}.")
+        if unlabelled:
+            self.problems.append(f"The time axis of {' and '.join(unlabelled)} has no label: "
+                                 f"write {example} (plt.xlabel in the plt style).")
 
     def symbols(self, found: dict[int, _Curve], ax: dict) -> str:
         names = [self.program.states[j].symbol for j, c in found.items() if c.ax is ax]

@@ -341,6 +341,17 @@ def _converted(program: Program, t: np.ndarray, z: np.ndarray, factor: float) ->
     return _off(program, t, z / factor, program.parameters, program.start) is None
 
 
+def _conversion(program: Program, t: np.ndarray, z: np.ndarray) -> float | None:
+    """The factor the student multiplied the right run by (180/π), if they did."""
+    factors = {f for q in program.states for _, f in q.other_units}
+    start = np.asarray(program.start, dtype=float)
+    for factor in factors:
+        if np.allclose(z[0], factor * start, rtol=1e-3, atol=1e-9) and not np.allclose(
+                z[0], start, rtol=1e-6, atol=1e-9) and _converted(program, t, z, factor):
+            return factor
+    return None
+
+
 def _run_problems(program: Program, t: np.ndarray, z: np.ndarray) -> list[str]:
     problems = []
     tspan = _tspan_problem(program, t)
@@ -364,7 +375,7 @@ def _run_problems(program: Program, t: np.ndarray, z: np.ndarray) -> list[str]:
     asked = _parameters_words(program, program.parameters, list(program.parameters))
     problems.append(
         f"Your run does not follow {program.eom} with the task's parameters ({asked}) from its "
-        f"start: it is off by {off[0]:.0%} of an entry's range from {program.outputs[0]} ≈ "
+        f"start: it is off by {off[0] * 100:.0f} % of an entry's range from {program.outputs[0]} ≈ "
         f"{off[1]:.3g} s on. Check the values your lambda passes to the function, in "
         f"{program.eom}'s order ({', '.join(_exercise(program).params)}), and that it calls "
         "the equation of motion that passed check().")
@@ -380,7 +391,10 @@ def judge(program: Program, description: dict) -> tuple[bool, str]:
     if description["figure"]["kind"] == "ellipsis":
         return False, f"{program.question}: {NOT_DONE}: draw the figure and pass it."
     problems = _run_problems(program, t, z)
-    drawn, shows = figure_problems(program, t, z, description["figure"], TOLERANCE)
+    factor = _conversion(program, t, z)
+    # a run converted to degrees is judged so; its figure is read as the run it was
+    drawn, shows = figure_problems(program, t, z / factor if factor else z,
+                                   description["figure"], TOLERANCE)
     problems += drawn
     if problems:
         if len(problems) == 1:
@@ -392,7 +406,7 @@ def judge(program: Program, description: dict) -> tuple[bool, str]:
                 f"{_provenance.FALLBACKS[program.eom]}: the program is yours, the model not "
                 "yet.)")
     return True, (f"{program.question}: your run matches the model at its {len(t)} times "
-                  f"(within {TOLERANCE:.0%} of each entry's range) and your figure shows "
+                  f"(within {TOLERANCE * 100:g} % of each entry's range) and your figure shows "
                   f"{shows}, labelled. Well done!{note}")
 
 

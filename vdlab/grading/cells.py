@@ -1,7 +1,8 @@
 """nbgrader's cells, written into the solution notebooks from the exercise specs.
 
 For every exercise (and each of its ``variants``) whose function a notebook
-defines, and for every numeric answer it checks with ``check_answer``, one
+defines, for every numeric answer it checks with ``check_answer`` and for every
+program it checks with ``check_program`` (the student's own solve and figure), one
 locked, autograded test cell goes right after the notebook's own check of it:
 
     verdict = check("pendulum_eom", pendulum_eom)
@@ -11,7 +12,8 @@ locked, autograded test cell goes right after the notebook's own check of it:
     assert verdict.passed, verdict.message
     ### END HIDDEN TESTS
 
-worth the spec's ``points``; a bonus answer's cell carries ``vdlab.bonus`` (the
+worth the spec's ``points`` (an answer's or a program's cell has no hidden part: its
+values are the student's own); a bonus answer's cell carries ``vdlab.bonus`` (the
 grading command counts it apart from the maximum). Written answers (Markdown
 cells with ``nbgrader.solution``) become manually graded cells, with the points
 already in their metadata (1 if none). The cells are found again by their
@@ -30,6 +32,7 @@ import re
 import nbformat
 
 from vdlab.exercises import ANSWERS, EXERCISES
+from vdlab.exercises.program import PROGRAMS
 
 MARK = "vdlab"  # cell metadata: {"vdlab": {"generated": true, "bonus": ...}}
 BEGIN_HIDDEN, END_HIDDEN = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
@@ -80,6 +83,23 @@ def _answer_cell(answer, arguments: str):
     return _test_cell(answer.name, source, answer.points, answer.bonus)
 
 
+def _program_cell(program, arguments: str):
+    source = (_header(program.points, False) + "from vdlab.exercises import check_program\n\n"
+              f'verdict = check_program("{program.name}", {arguments})\n'
+              "assert verdict.passed, verdict.message")
+    return _test_cell(program.name, source, program.points)
+
+
+def _checked_with(cells, function: str, spec_name: str, make) -> tuple[int, object] | None:
+    """(index, test cell) for the first code cell calling ``function("spec_name", ...)``."""
+    pattern = re.compile(rf'\b{function}\("{re.escape(spec_name)}",\s*([^)]*)\)')
+    for k, cell in enumerate(cells):
+        match = pattern.search(cell.source) if cell.cell_type == "code" else None
+        if match:
+            return k, make(match.group(1).strip())
+    return None
+
+
 def _defines(cell, function: str) -> bool:
     return cell.cell_type == "code" and re.search(rf"^def {function}\(", cell.source, re.M)
 
@@ -102,12 +122,13 @@ def _planned(cells) -> list[tuple[int, object]]:
                 k = _after(cells, where, f'check("{ex.name}", {function})')
                 plan.append((k, _exercise_cell(ex, function)))
     for answer in ANSWERS.values():
-        pattern = re.compile(rf'check_answer\("{re.escape(answer.name)}",\s*([^)]*)\)')
-        for k, cell in enumerate(cells):
-            match = pattern.search(cell.source) if cell.cell_type == "code" else None
-            if match:
-                plan.append((k, _answer_cell(answer, match.group(1).strip())))
-                break
+        found = _checked_with(cells, "check_answer", answer.name,
+                              lambda arguments, a=answer: _answer_cell(a, arguments))
+        plan += [found] if found else []
+    for program in PROGRAMS.values():
+        found = _checked_with(cells, "check_program", program.name,
+                              lambda arguments, p=program: _program_cell(p, arguments))
+        plan += [found] if found else []
     return sorted(plan, key=lambda item: item[0])  # (stable: a cell's tests keep their order)
 
 

@@ -15,12 +15,18 @@ from vdlab.sessions.pendulum import pendulum
 # --------------------------------------------------------------------------------------
 # The notebook's key answers (tests/test_notebooks.py reads them from its kernel)
 # --------------------------------------------------------------------------------------
-KEY_ANSWERS = "{'L': L, 'theta0': float(theta[0]), 'n': len(t)}"
+# Task 2's run is the student's program: blank (t = Z = ...) in the student copy.
+KEY_ANSWERS = ("{'L': L, 'theta0': None if Z is Ellipsis else float(Z[0, 0]), "
+               "'n': None if t is Ellipsis else len(t), 'student': Z is Ellipsis}")
 
 
 def check_key_answers(answers: dict) -> None:
     handout = pendulum.PARAMETERS.defaults()
-    assert answers["L"] == handout["L"] and answers["n"] > 20
+    assert answers["L"] == handout["L"]
+    if answers["student"]:  # the student copy: the program is not written, the rest ran
+        assert answers["theta0"] is None and answers["n"] is None
+        return
+    assert answers["n"] > 20
     assert answers["theta0"] == pytest.approx(handout["theta0"])
 
 
@@ -207,3 +213,294 @@ def pendulum_typed_result(t, z, g, L, b, m):  # the handout's check call, worked
 
 
 PENDULUM_WRONG += [(pendulum_typed_result, "returns the same numbers whatever its inputs are")]
+
+
+# --------------------------------------------------------------------------------------
+# Session 1's programs (check_program): Task 2's solve and plot, Task 4's modified run,
+# as students write them. Each returns (t, Z, fig); fig None means "the current figure".
+# --------------------------------------------------------------------------------------
+g, L, b, m = 9.81, 3.0, 1.0, 1.0  # Task 2's values, as the notebook's cell gives them
+z0 = [np.radians(30), 0.0]
+eom = pendulum.pendulum_eom
+
+
+def _panels(t, theta, theta_dot, ylabels=(r"$\theta$ (deg)", r"$d\theta/dt$ (deg/s)"),
+            xlabel="t (s)"):
+    """The notebook's figure: two panels sharing t."""
+    import matplotlib.pyplot as plt
+
+    fig, (ax1, ax2) = plt.subplots(2, 1, sharex=True)
+    ax1.plot(t, theta)
+    ax1.set_ylabel(ylabels[0])
+    ax2.plot(t, theta_dot)
+    ax2.set_ylabel(ylabels[1])
+    ax2.set_xlabel(xlabel)
+    return fig
+
+
+def _run(L=L, b=b, tspan=(0, 10), start=z0, f=None):
+    from vdlab import ode45
+
+    return ode45(f or (lambda t, z: eom(t, z, g, L, b, m)), list(tspan), start)
+
+
+def right_matlab_like():
+    from vdlab import ode45
+
+    t, Z = ode45(lambda t, z: eom(t, z, g, L, b, m), [0, 10], z0)
+    return t, Z, _panels(t, np.degrees(Z[:, 0]), np.degrees(Z[:, 1]))
+
+
+def right_solve_ivp_named_function():
+    import matplotlib.pyplot as plt
+
+    def rhs(t, z):
+        return eom(t, z, g, L, b, m)
+
+    sol = solve_ivp(rhs, (0, 10), [math.pi / 6, 0])
+    plt.figure()
+    plt.plot(sol.t, sol.y[0], label=r"$\theta$ (rad)")
+    plt.plot(sol.t, sol.y[1], label=r"$\dot\theta$ (rad/s)")
+    plt.xlabel("Time (sec)")
+    plt.legend()
+    return sol.t, sol.y.T, None
+
+
+def right_vdlab_ode45_subplot():
+    import matplotlib.pyplot as plt
+
+    import vdlab
+
+    sol = vdlab.ode45(lambda t, z: eom(t, z, g, L, b, m), np.linspace(0, 10, 501), z0)
+    t, z = sol.t, sol.Z
+    fig = plt.figure()
+    plt.subplot(2, 1, 1)
+    plt.plot(t, z[:, 0])
+    plt.ylabel("theta [rad]")
+    plt.xlabel("t [s]")
+    plt.subplot(2, 1, 2)
+    plt.plot(t, z[:, 1])
+    plt.ylabel("omega [rad/s]")
+    plt.xlabel("t [s]")
+    return t, z, fig
+
+
+def right_matlab_legend_list():
+    import matplotlib.pyplot as plt
+
+    sol = solve_ivp(lambda t, z: eom(t, z, g, L, b, m), [0, 10], z0,
+                    t_eval=np.arange(0, 10 + 0.0125, 0.025))
+    fig, ax = plt.subplots()
+    ax.plot(sol.t, np.rad2deg(sol.y[0]), sol.t, np.rad2deg(sol.y[1]))
+    ax.legend(["θ (°)", "θ̇ (°/s)"])  # MATLAB's legend('...', '...')
+    ax.set_xlabel("t / s")
+    return sol.t, sol.y.T, fig
+
+
+def right_twin_axes():
+    import matplotlib.pyplot as plt
+
+    t, Z = _run()
+    fig, ax = plt.subplots()
+    ax.plot(t, np.degrees(Z[:, 0]), "C0")
+    ax.set_ylabel("angle (deg)")
+    ax.set_xlabel("time (s)")
+    other = ax.twinx()
+    other.plot(t, np.degrees(Z[:, 1]), "C1--")
+    other.set_ylabel("angular velocity (deg/s)")
+    return t, Z, fig
+
+
+def wrong_matlab_columns():  # MATLAB's Z(:,1) read as Z[:, 1], then Z[:, 2] fails: swapped
+    t, Z = _run()
+    return t, Z, _panels(t, np.degrees(Z[:, 1]), np.degrees(Z[:, 0]))
+
+
+def wrong_degrees_labelled_radians():
+    t, Z = _run()
+    return t, Z, _panels(t, np.degrees(Z[:, 0]), Z[:, 1], ("θ (rad)", "θ̇ (rad/s)"))
+
+
+def wrong_radians_labelled_degrees():
+    t, Z = _run()
+    return t, Z, _panels(t, Z[:, 0], np.degrees(Z[:, 1]))
+
+
+def wrong_plot_whole_matrix():
+    import matplotlib.pyplot as plt
+
+    t, Z = _run()
+    plt.figure()
+    plt.plot(Z)
+    plt.legend(["θ (rad)", "θ̇ (rad/s)"])
+    plt.xlabel("t (s)")
+    return t, Z, None
+
+
+def wrong_no_label():
+    t, Z = _run()
+    return t, Z, _panels(t, np.degrees(Z[:, 0]), np.degrees(Z[:, 1]),
+                         ("", r"$d\theta/dt$ (deg/s)"))
+
+
+def wrong_no_unit():
+    t, Z = _run()
+    return t, Z, _panels(t, np.degrees(Z[:, 0]), np.degrees(Z[:, 1]), ("θ", "θ̇"))
+
+
+def wrong_tspan():
+    t, Z = _run(tspan=(0, 5))
+    return t, Z, _panels(t, np.degrees(Z[:, 0]), np.degrees(Z[:, 1]))
+
+
+def wrong_arange_stops_short():
+    t, Z = _run(tspan=np.arange(0, 10, 0.025))
+    return t, Z, _panels(t, np.degrees(Z[:, 0]), np.degrees(Z[:, 1]))
+
+
+def wrong_z0_in_degrees():
+    t, Z = _run(start=[30, 0])
+    return t, Z, _panels(t, Z[:, 0], Z[:, 1], ("θ (rad)", "θ̇ (rad/s)"))
+
+
+def wrong_output_in_degrees():  # the solver's output converted before the check
+    t, Z = _run()
+    Z = np.degrees(Z)
+    return t, Z, _panels(t, Z[:, 0], Z[:, 1])
+
+
+def wrong_against_index():
+    import matplotlib.pyplot as plt
+
+    t, Z = _run()
+    fig, (ax1, ax2) = plt.subplots(2, 1)
+    ax1.plot(np.degrees(Z[:, 0]))
+    ax1.set_ylabel("θ (deg)")
+    ax2.plot(t, np.degrees(Z[:, 1]))
+    ax2.set_ylabel("θ̇ (deg/s)")
+    ax2.set_xlabel("t (s)")
+    return t, Z, fig
+
+
+def wrong_theta_twice():  # the second panel plots theta again
+    t, Z = _run()
+    return t, Z, _panels(t, np.degrees(Z[:, 0]), np.degrees(Z[:, 0]))
+
+
+def wrong_variable_position():  # the mass's x = L sin(theta) for the angle
+    t, Z = _run()
+    return t, Z, _panels(t, L * np.sin(Z[:, 0]), np.degrees(Z[:, 1]),
+                         ("θ (deg)", "θ̇ (deg/s)"))
+
+
+def wrong_no_legend():
+    import matplotlib.pyplot as plt
+
+    t, Z = _run()
+    fig, ax = plt.subplots()
+    ax.plot(t, Z[:, 0])
+    ax.plot(t, Z[:, 1])
+    ax.set_ylabel("θ (rad), θ̇ (rad/s)")
+    ax.set_xlabel("t (s)")
+    return t, Z, fig
+
+
+def wrong_no_x_label():
+    t, Z = _run()
+    return t, Z, _panels(t, np.degrees(Z[:, 0]), np.degrees(Z[:, 1]), xlabel="")
+
+
+def wrong_length_typed_in():
+    t, Z = _run(f=lambda t, z: eom(t, z, g, 1.0, b, m))
+    return t, Z, _panels(t, np.degrees(Z[:, 0]), np.degrees(Z[:, 1]))
+
+
+def wrong_g_and_L_swapped():
+    t, Z = _run(f=lambda t, z: eom(t, z, L, g, b, m))
+    return t, Z, _panels(t, np.degrees(Z[:, 0]), np.degrees(Z[:, 1]))
+
+
+def wrong_no_figure():
+    import matplotlib.pyplot as plt
+
+    t, Z = _run()
+    plt.close("all")
+    return t, Z, None
+
+
+def wrong_sol_y_not_transposed():
+    sol = solve_ivp(lambda t, z: eom(t, z, g, L, b, m), (0, 10), z0)
+    return sol.t, sol.y, _panels(sol.t, sol.y[0], sol.y[1], ("θ (rad)", "θ̇ (rad/s)"))
+
+
+def wrong_phase_portrait():
+    import matplotlib.pyplot as plt
+
+    t, Z = _run()
+    fig, ax = plt.subplots()
+    ax.plot(np.degrees(Z[:, 0]), np.degrees(Z[:, 1]))
+    ax.set_xlabel("θ (deg)")
+    ax.set_ylabel("θ̇ (deg/s)")
+    return t, Z, fig
+
+
+def wrong_figure_of_another_run():  # the arrays are right, the figure is of b = 0
+    t, Z = _run()
+    t0, Z0 = _run(b=0.0)
+    return t, Z, _panels(t0, np.degrees(Z0[:, 0]), np.degrees(Z0[:, 1]))
+
+
+def task4_right():
+    t_4, Z_4 = _run(L=0.5, b=0.0, tspan=np.arange(0, 10 + 0.0125, 0.025))
+    return t_4, Z_4, _panels(t_4, np.degrees(Z_4[:, 0]), np.degrees(Z_4[:, 1]))
+
+
+def task4_friction_left_on():  # only L changed: b is still Task 2's 1
+    t_4, Z_4 = _run(L=0.5, tspan=np.arange(0, 10 + 0.0125, 0.025))
+    return t_4, Z_4, _panels(t_4, np.degrees(Z_4[:, 0]), np.degrees(Z_4[:, 1]))
+
+
+def task4_not_modified():  # Task 2's program run again
+    t_4, Z_4 = _run()
+    return t_4, Z_4, _panels(t_4, np.degrees(Z_4[:, 0]), np.degrees(Z_4[:, 1]))
+
+
+PROGRAM_CORPUS = {  # program -> (right programs, [(wrong program, words its message has)])
+    "pendulum_task2": (
+        [right_matlab_like, right_solve_ivp_named_function, right_vdlab_ode45_subplot,
+         right_matlab_legend_list, right_twin_axes],
+        [(wrong_matlab_columns, ("is θ̇ (the angular velocity, Z[:, 1]), not θ",
+                                 "Python counts from 0")),
+         (wrong_degrees_labelled_radians, ("θ is in deg", "says rad")),
+         (wrong_radians_labelled_degrees, ("θ is in rad", "says deg")),
+         (wrong_plot_whole_matrix, ("plot(Z) draws each column of Z against its row number",)),
+         (wrong_no_label, ("The curve of θ has no label",)),
+         (wrong_no_unit, ("The label 'θ' of the curve of θ gives no unit",
+                          "The label 'θ̇' of the curve of θ̇ gives no unit")),
+         (wrong_tspan, ("Your run ends at t = 5 s", "[0, 10] s")),
+         (wrong_arange_stops_short, ("one step short of 10 s", "np.arange")),
+         (wrong_z0_in_degrees, ("θ starts at 30, the angle in deg", "np.radians",
+                                "The rest is right")),
+         (wrong_output_in_degrees, ("Z is in deg: you converted the solver's output",)),
+         (wrong_against_index, ("θ is plotted against the sample number",)),
+         (wrong_theta_twice, ("is θ (the angle, Z[:, 0]), not θ̇: θ̇ is Z[:, 1]",)),
+         (wrong_variable_position, ("is none of your run's entries", "θ is Z[:, 0]")),
+         (wrong_no_legend, ("has 2 curves but no legend",)),
+         (wrong_no_x_label, ("The time axis of θ and θ̇ has no label",
+                               'ax.set_xlabel("t (s)")')),
+         (wrong_length_typed_in, ("does not follow pendulum_eom with the task's parameters",
+                                  "(t, z, g, L, b, m)")),
+         (wrong_g_and_L_swapped, ("g and L swapped",)),
+         (wrong_no_figure, ("There is no figure to check",)),
+         (wrong_sol_y_not_transposed, ("sol.y.T",)),
+         (wrong_phase_portrait, ("θ̇ is plotted against θ (a phase portrait)",)),
+         (wrong_figure_of_another_run, ("is none of your run's entries",
+                                        "plot this run's arrays")),
+         ]),
+    "pendulum_task4": (
+        [task4_right],
+        [(task4_friction_left_on, ("b = 1 N m s/rad, as in Task 2", "b = 0 N m s/rad")),
+         (task4_not_modified, ("Task 2's parameters (L = 3 m and b = 1 N m s/rad)",
+                               "L = 0.5 m and b = 0")),
+         ]),
+}
