@@ -273,7 +273,7 @@ class _FigureJudge:
 
     def __init__(self, program, t: np.ndarray, z: np.ndarray, curves: list[_Curve]):
         self.program, self.t, self.z, self.curves = program, t, z, curves
-        self.t_name, self.z_name = program.outputs
+        self.t_name, self.z_name, _ = program.outputs
         self.aliases = [q.names + (q.symbol,) for q in program.states]
         self.known = {u for q in (*program.states, program.time) for u, _ in q.units}
         self.problems: list[str] = []
@@ -414,7 +414,9 @@ class _FigureJudge:
                 f"{self.column(j)}.")
             return
         self.problems.append(f"Your figure has no curve of {q.words} {q.symbol} "
-                             f"({self.column(j)}) against {t_name}.")
+                             f"({self.column(j)}) against {t_name}. (One figure is checked: "
+                             "if it is in another one, draw both in one, as two panels, "
+                             "plt.subplots(2, 1, sharex=True), or pass a list of figures.)")
 
     def legends(self, found: dict[int, _Curve]) -> None:
         done = set()
@@ -447,18 +449,21 @@ def figure_problems(program, t: np.ndarray, z: np.ndarray, described: dict,
     not a figure of this run.
     """
     kind = described["kind"]
-    t_name, z_name = program.outputs
+    t_name, z_name, fig = program.outputs
     asked = " and ".join(program.states[j].symbol for j in program.plotted)
+    keep = (f"keep the figure your program draws in {fig} ({fig} = plt.figure() before you "
+            f"plot, or {fig}, ax = plt.subplots())")
     if kind == "other":
         return [f"The figure you passed is {_article(described['type'])}, not a figure: "
-                "pass the figure your program drew (fig = plt.gcf() right after it)."], ""
+                f"{keep} and pass {fig}."], ""
     if kind == "none":
         return [f"There is no figure to check: your program should plot {asked} against "
-                f"{t_name}. Pass its figure as the fourth input: check_program(name, "
-                f"{t_name}, {z_name}, fig)."], ""
+                f"{t_name}. Pass its figure as the fourth input, check_program(name, "
+                f"{t_name}, {z_name}, {fig}): {keep}."], ""
     curves = _read_curves(described, t, z, program, tolerance)
     if not curves:
-        return [f"Your figure has no curves: plot {asked} against {t_name} in it."], ""
+        return [f"Your figure has no curves: plot {asked} against {t_name} in it (a second "
+                "plt.figure() starts a new, other figure)."], ""
     problems = _FigureJudge(program, t, z, curves).run()
     shown = []
     for j in program.plotted:

@@ -34,6 +34,7 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -42,6 +43,9 @@ from vdlab.exercises._figure import describe_figures, figure_problems
 from vdlab.exercises._run import NOT_DONE, short
 from vdlab.exercises._words import and_
 from vdlab.parameters import unit_text
+
+if TYPE_CHECKING:
+    from vdlab.exercises import CheckResult
 
 __all__ = ["PROGRAMS", "TOLERANCE", "Program", "Quantity", "check_program", "describe",
            "judge", "register_program"]
@@ -89,7 +93,8 @@ class Program:
     start       the initial state, in the solver's units (the states' ``unit``)
     states      a Quantity for each entry of the state, in order
     plotted     which entries the figure shows against time (indices into states)
-    outputs     how the notebook names the times and the states ("t", "Z"), for messages
+    outputs     how the notebook names the times, the states and the figure ("t", "Z",
+                "fig"), for messages
     notes       {parameter: a sentence}, said when that parameter is the one off
     label       how other programs' messages name it ("Task 2"); the name if empty
     points      what it is worth when graded
@@ -103,7 +108,7 @@ class Program:
     start: tuple[float, ...]
     states: tuple[Quantity, ...]
     plotted: tuple[int, ...]
-    outputs: tuple[str, str] = ("t", "Z")
+    outputs: tuple[str, str, str] = ("t", "Z", "fig")
     notes: Mapping[str, str] = field(default_factory=dict)
     time: Quantity = TIME
     label: str = ""
@@ -243,7 +248,7 @@ def _candidates(program: Program):
 
 def _arrays(program: Program, description: dict) -> tuple[np.ndarray, np.ndarray] | str:
     """The student's (t, z) as arrays, or what is wrong with them."""
-    t_name, z_name = program.outputs
+    t_name, z_name, _ = program.outputs
     t_d, z_d = description["t"], description["z"]
     for name, d in ((t_name, t_d), (z_name, z_d)):
         if d["kind"] == "ellipsis":
@@ -283,7 +288,7 @@ def _arrays(program: Program, description: dict) -> tuple[np.ndarray, np.ndarray
     if z.shape[1] != k:
         return (f"{z_name} has {z.shape[1]} columns; the state has {k} entries "
                 f"({', '.join(q.symbol for q in program.states)}): check z0.")
-    if not (np.all(np.isfinite(t)) and np.all(np.diff(t) > 0)):
+    if not (np.all(np.isfinite(t)) and np.all(np.diff(t) >= 0) and t[-1] > t[0]):
         return f"{t_name} should be the run's times, increasing; yours are not."
     return t, z
 
@@ -389,7 +394,10 @@ def judge(program: Program, description: dict) -> tuple[bool, str]:
         return False, f"{program.question}: {arrays}"
     t, z = arrays
     if description["figure"]["kind"] == "ellipsis":
-        return False, f"{program.question}: {NOT_DONE}: draw the figure and pass it."
+        fig = program.outputs[2]
+        return False, (f"{program.question}: {NOT_DONE}: {fig} is still `...`. Keep the figure "
+                       f"your program draws in {fig}: {fig} = plt.figure() before you plot "
+                       f"(MATLAB's figure), or {fig}, ax = plt.subplots().")
     problems = _run_problems(program, t, z)
     factor = _conversion(program, t, z)
     # a run converted to degrees is judged so; its figure is read as the run it was
@@ -410,15 +418,16 @@ def judge(program: Program, description: dict) -> tuple[bool, str]:
                   f"{shows}, labelled. Well done!{note}")
 
 
-def check_program(name: str, t: object, z: object, fig: object = None):
+def check_program(name: str, t: object, z: object, fig: object = None) -> CheckResult:
     """Check a program the student wrote: its run (t, z) and its figure.
 
-    ``fig`` is the figure (or an axes of it); None takes pyplot's current figure. In a
-    notebook, pass the figure itself (fig = plt.gcf() in the program's cell): Jupyter
-    closes pyplot's figures at the end of each cell. Returns a CheckResult, as check()
-    does; never raises for what the student passes.
+    ``fig`` is the figure (or an axes of it, or a list of figures); None takes pyplot's
+    current figure. In a notebook, pass the figure itself (``fig = plt.figure()`` or
+    ``fig, ax = plt.subplots()`` in the program's cell): Jupyter closes pyplot's figures
+    at the end of each cell, so in the next cell there is no current figure. Returns a
+    CheckResult, as check() does; never raises for what the student passes.
     """
-    from vdlab.exercises import CheckResult  # (the package imports this module first)
+    from vdlab.exercises import CheckResult  # noqa: F811 (the package imports this module first)
 
     if name not in _REGISTRY:
         close = difflib.get_close_matches(str(name), tuple(_REGISTRY), n=1)

@@ -311,6 +311,28 @@ def right_twin_axes():
     return t, Z, fig
 
 
+def right_handout_s_two_figures_passed_as_a_list():  # the handout's figure(1), figure(2)
+    import matplotlib.pyplot as plt
+
+    t, Z = _run()
+    fig1 = plt.figure()
+    plt.plot(t, np.degrees(Z[:, 0]))
+    plt.xlabel("t (s)")
+    plt.ylabel("θ (deg)")
+    fig2 = plt.figure()
+    plt.plot(t, np.degrees(Z[:, 1]))
+    plt.xlabel("t (s)")
+    plt.ylabel("θ̇ (deg/s)")
+    return t, Z, [fig1, fig2]
+
+
+def wrong_two_figures_one_passed():
+    import matplotlib.pyplot as plt
+
+    t, Z, _figures = right_handout_s_two_figures_passed_as_a_list()
+    return t, Z, plt.gcf()  # the last figure: θ̇ only
+
+
 def wrong_matlab_columns():  # MATLAB's Z(:,1) read as Z[:, 1], then Z[:, 2] fails: swapped
     t, Z = _run()
     return t, Z, _panels(t, np.degrees(Z[:, 1]), np.degrees(Z[:, 0]))
@@ -468,7 +490,7 @@ def task4_not_modified():  # Task 2's program run again
 PROGRAM_CORPUS = {  # program -> (right programs, [(wrong program, words its message has)])
     "pendulum_task2": (
         [right_matlab_like, right_solve_ivp_named_function, right_vdlab_ode45_subplot,
-         right_matlab_legend_list, right_twin_axes],
+         right_matlab_legend_list, right_twin_axes, right_handout_s_two_figures_passed_as_a_list],
         [(wrong_matlab_columns, ("is θ̇ (the angular velocity, Z[:, 1]), not θ",
                                  "Python counts from 0")),
          (wrong_degrees_labelled_radians, ("θ is in deg", "says rad")),
@@ -494,6 +516,8 @@ PROGRAM_CORPUS = {  # program -> (right programs, [(wrong program, words its mes
          (wrong_no_figure, ("There is no figure to check",)),
          (wrong_sol_y_not_transposed, ("sol.y.T",)),
          (wrong_phase_portrait, ("θ̇ is plotted against θ (a phase portrait)",)),
+         (wrong_two_figures_one_passed, ("Your figure has no curve of the angle θ (Z[:, 0])",
+                                         "One figure is checked")),
          (wrong_figure_of_another_run, ("is none of your run's entries",
                                         "plot this run's arrays")),
          ]),

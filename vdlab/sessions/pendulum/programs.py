@@ -40,7 +40,7 @@ def _run(table) -> dict:
 TASK2_PROGRAM = register_program(Program(
     name="pendulum_task2",
     question="Task 2's program (the pendulum released at 30°, solved and plotted)",
-    outputs=("t", "Z"),
+    outputs=("t", "Z", "fig"),
     label="Task 2",
     points=2.0,
     **_run(PARAMETERS),
@@ -49,7 +49,7 @@ TASK2_PROGRAM = register_program(Program(
 TASK4_PROGRAM = register_program(Program(
     name="pendulum_task4",
     question=f"Task 4's program (the {TASK4['L'].default:g} m pendulum without friction)",
-    outputs=("t_4", "Z_4"),
+    outputs=("t_4", "Z_4", "fig_4"),
     label="Task 4",
     notes={"b": " b is the friction at the pivot: b = 0 takes it away, and the swing keeps "
                 "its size.",
