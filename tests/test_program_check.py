@@ -122,7 +122,8 @@ def test_legend_entries_are_matched_to_the_lines_they_show():
     ("t (sec)", "s"), (r"$\theta$ ($^\circ$)", "deg"), ("θ (°)", "deg"),
     ("dθ/dt (deg/s)", "deg/s"), (r"$\dot\theta$ (rad s$^{-1}$)", "rad/s"),
     ("angle [degrees]", "deg"), ("theta (rad), thetadot (rad/s)", "rad"),
-    (r"$\omega$ (°/s)", "deg/s"), ("angular velocity, rad/s", "rad/s"),
+    (r"$\omega$ (°/s)", "deg/s"), ("angular velocity, rad/s", "rad/s"), ("angle, deg", "deg"),
+    ("rad and rad/s", "rad"), ("rad and rad/s", "rad/s"),
 ])
 def test_a_label_s_unit_is_read_as_people_write_it(label, unit):
     assert unit in units_in(label, {"s", "rad", "deg", "rad/s", "deg/s"})

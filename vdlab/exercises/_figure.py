@@ -152,14 +152,14 @@ def _unit(candidate: str) -> str:
 
 
 def _candidates(text: str) -> list[str]:
-    """The parts of a plain label that may be its unit: what is in brackets, else what
-    follows its last " in ", ", " or " / " (ISO's "t / s")."""
+    """The parts of a plain label that may be its unit: what is in brackets, else each
+    part between commas (or "and") and what follows its " in " or " / " (ISO's "t / s")."""
     groups = re.findall(r"\(([^()]*)\)|\[([^\[\]]*)\]", text)
     inside = [part for pair in groups for group in pair if group for part in group.split(",")]
     if inside:
         return inside
-    tail = re.split(r"\s+in\s+|,\s*|\s+/\s+", text)
-    return tail[1:] and [tail[-1]]
+    parts = re.split(r",\s*|\s+and\s+", text)
+    return parts + [re.split(r"\s+in\s+|\s+/\s+", part)[-1] for part in parts]
 
 
 def units_in(text: str, known: set[str]) -> list[str]:
@@ -321,7 +321,9 @@ class _FigureJudge:
                 f"{self.program.states[said].symbol} is {self.column(said)} "
                 f"(MATLAB's {self.z_name}(:,{said + 1})).")
             return
-        written = units_in(curve.entry, self.known) or units_in(curve.ylabel, self.known)
+        in_entry = units_in(curve.entry, self.known)
+        written = in_entry or units_in(curve.ylabel, self.known)
+        source = curve.entry if in_entry else (curve.ylabel or curve.entry)  # says the unit
         own = [u for u, _ in q.units]
         if unit in written:
             return
@@ -334,11 +336,11 @@ class _FigureJudge:
         elif other := [u for u in written if u in own]:
             self.problems.append(
                 f"The curve of {q.symbol} is in {unit} (it goes from {curve.y.min():.3g} to "
-                f"{curve.y.max():.3g}), but its label {_quoted(curve.text())} says "
+                f"{curve.y.max():.3g}), but its label {_quoted(source)} says "
                 f"{other[0]}: plot it in {other[0]}, or write {unit} in the label.")
         elif written:
             self.problems.append(
-                f"The label {_quoted(curve.text())} gives the unit {written[0]}, which is not "
+                f"The label {_quoted(source)} gives the unit {written[0]}, which is not "
                 f"a unit of {q.symbol}: the curve is {q.symbol} in {unit}, so write {example}.")
         else:
             self.problems.append(
@@ -376,8 +378,8 @@ class _FigureJudge:
                 self.problems.append(
                     f"plot({z_name}) draws each column of {z_name} against its row number "
                     f"(0 to {len(self.t) - 1}), not against time. Plot each entry against "
-                    f"{t_name}: plot({t_name}, {self.column(0)}), plot({t_name}, "
-                    f"{self.column(1)}).")
+                    f"{t_name}: " + ", ".join(f"plot({t_name}, {self.column(k)})"
+                                              for k in self.program.plotted) + ".")
             self.named |= whole
             return
         if any(c.identity and c.identity[0] == j for c in by_index):

@@ -329,8 +329,8 @@ def _start_problem(program: Program, t: np.ndarray, z: np.ndarray) -> str | None
                             "convert only what you plot.")
                 words.append(f"{q.symbol} starts at {first[j]:.4g}, {q.words} in {unit}, but "
                              f"the solver works in {q.unit} and reads it as {first[j]:.4g} "
-                             f"{q.unit}. Give z0's {q.symbol} in {q.unit} (np.radians "
-                             "converts degrees).")
+                             f"{q.unit}. Give z0's {q.symbol} in {q.unit}"
+                             + (" (np.radians converts degrees)." if unit == "deg" else "."))
                 break
         else:
             words.append(f"{q.symbol} starts at {first[j]:.4g} {q.unit}, where the task's "
