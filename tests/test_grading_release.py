@@ -141,7 +141,7 @@ def test_the_release_keeps_every_grade_cell_locked_with_its_points(course, sessi
 
 
 # a check cell: one that shows a verdict (not one that only asks `if check_answer(...):`)
-_SHOWS_A_VERDICT = re.compile(r"^(verdict = |display\()?check(_answer)?\(", re.M)
+_SHOWS_A_VERDICT = re.compile(r"^(verdict = |display\()?check(_answer|_program)?\(", re.M)
 
 
 @pytest.mark.timeout(1800)
