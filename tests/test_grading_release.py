@@ -292,3 +292,53 @@ def test_the_config_command_refuses_to_overwrite_a_different_config(tmp_path):
                            timeout=120)
     assert again.returncode == 0, again.stderr
     assert "PREPROCESSORS" in (course / "nbgrader_config.py").read_text(encoding="utf-8")
+
+
+def _solution_cell(source: str, grade_id: str = "answer"):
+    cell = nbformat.v4.new_code_cell(source)
+    cell.metadata["nbgrader"] = {"solution": True, "grade": False, "locked": False,
+                                 "grade_id": grade_id, "schema_version": 3}
+    return cell
+
+
+@pytest.mark.timeout(120)
+def test_the_release_refuses_a_stray_marker_naming_notebook_and_cell():
+    """nbgrader's ClearSolutions would drop a stray END line silently; vdlab's release says
+    where it is, as vdlab.student does."""
+    from vdlab.grading.release import RunnableSolutions
+
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("# Intro"),
+                                         _solution_cell("x = 1\n### END SOLUTION")])
+    resources = {"nbgrader": {"notebook": "01_mine"}}
+    with pytest.raises(ValueError, match=r"'01_mine', cell 2 .*'x = 1'.*END SOLUTION"):
+        RunnableSolutions().preprocess(nb, resources)
+
+
+@pytest.mark.timeout(120)
+def test_the_release_writes_vdlab_placeholders_in_functions_and_at_the_top():
+    from vdlab.grading.release import RunnableSolutions
+
+    top = _solution_cell("### BEGIN SOLUTION\nT_small = 2 * np.pi * np.sqrt(L / g)\n"
+                         "### END SOLUTION\nprint(T_small)", "top")
+    inside = _solution_cell("def f(a):\n    ### BEGIN SOLUTION\n    b = 2 * a\n"
+                            "    ### END SOLUTION\n    return b", "inside")
+    nb, _ = RunnableSolutions().preprocess(nbformat.v4.new_notebook(cells=[top, inside]),
+                                           {"nbgrader": {"notebook": "x"}})
+    assert nb.cells[0].source == "T_small = ...  # YOUR CODE HERE\nprint(T_small)"
+    assert nb.cells[1].source == "def f(a):\n    b = ...  # YOUR CODE HERE\n    return b"
+    namespace: dict = {}
+    for cell in nb.cells:  # both run: print(Ellipsis), and f(3) is Ellipsis
+        exec(compile(cell.source, "<cell>", "exec"), namespace)
+    assert namespace["f"](3) is Ellipsis
+
+
+@pytest.mark.timeout(120)
+def test_a_test_cell_of_an_unknown_form_is_refused():
+    """If vdlab's test cells change form, the release says so instead of releasing cells
+    that stop Run All (or that never assert)."""
+    from vdlab.grading.release import shown_test
+
+    with pytest.raises(ValueError, match="assert its verdict once"):
+        shown_test('verdict = check("f", f)\nassert verdict.passed')
+    shown = shown_test('verdict = check("f", f)\nassert verdict.passed, verdict.message')
+    assert shown.splitlines()[-1] == "verdict"
