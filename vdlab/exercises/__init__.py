@@ -58,7 +58,17 @@ from types import MappingProxyType
 import numpy as np
 
 from vdlab import sessions
-from vdlab.exercises import _answers, _diagnose, _own_work, _provenance, _run, _spec
+from vdlab.exercises import (
+    _answers,
+    _diagnose,
+    _own_work,
+    _provenance,
+    _remote,
+    _run,
+    _spec,
+    _table,
+    program,
+)
 from vdlab.exercises._answers import Answer, Value, register_answer
 from vdlab.exercises._spec import (
     Exercise,
@@ -71,7 +81,6 @@ from vdlab.exercises._spec import (
     unregister,
 )
 from vdlab.exercises._words import describe
-from vdlab.exercises.program import check_program
 from vdlab.sandbox import student_code
 from vdlab.sandbox.timelimit import StudentCodeTimeout, time_limit
 
@@ -79,7 +88,8 @@ __all__ = [
     "ANSWERS", "EXERCISES", "TIME_LIMIT", "Answer", "CheckResult", "Exercise", "Mistake",
     "Output", "Property", "State", "Term", "Value", "check", "check_answer",
     "check_program", "reference",
-    "register", "register_answer", "unregister", "use_or_reference",
+    "note_use", "register", "register_answer", "seal_for_grading", "unregister",
+    "use_hidden_seed", "use_or_reference",
 ]
 
 # [s] for all the calls of the student's function in one check, and per call: the sandbox's
@@ -117,7 +127,8 @@ class CheckResult:
         return f'<div class="vdlab-check vdlab-check-{verdict}"><style>{_STYLE}</style>{text}</div>'
 
 
-def check(name: str, student_function: object, *, hidden: bool = False) -> CheckResult:
+def check(name: str, student_function: object, *, hidden: bool = False,
+          graded: str | None = None) -> CheckResult:
     """Check ``student_function`` against the reference of the exercise ``name``.
 
     ``name`` is the handout's function name, e.g. "quarter_1mass_eom" (see
@@ -125,8 +136,12 @@ def check(name: str, student_function: object, *, hidden: bool = False) -> Check
     is or does, check() returns a CheckResult and never raises, except to pass on
     the StudentCodeTimeout of a time limit around check() itself (an explorer's),
     which its owner reports. ``hidden=True`` checks at another set of samples
-    (nbgrader's hidden tests, which students do not see).
+    (nbgrader's hidden tests, which students do not see). ``graded``: the grade cell's
+    id, for sealed grading (the judge scores that cell with this verdict).
     """
+    if _JUDGE is not None:  # sealed grading: the judge checks, from outside this kernel
+        return _ask_judge({"check": name, "hidden": hidden, "graded": graded},
+                          student_function)
     if callable(name) and student_function in _spec.REGISTRY:  # check(pendulum_eom, "...")
         return CheckResult(
             str(student_function), False,
@@ -155,12 +170,16 @@ def check(name: str, student_function: object, *, hidden: bool = False) -> Check
     return CheckResult(name, False, message)
 
 
-def check_answer(name: str, *values: object) -> CheckResult:
+def check_answer(name: str, *values: object, graded: str | None = None) -> CheckResult:
     """Check numbers the notebook asks for, e.g. ``check_answer("task3.2_stop", t, x)``.
 
     Each answer has a stated tolerance; the right values are computed by vdlab when
     you check and never shown. ANSWERS lists the names. Never raises for your values.
+    ``graded``: the grade cell's id, for sealed grading.
     """
+    if _JUDGE is not None:
+        return _ask_judge({"answer": name, "values": [_remote.encode(v) for v in values],
+                           "graded": graded})
     if name not in _answers.REGISTRY:
         raise ValueError(_unknown("answer", name, tuple(_answers.REGISTRY)))
     answer = _answers.REGISTRY[name]
@@ -169,6 +188,19 @@ def check_answer(name: str, *values: object) -> CheckResult:
         return CheckResult(name, False, not_yours)
     passed, message = _answers.check_values(answer, values)
     return CheckResult(name, passed, message)
+
+
+def check_program(name: str, t: object, z: object, fig: object = None, *,
+                  graded: str | None = None) -> CheckResult:
+    """Check a program the student wrote: its run (t, z) and its figure (see
+    vdlab/exercises/program.py). ``graded``: the grade cell's id, for sealed grading."""
+    if _JUDGE is not None:  # the run and the figure as plain data; the judge compares
+        try:
+            description = program.describe(t, z, fig)
+        except Exception as error:
+            return CheckResult(name, False, f"Your run or figure could not be read ({error}).")
+        return _ask_judge({"program": name, "description": description, "graded": graded})
+    return program.check_program(name, t, z, fig)
 
 
 def _not_yours(answer: Answer) -> str | None:
@@ -193,11 +225,34 @@ def use_or_reference(name: str, student_function: object) -> Callable:
     wrapped: it gets a read-only state, each call has a time limit of TIME_LIMIT s,
     and a column result (n, 1) is flattened for ode45.
     """
-    result = check(name, student_function)
+    if _JUDGE is not None:  # the judge also notes whose function the notebook goes on with
+        result = _ask_judge({"check": name, "use": True}, student_function)
+    else:
+        result = check(name, student_function)
+    why = note_use(name, result, student_function)
     if result.passed:
         print(f"Using your {name}.")
-        _provenance.own_work(name)
         return _guarded(_exercise(name), student_function)
+    problems = result.message.split("\n• ")[1:] or [result.message]  # its bullet points
+    reason = " ".join(problems[0].split())  # on one line
+    if len(problems) > 1:
+        more = len(problems) - 1
+        reason += f" (And {more} more problem{'s' if more > 1 else ''}: check() shows all.)"
+    if _JUDGE is not None:
+        print(f"⚠ Your {name} {why}: {reason} While grading, vdlab's reference is not "
+              f"available, so what the notebook computes with {name} from here on fails.")
+    else:
+        print(f"⚠ Using vdlab's reference {name}, because yours {why}: {reason} "
+              "What the notebook computes with it from here on is NOT from your own code.")
+    return reference(name)
+
+
+def note_use(name: str, result: CheckResult, student_function: object) -> str:
+    """Remember whose ``name`` the notebook goes on with (use_or_reference's choice): the
+    student's if ``result`` passed, else vdlab's, and why. Returns the why, in words."""
+    if result.passed:
+        _provenance.own_work(name)
+        return "passes"
     if _is_vdlab_function(student_function) or result.message.startswith(_own_work.WRAPPER):
         why, state = "is vdlab's own function, not yours", "not your own work"
     elif result.message.startswith(_run.NOT_DONE):
@@ -205,16 +260,7 @@ def use_or_reference(name: str, student_function: object) -> Callable:
     else:
         why, state = "does not pass the check", "not right yet"
     _provenance.fell_back(name, state)
-    problems = result.message.split("\n• ")[1:] or [result.message]  # its bullet points
-    reason = " ".join(problems[0].split())  # on one line
-    if len(problems) > 1:
-        more = len(problems) - 1
-        reason += f" (And {more} more problem{'s' if more > 1 else ''}: check() shows all.)"
-    print(
-        f"⚠ Using vdlab's reference {name}, because yours {why}: {reason} "
-        "What the notebook computes with it from here on is NOT from your own code."
-    )
-    return reference(name)
+    return why
 
 
 def reference(name: str) -> Callable:
@@ -239,10 +285,65 @@ def _exercise(name: str) -> Exercise:
     return _spec.REGISTRY[name]
 
 
+_HIDDEN_SEED = [7919]  # added to an exercise's seed for its hidden samples; the judge's is secret
+
+
+def use_hidden_seed(seed: int) -> None:
+    """Take the hidden tests' samples from ``seed`` (sealed grading draws a secret one, so
+    the hidden samples cannot be worked out from the release)."""
+    _HIDDEN_SEED[0] = int(seed)
+    _hidden.cache_clear()
+
+
 @functools.cache
 def _hidden(ex: Exercise) -> Exercise:
     """The same exercise at other samples (another seed): the hidden tests' spec."""
-    return dataclasses.replace(ex, seed=ex.seed + 7919)
+    return dataclasses.replace(ex, seed=ex.seed + _HIDDEN_SEED[0])
+
+
+# --------------------------------------------------------------------------------------
+# Sealed grading: this kernel asks the judge (vdlab/grading/judge.py), which has the
+# references; here they are stand-ins that refuse (vdlab/sandbox/seal.py)
+# --------------------------------------------------------------------------------------
+
+_JUDGE: str | None = None  # the judge's socket while this kernel is sealed for grading
+
+
+def _ask_judge(request: dict, student_function: object = None) -> CheckResult:
+    name = str(request.get("check") or request.get("answer") or request.get("program"))
+    upstream = {}
+    if "check" in request:
+        if callable(student_function):
+            if name in _spec.REGISTRY:  # its upstream functions: called there too
+                upstream = _table.upstream_functions(_spec.REGISTRY[name], student_function)
+            request["function"] = _remote.function_info(student_function, tuple(upstream))
+        else:
+            request["thing"] = _remote.encode(student_function)
+    try:
+        verdict = _remote.ask(_JUDGE, request, student_function, upstream)
+    except (OSError, ValueError, KeyError) as error:
+        return CheckResult(name, False, f"The grader's judge could not be reached ({error}).")
+    return CheckResult(name, bool(verdict.get("passed")), str(verdict.get("message", "")))
+
+
+def seal_for_grading(judge: str, stand_in: Callable[[Callable], Callable]) -> None:
+    """From now on every check in this process is the judge's (at the socket ``judge``),
+    and the specs keep nothing that computes an answer: each reference becomes
+    ``stand_in(reference)``; terms, mistakes, properties, scopes and answers' solutions
+    are dropped. Called once, by the sealed grading kernel, before any student code."""
+    global _JUDGE
+    for name, ex in list(_spec.REGISTRY.items()):
+        _spec.REGISTRY[name] = dataclasses.replace(
+            ex, reference=stand_in(ex.reference), terms=(), properties=(), mistakes=(),
+            samples=None, case=None, input_check=_spec.InputCheck(), scopes=(), given=None)
+    for name, answer in list(_answers.REGISTRY.items()):
+        _answers.REGISTRY[name] = dataclasses.replace(
+            answer, solve=stand_in(answer.solve), together=(),
+            values=tuple(dataclasses.replace(v, slips=()) for v in answer.values))
+    _hidden.cache_clear()
+    _answers.right_values.cache_clear()
+    _table.table.cache_clear()
+    _JUDGE = judge
 
 
 def _is_vdlab_function(func: object) -> bool:

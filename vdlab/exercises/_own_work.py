@@ -20,6 +20,7 @@ from collections.abc import Callable
 import numpy as np
 
 from vdlab.exercises._provenance import calls_reference
+from vdlab.exercises._remote import Remote
 from vdlab.exercises._run import Budget, quietly, run_student
 from vdlab.exercises._spec import Exercise
 from vdlab.exercises._table import table
@@ -33,8 +34,10 @@ def problem(ex: Exercise, func: Callable, seconds: float) -> str | None:
     budget = Budget(seconds, f"Your {ex.name}")
     samples = table(ex).samples  # all of them: a wrapper may call vdlab in one branch only
     with quietly():
-        if calls_reference(ex.reference, lambda: [run_student(ex, func, args, budget)
-                                                  for args in samples]):
+        # (In sealed grading the function runs in a kernel where vdlab's reference does
+        # not exist, so there is no call to see, and nothing to run twice.)
+        if not isinstance(func, Remote) and calls_reference(
+                ex.reference, lambda: [run_student(ex, func, args, budget) for args in samples]):
             where = ex.reference.__module__.rpartition(".")[2]  # vdlab.<module>, as students see it
             return (f"{WRAPPER} {ex.name} (vdlab.{where}.{ex.name}) instead of "
                     "working the result out itself: what it returns is vdlab's work, not "

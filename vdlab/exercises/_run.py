@@ -9,7 +9,6 @@ values as a flat float array or a (kind, message) pair for the student.
 from __future__ import annotations
 
 import contextlib
-import inspect
 import io
 import re
 import time
@@ -19,9 +18,10 @@ from collections.abc import Callable
 import numpy as np
 
 from vdlab._validate import ALIASING_MESSAGE
+from vdlab.exercises._remote import Remote
 from vdlab.exercises._spec import Exercise, fresh
 from vdlab.sandbox import student_code
-from vdlab.sandbox.student_code import student_line
+from vdlab.sandbox.student_code import has_placeholder, student_line
 from vdlab.sandbox.timelimit import StudentCodeTimeout
 
 NOT_DONE = "Not done yet"  # how every message about a `...` placeholder starts
@@ -79,8 +79,11 @@ def run_student(ex: Exercise, func: Callable, args: tuple, budget: Budget):
     if budget.left() <= 0:
         return None, ("timeout", "")
     try:
-        out = student_code.run_student(func, *read_only(args), limit=budget.left(),
-                                       what=budget.what)
+        if isinstance(func, Remote):  # sealed grading: the call runs in the student's kernel
+            out = func.run(read_only(args), {}, budget.left(), budget.what)
+        else:
+            out = student_code.run_student(func, *read_only(args), limit=budget.left(),
+                                           what=budget.what)
     except student_code.StudentCodeError as error:  # exit(), an endless loop, ...
         problem = error.original
         if isinstance(problem, StudentCodeTimeout) and problem.what == budget.what:
@@ -226,15 +229,6 @@ def short(text: str, length: int = 60) -> str:
 # Errors raised by the function
 # --------------------------------------------------------------------------------------
 
-def _has_placeholder(func: Callable) -> bool:
-    """True if the function's code still has a `... # YOUR CODE HERE` line in it."""
-    try:
-        source = inspect.getsource(func)
-    except (OSError, TypeError):
-        return False
-    return "YOUR CODE HERE" in source or bool(re.search(r"=\s*\.\.\.\s*(#|$)", source, re.M))
-
-
 def explain_error(ex: Exercise, error: BaseException, func: Callable) -> tuple[str, str]:
     """(kind, message) for an exception raised by the student's function."""
     kind, text = type(error).__name__, str(error)
@@ -246,7 +240,7 @@ def explain_error(ex: Exercise, error: BaseException, func: Callable) -> tuple[s
     if isinstance(error, NotImplementedError):  # nbgrader's blank: raise NotImplementedError()
         return ("not_done", f"{NOT_DONE}: replace `raise NotImplementedError()` with your "
                             "code.")
-    if isinstance(error, NameError) and _has_placeholder(func):
+    if isinstance(error, NameError) and has_placeholder(func):
         return ("not_done", f"{NOT_DONE}: your function still has `...` placeholders "
                             f"({text}{where}). Replace them with your code.")
     if isinstance(error, NameError):

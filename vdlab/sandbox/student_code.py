@@ -23,7 +23,9 @@ from __future__ import annotations
 
 import contextlib
 import gc
+import inspect
 import linecache
+import re
 import signal
 import sys
 import threading
@@ -120,9 +122,24 @@ def _args(error: BaseException) -> str:
     return f": {error}" if str(error) else ""
 
 
+def has_placeholder(func: Callable) -> bool:
+    """True if the function's code still has a `... # YOUR CODE HERE` line in it. (A
+    function that lives in another process says so itself, as ``vdlab_placeholder``.)"""
+    if hasattr(func, "vdlab_placeholder"):
+        return bool(func.vdlab_placeholder)
+    try:
+        source = inspect.getsource(func)
+    except (OSError, TypeError):
+        return False
+    return "YOUR CODE HERE" in source or bool(re.search(r"=\s*\.\.\.\s*(#|$)", source, re.M))
+
+
 def student_line(error: BaseException) -> str | None:
     """The innermost line of the student's code in the error's traceback (also in a
-    notebook cell); library frames are skipped. Only that one line is read."""
+    notebook cell); library frames are skipped. Only that one line is read. (An error
+    rebuilt from another process carries its line as ``vdlab_line``.)"""
+    if hasattr(error, "vdlab_line"):
+        return error.vdlab_line or None
     entries = []
     tb = error.__traceback__
     while tb is not None:

@@ -43,6 +43,9 @@ class Session:
                 are also ``vdlab.plots.draw_...``
     animation   the module of its animations (``..._animation`` functions), if it has
                 one: they are also ``vdlab.animate.<...>_animation``
+    given       the folder's modules a student may use while graded, because the
+                handout gives them (the roads); sealed grading switches the others
+                off (vdlab/grading/sealed_kernel.py)
     """
 
     number: int
@@ -54,6 +57,7 @@ class Session:
     explorer: str = "explorer"
     diagram: str | None = None
     animation: str | None = None
+    given: tuple[str, ...] = ()
 
     def module(self, part: str) -> str:
         """The dotted name of one of the folder's modules: ``module("exercises")``."""

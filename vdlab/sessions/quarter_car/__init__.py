@@ -6,4 +6,4 @@ from vdlab.sessions import Session
 
 SESSION = Session(number=2, name="quarter_car", title="Quarter-car suspension",
                   physics=("quarter_car", "ride", "roads"), notebook="02_quarter_car.ipynb",
-                  diagram="diagram", animation="animation")
+                  diagram="diagram", animation="animation", given=("roads",))
