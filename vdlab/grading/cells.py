@@ -8,12 +8,14 @@ locked, autograded test cell goes right after the notebook's own check of it:
     verdict = check("pendulum_eom", pendulum_eom)
     assert verdict.passed, verdict.message        # the checker's words, in the feedback
     ### BEGIN HIDDEN TESTS
-    verdict = check("pendulum_eom", pendulum_eom, hidden=True)   # other samples
+    verdict = check("pendulum_eom", pendulum_eom, hidden=True, graded="test_pendulum_eom")
     assert verdict.passed, verdict.message
     ### END HIDDEN TESTS
 
-worth the spec's ``points`` (an answer's or a program's cell has no hidden part: its
-values are the student's own); a bonus answer's cell carries ``vdlab.bonus`` (the
+worth the spec's ``points``. The hidden test checks at other samples, and names the
+grade cell: in sealed grading (vdlab/grading/sealed.py) the judge scores the cell by
+that verdict alone. An answer's or a program's hidden test checks the same values
+again, to name the cell. A bonus answer's cell carries ``vdlab.bonus`` (the
 grading command counts it apart from the maximum). Written answers (Markdown
 cells with ``nbgrader.solution``) become manually graded cells, with the points
 already in their metadata (1 if none). The cells are found again by their
@@ -66,28 +68,35 @@ def _test_cell(name: str, source: str, points: float, bonus: bool = False):
     return cell
 
 
+def _checked(header: str, call: str, hidden_call: str) -> str:
+    """A test cell's source: the check the student sees, then the hidden one, which names
+    the grade cell (``graded=``): in sealed grading the judge scores the cell with it."""
+    return (f"{header}\nverdict = {call}\nassert verdict.passed, verdict.message\n"
+            f"{BEGIN_HIDDEN}\nverdict = {hidden_call}\n"
+            f"assert verdict.passed, verdict.message\n{END_HIDDEN}")
+
+
 def _exercise_cell(ex, function: str):
-    source = (_header(ex.points, False) + "from vdlab.exercises import check\n\n"
-              f'verdict = check("{ex.name}", {function})\n'
-              "assert verdict.passed, verdict.message\n"
-              f"{BEGIN_HIDDEN}\n"
-              f'verdict = check("{ex.name}", {function}, hidden=True)\n'
-              f"assert verdict.passed, verdict.message\n{END_HIDDEN}")
-    return _test_cell(function, source, ex.points)
+    header = _header(ex.points, False) + "from vdlab.exercises import check\n"
+    call = f'check("{ex.name}", {function}'
+    return _test_cell(function, _checked(
+        header, call + ")", f'{call}, hidden=True, graded="{grade_id(function)}")'),
+        ex.points)
 
 
 def _answer_cell(answer, arguments: str):
-    source = (_header(answer.points, answer.bonus) + "from vdlab.exercises import check_answer\n\n"
-              f'verdict = check_answer("{answer.name}", {arguments})\n'
-              "assert verdict.passed, verdict.message")
-    return _test_cell(answer.name, source, answer.points, answer.bonus)
+    header = _header(answer.points, answer.bonus) + "from vdlab.exercises import check_answer\n"
+    call = f'check_answer("{answer.name}", {arguments}'
+    return _test_cell(answer.name, _checked(
+        header, call + ")", f'{call}, graded="{grade_id(answer.name)}")'),
+        answer.points, answer.bonus)
 
 
 def _program_cell(program, arguments: str):
-    source = (_header(program.points, False) + "from vdlab.exercises import check_program\n\n"
-              f'verdict = check_program("{program.name}", {arguments})\n'
-              "assert verdict.passed, verdict.message")
-    return _test_cell(program.name, source, program.points)
+    header = _header(program.points, False) + "from vdlab.exercises import check_program\n"
+    call = f'check_program("{program.name}", {arguments}'
+    return _test_cell(program.name, _checked(
+        header, call + ")", f'{call}, graded="{grade_id(program.name)}")'), program.points)
 
 
 def _checked_with(cells, function: str, spec_name: str, make) -> tuple[int, object] | None:
