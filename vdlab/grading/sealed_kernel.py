@@ -4,15 +4,15 @@ nbgrader starts it through the kernel spec that sealed grading writes (its argv 
 ``python -m vdlab.grading.sealed_kernel -f {connection_file}``). Before the kernel
 serves its first cell:
 
-1. every vdlab module a notebook may use is imported (while reading files is still
-   allowed), then each session's modules are sealed except the ones the handout gives
+1. each session's modules are imported and sealed, except the ones the handout gives
    (``Session.given``, e.g. the roads): their functions and classes become stand-ins
-   that say "not available while grading" (vdlab/sandbox/seal.py);
+   that say "not available while grading" (vdlab/sandbox/seal.py); vdlab's engines
+   (the solver, the plots, ...) are not: they hold no answer;
 2. the exercise specs keep nothing that computes an answer, and ``check``,
    ``check_answer`` and ``use_or_reference`` ask the judge at ``$VDLAB_JUDGE``;
 3. if any function of a sealed file is still alive anywhere, the kernel refuses to
    start (the submission's grading then fails; no point is given by mistake);
-4. the audit hook is installed: no reading of vdlab's files, the solutions, the
+4. the audit hook is installed: no reading of the sessions' files, the solutions, the
    course (``$VDLAB_SEALED_DENY``: its source notebooks, gradebook, other students'
    folders) or other processes; writing only in the student's folder and
    ``$VDLAB_SEALED_TMP``.
@@ -34,49 +34,46 @@ from vdlab.sandbox import seal
 JUDGE = "VDLAB_JUDGE"  # where the judge listens (a Unix socket)
 DENY = "VDLAB_SEALED_DENY"  # folders the student's code may not read (os.pathsep-separated)
 TMP = "VDLAB_SEALED_TMP"  # the one folder besides the student's own it may write in
-_NOT_IN_A_KERNEL = ("vdlab.grading", "vdlab.server", "vdlab.student")
+ENGINES = ("exercises", "explore", "animate", "plots", "figures")  # imported before sealing
 
 
 def sealed_module_names() -> list[str]:
     """Every module of every session folder except its record and what the handout gives."""
     names = []
-    for session in sessions.SESSIONS.values():
-        folder = Path(importlib.import_module(f"vdlab.sessions.{session.name}").__file__).parent
+    for session, folder in zip(sessions.SESSIONS.values(), _session_folders(), strict=True):
         for info in pkgutil.iter_modules([str(folder)]):
             if info.name not in session.given:
                 names.append(session.module(info.name))
     return names
 
 
-def _import_everything() -> None:
-    """vdlab's modules, imported now: later, reading vdlab's files is refused."""
-    import matplotlib.pyplot  # noqa: F401  (its font cache, read now)
-
-    for info in pkgutil.walk_packages(vdlab.__path__, "vdlab."):
-        if not info.name.startswith(_NOT_IN_A_KERNEL):
-            importlib.import_module(info.name)
+def _session_folders() -> list[Path]:
+    return [Path(importlib.import_module(f"vdlab.sessions.{name}").__file__).resolve().parent
+            for name in sessions.SESSIONS]
 
 
 def denied_folders() -> list[str]:
-    """vdlab's own folder; in a checkout, every entry of the repository that does not hold
-    this Python (the solutions, the tests, .git); the course's folders from $VDLAB_SEALED_DENY;
-    Jupyter's runtime folder (other kernels' connection files)."""
+    """The sessions' folders (vdlab's engines stay readable: they hold no answer); in a
+    checkout, every entry of the repository but vdlab's package and this Python (the
+    solutions, the tests, .git); the course's folders from $VDLAB_SEALED_DENY; Jupyter's
+    runtime folder (other kernels' connection files)."""
     from jupyter_core.paths import jupyter_runtime_dir
 
     package = Path(vdlab.__file__).resolve().parent
-    deny = [str(package), jupyter_runtime_dir()]
+    deny = [*map(str, _session_folders()), jupyter_runtime_dir()]
     checkout = package.parent
     if (checkout / "pyproject.toml").is_file():
-        ours = [Path(p).resolve() for p in (sys.prefix, sys.executable)]
+        keep = [package, *(Path(p).resolve() for p in (sys.prefix, sys.executable))]
         deny += [str(entry) for entry in checkout.iterdir()
-                 if not any(p == entry or entry in p.parents for p in ours)]
+                 if not any(p == entry or entry in p.parents for p in keep)]
     deny += [p for p in os.environ.get(DENY, "").split(os.pathsep) if p]
     return deny
 
 
 def seal_this_process(judge: str) -> None:
     """Steps 1-3 above; raises RuntimeError if a sealed function is still reachable."""
-    _import_everything()
+    for part in ENGINES:  # first, in the order a notebook imports them (the engines build
+        importlib.import_module(f"vdlab.{part}")  # their registries from the sessions)
     seal.seal_modules(sealed_module_names())
     exercises.seal_for_grading(judge, seal.stand_in)
     seal.clean_modules("vdlab")

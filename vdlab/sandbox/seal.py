@@ -77,6 +77,13 @@ def stand_in(original: Callable) -> Callable:
 
 
 _SEALED_FILES: set[str] = set()
+_IN_SEALED_FILE: dict[str, bool] = {}  # a file name as code objects give it -> sealed?
+
+
+def _sealed_file(name: str) -> bool:
+    if name not in _IN_SEALED_FILE:
+        _IN_SEALED_FILE[name] = os.path.realpath(name) in _SEALED_FILES
+    return _IN_SEALED_FILE[name]
 
 
 def _is_sealed(value: object) -> bool:
@@ -84,13 +91,15 @@ def _is_sealed(value: object) -> bool:
     if isinstance(value, functools.partial):
         return _is_sealed(value.func)
     if isinstance(value, type):
-        try:
-            return os.path.realpath(inspect.getfile(value)) in _SEALED_FILES
-        except (TypeError, OSError):
-            return False
-    value = getattr(value, "__wrapped__", value)
-    code = getattr(getattr(value, "__func__", value), "__code__", None)
-    return code is not None and os.path.realpath(code.co_filename) in _SEALED_FILES
+        module = sys.modules.get(getattr(value, "__module__", "") or "")
+        name = getattr(module, "__file__", None)
+        return bool(name) and _sealed_file(name)
+    try:
+        value = getattr(value, "__wrapped__", value)
+        code = getattr(getattr(value, "__func__", value), "__code__", None)
+    except Exception:  # (an object whose attributes raise: not a function)
+        return False
+    return isinstance(code, types.CodeType) and _sealed_file(code.co_filename)
 
 
 class _Withheld:
@@ -109,14 +118,18 @@ class _Withheld:
         return f"<{object.__getattribute__(self, '_name')}: withheld while grading>"
 
 
+_NAMESPACES: set[int] = set()  # the modules' namespaces, while clean_modules runs
+
+
 def _reaches_sealed(value: object, budget: int = 5000) -> bool:
     """True if sealed code can be reached from ``value`` (through what it refers to)."""
     todo, seen = [value], set()
+    namespaces = _NAMESPACES or {id(vars(m)) for m in list(sys.modules.values()) if m is not None}
     while todo and len(seen) < budget:
         thing = todo.pop()
-        if id(thing) in seen or isinstance(thing, types.ModuleType) or getattr(
-                thing, "vdlab_stand_in", False):
-            continue
+        if id(thing) in seen or id(thing) in namespaces or isinstance(
+                thing, types.ModuleType) or getattr(thing, "vdlab_stand_in", False):
+            continue  # (a module's namespace is cleaned as a module, not through a function)
         seen.add(id(thing))
         if _is_sealed(thing):
             return True
@@ -151,6 +164,7 @@ def seal_modules(names: Iterable[str]) -> list[str]:
     """Import the modules ``names`` and replace each sealed thing in them (see _clean) by a
     stand-in; returns the files sealed (what ``leftovers`` and ``guard`` watch)."""
     modules = [importlib.import_module(n) for n in names]
+    _IN_SEALED_FILE.clear()
     for module in modules:
         _SEALED_FILES.add(os.path.realpath(module.__file__))
         cached = getattr(module, "__cached__", None)
@@ -167,12 +181,16 @@ def clean_modules(prefix: str) -> None:
     """Clean the namespaces of every module named ``prefix`` or ``prefix.*`` (the engines'
     registries and caches, the package's cached names) as ``seal_modules`` cleaned the
     sealed ones."""
-    for name, module in list(sys.modules.items()):
-        if module is not None and (name == prefix or name.startswith(prefix + ".")) and (
-                name != __name__):
-            for key, value in list(vars(module).items()):
-                if not key.startswith("__"):
-                    setattr(module, key, _clean(value))
+    _NAMESPACES.update(id(vars(m)) for m in list(sys.modules.values()) if m is not None)
+    try:
+        for name, module in list(sys.modules.items()):
+            if module is not None and (name == prefix or name.startswith(prefix + ".")) and (
+                    name != __name__):
+                for key, value in list(vars(module).items()):
+                    if not key.startswith("__"):
+                        setattr(module, key, _clean(value))
+    finally:
+        _NAMESPACES.clear()
 
 
 def leftovers() -> list[str]:
