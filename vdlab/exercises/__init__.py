@@ -35,6 +35,14 @@ Values computed from vdlab's reference are never praised: use_or_reference
 remembers, for the session, which exercises fell back to vdlab's function, and
 check_answer does not check an answer that uses one of them (Answer.uses).
 
+In the notebook these rules help a student who means well; they are not what the
+points rest on. When an instructor grades (vdlab/grading/sealed.py), the student's
+kernel is sealed: vdlab's references and ready-made answers do not exist in it
+(vdlab/sandbox/seal.py), and check, check_answer, check_program and use_or_reference
+ask a judge in the grader's own process, which calls the student's function from
+there and keeps each grade cell's verdict out of the student's reach (_remote.py,
+vdlab/grading/judge.py).
+
 Adding an exercise: write an ``Exercise`` spec and ``register`` it; adding a
 numeric answer: an ``Answer`` and ``register_answer``. vdlab/exercises/_spec.py
 says how, step by step; vdlab/sessions/pendulum/exercises.py is the shortest real spec.
