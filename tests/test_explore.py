@@ -133,9 +133,12 @@ def test_one_mass_mode_uses_the_handout_440_kg_and_9_8():
     assert e.sliders["ms"].disabled and not e.sliders["m"].disabled
 
 
+@pytest.mark.timeout(60)
 def test_tyre_explorer_reports_the_stop_matching_the_invariant():
-    """Braking at T from 100 km/h stops at V0 (m R + J/R) / |T| (exact invariant)."""
-    e = explore.tyre().explorer
+    """Braking at T from 100 km/h stops at V0 (m R + J/R) / |T| (exact invariant).
+
+    A 10 s run, given: the default run is long enough for the pad's stop (run_length)."""
+    e = explore.tyre(t_end=10.0).explorer
     e.sliders["T"].value = -200.0
     t, Vx = drawn(e, "Vx")
     assert (100 / 3.6) * (300 * 0.3 + 1 / 0.3) / 200 > 10  # 12.96 s: past the window
