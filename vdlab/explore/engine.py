@@ -34,9 +34,11 @@ from __future__ import annotations
 import asyncio
 import base64
 import collections
+import functools
 import inspect
 import io
 import math
+import sys
 import time
 import uuid
 import weakref
@@ -56,8 +58,8 @@ from vdlab.explore.spec import Model
 from vdlab.parameters import Parameter
 from vdlab.sandbox.student_code import TIME_LIMIT
 
-__all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits", "nice_limit",
-           "who_runs"]
+__all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits",
+           "is_vdlab_reference", "nice_limit", "who_runs", "whose"]
 
 # A frame may take TIME_LIMIT (student_code's); then the figure says what was stopped (a
 # student's endless loop).
@@ -98,12 +100,46 @@ def check_function(eom: object, name: str, call: str, n_args: int) -> Callable:
     return eom
 
 
+def is_vdlab_reference(function: object) -> bool:
+    """True for vdlab's own function: one of a vdlab module (vdlab.pendulum_eom, what
+    use_or_reference hands back when the student's fails its check), a partial of one, or
+    an exercise's reference. A student's function that passed use_or_reference comes back
+    wrapped with functools.wraps, so it keeps the student's module: theirs."""
+    func = _unwrapped(function)
+    module = getattr(func, "__module__", None) or ""
+    if module == "vdlab" or module.startswith("vdlab."):
+        return True
+    # an exercise's reference can only have come from vdlab.exercises once it is imported
+    exercises = sys.modules.get("vdlab.exercises")
+    return exercises is not None and any(
+        func is ex.reference for ex in exercises.EXERCISES.values())
+
+
+def whose(function: Callable, name: str = "function", html: bool = False) -> str:
+    """"vdlab's reference quarter_2mass_eom" or "your my_eom": whose function runs, by
+    its own name (``name`` if it has none, e.g. a callable object); ``html`` puts the
+    name in <code>."""
+    own = getattr(_unwrapped(function), "__name__", None)
+    shown = own if isinstance(own, str) and own.isidentifier() else name
+    if html:
+        shown = f"<code>{shown}</code>"
+    return f"vdlab's reference {shown}" if is_vdlab_reference(function) else f"your {shown}"
+
+
 def who_runs(*functions: Callable | None) -> str:
-    """The words for the time limit's message: the student's function if one is given."""
+    """The words for the time limit's message: whose functions the solve calls, e.g.
+    "Your function my_eom or vdlab's reference quarter_2mass_eom"; "The solve" if none."""
     given = [f for f in functions if f is not None]
     if not given:
         return "The solve"
-    return "Your function " + " or ".join(getattr(f, "__name__", "eom") for f in given)
+    text = " or ".join(whose(f).replace("your ", "your function ", 1) for f in given)
+    return text[0].upper() + text[1:] if text.startswith("your") else text
+
+
+def _unwrapped(function: object) -> object:
+    while isinstance(function, functools.partial):
+        function = function.func
+    return function
 
 
 def check_t_end(model: Model, t_end: object) -> float:

@@ -7,7 +7,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit, who_runs
+from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit, who_runs, whose
 from vdlab.explore.solve import integrate
 from vdlab.explore.spec import Line, Model, Panel
 from vdlab.parameters import DISPLAY_UNITS
@@ -58,9 +58,11 @@ def pendulum_model(eom: Callable | None = None) -> Model:
         return {"t": t, "theta": ANGLE.to_display(Z[:, 0]), "omega": RATE_FACTOR * Z[:, 1],
                 "x": x, "y": y, "L": v["L"]}
 
+    runs = "" if eom is None else f"{whose(eom, 'pendulum_eom', html=True)}; "
+
     def summary(v: dict, _r: dict) -> str:
         period = 2 * math.pi * math.sqrt(v["L"] / v["g"]) if v["g"] > 0 else math.inf
-        return f"small-angle period 2π√(L/g) = <b>{period:.2f} s</b>"
+        return f"{runs}small-angle period 2π√(L/g) = <b>{period:.2f} s</b>"
 
     return Model(
         "pendulum", "Pendulum explorer — Session 1", P, ("L", "b", "m", "theta0", "g"), solve,

@@ -9,20 +9,19 @@ after each of the road's breakpoints, so a step's or a ramp's peak is drawn.
 
 from __future__ import annotations
 
-import functools
 import inspect
 from collections.abc import Callable
 
 import numpy as np
 
-from vdlab.explore.engine import ExplorerBox, check_function, explorer
+from vdlab.explore.engine import ExplorerBox, check_function, explorer, who_runs, whose
 from vdlab.explore.solve import InputPiece, integrate, linear_response, output_times
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.parameters import DISPLAY_UNITS, ParameterTable
 from vdlab.sessions.quarter_car import quarter_car as physics
 from vdlab.sessions.quarter_car import ride, roads
 
-__all__ = ["quarter_car", "quarter_car_model", "vdlab_name", "whose"]
+__all__ = ["quarter_car", "quarter_car_model"]
 
 ONE, TWO = physics.PARAMETERS_1MASS, physics.PARAMETERS_2MASS
 PARAMETERS = ParameterTable(
@@ -39,40 +38,7 @@ TRAVEL_UNIT, TRAVEL_FACTOR = DISPLAY_UNITS["mm"]
 HANDOUT_ROAD = {1: "sine", 2: "step"}
 CALLS = {1: "quarter_1mass_eom(t, z, g, m, K, c)",
          2: "quarter_2mass_eom(t, z, g, mu, ms, K, kt, c)"}
-
-
-
-def vdlab_name(eom: Callable) -> str | None:
-    """The name of ``eom`` if it is vdlab's own function (the exercise's reference, which
-    use_or_reference hands back when the student's fails its check, or a partial of it),
-    else None: the student's. A student's function that passed comes back from
-    use_or_reference wrapped with functools.wraps, so it keeps the student's module."""
-    func = eom
-    while isinstance(func, functools.partial):
-        func = func.func
-    module = getattr(func, "__module__", None) or ""
-    if func in (physics.quarter_1mass_eom, physics.quarter_2mass_eom) or (
-            module == "vdlab" or module.startswith("vdlab.")):
-        return getattr(func, "__name__", "function")
-    return None
-
-
-def whose(eom: Callable, html: bool = False) -> str:
-    """"vdlab's reference quarter_2mass_eom" or "your student_eom": who runs, by name."""
-    vdlab = vdlab_name(eom)
-    name = vdlab or getattr(eom, "__name__", None) or "function"
-    shown = f"<code>{name}</code>" if html else name
-    return f"vdlab's reference {shown}" if vdlab else f"your {shown}"
-
-
-def _who_runs(*eoms: Callable | None) -> str:
-    """The words for the time limit's message: whose functions the solve calls."""
-    given = [e for e in eoms if e is not None]
-    if not given:
-        return "The solve"
-    words = [whose(e).replace("your ", "your function ", 1) for e in given]
-    text = " or ".join(words)
-    return "Y" + text[1:] if text.startswith("your") else text
+NAMES = {1: "quarter_1mass_eom", 2: "quarter_2mass_eom"}
 
 
 def road_pieces(road: roads.SineRoad | roads.StepRoad, t_end: float) -> list[InputPiece]:
@@ -177,7 +143,8 @@ def quarter_car_model(eom_1mass: Callable | None = None,
             off["amplitude"] = "sine road only"
         eom = student[n]
         if eom is not None and not _takes_road(eom):
-            off.update(dict.fromkeys(ROAD_CONTROLS, f"{whose(eom)} has no road= argument"))
+            reason = f"{whose(eom, NAMES[n])} has no road= argument"
+            off.update(dict.fromkeys(ROAD_CONTROLS, reason))
         return off
 
     def summary(v: dict, _r: dict) -> str:
@@ -189,7 +156,7 @@ def quarter_car_model(eom_1mass: Callable | None = None,
                 text += ("; on an ideal step the damper's impulse is lost (no function "
                          "value can carry it): give the step a rise time")
             return text
-        who = whose(eom, html=True)
+        who = whose(eom, NAMES[n], html=True)
         if _takes_road(eom):
             return f"{who}, driven by the road chosen here"
         return (f"{who} on its own road: road controls are off because it has no "
@@ -209,7 +176,7 @@ def quarter_car_model(eom_1mass: Callable | None = None,
                   ylim=(-250, 50)),
         ),
         choices=(MASSES, ROAD), study=("xs", "acc"), summary=summary, disabled=disabled,
-        what=_who_runs(eom_1mass, eom_2mass))
+        what=who_runs(eom_1mass, eom_2mass))
 
 
 def quarter_car(eom_1mass: Callable | None = None, eom_2mass: Callable | None = None, *,

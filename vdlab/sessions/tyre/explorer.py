@@ -13,7 +13,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit
+from vdlab.explore.engine import ExplorerBox, check_function, explorer, nice_limit, who_runs, whose
 from vdlab.explore.solve import integrate
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.ode.solver import event
@@ -57,16 +57,6 @@ def _first_crossing(t: np.ndarray, y: np.ndarray, noise: float) -> float | None:
         return None
     k = below[0]
     return float(t[0]) if k == 0 else float(np.interp(0.0, [-y[k - 1], -y[k]], [t[k - 1], t[k]]))
-
-
-def whose(eom: Callable, name: str = "tyre_forces_eom") -> str:
-    """Whose function runs, in words: "vdlab's reference tyre_forces_eom" for a function of
-    a vdlab module (what use_or_reference falls back to), else "your tyre_forces_eom"."""
-    func = getattr(eom, "func", eom)  # (a functools.partial of it)
-    module = getattr(func, "__module__", "") or ""
-    if module == "vdlab" or module.startswith("vdlab."):
-        return f"vdlab's reference {name}"
-    return f"your {getattr(func, '__name__', name)}"
 
 
 def run_length(values: dict) -> float:
@@ -139,7 +129,7 @@ def tyre_model(eom: Callable | None = None) -> Model:
         eom = check_function(eom, "eom", "tyre_forces_eom(t, z, m, J, R, B, C, D, T)", 9)
 
     takes_slip = eom is None or _takes_slip(eom)
-    runs = "vdlab's model" if eom is None else whose(eom)
+    runs = "vdlab's model" if eom is None else whose(eom, "tyre_forces_eom")
 
     def solve(v: dict) -> dict:
         m, J, R, B, C, D, T = (v[k] for k in ("m", "J", "R", "B", "C", "D", "T"))
@@ -226,7 +216,7 @@ def tyre_model(eom: Callable | None = None) -> Model:
             Panel("fx (kN)", custom=_magic_formula_panel),
         ),
         choices=(SLIP, BRAKE), disabled=disabled, study=("Vx", "wR"), summary=summary,
-        what="The solve" if eom is None else runs[0].upper() + runs[1:])
+        what=who_runs(eom))
 
 
 def tyre(eom: Callable | None = None, *, scale: float = 1.0, t_end: float | None = None,
