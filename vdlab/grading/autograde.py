@@ -5,115 +5,83 @@ ASSIGNMENT`` has run (its gradebook.db knows the grade cells) and the
 submissions are in COURSE/submitted/STUDENT/ASSIGNMENT/*.ipynb, as ``nbgrader
 collect`` or ``nbgrader zip_collect`` leaves them.
 
+Before grading anything, the course, the gradebook, the assignment, its source
+notebooks, the options and the CSV's path are checked (inputs.py), and each
+submission is read: one that is not a notebook, is named other than the
+source's or has a grade cell the source does not have is refused, with the
+file and the reason.
+
 nbgrader autogrades one submission at a time. Here each student is graded by
 nbgrader's own autograde in a course folder of its own (a copy of the gradebook
-and of that one submission), ``--workers`` of them side by side; the results are
-then written into COURSE's gradebook (so ``nbgrader export`` and the formgrader
-see them), the autograded notebooks into COURSE/autograded/ and nbgrader's
-feedback into COURSE/feedback/STUDENT/ASSIGNMENT/*.html, and the CSV
-COURSE/grades-ASSIGNMENT.csv gets one row per student:
-
-    student, status, score, max_score, bonus, then for each grade cell in notebook
-    order its points and "<grade id>: why" with the checker's message for each
-    lost point ("to grade by hand" for a written answer).
+and of that one submission, removed afterwards), ``--workers`` of them side by
+side (one_student.py); the results are then written into COURSE's gradebook in
+place (gradebook.py: manual grades, comments and submission times kept), the
+autograded notebooks into COURSE/autograded/ and nbgrader's feedback into
+COURSE/feedback/STUDENT/ASSIGNMENT/*.html, and the CSV COURSE/grades-ASSIGNMENT.csv
+gets one row per student (report.py describes its columns). ``--lms canvas`` or
+``--lms moodle`` also writes the grade file that LMS imports.
 
 Time limits: a function a check calls stops after vdlab's TIME_LIMIT; any cell
-after ``--cell-timeout`` s (nbgrader interrupts it and grades the rest); a whole
+after ``--cell-timeout`` s (nbgrader interrupts it and grades the rest; a cell
+that ignores the interrupt is stopped by restarting the kernel); a whole
 submission after ``--submission-timeout`` s. A kernel that dies gives the status
-"grading failed: the kernel died in cell N", never a silent 0.
+"grading failed: the kernel died in cell N", never a silent 0. For each failed
+student nbgrader's log is kept in COURSE/logs/STUDENT-ASSIGNMENT.log.
+
+The exit status is 0 when every submission was graded, 1 when one was refused or
+failed or there was none to grade, 2 for an input that cannot be graded.
 """
 
 # vdlab extra: grading
 from __future__ import annotations
 
 import argparse
-import csv
 import json
-import os
+import re
 import shutil
 import subprocess
 import sys
 import tempfile
 import time
-import warnings
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
 from pathlib import Path
 
-import nbformat
-
+from vdlab.grading import gradebook, inputs, report
 from vdlab.grading.cells import MARK
+from vdlab.grading.inputs import Course, GradingInputError
+from vdlab.grading.report import GradeCell, Row, write_csv
+from vdlab.grading.resources import default_workers
+
+__all__ = ["GradeCell", "Row", "grade_class", "grade_cells", "main", "write_csv"]
 
 CELL_TIMEOUT = 60  # [s] any one cell (nbgrader's Execute.timeout)
 SUBMISSION_TIMEOUT = 900  # [s] all of one student's grading
 
 
-@dataclass
-class GradeCell:
-    notebook: str
-    grade_id: str
-    points: float
-    bonus: bool
-    manual: bool
-
-
-@dataclass
-class Row:
-    student: str
-    status: str = "graded"
-    scores: dict = field(default_factory=dict)  # grade id -> points (None: by hand)
-    why: dict = field(default_factory=dict)  # grade id -> the message for lost points
-    seconds: float = 0.0
-
-
-def grade_cells(source: Path) -> list[GradeCell]:
+def grade_cells(course: Course) -> list[GradeCell]:
     """The grade cells of the assignment's source notebooks, in notebook order."""
     found = []
-    for path in sorted(source.glob("*.ipynb")):
-        for cell in nbformat.read(path, as_version=4).cells:
+    for name in course.notebooks:
+        for cell in inputs.read_notebook(course.source / f"{name}.ipynb").cells:
             meta = cell.metadata.get("nbgrader", {})
             if meta.get("grade"):
-                found.append(GradeCell(path.stem, meta["grade_id"], float(meta["points"]),
+                found.append(GradeCell(name, meta["grade_id"], float(meta["points"]),
                                        bool(cell.metadata.get(MARK, {}).get("bonus")),
                                        cell.cell_type == "markdown" or meta.get("solution",
                                                                                 False)))
     return found
 
 
-def _copy_course(course: Path, assignment: str, student: str, into: Path) -> None:
+def _copy_course(course: Course, student: str, into: Path) -> None:
     """A course folder with the gradebook, the assignment's source and one submission."""
-    shutil.copy2(course / "gradebook.db", into / "gradebook.db")
-    shutil.copytree(course / "source" / assignment, into / "source" / assignment)
-    shutil.copytree(course / "submitted" / student / assignment,
-                    into / "submitted" / student / assignment)
-
-
-def _error_text(output) -> str:
-    """The checker's words from a test cell's error output."""
-    if output.ename == "AssertionError" and output.evalue:
-        return output.evalue
-    if output.ename in ("KeyboardInterrupt", "CellTimeoutError"):
-        return "the cell was stopped at the per-cell time limit"
-    if output.ename == "NameError":  # the cell that defines it is blank, or failed
-        return (f"Not done yet: {output.evalue} (the cell that computes it is still blank, "
-                "or it failed)")
-    return f"{output.ename}: {output.evalue}"
-
-
-def _messages(autograded: Path) -> dict[str, str]:
-    """grade id -> the error message of each test cell that failed."""
-    out = {}
-    for path in sorted(autograded.glob("*.ipynb")):
-        for cell in nbformat.read(path, as_version=4).cells:
-            gid = cell.metadata.get("nbgrader", {}).get("grade_id")
-            errors = [o for o in cell.get("outputs", []) if o.output_type == "error"]
-            if gid and errors:
-                out[gid] = " ".join(_error_text(errors[0]).split())
-    return out
+    shutil.copy2(course.gradebook, into / "gradebook.db")
+    shutil.copytree(course.source, into / "source" / course.assignment)
+    shutil.copytree(course.submitted(student), into / "submitted" / student / course.assignment)
 
 
 def dying_cell(path: Path, cell_timeout: int) -> int | None:
     """Run a notebook again to find the cell (1-based) in which its kernel dies."""
+    import nbformat
     from nbclient import NotebookClient
     from nbclient.exceptions import DeadKernelError
 
@@ -127,9 +95,24 @@ def dying_cell(path: Path, cell_timeout: int) -> int | None:
         client.execute()
     except DeadKernelError:
         return started[-1] + 1 if started else None
-    except Exception:  # another failure: the caller says grading failed without a cell
+    except Exception:  # another failure: the caller gives nbgrader's own reason
         return None
     return None
+
+
+# nbgrader ends its log of a failure with this line; the cause is above it
+SEE_ABOVE = "see the the above traceback"
+
+
+def cause(log: str) -> str:
+    """The real cause in nbgrader's log of a failure: the last exception line of its
+    traceback (``SomeError: message``), else its last error line."""
+    lines = [s.strip() for s in log.splitlines() if s.strip()]
+    errors = [s for s in lines if re.match(r"^[A-Za-z_][\w.]*(Error|Exception|Exit)\b", s)]
+    if errors:
+        return errors[-1][:300]
+    logged = [s for s in lines if "ERROR" in s and SEE_ABOVE not in s.lower()]
+    return (logged or lines or ["nbgrader wrote no log"])[-1][:300]
 
 
 def _failure(log: str, submitted: Path, cell_timeout: int) -> str:
@@ -139,139 +122,161 @@ def _failure(log: str, submitted: Path, cell_timeout: int) -> str:
             if cell is not None:
                 return f"grading failed: the kernel died in cell {cell} of {path.name}"
         return "grading failed: the kernel died"
-    last = [line for line in log.splitlines() if line.strip()][-1:] or ["(no log)"]
-    return f"grading failed: nbgrader could not grade it ({last[0].strip()[:200]})"
+    return f"grading failed: nbgrader could not grade it ({cause(log)})"
 
 
-def grade_one(course: Path, assignment: str, student: str, cell_timeout: int,
-              submission_timeout: int) -> tuple[Row, Path | None]:
-    """Autograde one student in a course folder of its own; (row, that folder)."""
-    row = Row(student)
-    start = time.perf_counter()
-    root = Path(tempfile.mkdtemp(prefix=f"vdlab-grade-{student}-"))
-    _copy_course(course, assignment, student, root)
-    command = [sys.executable, "-m", "vdlab.grading.one_student", str(root), assignment,
+def _run(root: Path, course: Course, student: str, cell_timeout: int,
+         submission_timeout: int) -> dict:
+    command = [sys.executable, "-m", "vdlab.grading.one_student", str(root), course.assignment,
                student, "--cell-timeout", str(cell_timeout)]
     try:
         done = subprocess.run(command, capture_output=True, text=True,
                               timeout=submission_timeout, cwd=root, check=False)
-        result = json.loads(done.stdout.strip().splitlines()[-1]) if done.stdout.strip() \
-            else {"autograde": False, "log": done.stderr}
-    except subprocess.TimeoutExpired:
-        result = {"autograde": False, "log": "", "timeout": True}
+    except subprocess.TimeoutExpired as expired:
+        return {"autograde": False, "timeout": True, "log": _text(expired.stderr)}
+    try:
+        return json.loads(done.stdout.strip().splitlines()[-1])
     except (json.JSONDecodeError, IndexError):
-        result = {"autograde": False, "log": done.stdout + done.stderr}
-    autograded = root / "autograded" / student / assignment
-    if result.get("timeout"):
-        row.status = (f"grading failed: the submission took longer than {submission_timeout} s "
-                      "(the --submission-timeout)")
-    elif not result["autograde"] or not autograded.exists():
-        row.status = _failure(result.get("log", ""), root / "submitted" / student / assignment,
-                              cell_timeout)
-    else:
-        row.why = _messages(autograded)
-        _read_scores(root, assignment, student, row)
-        if not result.get("feedback"):
-            row.status = "graded (nbgrader's feedback could not be written)"
+        return {"autograde": False, "log": done.stdout + done.stderr}
+
+
+def _text(data) -> str:
+    return data.decode("utf-8", "replace") if isinstance(data, bytes) else data or ""
+
+
+def grade_one(course: Course, student: str, cell_timeout: int, submission_timeout: int,
+              missing: dict[str, str] | None = None) -> tuple[Row, dict]:
+    """Autograde one student in a course folder of its own, removed afterwards; the row
+    and one_student's result (with "log" the path of the kept log if it failed)."""
+    row = Row(student)
+    start = time.perf_counter()
+    root = Path(tempfile.mkdtemp(prefix=f"vdlab-grade-{student}-"))
+    try:
+        _copy_course(course, student, root)
+        result = _run(root, course, student, cell_timeout, submission_timeout)
+        autograded = root / "autograded" / student / course.assignment
+        if result.get("timeout"):
+            row.status = (f"grading failed: the submission took longer than "
+                          f"{submission_timeout} s (the --submission-timeout)")
+        elif not result["autograde"] or not autograded.exists():
+            row.status = _failure(result.get("log", ""), root / "submitted" / student /
+                                  course.assignment, cell_timeout)
+        else:
+            _reasons(row, result, missing or {})
+            if not result.get("feedback"):
+                row.status = "graded (nbgrader's feedback could not be written)"
+            for folder in ("autograded", "feedback"):
+                _replace(root / folder / student / course.assignment,
+                         course.root / folder / student / course.assignment)
+        if not row.graded:
+            result["log"] = str(_keep_log(course, student, result.get("log", "")))
+            row.status += f" (nbgrader's log: {Path(result['log']).relative_to(course.root)})"
+    finally:
+        shutil.rmtree(root, ignore_errors=True)
     row.seconds = time.perf_counter() - start
-    return row, root if autograded.exists() else None
+    return row, result
 
 
-def _read_scores(root: Path, assignment: str, student: str, row: Row) -> None:
-    from nbgrader.api import Gradebook
-
-    with Gradebook(f"sqlite:///{root / 'gradebook.db'}") as gb:
-        for notebook in gb.find_submission(assignment, student).notebooks:
-            for grade in notebook.grades:
-                row.scores[grade.name] = None if grade.needs_manual_grade else float(grade.score)
-
-
-def _merge(course: Path, assignment: str, row: Row, root: Path) -> None:
-    """Put one student's grades, autograded notebooks and feedback into the course."""
-    from nbgrader.api import Gradebook, MissingEntry
-
-    with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb, \
-            Gradebook(f"sqlite:///{root / 'gradebook.db'}") as theirs:
-        gb.update_or_create_student(row.student)
-        try:
-            gb.remove_submission(assignment, row.student)
-        except MissingEntry:
-            pass
-        with warnings.catch_warnings():  # nbgrader's own SQLAlchemy 2 warnings, harmless
-            warnings.simplefilter("ignore")
-            gb.add_submission(assignment, row.student)
-        for notebook in theirs.find_submission(assignment, row.student).notebooks:
-            for grade in notebook.grades:
-                mine = gb.find_grade(grade.name, notebook.name, assignment, row.student)
-                mine.auto_score, mine.needs_manual_grade = grade.auto_score, \
-                    grade.needs_manual_grade
-            for comment in notebook.comments:
-                mine = gb.find_comment(comment.name, notebook.name, assignment, row.student)
-                mine.auto_comment = comment.auto_comment
-        gb.db.commit()
-    for folder in ("autograded", "feedback"):
-        source = root / folder / row.student / assignment
-        if source.exists():
-            target = course / folder / row.student / assignment
-            shutil.rmtree(target, ignore_errors=True)
-            shutil.copytree(source, target)
+def _reasons(row: Row, result: dict, missing: dict[str, str]) -> None:
+    """The message of each lost point; test cells the student deleted score 0, saying so
+    (nbgrader leaves them unscored)."""
+    row.why = dict(result.get("messages", {}))
+    for notebook in result.get("notebooks", {}).values():  # nbgrader's "No response."
+        for name, comment in notebook.get("comments", {}).items():
+            if comment and name not in row.why:
+                row.why[name] = comment
+    named = []
+    for gid, notebook in missing.items():
+        grade = result.get("notebooks", {}).get(notebook, {}).get("grades", {}).get(gid)
+        if grade is None:
+            continue
+        named.append(gid)
+        row.why[gid] = f"the cell {gid} was deleted from {notebook}.ipynb"
+        if grade["score"] is None and grade["max"] > 0:
+            grade["score"], grade["needs_manual_grade"] = 0.0, False
+    if named:
+        row.status = f"graded (cells deleted from the submission: {', '.join(named)})"
 
 
-def write_csv(path: Path, cells: list[GradeCell], rows: list[Row]) -> None:
-    auto = [c for c in cells if not c.manual]
-    header = ["student", "status", "score", "max_score", "bonus"]
-    for c in cells:
-        header += [c.grade_id, f"{c.grade_id}: why"]
-    with path.open("w", newline="", encoding="utf-8") as f:
-        writer = csv.writer(f)
-        writer.writerow(header)
-        for row in sorted(rows, key=lambda r: r.student):
-            failed = row.status.startswith("grading failed")
-            score = sum(row.scores.get(c.grade_id) or 0 for c in auto if not c.bonus)
-            bonus = sum(row.scores.get(c.grade_id) or 0 for c in auto if c.bonus)
-            line = [row.student, row.status, "" if failed else f"{score:g}",
-                    f"{sum(c.points for c in cells if not c.bonus):g}",
-                    "" if failed else f"{bonus:g}"]
-            for c in cells:
-                points = row.scores.get(c.grade_id)
-                if failed:
-                    line += ["", ""]
-                elif c.manual:
-                    line += ["", "to grade by hand (a written answer)"]
-                else:
-                    lost = points is not None and points < c.points
-                    line += [f"{points:g}" if points is not None else "",
-                             row.why.get(c.grade_id, "") if lost else ""]
-            writer.writerow(line)
+def _replace(source: Path, target: Path) -> None:
+    if source.exists():
+        shutil.rmtree(target, ignore_errors=True)
+        shutil.copytree(source, target)
+
+
+def _keep_log(course: Course, student: str, log: str) -> Path:
+    path = course.root / "logs" / f"{student}-{course.assignment}.log"
+    path.parent.mkdir(exist_ok=True)
+    path.write_text(log or "(nbgrader wrote no log)\n", encoding="utf-8")
+    return path
 
 
 def grade_class(course: Path, assignment: str, *, workers: int, cell_timeout: int,
                 submission_timeout: int, students: list[str] | None = None,
-                csv_path: Path | None = None) -> tuple[Path, list[Row]]:
-    """Grade every submission of ``assignment`` in ``course``; (the CSV, its rows)."""
-    course = course.resolve()
-    if not (course / "gradebook.db").exists():
-        raise FileNotFoundError(f"no gradebook.db in {course}: run `nbgrader generate_assignment "
-                                f"{assignment}` there first")
-    submitted = sorted(p.parent.name for p in (course / "submitted").glob(f"*/{assignment}"))
-    students = students or submitted
-    missing = sorted(set(students) - set(submitted))
+                csv_path: Path | None = None, lms: str | None = None,
+                progress=None) -> tuple[Path, list[Row]]:
+    """Grade every submission of ``assignment`` in ``course``; (the CSV, its rows).
+
+    Every input is checked first (GradingInputError names the one that is wrong);
+    ``progress`` is called with each row as it is finished."""
+    for value, name in ((workers, "--workers"), (cell_timeout, "--cell-timeout"),
+                        (submission_timeout, "--submission-timeout")):
+        inputs.positive(value, name)
+    checked = inputs.check_course(course, assignment)
+    path = csv_path or checked.root / f"grades-{assignment}.csv"
+    inputs.check_writable(path)
+    lms_path = checked.root / f"grades-{assignment}-{lms}.csv" if lms else None
+    if lms_path is not None:
+        inputs.check_writable(lms_path)
+    submitted = sorted(p.parent.name for p in checked.submitted().glob(f"*/{assignment}")
+                       if p.is_dir())
+    missing = sorted(set(students or []) - set(submitted))
     if missing:
-        raise ValueError(f"no submission of {assignment} for {', '.join(missing)} in "
-                         f"{course / 'submitted'}")
-    cells = grade_cells(course / "source" / assignment)
-    with ThreadPoolExecutor(max_workers=workers) as pool:
-        results = list(pool.map(lambda s: grade_one(course, assignment, s, cell_timeout,
-                                                    submission_timeout), students))
+        raise GradingInputError(f"no submission of {assignment} for {', '.join(missing)} in "
+                                f"{checked.submitted()}")
+    cells = grade_cells(checked)
+    source_ids = inputs.source_grade_ids(checked)
     rows = []
-    for row, root in results:  # one at a time: the course's gradebook has one writer
-        if root is not None:
-            _merge(course, assignment, row, root)
-            shutil.rmtree(root, ignore_errors=True)
-        rows.append(row)
-    path = csv_path or course / f"grades-{assignment}.csv"
-    write_csv(path, cells, rows)
+    todo = []
+    for student in students or submitted:
+        seen = inputs.check_submission(checked, student, source_ids)
+        if seen.refused:
+            rows.append(Row(student, status=f"refused: {seen.refused}"))
+            gradebook.record_failure(checked.root, assignment, student, rows[-1].status)
+            if progress:
+                progress(rows[-1])
+        else:
+            todo.append(seen)
+    grade_ids = {c.grade_id for c in cells}
+
+    def one(seen: inputs.Submission) -> tuple[Row, dict]:
+        graded = {g: n for g, n in seen.missing_cells.items() if g in grade_ids}
+        return grade_one(checked, seen.student, cell_timeout, submission_timeout, graded)
+
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        for row, result in pool.map(one, todo):  # one at a time: one gradebook writer
+            if row.graded:
+                row.scores = gradebook.merge(checked.root, assignment, row.student, result)
+            else:
+                gradebook.record_failure(checked.root, assignment, row.student, row.status)
+            rows.append(row)
+            if progress:
+                progress(row)
+    write_csv(path, cells, rows, keep_others=students is not None)
+    if lms_path is not None:
+        report.write_lms(lms, path, assignment, lms_path)
     return path, rows
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be > 0, got {value} (0 would mean no limit "
+                                         "or no worker)")
+    return value
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -279,30 +284,46 @@ def main(argv: list[str] | None = None) -> int:
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("course", type=Path, help="the nbgrader course folder")
     parser.add_argument("assignment", help="the assignment's name, e.g. session1")
-    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1,
-                        help="submissions graded side by side (default: one per CPU)")
-    parser.add_argument("--cell-timeout", type=int, default=CELL_TIMEOUT,
+    parser.add_argument("--workers", type=_positive_int, default=None,
+                        help="submissions graded side by side (default: as many as the CPUs "
+                             "and the memory available hold, see vdlab/grading/resources.py)")
+    parser.add_argument("--cell-timeout", type=_positive_int, default=CELL_TIMEOUT,
                         help=f"seconds any one cell may run (default {CELL_TIMEOUT})")
-    parser.add_argument("--submission-timeout", type=int, default=SUBMISSION_TIMEOUT,
+    parser.add_argument("--submission-timeout", type=_positive_int, default=SUBMISSION_TIMEOUT,
                         help=f"seconds one submission may take (default {SUBMISSION_TIMEOUT})")
     parser.add_argument("--student", action="append", help="grade only this student "
-                        "(repeatable)")
+                        "(repeatable); the CSV's other rows are kept")
     parser.add_argument("--csv", type=Path, help="where to write the CSV (default "
                         "COURSE/grades-ASSIGNMENT.csv)")
+    parser.add_argument("--lms", choices=report.LMS, help="also write the grade file this LMS "
+                        "imports: COURSE/grades-ASSIGNMENT-LMS.csv")
     args = parser.parse_args(argv)
+    workers = args.workers or default_workers()
+
+    def say(row: Row) -> None:
+        stream = sys.stdout if row.graded else sys.stderr
+        print(f"  {row.student}: {row.status}", file=stream, flush=True)
+
     try:
-        path, rows = grade_class(args.course, args.assignment, workers=max(1, args.workers),
+        path, rows = grade_class(args.course, args.assignment, workers=workers,
                                  cell_timeout=args.cell_timeout,
                                  submission_timeout=args.submission_timeout,
-                                 students=args.student, csv_path=args.csv)
-    except (FileNotFoundError, ValueError) as error:
+                                 students=args.student, csv_path=args.csv, lms=args.lms,
+                                 progress=say)
+    except GradingInputError as error:
         print(f"vdlab.grading: {error}", file=sys.stderr)
         return 2
-    failed = [r for r in rows if r.status.startswith("grading failed")]
-    print(f"graded {len(rows) - len(failed)} of {len(rows)} submissions; wrote {path}")
-    for row in failed:
-        print(f"  {row.student}: {row.status}", file=sys.stderr)
-    return 0
+    bad = [r for r in rows if not r.graded]
+    print(f"graded {len(rows) - len(bad)} of {len(rows)} submissions of {args.assignment} "
+          f"({workers} workers); wrote {path}")
+    if not rows:
+        print(f"vdlab.grading: no submissions of {args.assignment} in "
+              f"{args.course / 'submitted'} (expected STUDENT/{args.assignment}/*.ipynb)",
+              file=sys.stderr)
+    if bad:
+        print(f"vdlab.grading: {len(bad)} not graded: "
+              f"{', '.join(r.student for r in bad)} (see the status column)", file=sys.stderr)
+    return 1 if bad or not rows else 0
 
 
 if __name__ == "__main__":

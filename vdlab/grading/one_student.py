@@ -4,7 +4,24 @@ Run by ``python -m vdlab.grading`` as ``python -m vdlab.grading.one_student ROOT
 ASSIGNMENT STUDENT --cell-timeout S``: nbgrader's autograde and then its feedback,
 through nbgrader's own Python API, in a copy of the course that holds only this
 student (so several of these run side by side without sharing a gradebook).
-Prints one line of JSON: whether each step worked, and nbgrader's log.
+Cells run through vdlab.grading.execute's GuardedExecute (a cell that ignores its
+interrupt is stopped, a huge output truncated).
+
+Prints one line of JSON, a dict that later keys can be added to without breaking
+the reader (vdlab.grading.autograde reads the keys it knows):
+
+    version     1
+    autograde   whether nbgrader's autograde worked
+    feedback    whether nbgrader's feedback was written
+    log         nbgrader's log of both steps
+    submission  {"timestamp": ISO time or None} (from the submission's timestamp.txt)
+    notebooks   {notebook: {"late_penalty": points,
+                            "grades": {grade id: {"score", "max", "needs_manual_grade"}},
+                            "comments": {cell name: nbgrader's automatic comment}}}
+    messages    {grade id: the error message of its test cell, when it failed}
+
+``scores`` is the one place that reads the points; a verdict computed otherwise
+replaces its result there, before the feedback is written from the gradebook.
 """
 
 # vdlab extra: grading
@@ -15,6 +32,81 @@ import json
 import os
 import sys
 from pathlib import Path
+
+import nbformat
+
+VERSION = 1
+
+
+def scores(root: Path, assignment: str, student: str) -> dict:
+    """The submission as nbgrader's autograde left it in ROOT's gradebook: its timestamp
+    and, for each notebook, each grade cell's points and each automatic comment."""
+    from nbgrader.api import Gradebook
+
+    out: dict = {"submission": {}, "notebooks": {}}
+    with Gradebook(f"sqlite:///{root / 'gradebook.db'}") as gb:
+        submission = gb.find_submission(assignment, student)
+        stamp = submission.timestamp
+        out["submission"]["timestamp"] = stamp.isoformat() if stamp else None
+        for notebook in submission.notebooks:
+            out["notebooks"][notebook.name] = {
+                "late_penalty": notebook.late_submission_penalty,
+                "grades": {g.name: {"score": None if g.auto_score is None else float(g.auto_score),
+                                    "max": float(g.max_score),
+                                    "needs_manual_grade": bool(g.needs_manual_grade)}
+                           for g in notebook.grades},
+                "comments": {c.name: c.auto_comment for c in notebook.comments}}
+    return out
+
+
+def error_text(output) -> str:
+    """The checker's words from a test cell's error output."""
+    if output.ename == "AssertionError" and output.evalue:
+        return output.evalue
+    if output.ename == "CellTimeoutError" and output.evalue:  # the kernel was restarted
+        return output.evalue
+    if output.ename in ("KeyboardInterrupt", "CellTimeoutError"):
+        return "the cell was stopped at the per-cell time limit"
+    if output.ename == "NameError":  # the cell that defines it is blank, or failed
+        return (f"Not done yet: {output.evalue} (the cell that computes it is still blank, "
+                "or it failed)")
+    return f"{output.ename}: {output.evalue}"
+
+
+def messages(autograded: Path) -> dict[str, str]:
+    """grade id -> the error message of each test cell that failed."""
+    out = {}
+    for path in sorted(autograded.glob("*.ipynb")):
+        for cell in nbformat.read(path, as_version=4).cells:
+            gid = cell.metadata.get("nbgrader", {}).get("grade_id")
+            errors = [o for o in cell.get("outputs", []) if o.output_type == "error"]
+            if gid and errors:
+                out[gid] = " ".join(error_text(errors[0]).split())
+    return out
+
+
+def _config(root: Path, cell_timeout: int):
+    from nbconvert.preprocessors import ClearMetadataPreprocessor
+    from nbgrader.preprocessors import (
+        AssignLatePenalties,
+        CheckCellMetadata,
+        IgnorePattern,
+        LimitOutput,
+        SaveAutoGrades,
+    )
+    from traitlets.config import Config
+
+    from vdlab.grading.execute import GuardedExecute
+
+    config = Config()
+    config.CourseDirectory.root = str(root)
+    config.Execute.timeout = cell_timeout  # any cell: stopped (interrupted) after this
+    config.Execute.interrupt_on_timeout = True
+    # nbgrader's own list (nbgrader/converters/autograde.py), with GuardedExecute for Execute
+    config.Autograde.autograde_preprocessors = [
+        GuardedExecute, IgnorePattern, ClearMetadataPreprocessor, LimitOutput, SaveAutoGrades,
+        AssignLatePenalties, CheckCellMetadata]
+    return config
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -29,21 +121,21 @@ def main(argv: list[str] | None = None) -> int:
     os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ["PATH"]
     from nbgrader.apps import NbGraderAPI
     from nbgrader.coursedir import CourseDirectory
-    from traitlets.config import Config
 
-    config = Config()
-    config.CourseDirectory.root = str(args.root)
-    config.Execute.timeout = args.cell_timeout  # any cell: stopped (interrupted) after this
-    config.Execute.interrupt_on_timeout = True
+    config = _config(args.root, args.cell_timeout)
     api = NbGraderAPI(coursedir=CourseDirectory(config=config), config=config)
     graded = api.autograde(args.assignment, args.student, force=True, create=True)
-    feedback = {"success": False, "log": ""}
+    result: dict = {"version": VERSION, "autograde": bool(graded["success"]),
+                    "feedback": False, "messages": {}}
+    log = graded.get("log", "") + graded.get("error", "")
     if graded["success"]:
+        result.update(scores(args.root, args.assignment, args.student))
+        result["messages"] = messages(args.root / "autograded" / args.student / args.assignment)
         feedback = api.generate_feedback(args.assignment, args.student, force=True)
-    print(json.dumps({"autograde": bool(graded["success"]),
-                      "feedback": bool(feedback["success"]),
-                      "log": graded.get("log", "") + graded.get("error", "") +
-                      feedback.get("log", "") + feedback.get("error", "")}))
+        result["feedback"] = bool(feedback["success"])
+        log += feedback.get("log", "") + feedback.get("error", "")
+    result["log"] = log
+    print(json.dumps(result))
     return 0
 
 
