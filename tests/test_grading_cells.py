@@ -164,7 +164,9 @@ def test_the_csv_counts_bonus_points_apart_and_names_each_lost_point(tmp_path):
     write_csv(path, grade_cells, rows)
     with path.open(encoding="utf-8") as f:
         got = {r["student"]: r for r in csv.DictReader(f)}
-    assert got["ann"]["score"] == "1" and got["ann"]["max_score"] == "4"
+    # score and max_score count the same cells, the autograded ones; the written answer apart
+    assert got["ann"]["score"] == "1" and got["ann"]["max_score"] == "3"
+    assert got["ann"]["written_max"] == "1"
     assert got["ann"]["bonus"] == "1"
     assert got["ann"]["test_b: why"] == "z2dot is wrong." and got["ann"]["test_a: why"] == ""
     assert got["ann"]["essay: why"] == "to grade by hand (a written answer)"
