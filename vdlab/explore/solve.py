@@ -11,6 +11,15 @@
   control, no tolerance), since zdot = A z + B u(t) + d has a closed-form
   solution on each piece. The model's explorer cuts its input into the pieces.
 
+* A student's function that is such a linear model: ``exact_if_affine`` finds
+  A, B and d by calling it (a column of A per unit state, B and d at a few times
+  where the input differs), solves like ``linear_response`` and then calls the
+  function at every output time along that solution: only if it gives
+  A z + B u + d there, to round-off, is the answer used; otherwise (nonlinear, a
+  road or time of its own, an error) it is None and the function is run as
+  written with ``integrate``. A frame then calls the function ~830 times instead
+  of ~2800 (ode45's stages and the acceleration's), and draws the exact curves.
+
 ``output_times`` is a grid for such a model: even, plus finer points after the
 input's breakpoints (a step, a ramp), so that the peaks they kick appear.
 """
@@ -25,7 +34,8 @@ from threadpoolctl import ThreadpoolController
 
 from vdlab.ode import solver
 
-__all__ = ["InputPiece", "expm", "integrate", "linear_response", "output_times"]
+__all__ = ["AFFINE_RTOL", "InputPiece", "exact_if_affine", "expm", "integrate",
+           "linear_response", "output_times"]
 
 # The stiff path's tolerances: rtol ten times tighter than ode45's default 1e-3, which
 # costs LSODA few steps and keeps the curves' error far below a pixel (tests measure it);
@@ -193,3 +203,82 @@ def linear_response(A: np.ndarray, B: np.ndarray, d: np.ndarray, z0: Sequence[fl
                 last = times[inside[-1]]
             z = particular(end)[0] + scipy.linalg.expm(A * (end - last)) @ e
     return Z
+
+
+# A function counts as affine where it gives A z + B u + d within this much of the size of
+# the terms (|A| |z| + |B| |u| + |d|): round-off is ~1e-15 of it; a nonlinearity this small
+# changes no curve by a pixel.
+AFFINE_RTOL = 1e-8
+
+
+def exact_if_affine(fun: Callable, times: np.ndarray, z0: Sequence[float], U: np.ndarray,
+                    pieces: list[InputPiece]) -> tuple[np.ndarray, np.ndarray] | None:
+    """(Z, F): the exact solution of dz/dt = fun(t, z) at ``times`` and fun(t, z) along it,
+    if fun is A z + B u(t) + d with the input u known; else None (then solve it as written).
+
+    ``U`` is u at ``times`` (one row per time) and ``pieces`` the same u as InputPieces
+    (for linear_response). fun gets read-only states, like the solver's; any error it
+    raises here means None: the solve as written then meets it and reports it.
+    """
+    times = np.asarray(times, dtype=float)
+    U = np.asarray(U, dtype=float).reshape(times.size, -1)
+    n = len(z0)
+    try:
+        model = _identify(fun, times, U, n)
+        if model is None:
+            return None
+        A, B, d = model
+        Z = linear_response(A, B, d, z0, times, pieces)
+        Z.flags.writeable = False  # the rows go to fun, as the solver's would
+        F = np.array([_value(fun, t, z, n) for t, z in zip(times, Z, strict=True)])
+    except Exception:  # (a time limit's StudentCodeTimeout is no Exception: it passes)
+        return None
+    return (Z, F) if _is_affine(F, Z, U, A, B, d) else None
+
+
+def _value(fun: Callable, t: float, z: np.ndarray, n: int) -> np.ndarray:
+    out = np.asarray(fun(float(t), z), dtype=float).ravel()
+    if out.shape != (n,):
+        raise ValueError("not a state derivative")  # the solve as written says what it is
+    return out
+
+
+def _state(z: np.ndarray) -> np.ndarray:
+    z = np.array(z, dtype=float)
+    z.flags.writeable = False
+    return z
+
+
+def _identify(fun: Callable, times: np.ndarray, U: np.ndarray, n: int):
+    """(A, B, d) if fun looks affine at a few points, else None.
+
+    A from unit states at the first time; B and d from z = 0 at the fewest times whose
+    inputs span all of U's (pivoted QR picks them); then two other states and times
+    must fit, so a nonlinear function is told apart after n + a few calls.
+    """
+    m = U.shape[1]
+    rows = np.column_stack([U, np.ones(times.size)])
+    _q, r, order = scipy.linalg.qr(rows.T, mode="economic", pivoting=True)
+    rank = int(np.sum(np.abs(np.diag(r)) > 1e-12 * abs(r[0, 0])))
+    picked = order[:rank]
+    at_rest = np.array([_value(fun, times[k], _state(np.zeros(n)), n) for k in picked])
+    Bd = np.linalg.lstsq(rows[picked], at_rest, rcond=None)[0].T  # [B | d]
+    B, d = Bd[:, :m], Bd[:, m]
+    first = int(picked[0])
+    A = np.column_stack([_value(fun, times[first], _state(np.eye(n)[j]), n) - at_rest[0]
+                         for j in range(n)])
+    # two more points: another time each and a state of every entry at once
+    rng = np.random.default_rng(0)
+    trial = rng.integers(0, times.size, 2)
+    Z = rng.uniform(-1.0, 1.0, (2, n))
+    F = np.array([_value(fun, times[k], _state(z), n) for k, z in zip(trial, Z, strict=True)])
+    return (A, B, d) if _is_affine(F, Z, U[trial], A, B, d) else None
+
+
+def _is_affine(F: np.ndarray, Z: np.ndarray, U: np.ndarray, A: np.ndarray, B: np.ndarray,
+               d: np.ndarray) -> bool:
+    """F = A z + B u + d row by row, within AFFINE_RTOL of the terms' size."""
+    with np.errstate(all="ignore"):
+        fit = Z @ A.T + U @ B.T + d
+        size = np.abs(Z) @ np.abs(A).T + np.abs(U) @ np.abs(B).T + np.abs(d)
+        return bool(np.all(np.abs(F - fit) <= AFFINE_RTOL * size))

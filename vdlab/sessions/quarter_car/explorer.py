@@ -1,8 +1,10 @@
 """The quarter-car explorer (Session 2): displacements, body acceleration, travel.
 
 vdlab's own model is solved exactly (vdlab.explore.solve.linear_response): it
-is linear, and each road is a constant plus a sinusoid between breakpoints. A
-student's function is solved with the course's ODE solver instead. Both are
+is linear, and each road is a constant plus a sinusoid between breakpoints. So
+is a student's function that is linear in z and the road (found by calling it,
+and checked along the answer: vdlab.explore.solve.exact_if_affine); any other is
+solved as written with the course's ODE solver. All are
 shown at the same times (vdlab.explore.solve.output_times): an even grid, finer
 after each of the road's breakpoints, so a step's or a ramp's peak is drawn.
 """
@@ -15,7 +17,13 @@ from collections.abc import Callable
 import numpy as np
 
 from vdlab.explore.engine import ExplorerBox, check_function, explorer, who_runs, whose
-from vdlab.explore.solve import InputPiece, integrate, linear_response, output_times
+from vdlab.explore.solve import (
+    InputPiece,
+    exact_if_affine,
+    integrate,
+    linear_response,
+    output_times,
+)
 from vdlab.explore.spec import Choice, Line, Model, Panel
 from vdlab.parameters import DISPLAY_UNITS, ParameterTable
 from vdlab.sessions.quarter_car import quarter_car as physics
@@ -125,9 +133,17 @@ def quarter_car_model(eom_1mass: Callable | None = None,
 
             def rhs(t, z):
                 return eom(t, z, *args, **extra)
-            times, Z = integrate(rhs, times, np.zeros(2 * n), breakpoints=road.breakpoints)
-            Z.flags.writeable = False  # the rows go to the student's function again
-            acc = physics.body_acceleration(times, Z, rhs)
+            # the same physics is linear too: solved exactly if the function is (it is
+            # called along the answer to make sure), else step by step as written
+            exact = exact_if_affine(rhs, times, np.zeros(2 * n), np.column_stack(road(times)),
+                                    road_pieces(road, times[-1]))
+            if exact is not None:
+                Z, F = exact
+                acc = F[:, 1]  # the student's function's own, as body_acceleration gives it
+            else:
+                times, Z = integrate(rhs, times, np.zeros(2 * n), breakpoints=road.breakpoints)
+                Z.flags.writeable = False  # the rows go to the student's function again
+                acc = physics.body_acceleration(times, Z, rhs)
         y = road(times)[0]
         below = Z[:, 2] if n == 2 else y
         return {"t": times, "xs": Z[:, 0], "xu": Z[:, 2] if n == 2 else None, "y": y,
