@@ -128,7 +128,10 @@ def _failure(log: str, submitted: Path, cell_timeout: int) -> str:
 def _run(root: Path, course: Course, student: str, cell_timeout: int,
          submission_timeout: int) -> dict:
     command = [sys.executable, "-m", "vdlab.grading.one_student", str(root), course.assignment,
-               student, "--cell-timeout", str(cell_timeout)]
+               student, "--cell-timeout", str(cell_timeout),
+               # the student's sealed kernel may read neither the course nor the folders
+               # where the other students are being graded
+               "--deny", str(course.root), "--deny", str(root.parent)]
     try:
         done = subprocess.run(command, capture_output=True, text=True,
                               timeout=submission_timeout, cwd=root, check=False)
@@ -145,12 +148,14 @@ def _text(data) -> str:
 
 
 def grade_one(course: Course, student: str, cell_timeout: int, submission_timeout: int,
-              missing: dict[str, str] | None = None) -> tuple[Row, dict]:
-    """Autograde one student in a course folder of its own, removed afterwards; the row
-    and one_student's result (with "log" the path of the kept log if it failed)."""
+              missing: dict[str, str] | None = None, *,
+              workspace: Path | None = None) -> tuple[Row, dict]:
+    """Autograde one student in a course folder of its own (in ``workspace``, the folder
+    of this grading run), removed afterwards; the row and one_student's result (with
+    "log" the path of the kept log if it failed)."""
     row = Row(student)
     start = time.perf_counter()
-    root = Path(tempfile.mkdtemp(prefix=f"vdlab-grade-{student}-"))
+    root = Path(tempfile.mkdtemp(prefix=f"vdlab-grade-{student}-", dir=workspace))
     try:
         _copy_course(course, student, root)
         result = _run(root, course, student, cell_timeout, submission_timeout)
@@ -249,19 +254,25 @@ def grade_class(course: Path, assignment: str, *, workers: int, cell_timeout: in
             todo.append(seen)
     grade_ids = {c.grade_id for c in cells}
 
+    workspace = Path(tempfile.mkdtemp(prefix="vdlab-grading-"))  # every student's copy
+
     def one(seen: inputs.Submission) -> tuple[Row, dict]:
         graded = {g: n for g, n in seen.missing_cells.items() if g in grade_ids}
-        return grade_one(checked, seen.student, cell_timeout, submission_timeout, graded)
+        return grade_one(checked, seen.student, cell_timeout, submission_timeout, graded,
+                         workspace=workspace)
 
-    with ThreadPoolExecutor(max_workers=workers) as pool:
-        for row, result in pool.map(one, todo):  # one at a time: one gradebook writer
-            if row.graded:
-                row.scores = gradebook.merge(checked.root, assignment, row.student, result)
-            else:
-                gradebook.record_failure(checked.root, assignment, row.student, row.status)
-            rows.append(row)
-            if progress:
-                progress(row)
+    try:
+        with ThreadPoolExecutor(max_workers=workers) as pool:
+            for row, result in pool.map(one, todo):  # one at a time: one gradebook writer
+                if row.graded:
+                    row.scores = gradebook.merge(checked.root, assignment, row.student, result)
+                else:
+                    gradebook.record_failure(checked.root, assignment, row.student, row.status)
+                rows.append(row)
+                if progress:
+                    progress(row)
+    finally:
+        shutil.rmtree(workspace, ignore_errors=True)
     write_csv(path, cells, rows, keep_others=students is not None)
     if lms_path is not None:
         report.write_lms(lms, path, assignment, lms_path)

@@ -42,6 +42,7 @@ class Judge:
         self.address = str(Path(directory) / "judge.sock")
         self.verdicts: dict[str, dict] = {}
         self.requests = 0
+        self.failure = ""  # why the sealed kernel could not start, if it could not
         exercises.use_hidden_seed(secrets.randbelow(2**31))
         self._server = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
         self._server.bind(self.address)

@@ -35,6 +35,8 @@ from pathlib import Path
 
 import nbformat
 
+from vdlab.grading import sealed
+
 VERSION = 1
 
 
@@ -115,6 +117,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("assignment")
     parser.add_argument("student")
     parser.add_argument("--cell-timeout", type=int, required=True)
+    parser.add_argument("--deny", type=Path, action="append", default=[],
+                        help="a folder the student's sealed kernel may not read (repeatable)")
     args = parser.parse_args(argv)
 
     # nbgrader runs the alembic command of this environment (its gradebook's migrations)
@@ -123,14 +127,28 @@ def main(argv: list[str] | None = None) -> int:
     from nbgrader.coursedir import CourseDirectory
 
     config = _config(args.root, args.cell_timeout)
-    api = NbGraderAPI(coursedir=CourseDirectory(config=config), config=config)
-    graded = api.autograde(args.assignment, args.student, force=True, create=True)
+    # sealed: the notebook runs in a kernel without vdlab's answers; its checks are judged
+    # here, and the points are the judge's verdicts (vdlab/grading/sealed.py)
+    with sealed.grading_kernel(config, args.root, args.deny) as judge:
+        api = NbGraderAPI(coursedir=CourseDirectory(config=config), config=config)
+        graded = api.autograde(args.assignment, args.student, force=True, create=True)
     result: dict = {"version": VERSION, "autograde": bool(graded["success"]),
-                    "feedback": False, "messages": {}}
+                    "feedback": False, "messages": {}, "sealed": True,
+                    "judged": judge.requests}
     log = graded.get("log", "") + graded.get("error", "")
+    if judge.failure:
+        log += f"\n[ERROR] vdlab's sealed grading kernel could not start:\n{judge.failure}"
+    autograded = args.root / "autograded" / args.student / args.assignment
     if graded["success"]:
+        why = sealed.score(args.root / "gradebook.db", args.assignment, args.student,
+                           judge.verdicts)
         result.update(scores(args.root, args.assignment, args.student))
-        result["messages"] = messages(args.root / "autograded" / args.student / args.assignment)
+        # the judge's words; where no check reached it, what the cell raised (words only:
+        # the points are the judge's either way)
+        raised = messages(autograded)
+        result["messages"] = {gid: raised[gid] if text == sealed.NOT_REACHED and gid in raised
+                              else text for gid, text in why.items()}
+        sealed.hide_hidden_tests(autograded)
         feedback = api.generate_feedback(args.assignment, args.student, force=True)
         result["feedback"] = bool(feedback["success"])
         log += feedback.get("log", "") + feedback.get("error", "")

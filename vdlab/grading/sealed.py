@@ -59,6 +59,9 @@ def grading_kernel(config, root: Path, deny: list[Path]) -> Iterator[Judge]:
     try:
         with judge:
             yield judge
+        failure = scratch / sealed_kernel.FAILURE
+        if failure.exists():  # (the kernel's own words, for the instructor's log)
+            judge.failure = failure.read_text(encoding="utf-8")
     finally:
         os.environ.clear()
         os.environ.update(saved)

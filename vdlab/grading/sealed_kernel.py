@@ -25,6 +25,7 @@ import importlib
 import os
 import pkgutil
 import sys
+import traceback
 from pathlib import Path
 
 import vdlab
@@ -34,17 +35,25 @@ from vdlab.sandbox import seal
 JUDGE = "VDLAB_JUDGE"  # where the judge listens (a Unix socket)
 DENY = "VDLAB_SEALED_DENY"  # folders the student's code may not read (os.pathsep-separated)
 TMP = "VDLAB_SEALED_TMP"  # the one folder besides the student's own it may write in
+FAILURE = "sealed-kernel-failed.txt"  # in $VDLAB_SEALED_TMP: why the kernel could not start
 ENGINES = ("exercises", "explore", "animate", "plots", "figures")  # imported before sealing
 
 
 def sealed_module_names() -> list[str]:
-    """Every module of every session folder except its record and what the handout gives."""
+    """Every module of every session folder except its record and the modules the handout
+    gives (Session.given)."""
     names = []
     for session, folder in zip(sessions.SESSIONS.values(), _session_folders(), strict=True):
         for info in pkgutil.iter_modules([str(folder)]):
             if info.name not in session.given:
                 names.append(session.module(info.name))
     return names
+
+
+def given_functions() -> list[str]:
+    """The single functions the handout gives in sealed modules ("module.function")."""
+    return [session.module(entry) for session in sessions.SESSIONS.values()
+            for entry in session.given if "." in entry]
 
 
 def _session_folders() -> list[Path]:
@@ -74,7 +83,7 @@ def seal_this_process(judge: str) -> None:
     """Steps 1-3 above; raises RuntimeError if a sealed function is still reachable."""
     for part in ENGINES:  # first, in the order a notebook imports them (the engines build
         importlib.import_module(f"vdlab.{part}")  # their registries from the sessions)
-    seal.seal_modules(sealed_module_names())
+    seal.seal_modules(sealed_module_names(), keep=given_functions())
     exercises.seal_for_grading(judge, seal.stand_in)
     seal.clean_modules("vdlab")
     alive = seal.leftovers()
@@ -88,7 +97,11 @@ def main() -> None:
     from IPython.paths import get_ipython_dir
 
     judge = os.environ[JUDGE]
-    seal_this_process(judge)
+    try:
+        seal_this_process(judge)
+    except BaseException:  # the grader says why no notebook could run (sealed.FAILURE)
+        Path(os.environ[TMP], FAILURE).write_text(traceback.format_exc(), encoding="utf-8")
+        raise
     app = IPKernelApp.instance()
     app.initialize(sys.argv[1:])
     writable = [p for p in (os.environ.get(TMP), get_ipython_dir()) if p]

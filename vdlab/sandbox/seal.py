@@ -127,7 +127,7 @@ def _reaches_sealed(value: object, budget: int = 5000) -> bool:
     namespaces = _NAMESPACES or {id(vars(m)) for m in list(sys.modules.values()) if m is not None}
     while todo and len(seen) < budget:
         thing = todo.pop()
-        if id(thing) in seen or id(thing) in namespaces or isinstance(
+        if id(thing) in seen or id(thing) in namespaces or id(thing) in _KEPT or isinstance(
                 thing, types.ModuleType) or getattr(thing, "vdlab_stand_in", False):
             continue  # (a module's namespace is cleaned as a module, not through a function)
         seen.add(id(thing))
@@ -142,7 +142,8 @@ def _clean(value: object, depth: int = 0) -> object:
     """``value`` with every sealed callable in it (also inside tuples, lists, dicts)
     replaced by its stand-in, caches emptied, and anything else that holds sealed code
     (an instance of a sealed class, a spec, a model) withheld."""
-    if getattr(value, "vdlab_stand_in", False) or isinstance(value, types.ModuleType):
+    if getattr(value, "vdlab_stand_in", False) or isinstance(value, types.ModuleType) or (
+            id(value) in _KEPT):
         return value
     if _is_sealed(value):
         return stand_in(value)
@@ -160,9 +161,17 @@ def _clean(value: object, depth: int = 0) -> object:
     return stand_in(value) if callable(value) else _Withheld(name)
 
 
-def seal_modules(names: Iterable[str]) -> list[str]:
+_KEPT: set[int] = set()  # id() of the functions kept (given by the handout)
+
+
+def seal_modules(names: Iterable[str], keep: Iterable[str] = ()) -> list[str]:
     """Import the modules ``names`` and replace each sealed thing in them (see _clean) by a
-    stand-in; returns the files sealed (what ``leftovers`` and ``guard`` watch)."""
+    stand-in, except the functions ``keep`` names ("module.function", which the handout
+    gives: they keep working, on what the student passes them); returns the files sealed
+    (what ``leftovers`` and ``guard`` watch)."""
+    for dotted in keep:
+        module, _, name = dotted.rpartition(".")
+        _KEPT.add(id(getattr(importlib.import_module(module), name)))
     modules = [importlib.import_module(n) for n in names]
     _IN_SEALED_FILE.clear()
     for module in modules:
@@ -199,7 +208,7 @@ def leftovers() -> list[str]:
     alive = []
     for thing in gc.get_objects():
         if isinstance(thing, types.FunctionType | type) and not getattr(
-                thing, "vdlab_stand_in", False) and _is_sealed(thing):
+                thing, "vdlab_stand_in", False) and id(thing) not in _KEPT and _is_sealed(thing):
             alive.append(f"{thing.__module__}.{thing.__qualname__}")
     return sorted(set(alive))
 

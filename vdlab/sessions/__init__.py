@@ -43,9 +43,11 @@ class Session:
                 are also ``vdlab.plots.draw_...``
     animation   the module of its animations (``..._animation`` functions), if it has
                 one: they are also ``vdlab.animate.<...>_animation``
-    given       the folder's modules a student may use while graded, because the
-                handout gives them (the roads); sealed grading switches the others
-                off (vdlab/grading/sealed_kernel.py)
+    given       what a student may use while graded, because the handout gives it:
+                modules of the folder (``"roads"``) or single functions of one
+                (``"pendulum.measured_period"``, a tool that measures the student's own
+                run); sealed grading switches everything else off
+                (vdlab/grading/sealed_kernel.py)
     """
 
     number: int

@@ -5,4 +5,5 @@ from vdlab.sessions import Session
 
 SESSION = Session(number=1, name="pendulum", title="The damped pendulum",
                   physics=("pendulum",), notebook="01_pendulum.ipynb",
-                  diagram="diagram", animation="animation")
+                  diagram="diagram", animation="animation",
+                  given=("pendulum.measured_period",))
