@@ -237,10 +237,10 @@ def exact_if_affine(fun: Callable, times: np.ndarray, z0: Sequence[float], U: np
 
 
 def _value(fun: Callable, t: float, z: np.ndarray, n: int) -> np.ndarray:
-    out = np.asarray(fun(float(t), z), dtype=float).ravel()
-    if out.shape != (n,):
+    out = np.asarray(fun(float(t), z))
+    if out.size != n or out.dtype.kind not in "fiu":  # (complex, objects, text, ...)
         raise ValueError("not a state derivative")  # the solve as written says what it is
-    return out
+    return out.astype(float).ravel()
 
 
 def _state(z: np.ndarray) -> np.ndarray:

@@ -169,3 +169,12 @@ def test_a_write_into_z_is_still_explained():
 
     e = explore.quarter_car(eom_2mass=writes).explorer
     assert e.error is not None and "wrote into its input z" in e.error
+
+
+@pytest.mark.timeout(60)
+def test_complex_values_are_still_refused():
+    def complex_values(t, z, g, mu, ms, K, kt, c, road=None):
+        return quarter_2mass_eom(t, z, g, mu, ms, K, kt, c, road) + 0j
+
+    e = explore.quarter_car(eom_2mass=complex_values).explorer
+    assert e.error is not None and "complex values" in e.error
