@@ -92,7 +92,8 @@ def score(gradebook: Path, assignment: str, student: str, verdicts: dict) -> dic
 
 def hide_hidden_tests(folder: Path) -> None:
     """The graded notebooks in ``folder`` without their hidden tests' code (students read
-    these as feedback): each hidden block becomes one line saying it was there."""
+    these as feedback): each hidden block becomes one line saying it was there, and a test
+    cell's error keeps its words but not the traceback (which quotes the code)."""
     block = re.compile(rf"^{re.escape(BEGIN_HIDDEN)}$.*?^{re.escape(END_HIDDEN)}$", re.S | re.M)
     for path in folder.glob("*.ipynb"):
         nb = nbformat.read(path, as_version=4)
@@ -100,4 +101,7 @@ def hide_hidden_tests(folder: Path) -> None:
             if cell.cell_type == "code" and cell.metadata.get(MARK, {}).get("generated"):
                 cell.source = block.sub("# (hidden tests, at samples you have not seen)",
                                         cell.source)
+                for output in cell.get("outputs", []):  # a traceback quotes the code
+                    if output.get("output_type") == "error":
+                        output["traceback"] = [f"{output.get('ename')}: {output.get('evalue')}"]
         nbformat.write(nb, path)
