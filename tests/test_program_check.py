@@ -163,9 +163,15 @@ def test_a_label_names_its_quantity_the_longest_name_first(label, named):
     (np.linspace(10, 0, 5), np.zeros((5, 2)), None, "increasing"),
 ])
 def test_bad_inputs_get_a_message_and_never_raise(t, z, fig, words):
-    for name in engine.PROGRAMS:
-        result = check_program(name, t, z, fig)
-        assert not result.passed and words in result.message, result.message
+    for name, spec in engine.PROGRAMS.items():
+        k = len(spec.states)  # the cases are written for 2 entries: as many as the program's
+        z_k = z
+        if isinstance(z, np.ndarray) and z.ndim == 2 and z.shape[1] == 2:
+            z_k = np.zeros((z.shape[0], k))
+        elif isinstance(z, np.ndarray) and z.ndim == 2 and z.shape[1] == 3 and k == 3:
+            z_k = np.zeros((z.shape[0], 4))
+        result = check_program(name, t, z_k, fig)
+        assert not result.passed and words in result.message, (name, result.message)
 
 
 @pytest.mark.timeout(30)

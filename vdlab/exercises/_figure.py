@@ -175,8 +175,16 @@ def _squeezed(text: str) -> str:
 def names_in(text: str, aliases: list[tuple[str, ...]]) -> list[int]:
     """Which quantities the label names: the indices into ``aliases`` (one tuple of
     names per quantity), in the order they appear. The longest name wins where one
-    contains another ("thetadot" is not "theta"); the units in brackets are skipped."""
-    squeezed = _squeezed(re.sub(r"\([^()]*\)|\[[^\[\]]*\]", " ", plain(text)))
+    contains another ("thetadot" is not "theta"); the units in brackets are skipped. A
+    name of one letter ("x", "y") counts only as a word of its own: the y of "body" is
+    not the road's."""
+    words = re.split(r"[\s_]+", re.sub(r"\([^()]*\)|\[[^\[\]]*\]", " ", plain(text)))
+    squeezed = "".join(words)
+    starts, ends, at = set(), set(), 0
+    for word in words:
+        starts.add(at)
+        at += len(word)
+        ends.add(at)
     names = sorted(((_squeezed(a), k) for k, group in enumerate(aliases) for a in group),
                    key=lambda item: -len(item[0]))
     found: list[tuple[int, int]] = []
@@ -184,8 +192,13 @@ def names_in(text: str, aliases: list[tuple[str, ...]]) -> list[int]:
         if not name:
             continue
         for match in re.finditer(re.escape(name), squeezed):
-            found.append((match.start(), k))
-        squeezed = squeezed.replace(name, "\0" * len(name))
+            a, b = match.span()
+            if len(name) == 1 and name.isalpha() and not (
+                    (a in starts or not squeezed[a - 1].isalpha())
+                    and (b in ends or b == len(squeezed) or not squeezed[b].isalpha())):
+                continue
+            found.append((a, k))
+            squeezed = squeezed[:a] + "\0" * len(name) + squeezed[b:]
     return list(dict.fromkeys(k for _, k in sorted(found)))
 
 
@@ -222,12 +235,38 @@ def _close(y: np.ndarray, candidate: np.ndarray, tolerance: float) -> float | No
     return error if error <= tolerance else None
 
 
-def _identify(series: np.ndarray, columns: list[np.ndarray], program, tolerance: float):
-    """(j, unit) of the entry of z (in one of its units) that series is, or None."""
+def _columns(program, x: np.ndarray, t: np.ndarray, z: np.ndarray) -> list:
+    """Each quantity's values at the times x (the states interpolated from the run). A
+    derived quantity (the road) is given with its values just before and after each
+    time too, so that a curve drawn on either side of a jump (t <= 2 or t < 2) is it."""
+    zx = np.column_stack([np.interp(x, t, z[:, j]) for j in range(z.shape[1])])
+    span = float(t[-1] - t[0]) if len(t) > 1 else 1.0
+    columns: list = [zx[:, j] for j in range(z.shape[1])]
+    for j in range(len(program.states), len(program.quantities)):
+        columns.append(tuple(program.column(j, x + shift, zx)
+                             for shift in (0.0, -1e-9 * span, 1e-9 * span)))
+    return columns
+
+
+def _nearest(series: np.ndarray, candidate) -> np.ndarray:
+    """The candidate itself, or for a derived quantity's alternatives the one nearest to
+    the series at each time."""
+    if not isinstance(candidate, tuple):
+        return candidate
+    stacked = np.vstack(candidate)
+    if stacked.shape[1] != len(series):
+        return candidate[0]
+    pick = np.argmin(np.abs(stacked - series), axis=0)
+    return stacked[pick, np.arange(len(series))]
+
+
+def _identify(series: np.ndarray, columns: list, program, tolerance: float):
+    """(j, unit) of the quantity (in one of its units) that series is, or None."""
     best = None
-    for j, quantity in enumerate(program.states):
+    for j, quantity in enumerate(program.quantities):
         for unit, factor in quantity.units:
-            error = _close(series, factor * columns[j], tolerance)
+            candidate = factor * np.asarray(_nearest(series / factor, columns[j]))
+            error = _close(series, candidate, tolerance)
             if error is not None and (best is None or error < best[0]):
                 best = (error, (j, unit))
     return best and best[1]
@@ -251,10 +290,10 @@ def _read_curves(described: dict, t: np.ndarray, z: np.ndarray, program,
                     and x[-1] <= t[-1] + 1e-9 * span and not np.array_equal(x, np.arange(len(x))))
                 if on_t:
                     curve.against = ("time",)
-                    columns = [np.interp(x, t, z[:, j]) for j in range(z.shape[1])]
-                    curve.identity = _identify(curve.y, columns, program, tolerance)
+                    curve.identity = _identify(curve.y, _columns(program, x, t, z), program,
+                                               tolerance)
                 elif len(x) == n:
-                    columns = [z[:, j] for j in range(z.shape[1])]
+                    columns = _columns(program, t, t, z)
                     if np.array_equal(x, np.arange(n)):
                         curve.against = ("index",)
                     elif (state := _identify(x, columns, program, tolerance)) is not None:
@@ -274,17 +313,32 @@ class _FigureJudge:
     def __init__(self, program, t: np.ndarray, z: np.ndarray, curves: list[_Curve]):
         self.program, self.t, self.z, self.curves = program, t, z, curves
         self.t_name, self.z_name, _ = program.outputs
-        self.aliases = [q.names + (q.symbol,) for q in program.states]
-        self.known = {u for q in (*program.states, program.time) for u, _ in q.units}
+        self.quantities = program.quantities
+        self.aliases = [q.names + (q.symbol,) for q in self.quantities]
+        self.known = {u for q in (*self.quantities, program.time) for u, _ in q.units}
         self.problems: list[str] = []
         self.named: set[int] = set()  # quantities a message has already spoken of
+        self.found: dict[int, _Curve] = {}  # quantity -> the curve that shows it
+
+    def derived(self, j: int) -> bool:
+        return j >= len(self.program.states)
 
     def column(self, j: int) -> str:
+        if self.derived(j):
+            return self.program.derived[j - len(self.program.states)].how
         return f"{self.z_name}[:, {j}]"
 
     def what(self, j: int) -> str:
-        q = self.program.states[j]
+        q = self.quantities[j]
         return f"{q.symbol} ({q.words}, {self.column(j)})"
+
+    def where(self, j: int) -> str:
+        """Where quantity j comes from, as a clause: "xu is Z[:, 2]"."""
+        q = self.quantities[j]
+        if self.derived(j):
+            return (f"{q.symbol} is not a column of {self.z_name}: compute it from "
+                    f"{self.t_name}, {self.column(j)}")
+        return f"{q.symbol} is {self.column(j)}"
 
     def claims(self, curve: _Curve) -> list[int]:
         """The quantities the curve's legend entry (else its axis label) names."""
@@ -299,6 +353,7 @@ class _FigureJudge:
             mine.sort(key=lambda c: j not in self.claims(c))
             if mine:
                 found[j] = mine[0]
+        self.found = found
         for j, curve in found.items():
             self.labels(j, curve)
         self.time_axes(found)
@@ -309,17 +364,21 @@ class _FigureJudge:
         return self.problems
 
     def labels(self, j: int, curve: _Curve) -> None:
-        q = self.program.states[j]
+        q = self.quantities[j]
         unit = curve.identity[1]
         claims = self.claims(curve)
         if claims and j not in claims:
             said = claims[0]
             self.named |= {said}
-            self.problems.append(
-                f"The curve labelled {_quoted(curve.text())} is {self.what(j)}, not "
-                f"{self.program.states[said].symbol}: Python counts from 0, so "
-                f"{self.program.states[said].symbol} is {self.column(said)} "
-                f"(MATLAB's {self.z_name}(:,{said + 1})).")
+            symbol = self.quantities[said].symbol
+            if self.derived(said) or self.derived(j):
+                self.problems.append(f"The curve labelled {_quoted(curve.text())} is "
+                                     f"{self.what(j)}, not {symbol}: {self.where(said)}.")
+            else:
+                self.problems.append(
+                    f"The curve labelled {_quoted(curve.text())} is {self.what(j)}, not "
+                    f"{symbol}: Python counts from 0, so {symbol} is {self.column(said)} "
+                    f"(MATLAB's {self.z_name}(:,{said + 1})).")
             return
         in_entry = units_in(curve.entry, self.known)
         written = in_entry or units_in(curve.ylabel, self.known)
@@ -365,21 +424,23 @@ class _FigureJudge:
                                  f"write {example} (plt.xlabel in the plt style).")
 
     def symbols(self, found: dict[int, _Curve], ax: dict) -> str:
-        names = [self.program.states[j].symbol for j, c in found.items() if c.ax is ax]
+        names = [self.quantities[j].symbol for j, c in found.items() if c.ax is ax]
         return " and ".join(names)
 
     def missing(self, j: int) -> None:
-        q = self.program.states[j]
+        q = self.quantities[j]
         t_name, z_name = self.t_name, self.z_name
         by_index = [c for c in self.curves if c.against == ("index",)]
         whole = {c.identity[0] for c in by_index if c.identity}
-        if len(whole) >= 2 and whole >= set(self.program.plotted):
+        in_z = {k for k in self.program.plotted if not self.derived(k)}
+        every_column = set(range(len(self.program.states)))  # plot(Z) draws them all
+        if len(whole) >= 2 and whole >= every_column and j in whole:
             if not self.named.intersection(whole):
                 self.problems.append(
                     f"plot({z_name}) draws each column of {z_name} against its row number "
                     f"(0 to {len(self.t) - 1}), not against time. Plot each entry against "
                     f"{t_name}: " + ", ".join(f"plot({t_name}, {self.column(k)})"
-                                              for k in self.program.plotted) + ".")
+                                              for k in sorted(in_z)) + ".")
             self.named |= whole
             return
         if any(c.identity and c.identity[0] == j for c in by_index):
@@ -391,29 +452,36 @@ class _FigureJudge:
         again = next((c for c in self.curves if c.against == ("time",) and c.identity
                       and c.identity[0] != j and j in self.claims(c)), None)
         if again is not None:
+            counts = "" if self.derived(j) or self.derived(again.identity[0]) else (
+                f": Python counts from 0 (MATLAB's {self.z_name}(:,{j + 1}))")
             self.problems.append(
                 f"The curve labelled {_quoted(again.text())} is {self.what(again.identity[0])}, "
-                f"not {q.symbol}: {q.symbol} is {self.column(j)}.")
+                f"not {q.symbol}: {self.where(j)}{counts}.")
             return
         phase = next((c for c in self.curves if c.against[0] == "state" and c.identity
                       and c.identity[0] == j), None)
         if phase is not None:
             self.problems.append(
-                f"{q.symbol} is plotted against {self.program.states[phase.against[1]].symbol} "
+                f"{q.symbol} is plotted against {self.quantities[phase.against[1]].symbol} "
                 f"(a phase portrait); the task asks for {q.symbol} against the time "
                 f"{t_name}.")
             return
-        stray = next((c for c in self.curves if c.against == ("time",) and not c.identity
+        # a curve of other data drawn against this run's times or on the axes of its
+        # curves (in a figure shared with another program's run, the curves against that
+        # run's times are that program's, not strays of this one)
+        axes = {id(c.ax) for c in self.found.values()}
+        near = [c for c in self.curves if not axes or id(c.ax) in axes or (
+            len(c.x) == len(self.t) and np.allclose(c.x, self.t))]
+        stray = next((c for c in near if c.against == ("time",) and not c.identity
                       and j in self.claims(c)), None) or next(
-            (c for c in self.curves if c.against == ("time",) and not c.identity
+            (c for c in near if c.against == ("time",) and not c.identity
              and not self.claims(c)), None)
         if stray is not None:
             entries = " or ".join(f"{s.symbol} (in {' or '.join(u for u, _ in s.units)})"
-                                  for s in self.program.states)
+                                  for s in self.quantities)
             self.problems.append(
                 f"The curve labelled {_quoted(stray.text())} is none of your run's entries "
-                f"({entries} of your {z_name}): plot this run's arrays; {q.symbol} is "
-                f"{self.column(j)}.")
+                f"({entries} of your {z_name}): plot this run's arrays; {self.where(j)}.")
             return
         self.problems.append(f"Your figure has no curve of {q.words} {q.symbol} "
                              f"({self.column(j)}) against {t_name}. (One figure is checked: "
@@ -439,7 +507,7 @@ class _FigureJudge:
                 for j, c in found.items():
                     if c.ax is ax and not c.entry:
                         self.problems.append(
-                            f"The curve of {self.program.states[j].symbol} is not in the "
+                            f"The curve of {self.quantities[j].symbol} is not in the "
                             "legend: give its plot a label=\"...\" too.")
 
 
@@ -452,7 +520,7 @@ def figure_problems(program, t: np.ndarray, z: np.ndarray, described: dict,
     """
     kind = described["kind"]
     t_name, z_name, fig = program.outputs
-    asked = " and ".join(program.states[j].symbol for j in program.plotted)
+    asked = " and ".join(program.quantities[j].symbol for j in program.plotted)
     keep = (f"keep the figure your program draws in {fig} ({fig} = plt.figure() before you "
             f"plot, or {fig}, ax = plt.subplots())")
     if kind == "other":
@@ -471,7 +539,7 @@ def figure_problems(program, t: np.ndarray, z: np.ndarray, described: dict,
     for j in program.plotted:
         curve = next((c for c in curves if c.identity and c.identity[0] == j), None)
         if curve is not None:
-            shown.append(f"{program.states[j].symbol} ({curve.identity[1]})")
+            shown.append(f"{program.quantities[j].symbol} ({curve.identity[1]})")
     time = program.time
     return problems, f"{' and '.join(shown)} against {time.symbol} ({time.unit})"
 

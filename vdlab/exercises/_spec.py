@@ -168,6 +168,8 @@ class Exercise:
     label, what the notebook's name for it ("Exercise C") and what it computes in a
                 word or two ("stop"), for messages about values computed with it
     points      what it is worth when graded (nbgrader's autograded test cell)
+    bonus       a going-further exercise: its points are bonus points, counted apart from
+                the maximum (its test cell carries ``vdlab.bonus``, as a bonus answer's)
     variants    names of the notebook's other functions graded against this spec, each
                 for ``points`` (Exercise 2.3's quarter_1mass_eom_road)
     input_check an InputCheck: what more to check when the function takes a function
@@ -212,6 +214,7 @@ class Exercise:
     label: str = ""
     what: str = ""
     points: float = 1.0
+    bonus: bool = False
     variants: tuple[str, ...] = ()
     input_check: InputCheck = InputCheck()  # the base: no function input, nothing more
     name_hints: Mapping[str, str] = field(default_factory=dict)

@@ -31,7 +31,7 @@ from __future__ import annotations
 import difflib
 import functools
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import TYPE_CHECKING
@@ -47,8 +47,8 @@ from vdlab.parameters import unit_text
 if TYPE_CHECKING:
     from vdlab.exercises import CheckResult
 
-__all__ = ["PROGRAMS", "TOLERANCE", "Program", "Quantity", "check_program", "describe",
-           "judge", "register_program"]
+__all__ = ["PROGRAMS", "TOLERANCE", "Derived", "Program", "Quantity", "check_program",
+           "describe", "judge", "register_program"]
 
 # A run matches the reference when each entry is within this fraction of its range at
 # every time: ode45's and solve_ivp's default tolerances drift ~1.3 % in 10 s of the
@@ -81,6 +81,20 @@ class Quantity:
 TIME = Quantity("t", "the time", "s", names=("t", "time"))
 
 
+@dataclass(frozen=True)
+class Derived:
+    """A quantity the figure shows that is not an entry of the state: the road height y.
+
+    quantity  how it is named and its units
+    value     value(t, z) -> one value per time (t an array, z one row per time)
+    how       how the student computes it, for messages ("0.1 * np.sin(np.pi * t)")
+    """
+
+    quantity: Quantity
+    value: Callable[[np.ndarray, np.ndarray], np.ndarray]
+    how: str
+
+
 @dataclass(frozen=True, eq=False)
 class Program:
     """A program the student writes: one solver run and one figure of it.
@@ -92,7 +106,12 @@ class Program:
     tspan       (t0, tf) [s]: the run's first and last times
     start       the initial state, in the solver's units (the states' ``unit``)
     states      a Quantity for each entry of the state, in order
-    plotted     which entries the figure shows against time (indices into states)
+    plotted     which quantities the figure shows against time: indices into states, then
+                into derived (len(states) is derived[0])
+    derived     quantities that are not in the state but are plotted (the road), Derived
+    keywords    keyword inputs of the EOM for the run ({"road": a road}), besides the
+                parameters; ``keywords_words`` says them in words ("on the step road")
+    breakpoints times where the run's input jumps: the reference is solved in pieces
     outputs     how the notebook names the times, the states and the figure ("t", "Z",
                 "fig"), for messages
     notes       {parameter: a sentence}, said when that parameter is the one off
@@ -113,6 +132,22 @@ class Program:
     time: Quantity = TIME
     label: str = ""
     points: float = 1.0
+    derived: tuple[Derived, ...] = ()
+    keywords: Mapping[str, object] = field(default_factory=dict)
+    keywords_words: str = ""
+    breakpoints: tuple[float, ...] = ()
+
+    @property
+    def quantities(self) -> tuple[Quantity, ...]:
+        """What ``plotted`` indexes: the state's entries, then the derived quantities."""
+        return (*self.states, *(d.quantity for d in self.derived))
+
+    def column(self, j: int, t: np.ndarray, z: np.ndarray) -> np.ndarray:
+        """Quantity j's values along a run (t, z): a column of z or a derived quantity."""
+        if j < len(self.states):
+            return z[:, j]
+        return np.asarray(self.derived[j - len(self.states)].value(t, z), dtype=float) * \
+            np.ones(len(t))
 
 
 _REGISTRY: dict[str, Program] = {}
@@ -129,9 +164,10 @@ def register_program(program: Program, *, replace: bool = False) -> Program:
     if len(program.start) != len(program.states):
         raise ValueError(f"program {program.name!r}: start has {len(program.start)} entries, "
                          f"states {len(program.states)}")
-    if not set(program.plotted) <= set(range(len(program.states))):
+    if not set(program.plotted) <= set(range(len(program.quantities))):
         raise ValueError(f"program {program.name!r}: plotted={program.plotted!r} names an "
-                         f"entry beyond its {len(program.states)} states")
+                         f"entry beyond its {len(program.states)} states and "
+                         f"{len(program.derived)} derived quantities")
     _REGISTRY[program.name] = program
     return program
 
@@ -171,31 +207,82 @@ def _exercise(program: Program):
     return _spec.REGISTRY[program.eom]
 
 
-@functools.lru_cache(maxsize=64)
+class _Pieces:
+    """A run solved in pieces between breakpoints, evaluated like one dense solution."""
+
+    def __init__(self, pieces: list):
+        self.pieces = pieces  # [(t_start, t_end, dense solution), ...]
+
+    def __call__(self, t: np.ndarray) -> np.ndarray:
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        ends = np.array([end for _, end, _ in self.pieces[:-1]])
+        which = np.searchsorted(ends, t, side="left")  # a breakpoint's time: the piece before
+        out = np.empty((len(self.pieces[0][2](self.pieces[0][0])), len(t)))
+        for k, (_, _, solution) in enumerate(self.pieces):
+            here = which == k
+            if here.any():
+                out[:, here] = solution(t[here])
+        return out
+
+
+@functools.lru_cache(maxsize=512)  # a program's candidates (swaps, other tasks) each one
 def _reference(eom: str, parameters: tuple[float, ...], start: tuple[float, ...],
-               t0: float, t1: float):
-    """The reference run's dense solution over [t0, t1] (SciPy's DOP853, tight)."""
+               t0: float, t1: float, keywords: tuple = (), breakpoints: tuple = ()):
+    """The reference run's dense solution over [t0, t1] (SciPy's DOP853, tight), solved in
+    pieces between the breakpoints (a step in the road)."""
     from scipy.integrate import solve_ivp
 
     reference = _spec.REGISTRY[eom].reference
-    sol = solve_ivp(lambda t, z: reference(t, z, *parameters), (t0, t1), list(start),
-                    method="DOP853", rtol=1e-10, atol=1e-12, dense_output=True)
-    return sol.sol if sol.success else None
+    inputs = dict(keywords)
+    cuts = [t0, *sorted(b for b in breakpoints if t0 < b < t1), t1]
+    pieces, state = [], list(start)
+    for a, b in zip(cuts[:-1], cuts[1:], strict=True):
+        sol = solve_ivp(lambda t, z: reference(t, z, *parameters, **inputs), (a, b), state,
+                        method="DOP853", rtol=1e-9, atol=1e-11, dense_output=True)
+        if not sol.success:
+            return None
+        pieces.append((a, b, sol.sol))
+        state = list(sol.y[:, -1])
+    return _Pieces(pieces)
 
 
 def _values(program: Program, parameters: Mapping[str, float]) -> tuple[float, ...]:
     return tuple(float(parameters[p]) for p in _exercise(program).params[2:])
 
 
+def _keys(keywords: Mapping[str, object]) -> tuple:
+    return tuple(sorted(keywords.items()))
+
+
 def _off(program: Program, t: np.ndarray, z: np.ndarray, parameters: Mapping[str, float],
-         start: tuple[float, ...]) -> tuple[float, float] | None:
+         start: tuple[float, ...], keywords: Mapping[str, object] | None = None,
+         ) -> tuple[float, float] | None:
     """(the largest error as a fraction of each entry's range, the first time it is over
-    TOLERANCE), or None if the run is that of these parameters and start."""
-    solution = _reference(program.eom, _values(program, parameters), tuple(start),
-                          float(program.tspan[0]), float(max(t[-1], program.tspan[1])))
+    TOLERANCE), or None if the run is that of these parameters, start (and keyword
+    inputs: the program's own if None)."""
+    keywords = program.keywords if keywords is None else keywords
+    t0, tf = float(program.tspan[0]), float(program.tspan[1])
+    key = (program.eom, _values(program, parameters), tuple(start))
+    extra = (_keys(keywords), tuple(program.breakpoints))
+    keep = t >= t0
+    # First the run's first tenth: a run that matches has the student's ranges, so one
+    # twice as far off there as the tolerance allows is not this run (a stiff candidate,
+    # two swapped parameters, costs a tenth of its solve).
+    early = keep & (t <= t0 + 0.1 * (tf - t0))
+    if early.sum() >= 2 and t[-1] > t0 + 0.1 * (tf - t0):
+        window = _reference(*key, t0, t0 + 0.1 * (tf - t0), *extra)
+        if window is None:
+            return 1.0, float(t[0])
+        scale = np.maximum(np.ptp(z[keep], axis=0), 1e-9)
+        with np.errstate(invalid="ignore"):
+            error = np.abs(z[early] - window(t[early]).T) / scale
+        if not np.all(error <= 2 * TOLERANCE):
+            first = int(np.argmax(np.any(~(error <= TOLERANCE), axis=1)))
+            return float(np.nanmax(error)) if np.all(np.isfinite(error)) else math.inf, \
+                float(t[early][first])
+    solution = _reference(*key, t0, float(max(t[-1], tf)), *extra)
     if solution is None:
         return 1.0, float(t[0])
-    keep = t >= program.tspan[0]
     right = solution(t[keep]).T
     scale = np.maximum(np.ptp(right, axis=0), 1e-9)
     error = np.abs(z[keep] - right) / scale
@@ -218,24 +305,29 @@ def _parameters_words(program: Program, parameters: Mapping[str, float],
 
 
 def _candidates(program: Program):
-    """(words, parameters) of the runs a student may have made by mistake: another
-    program's value of one parameter (Task 2's b in Task 4), another program's whole
-    set, two parameters swapped in the call."""
+    """(words, parameters, keyword inputs) of the runs a student may have made by mistake:
+    another program's value of one parameter (Task 2's b in Task 4), another program's
+    whole set, another program's keyword inputs (its road), two parameters swapped."""
     mine = dict(program.parameters)
+    own = dict(program.keywords)
     for other in PROGRAMS.values():
         if other is program or other.eom != program.eom:
             continue
+        name = other.label or other.name
+        if _keys(other.keywords) != _keys(own):
+            yield (f"{other.keywords_words or 'other inputs'}, as in {name}: this one asks for "
+                   f"{program.keywords_words or 'its own'}.", mine, dict(other.keywords))
         changed = [p for p in mine if other.parameters.get(p, mine[p]) != mine[p]]
         for p in changed:
             words = (f"{_parameters_words(program, other.parameters, [p])}, as in "
-                     f"{other.label or other.name}, where this one asks for "
+                     f"{name}, where this one asks for "
                      f"{_parameters_words(program, mine, [p])}.{program.notes.get(p, '')}")
-            yield words, {**mine, p: other.parameters[p]}
+            yield words, {**mine, p: other.parameters[p]}, own
         if len(changed) > 1:
             theirs = _parameters_words(program, other.parameters, changed)
-            yield (f"{other.label or other.name}'s parameters ({theirs}); this one asks for "
+            yield (f"{name}'s parameters ({theirs}); this one asks for "
                    f"{_parameters_words(program, mine, changed)}.",
-                   {**mine, **{p: other.parameters[p] for p in changed}})
+                   {**mine, **{p: other.parameters[p] for p in changed}}, own)
     order = _exercise(program).params
     names = list(mine)
     for i, a in enumerate(names):
@@ -243,7 +335,8 @@ def _candidates(program: Program):
             if mine[a] != mine[b]:
                 swapped = {**mine, a: mine[b], b: mine[a]}
                 yield (f"{a} and {b} swapped ({_parameters_words(program, swapped, [a, b])}): "
-                       f"pass them in {program.eom}'s order, ({', '.join(order)}).", swapped)
+                       f"pass them in {program.eom}'s order, ({', '.join(order)}).", swapped,
+                       own)
 
 
 def _arrays(program: Program, description: dict) -> tuple[np.ndarray, np.ndarray] | str:
@@ -312,7 +405,6 @@ def _tspan_problem(program: Program, t: np.ndarray) -> str | None:
 
 def _start_problem(program: Program, t: np.ndarray, z: np.ndarray) -> str | None:
     """What is wrong with the run's first state, or None."""
-    z_name = program.outputs[1]
     first = z[0]
     start = np.asarray(program.start, dtype=float)
     if np.allclose(first, start, rtol=1e-6, atol=1e-9):
@@ -324,9 +416,7 @@ def _start_problem(program: Program, t: np.ndarray, z: np.ndarray) -> str | None
         for unit, factor in q.other_units:
             if math.isclose(first[j], factor * start[j], rel_tol=1e-3):
                 if _converted(program, t, z, factor):
-                    return (f"{z_name} is in {unit}: you converted the solver's output. Pass "
-                            f"check_program the arrays the solver returned, in {q.unit}, and "
-                            "convert only what you plot.")
+                    return _converted_words(program, unit)
                 words.append(f"{q.symbol} starts at {first[j]:.4g}, {q.words} in {unit}, but "
                              f"the solver works in {q.unit} and reads it as {first[j]:.4g} "
                              f"{q.unit}. Give z0's {q.symbol} in {q.unit}"
@@ -341,6 +431,13 @@ def _start_problem(program: Program, t: np.ndarray, z: np.ndarray) -> str | None
     return "Your run's initial state is wrong: " + " ".join(words)
 
 
+def _converted_words(program: Program, unit: str) -> str:
+    units = " and ".join(dict.fromkeys(q.unit for q in program.states))
+    return (f"{program.outputs[1]} is in {unit}: you converted the solver's output. Pass "
+            f"check_program the arrays the solver returned, in {units}, and convert only "
+            "what you plot.")
+
+
 def _converted(program: Program, t: np.ndarray, z: np.ndarray, factor: float) -> bool:
     """Is z the right run's, every entry multiplied by factor (np.degrees(Z))?"""
     return _off(program, t, z / factor, program.parameters, program.start) is None
@@ -350,9 +447,15 @@ def _conversion(program: Program, t: np.ndarray, z: np.ndarray) -> float | None:
     """The factor the student multiplied the right run by (180/π), if they did."""
     factors = {f for q in program.states for _, f in q.other_units}
     start = np.asarray(program.start, dtype=float)
-    for factor in factors:
-        if np.allclose(z[0], factor * start, rtol=1e-3, atol=1e-9) and not np.allclose(
-                z[0], start, rtol=1e-6, atol=1e-9) and _converted(program, t, z, factor):
+    for factor in sorted(factors):
+        if not np.allclose(z[0], factor * start, rtol=1e-3, atol=1e-9):
+            continue
+        if not np.allclose(z[0], start, rtol=1e-6, atol=1e-9):
+            if _converted(program, t, z, factor):
+                return factor
+        # a start of 0 is 0 in any unit: the run itself tells (it must be off as it is)
+        elif _converted(program, t, z, factor) and _off(program, t, z, program.parameters,
+                                                        program.start) is not None:
             return factor
     return None
 
@@ -373,8 +476,13 @@ def _run_problems(program: Program, t: np.ndarray, z: np.ndarray) -> list[str]:
     off = _off(program, t, z, program.parameters, program.start)
     if off is None:
         return problems
-    for words, parameters in _candidates(program):
-        if _off(program, t, z, parameters, program.start) is None:
+    factor = _conversion(program, t, z)
+    if factor is not None:
+        unit = next(u for q in program.states for u, f in q.other_units if f == factor)
+        problems.append(_converted_words(program, unit))
+        return problems
+    for words, parameters, keywords in _candidates(program):
+        if _off(program, t, z, parameters, program.start, keywords) is None:
             problems.append(f"Your run is the model with {words}")
             return problems
     asked = _parameters_words(program, program.parameters, list(program.parameters))

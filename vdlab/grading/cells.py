@@ -15,7 +15,7 @@ locked, autograded test cell goes right after the notebook's own check of it:
 worth the spec's ``points``. The hidden test checks at other samples, and names the
 grade cell: in sealed grading (vdlab/grading/sealed.py) the judge scores the cell by
 that verdict alone. An answer's or a program's hidden test checks the same values
-again, to name the cell. A bonus answer's cell carries ``vdlab.bonus`` (the
+again, to name the cell. A bonus answer's or exercise's cell carries ``vdlab.bonus`` (the
 grading command counts it apart from the maximum). Written answers (Markdown
 cells with ``nbgrader.solution``) become manually graded cells, with the points
 already in their metadata (1 if none). The cells are found again by their
@@ -77,11 +77,11 @@ def _checked(header: str, call: str, hidden_call: str) -> str:
 
 
 def _exercise_cell(ex, function: str):
-    header = _header(ex.points, False) + "from vdlab.exercises import check\n"
+    header = _header(ex.points, ex.bonus) + "from vdlab.exercises import check\n"
     call = f'check("{ex.name}", {function}'
     return _test_cell(function, _checked(
         header, call + ")", f'{call}, hidden=True, graded="{grade_id(function)}")'),
-        ex.points)
+        ex.points, ex.bonus)
 
 
 def _answer_cell(answer, arguments: str):

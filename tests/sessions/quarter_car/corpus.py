@@ -93,7 +93,6 @@ INDEPENDENT = {  # answer name -> the right values
                            / quarter_car.PARAMETERS_1MASS["K"].default,),
     "rest_2mass": _rest_2mass,
     "task2.3_swap": _swap,
-    "natural_frequencies_2mass": _natural_frequencies,
 }
 
 # --------------------------------------------------------------------------------------
@@ -501,10 +500,210 @@ QUARTER2_WRONG = [
 
 
 
+# --------------------------------------------------------------------------------------
+# Going further G1 and G2 (bonus): the modes and the frequency response from A and B
+# --------------------------------------------------------------------------------------
+
+
+def state_matrices_ok(mu, ms, K, kt, c):  # the notebook's Exercise G0
+    A = np.array([[0, 1, 0, 0], [-K / ms, -c / ms, K / ms, c / ms], [0, 0, 0, 1],
+                  [K / mu, c / mu, -(K + kt) / mu, -c / mu]], dtype=float)
+    B = np.array([[0, 0], [0, 0], [0, 0], [kt / mu, 0]], dtype=float)
+    return A, B
+
+
+def _second_order(mu, ms, K, kt, c):
+    """M, C, Kmat of M x'' + C x' + Kmat x = [0, kt y] for x = [xs, xu]: another route."""
+    M = np.diag([ms, mu])
+    Cmat = np.array([[c, -c], [-c, c]])
+    Kmat = np.array([[K, -K], [-K, K + kt]])
+    return M, Cmat, Kmat
+
+
+def _modes(lam):
+    lam = lam[lam.imag > 0]
+    lam = lam[np.argsort(np.abs(lam))]
+    return [*(np.abs(lam) / (2 * np.pi)), *(-lam.real / np.abs(lam))]
+
+
+def modes_ok(mu, ms, K, kt, c):
+    A, _B = state_matrices_ok(mu, ms, K, kt, c)
+    return _modes(np.linalg.eigvals(A))
+
+
+def modes_ok_eig_loop(mu, ms, K, kt, c):  # MATLAB-like: [V, D] = eig(A), a loop over D
+    A, _B = state_matrices_ok(mu, ms, K, kt, c)
+    values, _vectors = np.linalg.eig(A)
+    f, zeta = [], []
+    for lam in sorted(values, key=abs):
+        if lam.imag > 0:
+            f.append(abs(lam) / (2 * math.pi))
+            zeta.append(-lam.real / abs(lam))
+    return [f[0], f[1], zeta[0], zeta[1]]
+
+
+def modes_ok_second_order(mu, ms, K, kt, c):  # A from M, C, K (a block matrix)
+    M, Cmat, Kmat = _second_order(mu, ms, K, kt, c)
+    A = np.block([[np.zeros((2, 2)), np.eye(2)],
+                  [-np.linalg.solve(M, Kmat), -np.linalg.solve(M, Cmat)]])
+    return _modes(np.linalg.eigvals(A))
+
+
+def modes_rad_per_s(mu, ms, K, kt, c):
+    f_body, f_wheel, z_body, z_wheel = modes_ok(mu, ms, K, kt, c)
+    return [2 * np.pi * f_body, 2 * np.pi * f_wheel, z_body, z_wheel]
+
+
+def modes_damped_frequency(mu, ms, K, kt, c):
+    lam = np.linalg.eigvals(state_matrices_ok(mu, ms, K, kt, c)[0])
+    lam = lam[lam.imag > 0]
+    lam = lam[np.argsort(np.abs(lam))]
+    return [*(lam.imag / (2 * np.pi)), *(-lam.real / np.abs(lam))]
+
+
+def modes_no_damping(mu, ms, K, kt, c):  # c left out of A
+    return modes_ok(mu, ms, K, kt, 0.0)
+
+
+def modes_not_paired(mu, ms, K, kt, c):  # the first two eigenvalues, as numpy gives them
+    lam = np.linalg.eigvals(state_matrices_ok(mu, ms, K, kt, c)[0])[:2]
+    return [*(np.abs(lam) / (2 * np.pi)), *(-lam.real / np.abs(lam))]
+
+
+def modes_zeta_sign(mu, ms, K, kt, c):
+    f_body, f_wheel, z_body, z_wheel = modes_ok(mu, ms, K, kt, c)
+    return [f_body, f_wheel, -z_body, -z_wheel]
+
+
+def modes_wheel_first(mu, ms, K, kt, c):
+    f_body, f_wheel, z_body, z_wheel = modes_ok(mu, ms, K, kt, c)
+    return [f_wheel, f_body, z_wheel, z_body]
+
+
+def modes_handout_numbers(mu, ms, K, kt, c):  # the notebook's globals, not the inputs
+    return modes_ok(40.0, 400.0, 22000.0, 190000.0, 2800.0)
+
+
+def modes_over_pi(mu, ms, K, kt, c):  # f = |λ| / π
+    f_body, f_wheel, z_body, z_wheel = modes_ok(mu, ms, K, kt, c)
+    return [2 * f_body, 2 * f_wheel, z_body, z_wheel]
+
+
+def modes_two_arrays(mu, ms, K, kt, c):  # (f_n, zeta) as two arrays
+    f_body, f_wheel, z_body, z_wheel = modes_ok(mu, ms, K, kt, c)
+    return np.array([f_body, f_wheel]), np.array([z_body, z_wheel])
+
+
+def modes_period(mu, ms, K, kt, c):  # 2π/|λ|: the period, not the frequency
+    lam = np.linalg.eigvals(state_matrices_ok(mu, ms, K, kt, c)[0])
+    lam = lam[lam.imag > 0]
+    lam = lam[np.argsort(np.abs(lam))]
+    return [*(2 * np.pi / np.abs(lam)), *(-lam.real / np.abs(lam))]
+
+
+def _amplitudes(f, mu, ms, K, kt, c, *, omega=None, transpose=False, solve=np.linalg.solve,
+                every_entry=False, take=(0, 2), part=np.abs, matrices=state_matrices_ok):
+    A, B = matrices(mu, ms, K, kt, c)
+    w = 2 * np.pi * f if omega is None else omega
+    A = A.T if transpose else A
+    M = 1j * w - A if every_entry else 1j * w * np.eye(4) - A
+    Z = solve(M, B @ np.array([1.0, 1j * w]))
+    return [part(Z[k]) for k in take]
+
+
+def response_ok(f, mu, ms, K, kt, c):
+    return _amplitudes(f, mu, ms, K, kt, c)
+
+
+def response_ok_inverse(f, mu, ms, K, kt, c):  # inv works too (solve is better)
+    return _amplitudes(f, mu, ms, K, kt, c, solve=lambda M, b: np.linalg.inv(M) @ b)
+
+
+def response_ok_second_order(f, mu, ms, K, kt, c):  # (Kmat - ω² M + jω C) X = [0, kt]
+    M, Cmat, Kmat = _second_order(mu, ms, K, kt, c)
+    w = 2 * math.pi * f
+    X = np.linalg.solve(Kmat - w**2 * M + 1j * w * Cmat, np.array([0.0, kt]))
+    return [abs(X[0]), abs(X[1])]
+
+
+def response_hz(f, mu, ms, K, kt, c):
+    return _amplitudes(f, mu, ms, K, kt, c, omega=f)
+
+
+def response_transposed(f, mu, ms, K, kt, c):
+    return _amplitudes(f, mu, ms, K, kt, c, transpose=True)
+
+
+def response_every_entry(f, mu, ms, K, kt, c):  # 1j*w - A: jω added to every entry
+    return _amplitudes(f, mu, ms, K, kt, c, every_entry=True)
+
+
+def response_no_damping(f, mu, ms, K, kt, c):
+    return _amplitudes(f, mu, ms, K, kt, 0.0)
+
+
+def response_velocities(f, mu, ms, K, kt, c):  # MATLAB's Z(1), Z(3) read as Z[1], Z[3]
+    return _amplitudes(f, mu, ms, K, kt, c, take=(1, 3))
+
+
+def response_real_part(f, mu, ms, K, kt, c):
+    return _amplitudes(f, mu, ms, K, kt, c, part=np.real)
+
+
+def response_handout_numbers(f, mu, ms, K, kt, c):
+    return _amplitudes(f, 40.0, 400.0, 22000.0, 190000.0, 2800.0)
+
+
+def response_tyre_on_body(f, mu, ms, K, kt, c):  # B's kt/mu in the body's row
+    def matrices(mu, ms, K, kt, c):
+        A, B = state_matrices_ok(mu, ms, K, kt, c)
+        return A, B[[0, 3, 2, 1]]
+    return _amplitudes(f, mu, ms, K, kt, c, matrices=matrices)
+
+
+def response_complex(f, mu, ms, K, kt, c):  # the complex amplitudes, abs() forgotten
+    return _amplitudes(f, mu, ms, K, kt, c, part=lambda z: z)
+
+
+def response_relative(f, mu, ms, K, kt, c):  # |xs - y| for the body: the travel to the road
+    body, wheel = _amplitudes(f, mu, ms, K, kt, c, part=lambda z: z)
+    return [abs(body - 1), abs(wheel)]
+
+
+MODES_WRONG = [
+    (modes_rad_per_s, "The frequencies are in rad/s"),
+    (modes_damped_frequency, "The frequencies are the damped ones"),
+    (modes_no_damping, "The damping is missing from A"),
+    (modes_not_paired, "one pair per mode"),
+    (modes_zeta_sign, "The damping ratios have the wrong sign"),
+    (modes_wheel_first, "wrong order"),
+    (modes_handout_numbers, "numbers typed in"),
+    (modes_over_pi, "The frequencies are twice too large"),
+    (modes_period, "These are the periods 2π / |λ|"),
+    (modes_two_arrays, "not a single number but 2 numbers"),
+]
+RESPONSE_WRONG = [
+    (response_hz, "ω is the frequency in Hz"),
+    (response_transposed, "A is transposed"),
+    (response_every_entry, "jω is added to every entry of A"),
+    (response_no_damping, "The damping is missing from A"),
+    (response_velocities, "These are the velocities"),
+    (response_real_part, "real part of the complex amplitude"),
+    (response_handout_numbers, "instead of fixed numbers"),
+    (response_tyre_on_body, "The tyre's input is in the body's row of B"),
+    (response_relative, "body (the body's amplitude per metre of road, |xs/y|) is wrong"),
+    (response_complex, "complex numbers"),
+]
+
+
 CORPUS = {
     "quarter_1mass_eom": ([quarter1_ok, quarter1_ok_forces], QUARTER1_WRONG),
     "static_equilibrium_1mass": ([rest_ok, rest_ok_balance], REST_WRONG),
     "quarter_2mass_eom": ([quarter2_ok, quarter2_ok_strict_step], QUARTER2_WRONG),
+    "natural_frequencies_2mass": ([modes_ok, modes_ok_eig_loop, modes_ok_second_order],
+                                  MODES_WRONG),
+    "frequency_response": ([response_ok, response_ok_inverse, response_ok_second_order],
+                           RESPONSE_WRONG),
 }
 
 
@@ -707,3 +906,411 @@ SWAP_WRONG = [
     (kick_in_g, "is it in g?"),
     (kick_at_end, "is where the one-mass body rests after the step"),
 ]
+
+
+# --------------------------------------------------------------------------------------
+# Programs the student writes (tests/test_program_check.py): Task 2.1's and 2.2's solve
+# and plot, Task 2.3's swapped roads. The runs use the corpus's own right functions.
+# --------------------------------------------------------------------------------------
+
+G1, M1, K1, C1 = 9.8, 440.0, 22000.0, 2800.0   # Task 2.1, as the notebook types them
+G2, MU, MS, KT = 9.81, 40.0, 400.0, 190000.0  # Task 2.2 (K and c as in 2.1)
+
+
+def _ode45(f, tspan=(0.0, 10.0), start=None, states=2, **options):
+    from vdlab import ode45
+
+    return ode45(f, list(tspan), [0.0] * states if start is None else start, **options)
+
+
+def _one(eom=quarter1_ok, g=G1, m=M1, K=K1, c=C1, **run):
+    return _ode45(lambda t, z: eom(t, z, g, m, K, c), **run)
+
+
+def _two(eom=quarter2_ok, g=G2, mu=MU, ms=MS, K=K1, kt=KT, c=C1, **run):
+    run.setdefault("breakpoints", [2.0])
+    return _ode45(lambda t, z: eom(t, z, g, mu, ms, K, kt, c), states=4, **run)
+
+
+def _sine_y(t):
+    return 0.1 * np.sin(np.pi * np.asarray(t))
+
+
+def _step_y(t):
+    return np.where(np.asarray(t) <= 2, 0.0, 0.15)
+
+
+def _figure(t, curves, ylabel="displacement (m)", xlabel="time (s)", legend=True):
+    """One axes: curves [(values, legend entry)], labels, a legend."""
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots()
+    for values, entry in curves:
+        ax.plot(t, values, label=entry)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if legend:
+        ax.legend()
+    return fig
+
+
+def _fig21(t, Z, **options):
+    return _figure(t, [(Z[:, 0], "x (body)"), (_sine_y(t), "y (road)")], **options)
+
+
+def _fig22(t, Z, **options):
+    return _figure(t, [(Z[:, 0], "xs (body)"), (Z[:, 2], "xu (wheel)"),
+                       (_step_y(t), "y (road)")], **options)
+
+
+def program21_matlab_like():  # figure; plot(t, x, t, y); legend('x', 'y')
+    import matplotlib.pyplot as plt
+
+    t1, Z1 = _one()
+    fig1 = plt.figure()
+    plt.plot(t1, Z1[:, 0], t1, 0.1 * np.sin(np.pi * t1))
+    plt.legend(["x", "y"])
+    plt.xlabel("Time [sec]")
+    plt.ylabel("Displacement [m]")
+    return t1, Z1, fig1
+
+
+def program21_solve_ivp():  # solve_ivp with t_eval, sol.y.T
+    sol = solve_ivp(lambda t, z: quarter1_ok(t, z, G1, M1, K1, C1), (0, 10), [0, 0],
+                    t_eval=np.linspace(0, 10, 501))
+    return sol.t, sol.y.T, _fig21(sol.t, sol.y.T)
+
+
+def program21_millimetres_in_two_panels():
+    import matplotlib.pyplot as plt
+
+    t1, Z1 = _one()
+    fig1, (ax1, ax2) = plt.subplots(2, 1, sharex=True)
+    ax1.plot(t1, Z1[:, 0] * 1000)
+    ax1.set_ylabel("body x (mm)")
+    ax2.plot(t1, [road_sine(ti)[0] * 1000 for ti in t1])
+    ax2.set_ylabel("road y (mm)")
+    ax2.set_xlabel("t (s)")
+    return t1, Z1, fig1
+
+
+def program21_wrong_column():  # Z1[:, 1] for x: MATLAB's Z(:,1) read one to the right
+    t1, Z1 = _one()
+    return t1, Z1, _figure(t1, [(Z1[:, 1], "x (body)"), (_sine_y(t1), "y (road)")],
+                           ylabel="x (m), y (m)")
+
+
+def program21_z0_at_rest():  # the erratum's start, where the task asks for z0 = 0
+    t1, Z1 = _one(start=[-M1 * G1 / K1, 0.0])
+    return t1, Z1, _fig21(t1, Z1)
+
+
+def program21_plot_Z():
+    import matplotlib.pyplot as plt
+
+    t1, Z1 = _one()
+    fig1 = plt.figure()
+    plt.plot(Z1)
+    plt.plot(t1, _sine_y(t1))
+    plt.legend(["x", "xdot", "y"])
+    plt.xlabel("t (s)")
+    plt.ylabel("m")
+    return t1, Z1, fig1
+
+
+def program21_no_legend():
+    t1, Z1 = _one()
+    return t1, Z1, _fig21(t1, Z1, legend=False)
+
+
+def program21_no_unit():
+    t1, Z1 = _one()
+    return t1, Z1, _fig21(t1, Z1, ylabel="displacement")
+
+
+def program21_no_time_label():
+    t1, Z1 = _one()
+    return t1, Z1, _fig21(t1, Z1, xlabel="")
+
+
+def program21_tspan():
+    t1, Z1 = _one(tspan=(0, 5))
+    return t1, Z1, _fig21(t1, Z1)
+
+
+def program21_against_index():
+    import matplotlib.pyplot as plt
+
+    t1, Z1 = _one()
+    fig1 = plt.figure()
+    plt.plot(Z1[:, 0], label="x")
+    plt.plot(t1, _sine_y(t1), label="y")
+    plt.legend()
+    plt.xlabel("t (s)")
+    plt.ylabel("height (m)")
+    return t1, Z1, fig1
+
+
+def program21_m_and_K_swapped():  # eom(t, z, g, K, m, c)
+    t1, Z1 = _one(m=K1, K=M1)
+    return t1, Z1, _fig21(t1, Z1)
+
+
+def program21_reference_arrays():  # a run with K = 2200, a figure of the right run
+    t1, Z1 = _one(K=2200.0)
+    t_r, Z_r = _one()
+    return t1, Z1, _fig21(t_r, Z_r)
+
+
+def program21_no_road():
+    t1, Z1 = _one()
+    return t1, Z1, _figure(t1, [(Z1[:, 0], "x (body)")])
+
+
+def program21_road_sin_t():  # sin(t) for sin(pi t)
+    t1, Z1 = _one()
+    return t1, Z1, _figure(t1, [(Z1[:, 0], "x (body)"), (0.1 * np.sin(t1), "y (road)")])
+
+
+def program21_mm_labelled_m():
+    t1, Z1 = _one()
+    return t1, Z1, _figure(t1, [(Z1[:, 0] * 1000, "x (body)"), (_sine_y(t1), "y (road)")])
+
+
+def program21_output_in_mm():  # Z1 converted before the check
+    t1, Z1 = _one()
+    Z1 = Z1 * 1000
+    return t1, Z1, _figure(t1, [(Z1[:, 0], "x (body)"), (_sine_y(t1) * 1000, "y (road)")],
+                           ylabel="displacement (mm)")
+
+
+def program21_on_the_step():  # Task 2.3's one-mass run handed in for Task 2.1
+    t1, Z1 = _one(eom=lambda t, z, g, m, K, c: quarter1_ok_road(t, z, g, m, K, c, road_step),
+                  breakpoints=[2.0])
+    return t1, Z1, _figure(t1, [(Z1[:, 0], "x (body)"), (_step_y(t1), "y (road)")])
+
+
+def program22_vdlab_ode45():
+    t2, Z2 = _two()
+    return t2, Z2, _fig22(t2, Z2)
+
+
+def program22_solve_ivp():
+    sol = solve_ivp(lambda t, z: quarter2_ok(t, z, G2, MU, MS, K1, KT, C1), (0, 10),
+                    [0, 0, 0, 0], max_step=0.01)
+    return sol.t, sol.y.T, _fig22(sol.t, sol.y.T)
+
+
+def program22_matlab_for_loop():  # the handout's for-loop for y, plot(t, xs, t, xu, t, y)
+    import matplotlib.pyplot as plt
+
+    t2, Z2 = _two()
+    y = np.zeros(len(t2))
+    for i in range(len(t2)):
+        if t2[i] <= 2:
+            y[i] = 0
+        else:
+            y[i] = 0.15
+    fig2 = plt.figure()
+    plt.plot(t2, Z2[:, 0], t2, Z2[:, 2], t2, y)
+    plt.legend(["$x_s$", "$x_u$", "road"])
+    plt.xlabel("t (s)")
+    plt.ylabel("displacement (m)")
+    return t2, Z2, fig2
+
+
+def program22_matlab_columns():  # xu = Z2[:, 3], MATLAB's Z(:,3) kept as it was
+    t2, Z2 = _two()
+    return t2, Z2, _figure(t2, [(Z2[:, 0], "xs (body)"), (Z2[:, 3], "xu (wheel)"),
+                                (_step_y(t2), "y (road)")], ylabel="m")
+
+
+def program22_masses_swapped():  # eom(t, z, g, ms, mu, ...): the handout lists mu first
+    t2, Z2 = _two(mu=MS, ms=MU)
+    return t2, Z2, _fig22(t2, Z2)
+
+
+def program22_plot_Z():
+    import matplotlib.pyplot as plt
+
+    t2, Z2 = _two()
+    fig2 = plt.figure()
+    plt.plot(Z2)
+    plt.legend(["xs", "xsdot", "xu", "xudot"])
+    plt.xlabel("t (s)")
+    return t2, Z2, fig2
+
+
+def program22_no_road():
+    t2, Z2 = _two()
+    return t2, Z2, _figure(t2, [(Z2[:, 0], "xs (body)"), (Z2[:, 2], "xu (wheel)")])
+
+
+def program22_on_the_sine():  # Task 2.3's two-mass run handed in for Task 2.2
+    t2, Z2 = _two(eom=lambda t, z, *p: quarter2_ok_road(t, z, *p, road=road_sine),
+                  breakpoints=[])
+    return t2, Z2, _figure(t2, [(Z2[:, 0], "xs (body)"), (Z2[:, 2], "xu (wheel)"),
+                                (_sine_y(t2), "y (road)")])
+
+
+def program22_tspan():
+    t2, Z2 = _two(tspan=(0, 20))
+    return t2, Z2, _fig22(t2, Z2)
+
+
+def program22_z0_at_rest():
+    xu = -(MS + MU) * G2 / KT
+    t2, Z2 = _two(start=[xu - MS * G2 / K1, 0.0, xu, 0.0])
+    return t2, Z2, _fig22(t2, Z2)
+
+
+def program22_no_legend():
+    t2, Z2 = _two()
+    return t2, Z2, _fig22(t2, Z2, legend=False)
+
+
+def program22_no_unit():
+    t2, Z2 = _two()
+    return t2, Z2, _figure(t2, [(Z2[:, 0], "xs"), (Z2[:, 2], "xu"), (_step_y(t2), "y")],
+                           ylabel="")
+
+
+def program22_against_index():
+    import matplotlib.pyplot as plt
+
+    t2, Z2 = _two()
+    fig2, ax = plt.subplots()
+    ax.plot(Z2[:, 0], label="xs")
+    ax.plot(Z2[:, 2], label="xu")
+    ax.plot(_step_y(t2), label="y")
+    ax.legend()
+    ax.set_ylabel("m")
+    return t2, Z2, fig2
+
+
+def program22_reference_arrays():  # c = 280 in the run, the right run in the figure
+    t2, Z2 = _two(c=280.0)
+    t_r, Z_r = _two()
+    return t2, Z2, _fig22(t_r, Z_r)
+
+
+def program22_velocity_for_body():  # Z2[:, 1] labelled xs
+    t2, Z2 = _two()
+    return t2, Z2, _figure(t2, [(Z2[:, 1], "xs (body)"), (Z2[:, 2], "xu (wheel)"),
+                                (_step_y(t2), "y (road)")])
+
+
+def _swap_runs(one_road=road_step, two_road=road_sine):
+    t_s1, Z_s1 = _one(eom=lambda t, z, g, m, K, c: quarter1_ok_road(t, z, g, m, K, c, one_road),
+                      breakpoints=[2.0])
+    t_s2, Z_s2 = _two(eom=lambda t, z, *p: quarter2_ok_road(t, z, *p, road=two_road))
+    return t_s1, Z_s1, t_s2, Z_s2
+
+
+def _swap_figure(t_s1, Z_s1, t_s2, Z_s2, one_road=road_step, two_road=road_sine, wheel=True):
+    """The notebook's two panels: one mass on top, two masses below."""
+    import matplotlib.pyplot as plt
+
+    fig, (ax1, ax2) = plt.subplots(2, 1, sharex=True)
+    ax1.plot(t_s1, Z_s1[:, 0], label="x (body)")
+    ax1.plot(t_s1, [one_road(ti)[0] for ti in t_s1], "k:", label="y (road)")
+    ax1.set_ylabel("displacement (m)")
+    ax2.plot(t_s2, Z_s2[:, 0], label="xs (body)")
+    if wheel:
+        ax2.plot(t_s2, Z_s2[:, 2], label="xu (wheel)")
+    ax2.plot(t_s2, [two_road(ti)[0] for ti in t_s2], "k:", label="y (road)")
+    ax2.set_ylabel("displacement (m)")
+    ax2.set_xlabel("time (s)")
+    for ax in (ax1, ax2):
+        ax.legend()
+    return fig
+
+
+def swap_one_mass_right():
+    runs = _swap_runs()
+    return runs[0], runs[1], _swap_figure(*runs)
+
+
+def swap_one_mass_not_modified():  # still Task 2.1's sine road
+    runs = _swap_runs(one_road=road_sine)
+    return runs[0], runs[1], _swap_figure(*runs, one_road=road_sine)
+
+
+def swap_one_mass_tspan():
+    t_s1, Z_s1 = _one(eom=lambda t, z, g, m, K, c: quarter1_ok_road(t, z, g, m, K, c, road_step),
+                      tspan=(0, 5), breakpoints=[2.0])
+    return t_s1, Z_s1, _figure(t_s1, [(Z_s1[:, 0], "x (body)"), (_step_y(t_s1), "y (road)")])
+
+
+def swap_two_masses_right():
+    runs = _swap_runs()
+    return runs[2], runs[3], _swap_figure(*runs)
+
+
+def swap_two_masses_not_modified():  # still Task 2.2's step road
+    runs = _swap_runs(two_road=road_step)
+    return runs[2], runs[3], _swap_figure(*runs, two_road=road_step)
+
+
+def swap_two_masses_no_wheel():
+    runs = _swap_runs()
+    return runs[2], runs[3], _swap_figure(*runs, wheel=False)
+
+
+PROGRAM_CORPUS = {  # program -> (right programs, [(wrong program, words its message has)])
+    "quarter_task21": (
+        [program21_matlab_like, program21_solve_ivp, program21_millimetres_in_two_panels],
+        [(program21_wrong_column, ("is ẋ (the body's velocity, Z1[:, 1]), not x",
+                                   "Python counts from 0")),
+         (program21_z0_at_rest, ("x starts at -0.196 m", "the task's start is 0 m",
+                                 "The rest is right")),
+         (program21_plot_Z, ("plot(Z1) draws each column of Z1 against its row number",)),
+         (program21_no_legend, ("has 2 curves but no legend",)),
+         (program21_no_unit, ("of the curve of x gives no unit",
+                              "of the curve of y gives no unit")),
+         (program21_no_time_label, ("The time axis of x and y has no label",)),
+         (program21_tspan, ("Your run ends at t1 = 5 s", "[0, 10] s")),
+         (program21_against_index, ("x is plotted against the sample number",)),
+         (program21_m_and_K_swapped, ("m and K swapped", "(t, z, g, m, K, c)")),
+         (program21_reference_arrays, ("does not follow quarter_1mass_eom",
+                                       "is none of your run's entries")),
+         (program21_no_road, ("Your figure has no curve of the road height y",
+                              "y = 0.1 * np.sin(np.pi * t1)")),
+         (program21_road_sin_t, ("The curve labelled 'y (road)' is none of your run's entries",
+                                 "y is not a column of Z1: compute it from t1")),
+         (program21_mm_labelled_m, ("The curve of x is in mm", "says m")),
+         (program21_output_in_mm, ("Z1 is in mm: you converted the solver's output",)),
+         (program21_on_the_step, ("the step road, y = 0.15 m after t = 2 s (road_step), as in "
+                                  "Task 2.3 (one mass)", "the sine road"),),
+         ]),
+    "quarter_task22": (
+        [program22_vdlab_ode45, program22_solve_ivp, program22_matlab_for_loop],
+        [(program22_matlab_columns, ("is ẋu (the wheel's velocity, Z2[:, 3]), not xu",
+                                     "Python counts from 0", "Z2[:, 2]")),
+         (program22_masses_swapped, ("mu and ms swapped", "(t, z, g, mu, ms, K, kt, c)")),
+         (program22_plot_Z, ("plot(Z2) draws each column of Z2 against its row number",
+                             "plot(t2, Z2[:, 0]), plot(t2, Z2[:, 2])")),
+         (program22_no_road, ("Your figure has no curve of the road height y",)),
+         (program22_on_the_sine, ("the sine road, y = 0.1 sin(πt) m (road_sine), as in Task 2.3 "
+                                  "(two masses)",)),
+         (program22_tspan, ("Your run ends at t2 = 20 s",)),
+         (program22_z0_at_rest, ("xs starts at", "xu starts at", "The rest is right")),
+         (program22_no_legend, ("has 3 curves but no legend",)),
+         (program22_no_unit, ("The label 'xs' of the curve of xs gives no unit",)),
+         (program22_against_index, ("xs is plotted against the sample number", "plot(t2, ...)")),
+         (program22_reference_arrays, ("does not follow quarter_2mass_eom",
+                                       "is none of your run's entries")),
+         (program22_velocity_for_body, ("is ẋs (the body's velocity, Z2[:, 1]), not xs",)),
+         ]),
+    "quarter_task23_step": (
+        [swap_one_mass_right],
+        [(swap_one_mass_not_modified, ("the sine road, y = 0.1 sin(πt) m, as in Task 2.1",)),
+         (swap_one_mass_tspan, ("Your run ends at t_s1 = 5 s",)),
+         ]),
+    "quarter_task23_sine": (
+        [swap_two_masses_right],
+        [(swap_two_masses_not_modified, ("the step road, y = 0.15 m after t = 2 s, as in "
+                                         "Task 2.2",)),
+         (swap_two_masses_no_wheel, ("Your figure has no curve of the wheel's position xu",)),
+         ]),
+}

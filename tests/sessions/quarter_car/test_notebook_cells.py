@@ -21,7 +21,7 @@ import pytest
 
 import vdlab
 from vdlab import ode45, step_road
-from vdlab.exercises import check_answer
+from vdlab.exercises import check, check_answer
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402 - after choosing the backend
@@ -42,7 +42,7 @@ def cell(marker: str) -> str:
 def run(source: str, **names) -> tuple[str, dict]:
     """(what the cell prints, its namespace), run after the notebook's imports."""
     space = {"np": np, "plt": plt, "vdlab": vdlab, "ode45": ode45, "step_road": step_road,
-             "check_answer": check_answer, **names}
+             "check": check, "check_answer": check_answer, **names}
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
         exec(compile(source, NOTEBOOK.name, "exec"), space)  # noqa: S102 - our own notebook
@@ -64,8 +64,20 @@ def _rest_2mass():
 
 
 def _frequencies():
-    A = vdlab.state_space_2mass(*(TWO[k] for k in ("g2", "mu", "ms", "K", "kt", "c"))).A
-    return tuple(np.unique(np.round(np.abs(np.linalg.eigvals(A)) / (2 * np.pi), 9)))
+    """G1's function: the student's natural_frequencies_2mass, written out (eigenvalues of A)."""
+    def natural_frequencies_2mass(mu, ms, K, kt, c):
+        A = np.array([[0, 1, 0, 0], [-K / ms, -c / ms, K / ms, c / ms], [0, 0, 0, 1],
+                      [K / mu, c / mu, -(K + kt) / mu, -c / mu]])
+        lam = np.linalg.eigvals(A)
+        lam = lam[lam.imag > 0]
+        lam = lam[np.argsort(np.abs(lam))]
+        return [*(np.abs(lam) / (2 * np.pi)), *(-lam.real / np.abs(lam))]
+    return (natural_frequencies_2mass,)
+
+
+def _shown_frequencies(values):
+    f = values[0](*(TWO[k] for k in ("mu", "ms", "K", "kt", "c")))
+    return [f"{x:5.2f}".strip() for x in f[:2]]
 
 
 # (the cell's marker, the names it is given blank and right, the numbers it must not show)
@@ -75,7 +87,7 @@ ANSWER_CELLS = {
         ("xs_flat", "xu_flat"), _rest_2mass, lambda v: [f"{x:.4f}" for x in v]),
     "G1's natural frequencies": (
         "vdlab.modes_2mass(40, 400, 22000, 190000, 2800)",
-        ("f_body", "f_wheel"), _frequencies, lambda v: [f"{f:5.2f}".strip() for f in v]),
+        ("natural_frequencies_2mass",), _frequencies, _shown_frequencies),
 }
 
 
@@ -87,7 +99,7 @@ def test_an_answer_is_shown_only_after_the_student_s_values_pass(what):
     blank, _ = run(source, **TWO, **dict.fromkeys(names, ...))
     for text in shown(values):
         assert text not in blank, f"{what}: a blank notebook shows {text}:\n{blank}"
-    assert "once your values pass the check above" in blank
+    assert re.search("once your (values pass|function passes) the check above", blank)
     done, _ = run(source, **TWO, **dict(zip(names, values, strict=True)))
     assert all(text in done for text in shown(values)), done
 

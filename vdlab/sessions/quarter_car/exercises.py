@@ -34,7 +34,18 @@ from vdlab.sessions.quarter_car.quarter_car import (
     static_equilibrium_1mass,
     static_equilibrium_2mass,
 )
-from vdlab.sessions.quarter_car.ride import modes_2mass
+from vdlab.sessions.quarter_car.ride_exercises import (
+    FREQUENCY,
+    as_they_come,
+    eig_A,
+    frequency_response,
+    modes_of,
+    modes_samples,
+    natural_frequencies_2mass,
+    periods,
+    response_samples,
+    solve,
+)
 from vdlab.sessions.quarter_car.road_input import RoadInput
 from vdlab.sessions.quarter_car.roads import PARAMETERS as ROADS
 from vdlab.sessions.quarter_car.roads import sine_road, step_road
@@ -474,35 +485,99 @@ register_answer(Answer(
 ))
 
 
-# --- going further (bonus points): the two natural frequencies ------------------------
+# --- going further (bonus points): the modes (G1) and the frequency response (G2), the
+# student's own functions on their own A and B (ride_exercises.py: references, samples and
+# the pieces of these mistakes)
 
-_c2 = _two["c"]
+_PAIRS = ("The eigenvalues come in pairs λ = -ζω_n ± jω_n√(1-ζ²), one pair per mode: take one "
+          "of each pair (the one with Im λ > 0, say), not the first two np.linalg.eig returns, "
+          "which can be the two halves of one pair.")
 
-
-def _one_mass_estimates() -> tuple[float, float]:
-    """G1's one-mass formulas: the body on the two springs in series, the wheel between them."""
-    body = np.sqrt(_K * _kt / (_K + _kt) / _ms) / (2 * np.pi)
-    return body, np.sqrt((_K + _kt) / _mu) / (2 * np.pi)
-
-
-_ESTIMATE = ("is G1's one-mass estimate. The question asks for the natural frequencies of the "
-             "two-mass model itself: f_n = |λ| / 2π from the eigenvalues λ of A.")
-
-def _frequency(k: int, name: str, words: str) -> Value:
-    """Mode k's natural frequency, with the slips of taking an estimate or f_d for it."""
-    return Value(name, words, "Hz", 0.005, slips=(
-        (lambda f: _one_mass_estimates()[k], _ESTIMATE),
-        (lambda f: modes_2mass(_mu, _ms, _K, _kt, _c2).f_d[k],
-         "is the damped frequency f_d = |Im λ| / 2π; f_n is |λ| / 2π."),
-    ))
-
-
-register_answer(Answer(
+NATURAL_FREQUENCIES_2MASS = register(Exercise(
     name="natural_frequencies_2mass",
-    question="G1 (the two natural frequencies f_n of the two-mass model, Task 2.2's values)",
-    values=tuple(_frequency(k, name, words) for k, (name, words) in enumerate(
-        [("f_body", "the body bounce's natural frequency"),
-         ("f_wheel", "the wheel hop's natural frequency")])),
-    solve=lambda: tuple(modes_2mass(_mu, _ms, _K, _kt, _c2).f_n),
+    reference=natural_frequencies_2mass,
+    parameters=PARAMETERS_2MASS,
+    outputs=(Output("f_body", "the body bounce's natural frequency", unit="Hz"),
+             Output("f_wheel", "the wheel hop's natural frequency", unit="Hz"),
+             Output("zeta_body", "the body bounce's damping ratio", unit="-"),
+             Output("zeta_wheel", "the wheel hop's damping ratio", unit="-")),
+    result="4 numbers, [f_body, f_wheel, zeta_body, zeta_wheel]",
+    returns="return [f_body, f_wheel, zeta_body, zeta_wheel]",
+    mistakes=(
+        Mistake(lambda mu, ms, K, kt, c: modes_of(eig_A(mu, ms, K, kt, c), hz=False),
+                "The frequencies are in rad/s: |λ| is the natural frequency ω_n in rad/s. "
+                "In Hz it is f_n = |λ| / 2π."),
+        Mistake(lambda mu, ms, K, kt, c: modes_of(eig_A(mu, ms, K, kt, c), damped=True),
+                "The frequencies are the damped ones, f_d = |Im λ| / 2π. The natural "
+                "frequency is f_n = |λ| / 2π: the size of λ, real and imaginary parts "
+                "together."),
+        Mistake(lambda mu, ms, K, kt, c: modes_of(eig_A(mu, ms, K, kt, 0.0)),
+                "The damping is missing from A: your modes are those with c = 0 (ζ = 0). The "
+                "damper c acts in the rows of both accelerations, the body's and the "
+                "wheel's (Eq. 2.12)."),
+        Mistake(lambda mu, ms, K, kt, c: as_they_come(mu, ms, K, kt, c), _PAIRS),
+        Mistake(lambda mu, ms, K, kt, c: modes_of(eig_A(mu, ms, K, kt, c),
+                                                           zeta_sign=1.0),
+                "The damping ratios have the wrong sign: a damped mode has Re λ < 0, so "
+                "ζ = -Re λ / |λ| is positive."),
+        Mistake(lambda mu, ms, K, kt, c: modes_of(eig_A(mu, ms, K, kt, c)) * [2, 2, 1, 1],
+                "The frequencies are twice too large: f_n = |λ| / (2π), with the 2 (|λ| / π "
+                "has lost it)."),
+        Mistake(lambda mu, ms, K, kt, c: periods(eig_A(mu, ms, K, kt, c)),
+                "These are the periods 2π / |λ| (in s): the frequency is one over the period, "
+                "f_n = |λ| / 2π in Hz."),
+    ),
+    samples=modes_samples,
+    tested="parameter sets of the sliders (both modes oscillating)",
+    seed=401,
+    label="Exercise G1",
+    what="modes",
     bonus=True,
 ))
+
+
+FREQUENCY_RESPONSE = register(Exercise(
+    name="frequency_response",
+    reference=frequency_response,
+    parameters=FREQUENCY,
+    outputs=(Output("body", "the body's amplitude per metre of road, |xs/y|", unit="-"),
+             Output("wheel", "the wheel's amplitude per metre of road, |xu/y|", unit="-")),
+    result="2 numbers, [|xs/y|, |xu/y|]",
+    returns="return [abs(Z[0]), abs(Z[2])]",
+    mistakes=(
+        Mistake(lambda f, mu, ms, K, kt, c: solve(f, mu, ms, K, kt, c, omega=f),
+                "ω is the frequency in Hz: the road's y = sin(2π f t) has ω = 2π f rad/s, and "
+                "jω goes into the matrix (f is in Hz)."),
+        Mistake(lambda f, mu, ms, K, kt, c: solve(f, mu, ms, K, kt, c, transpose=True),
+                "A is transposed: row i of A holds what multiplies each state in the derivative "
+                "of z_i, so the body's acceleration (z2dot) is row 2, A[1, :], not column 2."),
+        Mistake(lambda f, mu, ms, K, kt, c: solve(f, mu, ms, K, kt, c, every_entry=True),
+                "jω is added to every entry of A: 1j*omega - A subtracts A from a number. "
+                "The matrix is jω I - A, with I = np.eye(4): jω on the diagonal only."),
+        Mistake(lambda f, mu, ms, K, kt, c: solve(f, mu, ms, K, kt, c, damping=False),
+                "The damping is missing from A: your response is that of c = 0, unbounded at "
+                "the two natural frequencies. The damper c appears in the rows of both "
+                "accelerations."),
+        Mistake(lambda f, mu, ms, K, kt, c: solve(f, mu, ms, K, kt, c, take=(1, 3)),
+                "These are the velocities ẋs and ẋu (Z[1] and Z[3]): Python counts from 0, "
+                "so xs is Z[0] and xu is Z[2] (MATLAB's Z(1) and Z(3))."),
+        Mistake(lambda f, mu, ms, K, kt, c: solve(f, mu, ms, K, kt, c, part=np.real),
+                "This is the real part of the complex amplitude (the motion at one instant); "
+                "the amplitude is its size, abs(Z[0])."),
+        Mistake(lambda f, mu, ms, K, kt, c: solve(f, mu, ms, K, kt, c, tyre_row=1),
+                "The tyre's input is in the body's row of B: the tyre pushes the wheel, so it "
+                "belongs in the row of the wheel's acceleration, B[3, 0] (Eq. 2.12's last "
+                "line)."),
+    ),
+    samples=response_samples,
+    tested="frequencies from 0.1 to 30 Hz and parameter sets of the sliders",
+    seed=402,
+    label="Exercise G2",
+    what="frequency response",
+    bonus=True,
+))
+
+
+# Task 2.1's, Task 2.2's and Task 2.3's programs (the solves and figures the student
+# writes) register themselves there: imported here, the one module the session names.
+from vdlab.sessions.quarter_car import programs  # noqa: E402, F401
