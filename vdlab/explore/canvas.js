@@ -61,12 +61,20 @@ function render({ model, el }) {
   const table = document.createElement("table");
   details.append(opener, table);
   el.appendChild(details);
-  const described = () => fillTable(table, model.get("table") || []);
-  model.on("change:table", described);
-  described();
   let announce = false;  // a slider's value was set (let go, a key): say the result
-  const naming = new MutationObserver(() => nameHandles(model));
-  naming.observe(document.body, { childList: true, subtree: true });
+  // A slider's view drawn anew adds elements and then gets its classes; a drag changes
+  // only texts (the readout) and this view's own summary and table: those need no
+  // naming (the page looked through the whole document for handles at every frame).
+  const mine = model.get("slider_class");
+  const names = (r) => r.type === "attributes"
+    ? String(r.target.getAttribute("class") || "").includes(mine)
+    : !el.contains(r.target) &&
+      [...r.addedNodes].some((node) => node.nodeType === Node.ELEMENT_NODE);
+  const naming = new MutationObserver((records) => {
+    if (records.some(names)) nameHandles(model);
+  });
+  naming.observe(document.body, { childList: true, subtree: true, attributes: true,
+                                  attributeFilter: ["class"] });
   nameHandles(model);
   const ctx = canvas.getContext("2d");
   let background = null, loading = false, queued = false, frames = 0, fresh = true;
@@ -200,14 +208,10 @@ function render({ model, el }) {
     for (const c of frame.lines) { drawLine(c, frame.xy, start); start += 2 * c.n; }
     for (const t of frame.texts) drawText(t);
     if (frame.summary !== shown) { shown = frame.summary; summary.innerHTML = shown; }
-    // the picture in words, for this frame: the results and the values they are for
-    const values = handValues();
-    const said = model.get("key_steps").map(([name, , , , unit]) =>
-      name + " = " + String(Number(Number(values[name]).toPrecision(4))) + (unit ? " " + unit : ""))
-      .join(", ");
-    const words = (summary.textContent || "").trim();
-    canvas.setAttribute("aria-label", (words ? words + ". " : "") + "Values: " + said + ".");
-    if (announce && frame.key === handKey()) { announce = false; status.textContent = words; }
+    if (!dragging()) describe();
+    if (announce && frame.key === handKey()) {
+      announce = false; status.textContent = (summary.textContent || "").trim();
+    }
     if (frame.key === handKey()) el.classList.remove("vdlab-live-lagging");  // caught up
     // for tests and benchmarks: frames drawn, the values shown, frames drawn from the
     // store (not the synced frame), and of those the frames that were sent ahead
@@ -237,6 +241,25 @@ function render({ model, el }) {
     return values;
   }
   const handKey = () => frameKey(handValues(), model.get("key_steps"));
+  let held = false;  // a pointer or a hand holds a slider's handle (noUiSlider's start..end)
+  const dragging = () => held;
+  // The picture in words, for the frame shown: the results and the values they are for
+  // (the canvas' label), and the table of the curves' key values. While a hand drags they
+  // wait: nobody reads them then, and the page rewrote both at every frame.
+  let tableRows = null;
+  function describe() {
+    const values = handValues();
+    const said = model.get("key_steps").map(([name, , , , unit]) =>
+      name + " = " + String(Number(Number(values[name]).toPrecision(4))) + (unit ? " " + unit : ""))
+      .join(", ");
+    const words = (summary.textContent || "").trim();
+    const label = (words ? words + ". " : "") + "Values: " + said + ".";
+    if (canvas.getAttribute("aria-label") !== label) canvas.setAttribute("aria-label", label);
+    const rows = model.get("table") || [];
+    if (rows !== tableRows) { tableRows = rows; fillTable(table, rows); }
+  }
+  model.on("change:table", () => { if (!dragging()) describe(); });
+  describe();
   function pump() {
     if (wanted && kept.has(handKey())) wanted = false;  // arrived ahead meanwhile
     const waiting = sent - model.get("answered");
@@ -293,6 +316,8 @@ function render({ model, el }) {
     if (hooked.has(api)) return;
     hooked.add(api);
     api.on("slide.vdlab", (values, handle) => { live[name] = Number(values[handle]); want(); });
+    api.on("start.vdlab", () => { held = true; });
+    api.on("end.vdlab", () => { held = false; describe(); });  // the words catch up
   }
   // a pointer over a slider is a hand about to take it: the frames ahead start then
   const reached = ["pointerover", "pointerdown", "mousedown", "touchstart", "focusin"];
