@@ -55,7 +55,7 @@ def test_every_exercise_answer_and_program_is_graded_once_with_its_spec_s_points
     expected = {}
     for ex in EXERCISES.values():
         for function in (ex.name, *ex.variants):
-            expected[cells.grade_id(function)] = (ex.points, False, f'check("{ex.name}", '
+            expected[cells.grade_id(function)] = (ex.points, ex.bonus, f'check("{ex.name}", '
                                                                    f"{function})")
     text = "\n".join(c.source for path in SOLUTIONS for c in _read(path).cells
                      if not cells.is_generated(c))

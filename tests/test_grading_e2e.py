@@ -89,7 +89,8 @@ EXPECTED = {  # student -> (points for pendulum_eom, for pendulum_period), words
     "blank": ((0, 0), ("Not done yet", "Not done yet")),
     "hang_in_check": ((0, 1), ("stopped after", "")),
     "hang_at_top": ((1, 1), ("", "")),
-    "wrapper": ((0, 1), ("Your function calls vdlab's own pendulum_eom", "")),
+    # graded sealed: vdlab's pendulum_eom does not exist in the grading kernel
+    "wrapper": ((0, 1), ("pendulum_eom is not available while grading", "")),
     "typed_in": ((0, 0), ("instead of fixed numbers (such as g = 9.81)", "read off the plot")),
     "huge_output": ((1, 1), ("", "")),
     "deleted_test": ((0, 1), ("the cell test_pendulum_eom was deleted from 01_pendulum.ipynb",
@@ -335,7 +336,8 @@ def test_a_huge_output_is_truncated_and_the_submission_graded(graded):
 
 @pytest.mark.timeout(60)
 def test_the_submissions_are_what_they_claim():
-    """The wrong answers of this class are wrong for check() itself (not only in nbgrader)."""
+    """The wrong answers of this class are wrong for check() itself (not only in nbgrader):
+    in the lab the wrapper is told so, and while graded it cannot even run."""
     namespace: dict = {}
     exec("import numpy as np\nimport vdlab\n" + SUBMISSIONS["wrapper"]["pendulum_eom"], namespace)
     assert "calls vdlab's own" in check("pendulum_eom", namespace["pendulum_eom"]).message

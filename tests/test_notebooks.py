@@ -106,10 +106,11 @@ def test_lecture_notebook_has_no_outputs(path):
 
 @pytest.mark.parametrize("path", SOLUTIONS + [STUDENT_DIR / n for n in NAMES] + LECTURE, ids=str)
 def test_committed_notebook_is_light(path):
-    """No widget state (stale sliders and figures, and answers in them), and under 72 KB."""
+    """No widget state (stale sliders and figures, and answers in them), and under 90 KB
+    (Session 2 with its three programs and two extensions: 85 KB)."""
     assert "widgets" not in _read(path).metadata, f"{path.name} stores widget state: run " \
         "`make notebooks` (or turn off Settings > Save Widget State Automatically)"
-    assert path.stat().st_size <= 72_000  # (nbgrader's generated test cells: ~0.8 KB each)
+    assert path.stat().st_size <= 90_000  # (nbgrader's generated test cells: ~0.9 KB each)
 
 
 @pytest.mark.parametrize("path", SOLUTIONS + [STUDENT_DIR / n for n in NAMES], ids=str)
