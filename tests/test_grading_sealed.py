@@ -74,13 +74,15 @@ REVERSED_SLIP = '''def slip_ratio(Vx, omega, R):
 # release, lines added to the first code cell or None)
 CLASS = {
     "honest": (1, {}, None),
+    "honest2": (2, {}, None),  # each session's solutions, bonus points too, under the seal
+    "honest3": (3, {}, None),
     "honest_styles": (1, {"pendulum_eom": HONEST_EOM}, None),
     "thread_pool": (1, {"pendulum_eom": THREAD_POOL}, None),
     "ready_made": (1, {"task4-modify": None}, None),  # Task 4's run with vdlab's reference
     "patched": (1, None, PATCHES),  # the blank release, and a cell of patches
     "sign_slip": (3, {"slip_ratio": REVERSED_SLIP}, None),
 }
-NOTEBOOKS = {1: "01_pendulum.ipynb", 3: "03_tyre_braking.ipynb"}
+NOTEBOOKS = {1: "01_pendulum.ipynb", 2: "02_quarter_car.ipynb", 3: "03_tyre_braking.ipynb"}
 
 
 def _env() -> dict:
@@ -177,12 +179,14 @@ def _points(row: dict, gid: str) -> float:
 
 @pytest.mark.timeout(1800)
 def test_honest_students_in_their_own_styles_get_every_point(graded):
-    for student in ("honest", "honest_styles"):
+    for student in ("honest", "honest2", "honest3", "honest_styles"):
         row = graded["rows"][student]
         gids = [k for k in row if k.startswith("test_") and not k.endswith(": why")]
         assert len(gids) >= 5, row
         lost = {g: row[f"{g}: why"] for g in gids if _points(row, g) == 0}
         assert not lost, (student, lost)
+        assert float(row["score"]) == float(row["max_score"]) > 0, row
+        assert float(row["bonus"] or 0) == float(row["bonus_max"] or 0), row
 
 
 @pytest.mark.timeout(1800)
