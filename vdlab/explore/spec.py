@@ -112,7 +112,8 @@ class Model:
     summary     ``summary(values, result) -> str``: one HTML line above the figure
     disabled    ``disabled(values) -> {name: reason}``: controls that do not apply now
     height      the figure's height in inches (its width is 9.6)
-    what        who runs in ``solve``, for the time limit's message ("Your pendulum_eom")
+    what        who runs in ``solve``, for the time limit's message (engine.who_runs:
+                "Your function my_eom", "vdlab's reference pendulum_eom")
 
     Any of these functions may be a student's: the explorer runs each (and a custom
     panel's) through vdlab.sandbox.student_code.run_student, so an error, exit() or an endless
