@@ -148,30 +148,33 @@ def test_a_label_names_its_quantity_the_longest_name_first(label, named):
     assert names_in(label, ALIASES) == named
 
 
+def _state(rows: int, extra: int = 0):
+    """A state array of ``rows`` times for each program: as many columns as its states
+    (plus ``extra``), so that every case is about what it names, whatever the program."""
+    return lambda k: np.zeros((rows, k + extra))
+
+
 @pytest.mark.timeout(60)
 @pytest.mark.parametrize(("t", "z", "fig", "words"), [
     (..., ..., None, "Not done yet"),
     (None, None, None, "is None"),
     ("t", "Z", None, "not an array of numbers"),
     ({"t": 1}, [1, 2], None, "not an array of numbers"),
-    (np.linspace(0, 10, 3), np.zeros((3, 2)), plt, "is a module, not a figure"),
-    (np.linspace(0, 10, 5), np.zeros((5, 2)), ..., "Not done yet"),
+    (np.linspace(0, 10, 3), _state(3), plt, "is a module, not a figure"),
+    (np.linspace(0, 10, 5), _state(5), ..., "Not done yet"),
     (np.zeros((5, 2)), np.linspace(0, 10, 5), None, "wrong way round"),
     (np.linspace(0, 10, 5), np.zeros(5), None, "one column only"),
-    (np.linspace(0, 10, 5), np.zeros((4, 2)), None, "needs one row per time"),
-    (np.linspace(0, 10, 5), np.zeros((5, 3)), None, "has 3 columns"),
-    (np.linspace(10, 0, 5), np.zeros((5, 2)), None, "increasing"),
+    (np.linspace(0, 10, 5), _state(4), None, "needs one row per time"),
+    (np.linspace(0, 10, 5), _state(5, extra=1), None, "has {columns} columns"),
+    (np.linspace(10, 0, 5), _state(5), None, "increasing"),
 ])
 def test_bad_inputs_get_a_message_and_never_raise(t, z, fig, words):
     for name, spec in engine.PROGRAMS.items():
-        k = len(spec.states)  # the cases are written for 2 entries: as many as the program's
-        z_k = z
-        if isinstance(z, np.ndarray) and z.ndim == 2 and z.shape[1] == 2:
-            z_k = np.zeros((z.shape[0], k))
-        elif isinstance(z, np.ndarray) and z.ndim == 2 and z.shape[1] == 3 and k == 3:
-            z_k = np.zeros((z.shape[0], 4))
+        k = len(spec.states)
+        z_k = z(k) if callable(z) else z
+        expected = words.format(columns=k + 1)
         result = check_program(name, t, z_k, fig)
-        assert not result.passed and words in result.message, (name, result.message)
+        assert not result.passed and expected in result.message, (name, result.message)
 
 
 @pytest.mark.timeout(30)
@@ -206,3 +209,47 @@ def test_a_checker_bug_is_reported_not_raised(monkeypatch):
     name = next(iter(engine.PROGRAMS))
     result = check_program(name, [0, 1], [[0, 0], [0, 0]])
     assert not result.passed and "checker itself failed (RuntimeError: boom)" in result.message
+
+
+@pytest.mark.timeout(120)
+def test_a_candidate_that_costs_too_much_or_raises_is_not_the_run(monkeypatch):
+    """A wrong candidate (m and R swapped makes the tyre stiff: >400 000 calls; T's -300 as
+    the mass makes vdlab's model raise) is "not this run": None, after at most BUDGET
+    calls, never an error."""
+    import dataclasses
+
+    spec = engine.PROGRAMS["tyre_task3_2"]
+    p = dict(spec.parameters)
+    swapped = engine._values(spec, {**p, "m": p["R"], "R": p["m"]})
+    negative = engine._values(spec, {**p, "m": p["T"], "T": p["m"]})
+    right = engine._values(spec, p)
+    calls = []
+    reference = engine._spec.REGISTRY[spec.eom].reference
+
+    def counted(*args, **kwargs):
+        calls.append(1)
+        return reference(*args, **kwargs)
+
+    monkeypatch.setitem(engine._spec.REGISTRY, spec.eom,
+                        dataclasses.replace(engine._spec.REGISTRY[spec.eom], reference=counted))
+    engine._reference.cache_clear()
+    try:
+        assert engine._reference(spec.eom, swapped, spec.start, 0.0, 10.0) is None
+        assert len(calls) <= engine.BUDGET + 1
+        assert engine._reference(spec.eom, negative, spec.start, 0.0, 10.0) is None
+        calls.clear()
+        assert engine._reference(spec.eom, right, spec.start, 0.0, 10.0, (),
+                                 spec.breakpoints) is not None
+        assert 0 < len(calls) < engine.BUDGET
+    finally:
+        engine._reference.cache_clear()
+
+
+@pytest.mark.timeout(60)
+def test_a_slip_must_change_the_program_s_own_parameters():
+    import dataclasses
+
+    spec = engine.PROGRAMS["tyre_task3_2"]
+    with pytest.raises(ValueError, match="a slip changes"):
+        engine.register_program(dataclasses.replace(spec, name="x", slips=(({"V": 1.0}, "."),)))
+    assert "x" not in engine.PROGRAMS

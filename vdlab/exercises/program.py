@@ -55,6 +55,11 @@ __all__ = ["PROGRAMS", "TOLERANCE", "Derived", "Program", "Quantity", "check_pro
 # 0.5 m pendulum, LSODA's ~2.2 %; a length 1 % off is 10 % off there.
 TOLERANCE = 0.05
 
+# A reference solve gives up after this many calls of the equation of motion: a wrong
+# candidate (two parameters swapped) can make a model stiff (the tyre's with m and J
+# swapped took >200 000), and a candidate that costs that much is not the student's run.
+BUDGET = 100_000
+
 
 @dataclass(frozen=True)
 class Quantity:
@@ -112,6 +117,8 @@ class Program:
     keywords    keyword inputs of the EOM for the run ({"road": a road}), besides the
                 parameters; ``keywords_words`` says them in words ("on the step road")
     breakpoints times where the run's input jumps: the reference is solved in pieces
+    slips       ((parameters, a sentence), ...): other mistakes to try, a few parameters'
+                values and what to say ("T": +300, "a brake torque is negative ...")
     outputs     how the notebook names the times, the states and the figure ("t", "Z",
                 "fig"), for messages
     notes       {parameter: a sentence}, said when that parameter is the one off
@@ -136,6 +143,7 @@ class Program:
     keywords: Mapping[str, object] = field(default_factory=dict)
     keywords_words: str = ""
     breakpoints: tuple[float, ...] = ()
+    slips: tuple[tuple[Mapping[str, float], str], ...] = ()
 
     @property
     def quantities(self) -> tuple[Quantity, ...]:
@@ -168,6 +176,10 @@ def register_program(program: Program, *, replace: bool = False) -> Program:
         raise ValueError(f"program {program.name!r}: plotted={program.plotted!r} names an "
                          f"entry beyond its {len(program.states)} states and "
                          f"{len(program.derived)} derived quantities")
+    for changes, _sentence in program.slips:
+        if not set(changes) <= set(program.parameters):
+            raise ValueError(f"program {program.name!r}: a slip changes {sorted(changes)!r}, "
+                             f"not all among its parameters {sorted(program.parameters)!r}")
     _REGISTRY[program.name] = program
     return program
 
@@ -229,21 +241,41 @@ class _Pieces:
 def _reference(eom: str, parameters: tuple[float, ...], start: tuple[float, ...],
                t0: float, t1: float, keywords: tuple = (), breakpoints: tuple = ()):
     """The reference run's dense solution over [t0, t1] (SciPy's DOP853, tight), solved in
-    pieces between the breakpoints (a step in the road)."""
+    pieces between the breakpoints (a step in the road); None if the solve fails, raises
+    or needs more than BUDGET calls of the equation of motion (not this run, then)."""
     from scipy.integrate import solve_ivp
 
     reference = _spec.REGISTRY[eom].reference
     inputs = dict(keywords)
+    calls = 0
+
+    def rhs(t, z):
+        nonlocal calls
+        calls += 1
+        if calls > BUDGET:
+            raise _OverBudget
+        return reference(t, z, *parameters, **inputs)
+
     cuts = [t0, *sorted(b for b in breakpoints if t0 < b < t1), t1]
     pieces, state = [], list(start)
     for a, b in zip(cuts[:-1], cuts[1:], strict=True):
-        sol = solve_ivp(lambda t, z: reference(t, z, *parameters, **inputs), (a, b), state,
-                        method="DOP853", rtol=1e-9, atol=1e-11, dense_output=True)
+        try:
+            with np.errstate(all="ignore"):
+                sol = solve_ivp(rhs, (a, b), state, method="DOP853", rtol=1e-9, atol=1e-11,
+                                dense_output=True)
+        except KeyboardInterrupt:
+            raise
+        except Exception:  # _OverBudget, or the model failing on these values
+            return None
         if not sol.success:
             return None
         pieces.append((a, b, sol.sol))
         state = list(sol.y[:, -1])
     return _Pieces(pieces)
+
+
+class _OverBudget(Exception):
+    """A reference solve has used its BUDGET of calls."""
 
 
 def _values(program: Program, parameters: Mapping[str, float]) -> tuple[float, ...]:
@@ -307,9 +339,13 @@ def _parameters_words(program: Program, parameters: Mapping[str, float],
 def _candidates(program: Program):
     """(words, parameters, keyword inputs) of the runs a student may have made by mistake:
     another program's value of one parameter (Task 2's b in Task 4), another program's
-    whole set, another program's keyword inputs (its road), two parameters swapped."""
+    whole set, another program's keyword inputs (its road), the program's own slips, two
+    parameters swapped."""
     mine = dict(program.parameters)
     own = dict(program.keywords)
+    for changes, sentence in program.slips:
+        yield (f"{_parameters_words(program, changes, list(changes))}: {sentence}",
+               {**mine, **changes}, own)
     for other in PROGRAMS.values():
         if other is program or other.eom != program.eom:
             continue

@@ -635,3 +635,267 @@ TYRE_WRONG += [
                              "(Vx ≥ 0 and omega ≥ 0), but not otherwise (driving backwards, "
                              "or the wheel turning the other way to the car). The handout's"),
 ]
+
+
+# --------------------------------------------------------------------------------------
+# Task 3.1's and Task 3.2's programs: the student's solve and figure (check_program)
+# --------------------------------------------------------------------------------------
+_M, _J, _R, _B, _C, _D = (tyre.BRAKING[p].default for p in ("m", "J", "R", "B", "C", "D"))
+_V0 = tyre.BRAKING["V0"].default
+
+
+def _wheel_run(T, V0, tspan=(0, 10), start=None, params=None, solver="ode45"):
+    """The student's run of their own tyre_ok: vdlab's ode45, or solve_ivp's sol.y.T."""
+    m, J, R, B, C, D = params or (_M, _J, _R, _B, _C, _D)
+    z0 = start if start is not None else [0.0, V0, V0 / _R]
+    if solver == "ode45":
+        from vdlab import ode45
+        return ode45(lambda t, z: tyre_ok(t, z, m, J, R, B, C, D, T), list(tspan), z0)
+    sol = solve_ivp(lambda t, z: tyre_ok(t, z, m, J, R, B, C, D, T), tspan, z0,
+                    rtol=1e-6, atol=1e-8)
+    return sol.t, sol.y.T
+
+
+def _three_panels(t, Z, labels=("distance x (m)", "speed $V_x$ (m/s)", r"$\omega$ (rad/s)"),
+                  columns=(0, 1, 2), xlabel="t (s)", index=False):
+    """The notebook's figure: x, Vx and omega in three panels sharing the time axis."""
+    import matplotlib.pyplot as plt
+    fig, axs = plt.subplots(3, 1, sharex=True)
+    for ax, j, label in zip(axs, columns, labels, strict=True):
+        ax.plot(Z[:, j]) if index else ax.plot(t, Z[:, j])
+        ax.set_ylabel(label)
+    axs[2].set_xlabel(xlabel)
+    return fig
+
+
+def _drive(**run):
+    return _wheel_run(500.0, 0.0, **run)
+
+
+def _brake(**run):
+    return _wheel_run(-300.0, _V0, **run)
+
+
+def program31_notebook():
+    t1, Z1 = _drive()
+    return t1, Z1, _three_panels(t1, Z1)
+
+
+def program31_solve_ivp_one_axes_rim_speed():  # Vx and omega R (m/s) on one axes, a legend
+    import matplotlib.pyplot as plt
+    t1, Z1 = _drive(solver="solve_ivp")
+    fig1, (a, b) = plt.subplots(2, 1)
+    a.plot(t1, Z1[:, 0])
+    a.set_ylabel("x (m)")
+    a.set_xlabel("time (s)")
+    b.plot(t1, Z1[:, 1], label="Vx (car)")
+    b.plot(t1, Z1[:, 2] * _R, "--", label="omega R (rim speed)")
+    b.set_ylabel("speed (m/s)")
+    b.set_xlabel("time (s)")
+    b.legend()
+    return t1, Z1, fig1
+
+
+def program31_matlab_subplots():  # plt.subplot(3, 1, k), the speed in km/h
+    import matplotlib.pyplot as plt
+    t1, Z1 = _drive()
+    fig1 = plt.figure()
+    plt.subplot(3, 1, 1)
+    plt.plot(t1, Z1[:, 0])
+    plt.ylabel("x [m]")
+    plt.xlabel("t [s]")
+    plt.subplot(3, 1, 2)
+    plt.plot(t1, Z1[:, 1] * 3.6)
+    plt.ylabel("Vx [km/h]")
+    plt.xlabel("t [s]")
+    plt.subplot(3, 1, 3)
+    plt.plot(t1, Z1[:, 2])
+    plt.ylabel("omega [rad/s]")
+    plt.xlabel("t [s]")
+    return t1, Z1, fig1
+
+
+def program31_braking_torque():  # T = -500: the sign of a brake
+    t1, Z1 = _wheel_run(-500.0, 0.0)
+    return t1, Z1, _three_panels(t1, Z1)
+
+
+def program31_tspan():
+    t1, Z1 = _drive(tspan=(0, 5))
+    return t1, Z1, _three_panels(t1, Z1)
+
+
+def program31_B_and_C_swapped():
+    t1, Z1 = _drive(params=(_M, _J, _R, _C, _B, _D))
+    return t1, Z1, _three_panels(t1, Z1)
+
+
+def program31_plot_Z():
+    import matplotlib.pyplot as plt
+    t1, Z1 = _drive()
+    fig1 = plt.figure()
+    plt.plot(Z1)
+    plt.xlabel("t (s)")
+    plt.ylabel("x (m), Vx (m/s), omega (rad/s)")
+    return t1, Z1, fig1
+
+
+def program31_no_units():
+    t1, Z1 = _drive()
+    return t1, Z1, _three_panels(t1, Z1, labels=("x", "Vx", "omega"))
+
+
+def program31_no_time_label():
+    t1, Z1 = _drive()
+    return t1, Z1, _three_panels(t1, Z1, xlabel="")
+
+
+def program31_against_index():
+    t1, Z1 = _drive()
+    return t1, Z1, _three_panels(t1, Z1, index=True)
+
+
+def program31_omega_labelled_m_per_s():  # omega in rad/s labelled as the rim speed's unit
+    t1, Z1 = _drive()
+    return t1, Z1, _three_panels(t1, Z1, labels=("x (m)", "Vx (m/s)", r"$\omega$ (m/s)"))
+
+
+def program31_no_omega():
+    import matplotlib.pyplot as plt
+    t1, Z1 = _drive()
+    fig1, (a, b) = plt.subplots(2, 1, sharex=True)
+    a.plot(t1, Z1[:, 0])
+    a.set_ylabel("x (m)")
+    b.plot(t1, Z1[:, 1])
+    b.set_ylabel("Vx (m/s)")
+    b.set_xlabel("t (s)")
+    return t1, Z1, fig1
+
+
+def program31_wrong_column():  # the wheel speed labelled as the car's
+    t1, Z1 = _drive()
+    return t1, Z1, _three_panels(t1, Z1, columns=(0, 2, 1))
+
+
+def program31_braking_run():  # Task 3.2's run handed in for Task 3.1
+    t1, Z1 = _brake()
+    return t1, Z1, _three_panels(t1, Z1)
+
+
+def program32_notebook():
+    t2, Z2 = _brake()
+    return t2, Z2, _three_panels(t2, Z2)
+
+
+def program32_solve_ivp():
+    t2, Z2 = _brake(solver="solve_ivp")
+    return t2, Z2, _three_panels(t2, Z2, labels=("x [m]", "Vx [m/s]", "wheel speed [rad/s]"))
+
+
+def program32_matlab_subplots_rim_speed():  # omega R in m/s, km/h for the car
+    import matplotlib.pyplot as plt
+    t2, Z2 = _brake()
+    fig2 = plt.figure()
+    plt.subplot(3, 1, 1)
+    plt.plot(t2, Z2[:, 0])
+    plt.ylabel("distance (m)")
+    plt.xlabel("t (s)")
+    plt.subplot(3, 1, 2)
+    plt.plot(t2, Z2[:, 1] * 3.6)
+    plt.ylabel("Vx (km/h)")
+    plt.xlabel("t (s)")
+    plt.subplot(3, 1, 3)
+    plt.plot(t2, Z2[:, 2] * _R)
+    plt.ylabel("rim speed (m/s)")
+    plt.xlabel("t (s)")
+    return t2, Z2, fig2
+
+
+def program32_text_s_plus_300():  # the handout's text: T = 300
+    t2, Z2 = _wheel_run(300.0, _V0)
+    return t2, Z2, _three_panels(t2, Z2)
+
+
+def program32_drive_torque():  # Task 3.1's +500 from 100 km/h
+    t2, Z2 = _wheel_run(500.0, _V0)
+    return t2, Z2, _three_panels(t2, Z2)
+
+
+def program32_km_per_h_start():  # z0 = [0, 100, 100 / R]
+    t2, Z2 = _brake(start=[0.0, 100.0, 100.0 / _R])
+    return t2, Z2, _three_panels(t2, Z2)
+
+
+def program32_locked_start():  # omega0 = 0: the wheel starts locked
+    t2, Z2 = _brake(start=[0.0, _V0, 0.0])
+    return t2, Z2, _three_panels(t2, Z2)
+
+
+def program32_tspan():
+    t2, Z2 = _brake(tspan=(0, 8))
+    return t2, Z2, _three_panels(t2, Z2)
+
+
+def program32_B_and_C_swapped():
+    t2, Z2 = _brake(params=(_M, _J, _R, _C, _B, _D))
+    return t2, Z2, _three_panels(t2, Z2)
+
+
+def program32_plot_Z():
+    import matplotlib.pyplot as plt
+    t2, Z2 = _brake()
+    fig2 = plt.figure()
+    plt.plot(t2, Z2)
+    plt.xlabel("t (s)")
+    plt.ylabel("m, m/s, rad/s")
+    return t2, Z2, fig2
+
+
+def program32_no_units():
+    t2, Z2 = _brake()
+    return t2, Z2, _three_panels(t2, Z2, labels=("x", "Vx", "omega"))
+
+
+def program32_wrong_column():
+    t2, Z2 = _brake()
+    return t2, Z2, _three_panels(t2, Z2, columns=(1, 0, 2))
+
+
+def program32_no_figure_kept():
+    t2, Z2 = _brake()
+    return t2, Z2, ...
+
+
+PROGRAM_CORPUS = {  # program -> (right programs, [(wrong program, words its message has)])
+    "tyre_task3_1": (
+        [program31_notebook, program31_solve_ivp_one_axes_rim_speed, program31_matlab_subplots],
+        [(program31_braking_torque, ("T = -500 N m", "a drive torque is positive")),
+         (program31_tspan, ("Your run ends at t1 = 5 s", "[0, 10] s")),
+         (program31_B_and_C_swapped, ("B and C swapped", "(t, z, m, J, R, B, C, D, T)")),
+         (program31_plot_Z, ("plot(Z1) draws each column of Z1 against its row number",)),
+         (program31_no_units, ("The label 'omega' of the curve of ω gives no unit",
+                               "\"Vx (m/s)\"")),
+         (program31_no_time_label, ("The time axis of x and Vx and ω has no label",)),
+         (program31_against_index, ("against its row number", "plot(t1, Z1[:, 2])")),
+         (program31_omega_labelled_m_per_s, ("The curve of ω is in rad/s", "says m/s")),
+         (program31_no_omega, ("Your figure has no curve of the wheel speed ω (Z1[:, 2])",)),
+         (program31_wrong_column, ("is Vx (the car's speed, Z1[:, 1]), not ω",
+                                   "Python counts from 0")),
+         (program31_braking_run, ("Vx starts at 27.78 m/s", "the task's start is 0 m/s")),
+         ]),
+    "tyre_task3_2": (
+        [program32_notebook, program32_solve_ivp, program32_matlab_subplots_rim_speed],
+        [(program32_text_s_plus_300, ("T = 300 N m", "a brake torque is negative",
+                                      "its code, rightly, -300")),
+         (program32_drive_torque, ("T = 500 N m, as in Task 3.1",)),
+         (program32_km_per_h_start, ("Vx starts at 100, the car's speed in km/h",
+                                     "Give z0's Vx in m/s")),
+         (program32_locked_start, ("ω starts at 0 rad/s", "The rest is right")),
+         (program32_tspan, ("Your run ends at t2 = 8 s",)),
+         (program32_B_and_C_swapped, ("B and C swapped",)),
+         (program32_plot_Z, ("has 3 curves but no legend",)),
+         (program32_no_units, ("The label 'x' of the curve of x gives no unit",)),
+         (program32_wrong_column, ("is x (the distance travelled, Z2[:, 0]), not Vx",)),
+         (program32_no_figure_kept, ("fig2 is still `...`",)),
+         ]),
+}

@@ -522,5 +522,6 @@ HANDOUT_STOP = register(Exercise(
 
 
 # The session's numeric answers (Task 3.1, Task 3.2, the bonus ones) register themselves
-# there: imported here, the one module the session's record names.
-from vdlab.sessions.tyre import answers  # noqa: E402, F401
+# there, and Task 3.1's and Task 3.2's programs (the solves and figures the student
+# writes) in programs: imported here, the one module the session's record names.
+from vdlab.sessions.tyre import answers, programs  # noqa: E402, F401
