@@ -49,6 +49,7 @@ def test_task_3_1s_legend_hides_no_curve():
     plt.close("all")
     ns = namespace()
     exec(cell('tyre = use_or_reference("tyre_forces_eom", tyre_forces_eom)'), ns)
+    exec(cell("T = 500.0                       # drive torque [N m]"), ns)
     ax = ns["axs"][1]
     fig = ax.figure
     fig.canvas.draw()
@@ -71,6 +72,7 @@ def test_task_3_2_with_a_positive_torque_says_the_car_never_stops():
     plt.close("all")
     ns = namespace()
     exec(cell('tyre = use_or_reference("tyre_forces_eom", tyre_forces_eom)'), ns)
+    exec(cell("T = 500.0                       # drive torque [N m]"), ns)
     run = cell("T = -300.0                      # brake torque [N m]")
     exec(run.replace("T = -300.0 ", "T = +300.0 "), ns)
     assert ns["T"] == 300.0 and np.all(ns["Z2"][:, 1] > 0)  # the premise: it never stops
@@ -89,6 +91,7 @@ def test_the_stop_cell_prints_nothing_before_its_check():
     plt.close("all")
     ns = namespace()
     exec(cell('tyre = use_or_reference("tyre_forces_eom", tyre_forces_eom)'), ns)
+    exec(cell("T = 500.0                       # drive torque [N m]"), ns)
     exec(cell("T = -300.0                      # brake torque [N m]"), ns)
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
@@ -96,3 +99,15 @@ def test_the_stop_cell_prints_nothing_before_its_check():
     assert out.getvalue() == ""
     assert ns["t_mid"] == pytest.approx(700 / 81, rel=1e-3)  # V0 (m R + J / R) / |T|
     plt.close("all")
+
+
+@pytest.mark.timeout(120)
+def test_the_stop_cell_waits_for_task_3_2s_program():
+    """In the blank student copy Z2 is still `...`: the stop cell says so and defines
+    t_mid, x_mid (NaN), so the cells below it run."""
+    ns = {**namespace(), "T": -300.0, "t2": ..., "Z2": ..., "fig2": ...}
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        exec(cell('stop = use_or_reference("handout_stop", handout_stop)'), ns)
+    assert "Write Task 3.2's program first" in out.getvalue()
+    assert np.isnan(ns["t_mid"]) and np.isnan(ns["x_mid"])
