@@ -71,7 +71,7 @@ def test_wrong_values_say_how_they_are_off_without_the_answer(name, factor, word
     wrong = [right[0] * factor, *right[1:]]
     result = check_answer(name, *wrong)
     assert not result.passed
-    if name == "abs_stop" and factor == 1.3:  # the locked wheel skids 1.29 times as far
+    if name == "abs_threshold_x" and factor == 1.3:  # the locked wheel skids 1.30 times as far
         assert "is the locked wheel's distance" in result.message
         return
     assert all(w in result.message for w in words), result.message

@@ -356,11 +356,24 @@ def seal_for_grading(judge: str, stand_in: Callable[[Callable], Callable]) -> No
 
 def _is_vdlab_function(func: object) -> bool:
     """vdlab's own functions (a reference, or functools.partial of one)."""
+    import sys
+    import types
+
     func = getattr(func, "func", func)
     module = getattr(func, "__module__", "") or ""
-    specs = {s.module(s.exercises) for s in sessions.SESSIONS.values()}
+    # the modules that write specs: each session's exercises module, and the modules it
+    # imports that register specs too (a spec's mistakes are checked in tests)
+    specs = set()
+    for s in sessions.SESSIONS.values():
+        exercises = sys.modules.get(s.module(s.exercises))
+        specs.add(s.module(s.exercises))
+        for part in vars(exercises).values() if exercises is not None else ():
+            if isinstance(part, types.ModuleType) and any(
+                    isinstance(v, Exercise) and _spec.REGISTRY.get(v.name) is v
+                    for v in vars(part).values()):
+                specs.add(part.__name__)
     return callable(func) and (module == "vdlab" or module.startswith("vdlab.")) and (
-        module not in specs)  # (a spec's mistakes are checked in tests)
+        module not in specs)
 
 
 def _find_problem(ex: Exercise, func: object) -> str | None:

@@ -73,18 +73,34 @@ def _peak_slip_percent():  # C atan(B 100 s) = π/2
     return (math.tan(math.pi / (2 * C)) / (100 * B),)
 
 
-def _ideal_abs():
-    """An ideal ABS brakes with the tyre's peak force D all the way: x = V0² m / (2 D).
-    vdlab's controller (its lag, its hand-over below 5 km/h) stops within 0.6 % of it."""
-    V0, m, D = (tyre.BRAKING[p].default for p in ("V0", "m", "D"))
-    return (V0**2 * m / (2 * D),)
+def _abs_threshold_x():
+    """Extension B: full brake (-1500 N m) below 5 % slip, none above 15 %, linear in
+    between; the slip read in percent (B 100 = 18); the distance when Vx is 5 km/h."""
+    p = tyre.BRAKING.defaults()
+    m, J, R, C, D, B = (p[k] for k in ("m", "J", "R", "C", "D", "B"))
+
+    def rhs(t, z):
+        _, Vx, omega = z
+        wR = omega * R
+        sx = 0.0 if Vx == wR else (Vx - wR) / max(abs(Vx), abs(wR))  # Vx, omega > 0 here
+        T = -1500.0 * min(max((0.15 - sx) / 0.10, 0.0), 1.0)
+        fx = -D * math.sin(C * math.atan(100 * B * sx))
+        return [Vx, fx / m, T / J - R * fx / J]
+
+    def walking(t, z):
+        return z[1] - 5 / 3.6
+
+    walking.terminal, walking.direction = True, -1
+    sol = solve_ivp(rhs, [0, 20], [0, p["V0"], p["V0"] / R], method="LSODA",
+                    events=walking, rtol=1e-10, atol=1e-10)
+    return (sol.y_events[0][0][0],)
 
 
 INDEPENDENT = {  # answer name -> the right values
     "task3.1_drive": _drive,
     "task3.2_stop": _stop,
     "peak_slip_percent": _peak_slip_percent,
-    "abs_stop": _ideal_abs,
+    "abs_threshold_x": _abs_threshold_x,
 }
 
 # --------------------------------------------------------------------------------------
@@ -496,10 +512,97 @@ STOP_WRONG = [
 
 
 
+# --------------------------------------------------------------------------------------
+# Extension B: a slip-threshold ABS, abs_torque(sx, T, s_on, s_off)
+# --------------------------------------------------------------------------------------
+
+
+def abs_ok(sx, T, s_on, s_off):
+    if sx <= s_on:
+        T_brake = T                                  # the wheel rolls: brake fully
+    elif sx >= s_off:
+        T_brake = 0.0                                # about to lock: release
+    else:
+        T_brake = T * (s_off - sx) / (s_off - s_on)  # in between, in proportion
+    return T_brake
+
+
+def abs_ok_clip(sx, T, s_on, s_off):
+    share = min(max((s_off - sx) / (s_off - s_on), 0.0), 1.0)
+    return share * T
+
+
+def abs_jump_at_s_on(sx, T, s_on, s_off):
+    return T if sx < s_on else 0.0
+
+
+def abs_jump_at_s_off(sx, T, s_on, s_off):
+    return T if sx < s_off else 0.0
+
+
+def abs_ramp_reversed(sx, T, s_on, s_off):
+    if sx <= s_on:
+        return T
+    if sx >= s_off:
+        return 0.0
+    return T * (sx - s_on) / (s_off - s_on)
+
+
+def abs_inverted(sx, T, s_on, s_off):
+    if sx <= s_on:
+        return 0.0
+    if sx >= s_off:
+        return T
+    return T * (sx - s_on) / (s_off - s_on)
+
+
+def abs_positive_torque(sx, T, s_on, s_off):
+    return -abs_ok(sx, T, s_on, s_off)
+
+
+def abs_no_clip(sx, T, s_on, s_off):
+    return T * (s_off - sx) / (s_off - s_on)
+
+
+def abs_percent(sx, T, s_on, s_off):
+    return abs_ok(100 * sx, T, s_on, s_off)
+
+
+def abs_of_abs(sx, T, s_on, s_off):
+    return abs_ok(abs(sx), T, s_on, s_off)
+
+
+def abs_thresholds_swapped(sx, T, s_on, s_off):
+    return abs_ok(sx, T, s_off, s_on)
+
+
+def abs_ramp_over_s_off(sx, T, s_on, s_off):
+    if sx <= s_on:
+        return T
+    if sx >= s_off:
+        return 0.0
+    return T * (s_off - sx) / s_off
+
+
+ABS_WRONG = [
+    (abs_jump_at_s_on, "lets go all at once at s_on"),
+    (abs_jump_at_s_off, "holds the full torque up to s_off"),
+    (abs_ramp_reversed, "ramp runs the wrong way"),
+    (abs_inverted, "the wrong way round"),
+    (abs_positive_torque, "wrong sign"),
+    (abs_no_clip, "not held between 0 and T"),
+    (abs_percent, "the slip in percent"),
+    (abs_of_abs, "not abs(sx)"),
+    (abs_thresholds_swapped, "swapped"),
+    (abs_ramp_over_s_off, "divides by s_off"),
+]
+
+
 CORPUS = {
     "slip_ratio": ([slip_handout_chain, slip_ok_short], SLIP_WRONG),
     "tyre_forces_eom": ([tyre_ok, tyre_ok_math], TYRE_WRONG),
     "handout_stop": ([stop_ok, stop_ok_loop], STOP_WRONG),
+    "abs_torque": ([abs_ok, abs_ok_clip], ABS_WRONG),
 }
 
 

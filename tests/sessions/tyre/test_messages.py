@@ -46,3 +46,17 @@ def test_the_scopes_messages_are_made_of_sentences():
         for scope in ex.scopes:
             assert not re.search(r"\. [a-z]", scope.message), (ex.name, scope.message)
             assert np.char.isupper(scope.message[0])
+
+
+@pytest.mark.timeout(60)
+def test_the_abs_extension_s_mistakes_are_told_and_vdlab_s_law_is_vdlab_s_own():
+    """The ABS spec's mistakes are written in extensions.py, which exercises.py imports:
+    each is told its own message, not "This is vdlab's own ..."; the reference, in the
+    physics module braking.py, still is vdlab's own."""
+    from vdlab.sessions.tyre import braking, extensions
+
+    for mistake in extensions.ABS_TORQUE.mistakes:
+        message = check("abs_torque", mistake.function).message
+        assert message == mistake.message
+    own = check("abs_torque", braking.abs_torque)
+    assert not own.passed and "This is vdlab's own abs_torque" in own.message

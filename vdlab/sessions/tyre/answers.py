@@ -1,7 +1,8 @@
-"""Session 3's numeric answers: Task 3.1's drive, Task 3.2's stop, and the bonus ones
-(the Magic Formula's peak, ABS). Each is an Answer whose solve() computes the right
-values with vdlab when a student checks; exercises.py imports this module, so that the
-session's record names one module for its exercises and answers.
+"""Session 3's numeric answers: Task 3.1's drive, Task 3.2's stop, and the bonus one of
+the Magic Formula's peak (the ABS extension's is in extensions.py). Each is an Answer
+whose solve() computes the right values with vdlab when a student checks; exercises.py
+imports this module, so that the session's record names one module for its exercises
+and answers.
 """
 
 from __future__ import annotations
@@ -113,10 +114,9 @@ register_answer(Answer(
 ))
 
 
-# --- going further (bonus points): the Magic Formula's peak, ABS ----------------------
+# --- going further (bonus points): the Magic Formula's peak (ABS's is in extensions) --
 
 _B, _C = BRAKING["B"].default, BRAKING["C"].default
-_T_HARD = -1500.0  # [N*m] G3's hard stop
 
 register_answer(Answer(
     name="peak_slip_percent",
@@ -128,19 +128,5 @@ register_answer(Answer(
          "in percent (B·100·sx)."),
     )),),
     solve=lambda: (peak_slip(_B, _C, slip="percent"),),
-    bonus=True,
-))
-
-register_answer(Answer(
-    name="abs_stop",
-    question=f"G3 (the stopping distance with ABS, T = {_T_HARD:g} N·m, slip in percent)",
-    values=(Value("x_abs", "the stopping distance with ABS", "m", 0.01, slips=(
-        (lambda x: _braking_stop(T=_T_HARD, brake="friction", slip="percent")[1],
-         "is the locked wheel's distance (brake=\"friction\"): ABS keeps the wheel turning "
-         "near the peak slip (brake=\"abs\")."),
-        (lambda x: _braking_stop(T=_T_HARD, brake="abs", slip="ratio")[1],
-         "is ABS with the slip read as a ratio: G3 reads it in percent (slip=\"percent\")."),
-    )),),
-    solve=lambda: (_braking_stop(T=_T_HARD, brake="abs", slip="percent")[1],),
     bonus=True,
 ))

@@ -40,7 +40,7 @@ from vdlab.sessions.tyre.wheel import BRAKING, peak_slip
 
 _BRAKE = BRAKING.defaults()
 
-__all__ = ["ABS", "BrakingResult", "brake_to_stop"]
+__all__ = ["ABS", "BrakingResult", "abs_torque", "brake_to_stop"]
 
 # ABS (brake="abs"): the slip controller's settings. The default target slip is the
 # tyre's own peak slip; the table's value is that of the handout's tyre in percent.
@@ -378,3 +378,14 @@ def _skid(t_lock: float, z_lock, a: float) -> tuple[np.ndarray, np.ndarray]:
     x[-1] = x_lock + V**2 / (2 * a)
     return t_lock + s, np.column_stack([x, Vx, np.zeros_like(s)])
 
+
+
+def abs_torque(sx: float, T: float, s_on: float, s_off: float) -> float:
+    """The brake torque [N*m] of a slip-threshold ABS (the notebook's Extension B): all of
+    T (< 0) while the slip sx is at most s_on, none from s_off on, and in between a share
+    falling in proportion, so that the torque never jumps (a jump makes ode45 chatter)."""
+    if sx <= s_on:
+        return T
+    if sx >= s_off:
+        return 0.0
+    return T * (s_off - sx) / (s_off - s_on)

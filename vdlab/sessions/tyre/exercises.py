@@ -522,6 +522,7 @@ HANDOUT_STOP = register(Exercise(
 
 
 # The session's numeric answers (Task 3.1, Task 3.2, the bonus ones) register themselves
-# there, and Task 3.1's and Task 3.2's programs (the solves and figures the student
-# writes) in programs: imported here, the one module the session's record names.
-from vdlab.sessions.tyre import answers, programs  # noqa: E402, F401
+# there, Task 3.1's and Task 3.2's programs (the solves and figures the student writes)
+# in programs, and the extension the student builds (a slip-threshold ABS) and its bonus
+# answer in extensions: imported here, the one module the session's record names.
+from vdlab.sessions.tyre import answers, extensions, programs  # noqa: E402, F401
