@@ -248,6 +248,9 @@ function render({ model, el }) {
   // wait: nobody reads them then, and the page rewrote both at every frame.
   let tableRows = null;
   function describe() {
+    const rows = model.get("table") || [];
+    if (rows !== tableRows) { tableRows = rows; fillTable(table, rows); }
+    if (!drawn.frame.lines) return;  // no frame drawn yet: no label
     const values = handValues();
     const said = model.get("key_steps").map(([name, , , , unit]) =>
       name + " = " + String(Number(Number(values[name]).toPrecision(4))) + (unit ? " " + unit : ""))
@@ -255,11 +258,9 @@ function render({ model, el }) {
     const words = (summary.textContent || "").trim();
     const label = (words ? words + ". " : "") + "Values: " + said + ".";
     if (canvas.getAttribute("aria-label") !== label) canvas.setAttribute("aria-label", label);
-    const rows = model.get("table") || [];
-    if (rows !== tableRows) { tableRows = rows; fillTable(table, rows); }
   }
   model.on("change:table", () => { if (!dragging()) describe(); });
-  describe();
+  describe();  // the table now; the label comes with the first frame drawn
   function pump() {
     if (wanted && kept.has(handKey())) wanted = false;  // arrived ahead meanwhile
     const waiting = sent - model.get("answered");
