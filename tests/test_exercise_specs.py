@@ -93,10 +93,11 @@ def test_samples_come_from_the_parameter_tables(name):
 def test_a_spec_has_terms_or_says_why_not(name):
     """Terms are the default; only the branchy exercises (the handout's stop, Session 3's
     ABS law), and those whose entries are no sum of power laws (eigenvalues, a linear
-    solve: Session 2's G1 and G2), live on hand-written mistakes."""
+    solve: Session 2's G1 and G2; an event's flags: Session 3's wheel_locks), live on
+    hand-written mistakes."""
     ex = EXERCISES[name]
-    assert ex.terms or name in ("handout_stop", "abs_torque", "natural_frequencies_2mass",
-                                "frequency_response")
+    assert ex.terms or name in ("handout_stop", "abs_torque", "wheel_locks",
+                                "natural_frequencies_2mass", "frequency_response")
     for term in ex.terms:
         assert term.sign, f"{name}: {term.words} needs a sign explanation"
 

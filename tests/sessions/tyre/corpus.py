@@ -73,6 +73,23 @@ def _peak_slip_percent():  # C atan(B 100 s) = π/2
     return (math.tan(math.pi / (2 * C)) / (100 * B),)
 
 
+def _friction_stop():
+    """Extension A: the pad on -300 N m. Solved until omega falls to 0 (the lock), then the
+    locked wheel skids at the constant force fx(sx = 1) = -D sin(C atan(B)), by hand."""
+    rhs, R = wheel_rhs(tyre.BRAKING, tyre.BRAKING["T"].default)
+    p = tyre.BRAKING.defaults()
+
+    def locks(t, z):
+        return z[2]
+
+    locks.terminal, locks.direction = True, -1
+    sol = solve_ivp(rhs, [0, 20], [0, p["V0"], p["V0"] / R], method="LSODA", events=locks,
+                    rtol=1e-10, atol=1e-10)
+    t_lock, (x_lock, Vx_lock, _) = sol.t_events[0][0], sol.y_events[0][0]
+    a = p["D"] * math.sin(p["C"] * math.atan(p["B"])) / p["m"]
+    return t_lock + Vx_lock / a, x_lock + Vx_lock**2 / (2 * a)
+
+
 def _abs_threshold_x():
     """Extension B: full brake (-1500 N m) below 5 % slip, none above 15 %, linear in
     between; the slip read in percent (B 100 = 18); the distance when Vx is 5 km/h."""
@@ -100,6 +117,7 @@ INDEPENDENT = {  # answer name -> the right values
     "task3.1_drive": _drive,
     "task3.2_stop": _stop,
     "peak_slip_percent": _peak_slip_percent,
+    "friction_stop": _friction_stop,
     "abs_threshold_x": _abs_threshold_x,
 }
 
@@ -513,6 +531,80 @@ STOP_WRONG = [
 
 
 # --------------------------------------------------------------------------------------
+# Extension A: the lock as an ode45 event, wheel_locks(t, z)
+# --------------------------------------------------------------------------------------
+
+
+def lock_ok(t, z):  # MATLAB's [value, isterminal, direction]
+    value = z[2]        # the wheel speed omega
+    isterminal = 1      # stop the solve
+    direction = -1      # omega falling through 0
+    return value, isterminal, direction
+
+
+def lock_ok_bools(t, z):
+    return float(z[2]), True, -1.0
+
+
+def lock_speed(t, z):  # the stop's event, not the lock's
+    return z[1], 1, -1
+
+
+def lock_distance(t, z):
+    return z[0], 1, -1
+
+
+def lock_rim_speed(t, z):
+    return z[2] * 0.3, 1, -1
+
+
+def lock_minus_omega_rising(t, z):
+    return -z[2], 1, 1
+
+
+def lock_slip_speed(t, z):
+    return z[1] - 0.3 * z[2], 1, -1
+
+
+def lock_not_terminal(t, z):
+    return z[2], 0, -1
+
+
+def lock_rising(t, z):
+    return z[2], 1, 1
+
+
+def lock_either_way(t, z):
+    return z[2], 1, 0
+
+
+def lock_swapped(t, z):
+    return z[2], -1, 1
+
+
+def lock_value_only(t, z):  # SciPy's way, without the terminal and direction marks
+    return z[2]
+
+
+def lock_matlab_index(t, z):  # MATLAB's z(3)
+    return z[3], 1, -1
+
+
+LOCK_WRONG = [
+    (lock_speed, "that event is the stop"),
+    (lock_distance, "the distance x"),
+    (lock_rim_speed, "the rim speed ωR"),
+    (lock_minus_omega_rising, "−ω, rising through 0"),
+    (lock_slip_speed, "the slip speed"),
+    (lock_not_terminal, "isterminal is 0"),
+    (lock_rising, "direction is +1"),
+    (lock_either_way, "direction is 0"),
+    (lock_swapped, "isterminal and direction are swapped"),
+    (lock_value_only, "three numbers, value, isterminal, direction"),
+    (lock_matlab_index, "IndexError"),
+]
+
+# --------------------------------------------------------------------------------------
 # Extension B: a slip-threshold ABS, abs_torque(sx, T, s_on, s_off)
 # --------------------------------------------------------------------------------------
 
@@ -602,6 +694,7 @@ CORPUS = {
     "slip_ratio": ([slip_handout_chain, slip_ok_short], SLIP_WRONG),
     "tyre_forces_eom": ([tyre_ok, tyre_ok_math], TYRE_WRONG),
     "handout_stop": ([stop_ok, stop_ok_loop], STOP_WRONG),
+    "wheel_locks": ([lock_ok, lock_ok_bools], LOCK_WRONG),
     "abs_torque": ([abs_ok, abs_ok_clip], ABS_WRONG),
 }
 

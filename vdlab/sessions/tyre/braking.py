@@ -40,7 +40,7 @@ from vdlab.sessions.tyre.wheel import BRAKING, peak_slip
 
 _BRAKE = BRAKING.defaults()
 
-__all__ = ["ABS", "BrakingResult", "abs_torque", "brake_to_stop"]
+__all__ = ["ABS", "BrakingResult", "abs_torque", "brake_to_stop", "wheel_locks"]
 
 # ABS (brake="abs"): the slip controller's settings. The default target slip is the
 # tyre's own peak slip; the table's value is that of the handout's tyre in percent.
@@ -389,3 +389,10 @@ def abs_torque(sx: float, T: float, s_on: float, s_off: float) -> float:
     if sx >= s_off:
         return 0.0
     return T * (s_off - sx) / (s_off - s_on)
+
+
+def wheel_locks(t: float, z) -> tuple[float, int, int]:
+    """The friction pad's lock as an ode45 event (the notebook's Extension A): the wheel
+    speed omega = z[2] falling through 0, in MATLAB's (value, isterminal, direction); the
+    solve stops there, for the pad then holds the wheel."""
+    return float(z[2]), 1, -1

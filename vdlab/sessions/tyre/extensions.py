@@ -1,5 +1,16 @@
-"""Session 3's extension the student builds (Going further, bonus points): a slip-threshold
-ABS, checked as a function and then run with the student's own tyre model::
+"""Session 3's extensions the student builds (Going further, bonus points).
+
+Extension A, the friction pad's lock as an ode45 event::
+
+    wheel_locks(t, z) -> (value, isterminal, direction)   # ω = z[2] falling through 0
+
+run with the student's own tyre model on the handout's T = -300 N·m until the wheel
+locks, then the locked wheel's skid to rest worked out by hand (a constant force, the
+Magic Formula at sx = 1): "friction_stop" (t_stop, x_stop), vdlab's
+brake_to_stop(brake="friction").
+
+Extension B, a slip-threshold ABS, checked as a function and then run with the
+student's own tyre model::
 
     abs_torque(sx, T, s_on, s_off) -> the brake torque [N·m]
 
@@ -13,8 +24,8 @@ chatter across it (measured: 30 000 steps, and a distance 35 % too long at ode45
 default tolerance, 51.9 m against 38.5 m); with the band 5 % to 15 % ode45's default run
 is within 0.05 % of a tight LSODA one.
 
-The spec and its mistakes are here (exercises.py imports this module); the reference,
-abs_torque, is vdlab's physics, in braking.py.
+The specs and their mistakes are here (exercises.py imports this module); the
+references, wheel_locks and abs_torque, are vdlab's physics, in braking.py.
 """
 
 from __future__ import annotations
@@ -24,14 +35,139 @@ from functools import cache
 import numpy as np
 
 from vdlab.exercises._answers import Answer, Value, register_answer
-from vdlab.exercises._spec import Exercise, Mistake, Output, register
+from vdlab.exercises._spec import Exercise, Mistake, Output, State, register
 from vdlab.ode.solver import solve
-from vdlab.sessions.tyre.braking import abs_torque, brake_to_stop
+from vdlab.sessions.tyre.braking import abs_torque, brake_to_stop, wheel_locks
 from vdlab.sessions.tyre.tyre import BRAKING, tyre_forces_eom
 from vdlab.sessions.tyre.wheel import slip_scalar
 
 _P = BRAKING.defaults()
 _V0, _R = _P["V0"], _P["R"]
+
+# --- Extension A: the lock as an event ------------------------------------------------
+
+
+def _lock_samples(rng: np.random.Generator, ex: Exercise) -> list[tuple]:
+    samples = [(0.0, np.array([0.0, _V0, _V0 / _R])), (0.6, np.array([15.0, 25.0, 0.0])),
+               (3.0, np.array([80.0, 12.0, -5.0]))]
+    while len(samples) < ex.count:
+        z = rng.uniform([s.low for s in ex.states], [s.high for s in ex.states])
+        samples.append((float(rng.uniform(0, 10)), z))
+    return samples
+
+
+_LOCK_VALUE = ("The value must be the wheel speed ω, z[2]: the event fires where the value "
+               "crosses 0, and the wheel locks when ω reaches 0.")
+
+WHEEL_LOCKS = register(Exercise(
+    name="wheel_locks",
+    reference=wheel_locks,
+    outputs=(Output("value", "the value that crosses 0 at the lock", _LOCK_VALUE),
+             Output("isterminal", "whether the solve stops there",
+                    "isterminal must be 1 (True): the pad holds the wheel from the lock on, "
+                    "so the solve stops there and the skid is worked out by hand."),
+             Output("direction", "the way the value crosses 0",
+                    "direction must be -1: the lock is ω falling through 0 (+1 waits for it "
+                    "to rise, 0 fires either way).")),
+    result="three numbers, value, isterminal, direction",
+    returns="return value, isterminal, direction",
+    states=(State("x", "the distance x (z1)", 0.0, 200.0),
+            State("Vx", "the speed Vx (z2)", -30.0, 30.0),
+            State("omega", "the wheel speed omega (z3)", -120.0, 120.0)),
+    mistakes=(
+        Mistake(lambda t, z: (z[1], 1, -1),
+                "Your value is z[1], the car's speed Vx: that event is the stop. The wheel "
+                "locks when its own speed ω, z[2], reaches 0, long before the car stops."),
+        Mistake(lambda t, z: (z[0], 1, -1),
+                "Your value is z[0], the distance x. " + _LOCK_VALUE),
+        Mistake(lambda t, z: (z[2] * _R, 1, -1),
+                "Your value is the rim speed ωR: it reaches 0 with ω, so your run is right, "
+                "but the event asked for is ω itself, z[2]."),
+        Mistake(lambda t, z: (-z[2], 1, 1),
+                "Your value is −ω, rising through 0: the same moment, but the event asked "
+                "for is ω itself, falling, (z[2], 1, -1)."),
+        Mistake(lambda t, z: (z[1] - z[2] * _R, 1, -1),
+                "Your value is the slip speed Vx − ωR: it never reaches 0 while the wheel "
+                "brakes. " + _LOCK_VALUE),
+        Mistake(lambda t, z: (z[2], 0, -1),
+                "isterminal is 0: the solve records the lock and goes on, and the handout's "
+                "torque then turns the wheel backwards. Stop it there: isterminal = 1."),
+        Mistake(lambda t, z: (z[2], 1, 1),
+                "direction is +1: that waits for ω to rise through 0, but a braked wheel's ω "
+                "falls to 0. Use -1."),
+        Mistake(lambda t, z: (z[2], 1, 0),
+                "direction is 0, which fires whichever way ω crosses 0 (here the first "
+                "crossing is the lock, so the run is right), but the lock is ω falling: "
+                "say so, -1."),
+        Mistake(lambda t, z: (z[2], -1, 1),
+                "isterminal and direction are swapped: MATLAB's order is value, isterminal "
+                "(1: stop), direction (-1: falling)."),
+    ),
+    samples=_lock_samples,
+    tested="states and times",
+    seed=701,
+    label="Extension A",
+    what="lock event",
+    points=1.0,
+    bonus=True,
+))
+
+
+@cache
+def friction_stop() -> tuple[float, float]:
+    """Extension A's pad on the handout's T = -300 N·m: (t_stop [s], x_stop [m])."""
+    run = brake_to_stop(brake="friction", accurate=True)
+    return run.t_stop, run.x_stop
+
+
+@cache
+def _torque_stop() -> tuple[float, float]:
+    run = brake_to_stop(accurate=True)
+    return run.t_stop, run.x_stop
+
+
+@cache
+def _friction_lock() -> tuple[float, float]:
+    run = brake_to_stop(brake="friction", accurate=True)
+    k = int(np.searchsorted(run.t, run.t_lock))
+    return run.t_lock, float(run.Z[k, 0])
+
+
+@cache
+def _skid_at_D() -> tuple[float, float]:
+    """The lock, then a skid at the Magic Formula's peak D instead of fx(sx = 1)."""
+    run = brake_to_stop(brake="friction", accurate=True)
+    k = int(np.searchsorted(run.t, run.t_lock))
+    Vx, a = float(run.Z[k, 1]), _P["D"] / _P["m"]
+    return run.t_lock + Vx / a, float(run.Z[k, 0]) + Vx**2 / (2 * a)
+
+
+_LOCK_ONLY = ("is when and where the wheel locks (your event): the pad then holds it, and "
+              "the car skids on at a constant deceleration until it stops.")
+_TORQUE = ("is the handout's constant torque's stop, which turns the wheel backwards: the "
+           "pad locks it instead.")
+_AT_D = ("is the skid at the tyre's peak force D: a locked wheel skids at sx = 1, where the "
+         "Magic Formula gives fx(1) ≈ 792 N, not D.")
+
+register_answer(Answer(
+    name="friction_stop",
+    question="Extension A (the pad's stop: T = -300 N·m, the wheel locked from your event on)",
+    values=(
+        Value("t_stop", "the stopping time", "s", 0.005,
+              slips=((lambda t: _friction_lock()[0], _LOCK_ONLY),
+                     (lambda t: _torque_stop()[0], _TORQUE),
+                     (lambda t: _skid_at_D()[0], _AT_D))),
+        Value("x_stop", "the stopping distance", "m", 0.005,
+              slips=((lambda x: _friction_lock()[1], _LOCK_ONLY),
+                     (lambda x: _torque_stop()[1], _TORQUE),
+                     (lambda x: _skid_at_D()[1], _AT_D))),
+    ),
+    solve=friction_stop,
+    uses=("tyre_forces_eom", "wheel_locks"),
+    bonus=True,
+))
+
+# --- Extension B: a slip-threshold ABS ------------------------------------------------
 
 S_ON, S_OFF = 0.05, 0.15  # [-] the band: full brake below 5 % slip, none above 15 %
 T_HARD = -1500.0  # [N*m] G3's hard stop
