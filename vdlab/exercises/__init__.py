@@ -173,7 +173,8 @@ def check(name: str, student_function: object, *, hidden: bool = False,
         count = len(_diagnose.table(ex).samples)
         note = _own_work.shape_note(ex, student_function, TIME_LIMIT)
         return CheckResult(name, True, f"{name} matches the reference at {count} {ex.tested}"
-                                       f"{ex.input_check.words(ex, student_function)}. "
+                                       f"{ex.input_check.words(ex, student_function)}"
+                                       f"{_table.upstream_words(ex, student_function)}. "
                                        f"Well done!{note}")
     return CheckResult(name, False, message)
 

@@ -136,12 +136,8 @@ class InputCheck:
         return None
 
     def words(self, ex: Exercise, func: Callable) -> str:
-        """What check() adds to "matches the reference at 40 samples" ("and on 3 roads").
-        The base says which upstream exercise (Exercise.rests_on) a passing function was
-        compared with the student's own version of, when that one is not right; an
-        InputCheck that says more adds its words to these (super().words)."""
-        from vdlab.exercises._table import upstream_words  # (_table imports this module)
-        return upstream_words(ex, func)
+        """What check() adds to "matches the reference at 40 samples" ("and on 3 roads")."""
+        return ""
 
     def problem(self, ex: Exercise, func: Callable, budget) -> str | None:
         """A message if ``func``, which matches the reference at the samples, mishandles

@@ -26,6 +26,7 @@ They are switched on by the course's ``nbgrader_config.py``, which
 ``python -m vdlab.grading.release COURSE --course-id ID`` writes (GRADING.md).
 """
 
+# vdlab extra: grading
 from __future__ import annotations
 
 import argparse

@@ -31,7 +31,9 @@ from vdlab.grading.judge import Judge
 
 KERNEL = "vdlab-sealed"  # the kernel spec's name
 NOT_REACHED = ("vdlab's checker was never reached in this grade cell (an earlier line "
-               "failed, or the check was replaced), so it earns no points")
+               "failed, or the check was replaced), so it earns no points. (A test cell written "
+               "by hand must name itself in its hidden test: check(..., hidden=True, "
+               "graded=\"<its grade id>\"), as vdlab.student writes it.)")
 
 
 @contextlib.contextmanager

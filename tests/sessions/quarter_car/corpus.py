@@ -11,10 +11,14 @@ from vdlab.sessions.quarter_car import quarter_car, roads
 # --------------------------------------------------------------------------------------
 # The notebook's key answers (tests/test_notebooks.py reads them from its kernel)
 # --------------------------------------------------------------------------------------
-KEY_ANSWERS = "{'xs_end': float(xs[-1]), 'xu_end': float(xu[-1])}"
+KEY_ANSWERS = ("{'student': Z2 is Ellipsis, 'xs_end': None if Z2 is Ellipsis else "
+               "float(Z2[-1, 0]), 'xu_end': None if Z2 is Ellipsis else float(Z2[-1, 2])}")
 
 
 def check_key_answers(answers: dict) -> None:
+    if answers["student"]:  # the student copy: Task 2.2's program is not written, the rest ran
+        assert answers["xs_end"] is None and answers["xu_end"] is None
+        return
     p, step = quarter_car.PARAMETERS_2MASS.defaults(), roads.PARAMETERS["height"].default
     # At rest on top of the step (by hand): xu = h - (ms + mu) g / kt, xs = xu - ms g / K.
     xu_rest = step - (p["ms"] + p["mu"]) * p["g"] / p["kt"]

@@ -143,7 +143,7 @@ def pendulum_linear_eom(t: float, z, g: float, L: float, b: float, m: float) -> 
     return np.array([z2, z2dot])
 
 
-def measured_period(t, theta, floor: float = 1e-3) -> float:
+def measured_period(t, theta, *, floor: float = 1e-3) -> float:
     """The period [s] of a swing, measured on a run: the mean time between upward zero
     crossings of theta, each located by linear interpolation between two samples.
 
