@@ -84,12 +84,12 @@ def test_no_period_where_the_swing_does_not_cross_zero_twice():
 
 
 @pytest.mark.timeout(30)
-@pytest.mark.parametrize(("args", "name"), [(([0, 1, 2], [1, 0]), "t and theta"),
-                                            (([0, 1], ["a", "b"]), "theta"),
-                                            (([0, 1], [0, 1], 1.5), "floor")])
-def test_measured_period_names_a_bad_input(args, name):
+@pytest.mark.parametrize(("args", "options", "name"), [
+    (([0, 1, 2], [1, 0]), {}, "t and theta"), (([0, 1], ["a", "b"]), {}, "theta"),
+    (([0, 1], [0, 1]), {"floor": 1.5}, "floor")])
+def test_measured_period_names_a_bad_input(args, options, name):
     with pytest.raises((ValueError, TypeError), match=name):
-        measured_period(*args)
+        measured_period(*args, **options)
 
 
 @pytest.mark.timeout(60)
