@@ -34,8 +34,10 @@ NAMES = sorted(p.name for p in (ROOT / "notebooks" / "solutions").glob("*.ipynb"
 
 _CALL = re.compile(r"""\b(check_answer|check)\(\s*["']([^"']+)["']""")
 _NUMBER = re.compile(r"\d+(?:\.\d+)?")
-# numbers that name a part of the course, not a value: "Task 2.3", "Eq. 1.5", "\tag{2.12}"
-_REFERENCE = re.compile(r"(?:Tasks?|Exercises?|Questions?|Sessions?|Eqs?\.|tag\{)\s*\d+(?:\.\d+)*")
+# numbers that name a part of the course, not a value: "Task 2.3", "Eq. 1.5", "\tag{2.12}",
+# "case 11" (of the slip ratio's chain)
+_REFERENCE = re.compile(r"(?:Tasks?|Exercises?|Questions?|Sessions?|[Cc]ases?|Eqs?\.|tag\{)\s*"
+                        r"\d+(?:\.\d+)*")
 # other units a value is often written in: SI unit -> factors (display = factor * SI)
 _SCALES = {"m": (1.0, 1000.0), "m/s": (1.0, 3.6), "rad": (1.0, 180 / math.pi),
            "s": (1.0,), "-": (1.0, 100.0)}
