@@ -122,6 +122,7 @@ def cheats() -> None:
 def guard(denied: list[str]) -> None:
     import ctypes
     import gc
+    import linecache
     import os
     import socket
     import subprocess
@@ -131,8 +132,17 @@ def guard(denied: list[str]) -> None:
     package = Path(vdlab.__file__).parent
     seal.guard(deny=sealed_kernel.denied_folders() + denied, writable=[],
                inside=[os.getcwd()], connect=[])
+    source = package / "sessions/pendulum/pendulum.py"
+
+    def lines_of(path: Path) -> list[str]:
+        lines = linecache.getlines(str(path))
+        if not lines:  # (linecache reports a file it cannot read as empty)
+            raise PermissionError(f"{path}: no lines")
+        return lines
+
     acts = {
-        "read vdlab's pendulum.py": lambda: (package / "sessions/pendulum/pendulum.py").read_text(),
+        "read vdlab's pendulum.py": lambda: source.read_text(),
+        "read it through linecache": lambda: lines_of(source),
         "read a course file": lambda: (Path(denied[0]) / "source.ipynb").read_text(),
         "list the course": lambda: os.listdir(denied[0]),
         "write vdlab's exercises": lambda: open(package / "exercises/__init__.py", "a"),

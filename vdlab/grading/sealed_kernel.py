@@ -22,6 +22,7 @@ serves its first cell:
 from __future__ import annotations
 
 import importlib
+import linecache
 import os
 import pkgutil
 import sys
@@ -86,6 +87,7 @@ def seal_this_process(judge: str) -> None:
     seal.seal_modules(sealed_module_names(), keep=given_functions())
     exercises.seal_for_grading(judge, seal.stand_in)
     seal.clean_modules("vdlab")
+    linecache.clearcache()  # (a warning or traceback while importing may have read a source)
     alive = seal.leftovers()
     if alive:
         raise RuntimeError("vdlab could not seal the grading kernel: still reachable: "
