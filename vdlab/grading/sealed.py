@@ -79,8 +79,8 @@ def score(gradebook: Path, assignment: str, student: str, verdicts: dict) -> dic
     with Gradebook(f"sqlite:///{gradebook}") as gb:
         for notebook in gb.find_submission(assignment, student).notebooks:
             for grade in notebook.grades:
-                if grade.cell.cell_type != "code" or grade.needs_manual_grade and \
-                        grade.auto_score is None:
+                written = grade.needs_manual_grade and grade.auto_score is None
+                if grade.cell.cell_type != "code" or written:
                     continue  # a written answer: the instructor grades it
                 verdict = verdicts.get(grade.name)
                 passed = bool(verdict and verdict.get("passed"))

@@ -118,13 +118,13 @@ class _Withheld:
         return f"<{object.__getattribute__(self, '_name')}: withheld while grading>"
 
 
-_NAMESPACES: set[int] = set()  # the modules' namespaces, while clean_modules runs
+_NAMESPACES: set[int] = set()  # id() of the modules' namespaces, while _clean_namespaces runs
 
 
 def _reaches_sealed(value: object, budget: int = 5000) -> bool:
     """True if sealed code can be reached from ``value`` (through what it refers to)."""
     todo, seen = [value], set()
-    namespaces = _NAMESPACES or {id(vars(m)) for m in list(sys.modules.values()) if m is not None}
+    namespaces = _NAMESPACES
     while todo and len(seen) < budget:
         thing = todo.pop()
         if id(thing) in seen or id(thing) in namespaces or id(thing) in _KEPT or isinstance(
@@ -179,10 +179,7 @@ def seal_modules(names: Iterable[str], keep: Iterable[str] = ()) -> list[str]:
         cached = getattr(module, "__cached__", None)
         if cached:
             _SEALED_FILES.add(os.path.realpath(cached))
-    for module in modules:
-        for key, value in list(vars(module).items()):
-            if not key.startswith("__"):
-                setattr(module, key, _clean(value))
+    _clean_namespaces(modules)
     return sorted(_SEALED_FILES)
 
 
@@ -190,14 +187,20 @@ def clean_modules(prefix: str) -> None:
     """Clean the namespaces of every module named ``prefix`` or ``prefix.*`` (the engines'
     registries and caches, the package's cached names) as ``seal_modules`` cleaned the
     sealed ones."""
+    _clean_namespaces([module for name, module in list(sys.modules.items())
+                       if module is not None and name != __name__
+                       and (name == prefix or name.startswith(prefix + "."))])
+
+
+def _clean_namespaces(modules: Iterable[types.ModuleType]) -> None:
+    """Each module's public and private names through _clean; the search for sealed code
+    knows every module's namespace meanwhile, so it does not walk into one."""
     _NAMESPACES.update(id(vars(m)) for m in list(sys.modules.values()) if m is not None)
     try:
-        for name, module in list(sys.modules.items()):
-            if module is not None and (name == prefix or name.startswith(prefix + ".")) and (
-                    name != __name__):
-                for key, value in list(vars(module).items()):
-                    if not key.startswith("__"):
-                        setattr(module, key, _clean(value))
+        for module in modules:
+            for key, value in list(vars(module).items()):
+                if not key.startswith("__"):
+                    setattr(module, key, _clean(value))
     finally:
         _NAMESPACES.clear()
 
