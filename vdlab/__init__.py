@@ -11,7 +11,9 @@ Where things live
                                roads: sine_road, step_road, iso8608_road
                  tyre/         Session 3: slip_ratio, magic_formula, tyre_forces_eom,
                                accelerate (Task 3.1), brake_to_stop (Task 3.2)
-    parameters   Parameter and ParameterTable: each model's parameters, written once
+    parameters   Parameter and ParameterTable: each model's parameters, written once;
+                 your_numbers(), the values this student works with
+    variants     numbers of their own: which value of a varied parameter a student has
     ode          ode45, MATLAB's solver (Dormand-Prince 5(4), same defaults), and
                  solve, the same with a stiff solver to finish when ode45 is slow
     sandbox      running student code: run_student and its time limit
@@ -48,6 +50,7 @@ __version__ = "0.1.0"
 _LAZY_MODULES = ("animate", "exercises", "explore", "figures", "ode", "plots", "sandbox",
                  "sessions")
 _LAZY_NAMES = {name: "ode" for name in ("ODEResult", "event", "ode45", "odeset", "solve")}
+_LAZY_NAMES["your_numbers"] = "parameters"
 
 
 # In IPython (a notebook, Voila) every figure shown gets its text alternative and the

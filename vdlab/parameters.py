@@ -17,6 +17,11 @@ Every table with a title is also in ``TABLES``, by the module that made it and
 its title ("vdlab.sessions.pendulum.pendulum: Pendulum"), so the tests check a new session's table
 without a list to keep.
 
+Numbers of their own: a parameter with a ``vary`` grid takes, in a course that
+turns this on, a value of that grid for each student (vdlab.variants says how);
+``default`` is then this student's value and ``handout`` the handout's. Outside such
+a course the two are the same.
+
 Units: every value in the API is SI (radians, m/s). A parameter may name a
 display unit (degrees, km/h) for sliders and printed tables; the conversion
 lives here, in ``DISPLAY_UNITS``, and nowhere else.
@@ -29,9 +34,9 @@ import sys
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field, replace
 
-from vdlab import _validate
+from vdlab import _validate, variants
 
-__all__ = ["DISPLAY_UNITS", "TABLES", "Parameter", "ParameterTable", "unit_text"]
+__all__ = ["DISPLAY_UNITS", "TABLES", "Parameter", "ParameterTable", "unit_text", "your_numbers"]
 
 # Every ParameterTable with a title, by "<module that made it>: <title>".
 TABLES: dict[str, ParameterTable] = {}
@@ -58,7 +63,7 @@ class Parameter:
     """One model parameter. All numbers are in the SI ``unit``.
 
     name      as in the handout's code (``L``, ``ms``, ``kt``, ``Vx``)
-    default   the handout's value
+    default   the value the course works with: the handout's, or this student's (vary)
     unit      SI unit, e.g. "m", "N*s/m" ("-" for a pure number)
     meaning   one line, for tables and tooltips
     minimum   physical range: ``minimum < value`` (``strict``) or ``<=``
@@ -66,6 +71,10 @@ class Parameter:
     slider    (low, high, step) a slider offers, inside the physical range
     symbol    LaTeX for the notebooks' tables (defaults to the name)
     display   a key of DISPLAY_UNITS when people read it in another unit
+    vary      (low, high, step): the values a student may get in a course that gives
+              each student numbers of their own, all of them values at which the
+              session's lessons still hold (None: everyone has the handout's)
+    handout   the handout's value (set by the table that holds the parameter)
     """
 
     name: str
@@ -78,6 +87,8 @@ class Parameter:
     slider: tuple[float, float, float] | None = None
     symbol: str = ""
     display: str = ""
+    vary: tuple[float, float, float] | None = None
+    handout: float | None = None
     # The allowed floats as one closed interval [low, high] of finite numbers, so
     # the common case is checked with a single chained comparison (NaN fails it).
     _floats: tuple[float, float] = field(init=False, repr=False, compare=False)
@@ -96,6 +107,17 @@ class Parameter:
                 raise ValueError(f"{self.name}: slider {self.slider} is outside its range")
         if self.display and self.display not in DISPLAY_UNITS:
             raise ValueError(f"{self.name}: unknown display unit {self.display!r}")
+        if self.vary is not None:
+            low, high, step = self.vary
+            if not (self.minimum <= low < high <= self.maximum and step > 0
+                    and low <= (self.default if self.handout is None else self.handout) <= high):
+                raise ValueError(f"{self.name}: vary {self.vary} must hold the handout's value "
+                                 "and lie inside the physical range")
+
+    @property
+    def yours(self) -> bool:
+        """Whether this student's value is not the handout's."""
+        return self.handout is not None and self.default != self.handout
 
     # -- checking ---------------------------------------------------------
     @property
@@ -151,7 +173,7 @@ class ParameterTable(Mapping[str, Parameter]):
 
     def __init__(self, title: str, *parameters: Parameter):
         self.title = title
-        self._items = {p.name: p for p in parameters}
+        self._items = {p.name: _for_this_student(p) for p in parameters}
         if len(self._items) != len(parameters):
             raise ValueError(f"{title}: two parameters share a name")
         self.module = _caller_module()
@@ -200,14 +222,24 @@ class ParameterTable(Mapping[str, Parameter]):
 
         return check
 
-    def with_defaults(self, title: str | None = None, **defaults: float) -> ParameterTable:
-        """The same parameters with other defaults (e.g. braking vs driving torque)."""
-        unknown = set(defaults) - set(self._items)
+    def with_defaults(self, title: str | None = None, *,
+                      vary: Mapping[str, tuple[float, float, float]] | None = None,
+                      **defaults: float) -> ParameterTable:
+        """The same parameters with other defaults (e.g. braking vs driving torque).
+
+        A parameter given a new default varies by student only with a grid of its own
+        in ``vary`` (Task 4's L around 0.5 m); the others keep the values they have."""
+        vary = dict(vary or {})
+        unknown = (set(defaults) | set(vary)) - set(self._items)
         if unknown:
             raise KeyError(f"{self.title} has no parameter(s) {sorted(unknown)}")
+        if set(vary) - set(defaults):
+            raise ValueError(f"vary is for the parameters given a new default, not "
+                             f"{sorted(set(vary) - set(defaults))}")
         return ParameterTable(
             title or self.title,
-            *(replace(p, default=defaults.get(name, p.default)) for name, p in self._items.items()),
+            *(replace(p, default=defaults[name], handout=None, vary=vary.get(name))
+              if name in defaults else p for name, p in self._items.items()),
         )
 
     def subset(self, *names: str, title: str | None = None) -> ParameterTable:
@@ -219,16 +251,83 @@ class ParameterTable(Mapping[str, Parameter]):
         """(symbol, handout value, unit, physical range, meaning) per parameter."""
         out = []
         for p in self._items.values():
-            value = f"{p.to_display(p.default):g}"
+            value = f"{p.to_display(p.handout if p.handout is not None else p.default):g}"
             out.append((p.symbol or p.name, value, p.display_unit, p.allowed, p.meaning))
         return out
 
     def _repr_markdown_(self) -> str:
-        lines = [f"**{self.title}**", "", "| symbol | handout value | unit | allowed | meaning |",
-                 "|---|---|---|---|---|"]
-        for symbol, value, unit, allowed, meaning in self.rows():
-            lines.append(f"| ${symbol}$ | {value} | {unit} | {allowed} | {meaning} |")
+        mine = any(p.yours for p in self._items.values())
+        lines = [f"**{self.title}**", "", "| symbol | handout value | unit | allowed | meaning |"
+                 + (" your value |" if mine else ""), "|---|---|---|---|---|" + "---|" * mine]
+        for p, (symbol, value, unit, allowed, meaning) in zip(self._items.values(), self.rows(),
+                                                              strict=True):
+            yours = f" {p.to_display(p.default):g} |" if mine else ""
+            lines.append(f"| ${symbol}$ | {value} | {unit} | {allowed} | {meaning} |{yours}")
         return "\n".join(lines)
+
+
+def _for_this_student(p: Parameter) -> Parameter:
+    """The parameter as this student works with it: ``handout`` set, and ``default``
+    picked from ``vary`` when the course gives each student numbers of their own. A
+    parameter that already has its handout value (taken from another table) is kept."""
+    if p.handout is not None:
+        return p
+    who = variants.student() if p.vary is not None else None
+    if who is None:
+        return replace(p, handout=p.default)
+    return replace(p, handout=p.default, default=variants.pick(p.name, p.vary, who))
+
+
+class YourNumbers:
+    """What :func:`your_numbers` shows: the varied parameters, this student's values
+    next to the handout's, as a Markdown table in a notebook and as text elsewhere."""
+
+    def __init__(self, tables: tuple[ParameterTable, ...]):
+        self.student = variants.student()
+        self.rows = [(table.title, p) for table in tables for p in table.values()
+                     if p.vary is not None]
+
+    def _line(self, p: Parameter, value: float) -> str:
+        unit = "" if p.display_unit == "-" else f" {p.display_unit}"
+        return f"{p.to_display(value):g}{unit}"
+
+    def __str__(self) -> str:
+        if self.student is None:
+            return ("Everyone works with the handout's numbers here (this course gives no "
+                    "student numbers of their own).")
+        lines = [f"Your numbers, {self.student} (the handout's in brackets): the checks and "
+                 "the grader check your answers against these."]
+        lines += [f"  {title}: {p.name} = {self._line(p, p.default)}  "
+                  f"({self._line(p, p.handout)})" for title, p in self.rows]
+        return "\n".join(lines)
+
+    __repr__ = __str__
+
+    def _repr_markdown_(self) -> str:
+        if self.student is None:
+            return str(self)
+        lines = [f"**Your numbers, {self.student}.** The checks and the grader check your "
+                 "answers against these, not the handout's (which the text quotes).", "",
+                 "| case | parameter | your value | handout value |", "|---|---|---|---|"]
+        lines += [f"| {title} | ${p.symbol or p.name}$ | **{self._line(p, p.default)}** | "
+                  f"{self._line(p, p.handout)} |" for title, p in self.rows]
+        return "\n".join(lines)
+
+
+def your_numbers(*tables: ParameterTable) -> YourNumbers:
+    """The numbers this student works with in ``tables``: in a course that gives each
+    student numbers of their own (vdlab.variants), their values of every varied
+    parameter next to the handout's; elsewhere a line saying everyone has the handout's."""
+    for table in tables:
+        if not isinstance(table, ParameterTable):
+            raise TypeError(f"your_numbers takes parameter tables (vdlab.pendulum.PARAMETERS), "
+                            f"got {table!r}")
+    return YourNumbers(tables)
+
+
+def varied(*tables: ParameterTable) -> list[Parameter]:
+    """The parameters of ``tables`` whose value for this student is not the handout's."""
+    return [p for table in tables for p in table.values() if p.yours]
 
 
 def _caller_module() -> str:

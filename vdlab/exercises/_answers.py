@@ -17,6 +17,7 @@ from functools import cache
 
 import numpy as np
 
+from vdlab import variants
 from vdlab.exercises._run import NOT_DONE, kind_of, short
 from vdlab.exercises._words import and_
 
@@ -199,7 +200,15 @@ def check_values(answer: Answer, values: tuple) -> tuple[bool, str]:
     if not wrong:
         return True, (f"{answer.question}: {and_(names)} {'are' if len(names) > 1 else 'is'} "
                       f"right (within {tolerance}). Well done!")
-    return False, _joined(answer, wrong, f" (The check allows {tolerance}.)")
+    return False, _joined(answer, wrong, f" (The check allows {tolerance}.){_numbers_note()}")
+
+
+def _numbers_note() -> str:
+    """What a wrong answer adds where each student has numbers of their own."""
+    if variants.student() is None:
+        return ""
+    return (" This course gives you numbers of your own (vdlab.your_numbers() shows them): "
+            "the right values are for yours, not for the handout's or a classmate's.")
 
 
 def _joined(answer: Answer, problems: list[str], tail: str = "") -> str:

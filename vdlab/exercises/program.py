@@ -124,6 +124,8 @@ class Program:
     notes       {parameter: a sentence}, said when that parameter is the one off
     label       how other programs' messages name it ("Task 2"); the name if empty
     points      what it is worth when graded
+    handout     the handout's values of the parameters where this student's are their own
+                (a course's numbers of their own, vdlab.variants), {} elsewhere
     """
 
     name: str
@@ -144,6 +146,7 @@ class Program:
     keywords_words: str = ""
     breakpoints: tuple[float, ...] = ()
     slips: tuple[tuple[Mapping[str, float], str], ...] = ()
+    handout: Mapping[str, float] = field(default_factory=dict)
 
     @property
     def quantities(self) -> tuple[Quantity, ...]:
@@ -343,6 +346,12 @@ def _candidates(program: Program):
     parameters swapped."""
     mine = dict(program.parameters)
     own = dict(program.keywords)
+    theirs = {p: v for p, v in program.handout.items() if mine.get(p, v) != v}
+    if theirs:
+        yield (f"the handout's numbers ({_parameters_words(program, theirs, list(theirs))}), "
+               f"not yours ({_parameters_words(program, mine, list(theirs))}): this course "
+               "gives you numbers of your own, shown by vdlab.your_numbers() at the top of the "
+               "notebook.", {**mine, **theirs}, own)
     for changes, sentence in program.slips:
         yield (f"{_parameters_words(program, changes, list(changes))}: {sentence}",
                {**mine, **changes}, own)

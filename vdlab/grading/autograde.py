@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -46,6 +47,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from vdlab import variants
 from vdlab.grading import gradebook, inputs, report
 from vdlab.grading.cells import MARK
 from vdlab.grading.inputs import Course, GradingInputError
@@ -126,14 +128,16 @@ def _failure(log: str, submitted: Path, cell_timeout: int) -> str:
 
 
 def _run(root: Path, course: Course, student: str, cell_timeout: int,
-         submission_timeout: int) -> dict:
+         submission_timeout: int, key: str) -> dict:
     command = [sys.executable, "-m", "vdlab.grading.one_student", str(root), course.assignment,
                student, "--cell-timeout", str(cell_timeout),
                # the student's sealed kernel may read neither the course nor the folders
                # where the other students are being graded
                "--deny", str(course.root), "--deny", str(root.parent)]
+    # whose numbers: the student's (vdlab.variants), in the judge and in the kernel alike
+    env = {**os.environ, variants.STUDENT: student, variants.KEY: key}
     try:
-        done = subprocess.run(command, capture_output=True, text=True,
+        done = subprocess.run(command, capture_output=True, text=True, env=env,
                               timeout=submission_timeout, cwd=root, check=False)
     except subprocess.TimeoutExpired as expired:
         return {"autograde": False, "timeout": True, "log": _text(expired.stderr)}
@@ -149,16 +153,19 @@ def _text(data) -> str:
 
 def grade_one(course: Course, student: str, cell_timeout: int, submission_timeout: int,
               missing: dict[str, str] | None = None, *,
-              workspace: Path | None = None) -> tuple[Row, dict]:
+              workspace: Path | None = None, key: str | None = None) -> tuple[Row, dict]:
     """Autograde one student in a course folder of its own (in ``workspace``, the folder
     of this grading run), removed afterwards; the row and one_student's result (with
-    "log" the path of the kept log if it failed)."""
+    "log" the path of the kept log if it failed). ``key`` is the course's key of numbers of
+    their own (vdlab.variants; default $VDLAB_VARIANTS, '' for the handout's numbers)."""
     row = Row(student)
     start = time.perf_counter()
     root = Path(tempfile.mkdtemp(prefix=f"vdlab-grade-{student}-", dir=workspace))
     try:
         _copy_course(course, student, root)
-        result = _run(root, course, student, cell_timeout, submission_timeout)
+        result = _run(root, course, student, cell_timeout, submission_timeout,
+                      variants.course_key() if key is None else key)
+        row.numbers = result.get("numbers", "")
         autograded = root / "autograded" / student / course.assignment
         if result.get("timeout"):
             row.status = (f"grading failed: the submission took longer than "
@@ -219,11 +226,13 @@ def _keep_log(course: Course, student: str, log: str) -> Path:
 def grade_class(course: Path, assignment: str, *, workers: int, cell_timeout: int,
                 submission_timeout: int, students: list[str] | None = None,
                 csv_path: Path | None = None, lms: str | None = None,
-                progress=None) -> tuple[Path, list[Row]]:
+                progress=None, key: str | None = None) -> tuple[Path, list[Row]]:
     """Grade every submission of ``assignment`` in ``course``; (the CSV, its rows).
 
     Every input is checked first (GradingInputError names the one that is wrong);
-    ``progress`` is called with each row as it is finished."""
+    ``progress`` is called with each row as it is finished. ``key``: the course's key of
+    numbers of their own (default $VDLAB_VARIANTS), so each student is graded against
+    their own numbers."""
     for value, name in ((workers, "--workers"), (cell_timeout, "--cell-timeout"),
                         (submission_timeout, "--submission-timeout")):
         inputs.positive(value, name)
@@ -259,7 +268,7 @@ def grade_class(course: Path, assignment: str, *, workers: int, cell_timeout: in
     def one(seen: inputs.Submission) -> tuple[Row, dict]:
         graded = {g: n for g, n in seen.missing_cells.items() if g in grade_ids}
         return grade_one(checked, seen.student, cell_timeout, submission_timeout, graded,
-                         workspace=workspace)
+                         workspace=workspace, key=key)
 
     try:
         with ThreadPoolExecutor(max_workers=workers) as pool:
@@ -308,6 +317,10 @@ def main(argv: list[str] | None = None) -> int:
                         "COURSE/grades-ASSIGNMENT.csv)")
     parser.add_argument("--lms", choices=report.LMS, help="also write the grade file this LMS "
                         "imports: COURSE/grades-ASSIGNMENT-LMS.csv")
+    parser.add_argument("--variants", metavar="KEY", default=None,
+                        help="the course's key of numbers of their own, as the students' "
+                             "servers have it in $VDLAB_VARIANTS (default: this shell's "
+                             "$VDLAB_VARIANTS; '' grades everyone against the handout's)")
     args = parser.parse_args(argv)
     workers = args.workers or default_workers()
 
@@ -320,7 +333,7 @@ def main(argv: list[str] | None = None) -> int:
                                  cell_timeout=args.cell_timeout,
                                  submission_timeout=args.submission_timeout,
                                  students=args.student, csv_path=args.csv, lms=args.lms,
-                                 progress=say)
+                                 progress=say, key=args.variants)
     except GradingInputError as error:
         print(f"vdlab.grading: {error}", file=sys.stderr)
         return 2

@@ -19,6 +19,8 @@ the reader (vdlab.grading.autograde reads the keys it knows):
                             "grades": {grade id: {"score", "max", "needs_manual_grade"}},
                             "comments": {cell name: nbgrader's automatic comment}}}
     messages    {grade id: the error message of its test cell, when it failed}
+    numbers     the student's own numbers the checks used ("L = 2.65 m; ..."), "" where
+                everyone has the handout's (vdlab.variants)
 
 ``scores`` is the one place that reads the points; a verdict computed otherwise
 replaces its result there, before the feedback is written from the gradebook.
@@ -87,6 +89,27 @@ def messages(autograded: Path) -> dict[str, str]:
     return out
 
 
+def numbers(notebooks: list[str]) -> str:
+    """This student's own values of the varied parameters of the sessions whose notebooks
+    were graded (all sessions when none is named so), or '' for the handout's numbers."""
+    from vdlab import parameters, sessions, variants
+
+    if variants.student() is None:
+        return ""
+    list(sessions.physics_modules())  # every session's tables built
+    graded = [s for s in sessions.SESSIONS.values() if s.notebook in notebooks]
+    modules = tuple(f"vdlab.sessions.{s.name}." for s in graded or sessions.SESSIONS.values())
+    seen = {}
+    for key, table in parameters.TABLES.items():
+        if key.startswith(modules):
+            for p in table.values():
+                if p.vary is not None:
+                    unit = "" if p.display_unit == "-" else f" {p.display_unit}"
+                    seen.setdefault(f"{p.name} = {p.to_display(p.default):g}{unit}",
+                                    table.title)
+    return "; ".join(f"{text} ({title})" for text, title in seen.items())
+
+
 def _config(root: Path, cell_timeout: int):
     from nbconvert.preprocessors import ClearMetadataPreprocessor
     from nbgrader.preprocessors import (
@@ -120,6 +143,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--deny", type=Path, action="append", default=[],
                         help="a folder the student's sealed kernel may not read (repeatable)")
     args = parser.parse_args(argv)
+    from vdlab import variants
+
+    # the judge and the kernel check against this student's numbers, whoever runs this
+    os.environ[variants.STUDENT] = args.student
 
     # nbgrader runs the alembic command of this environment (its gradebook's migrations)
     os.environ["PATH"] = str(Path(sys.executable).parent) + os.pathsep + os.environ["PATH"]
@@ -143,6 +170,7 @@ def main(argv: list[str] | None = None) -> int:
         why = sealed.score(args.root / "gradebook.db", args.assignment, args.student,
                            judge.verdicts)
         result.update(scores(args.root, args.assignment, args.student))
+        result["numbers"] = numbers([f"{name}.ipynb" for name in result["notebooks"]])
         # the judge's words; where no check reached it, what the cell raised (words only:
         # the points are the judge's either way)
         raised = messages(autograded)

@@ -6,6 +6,9 @@ The CSV (COURSE/grades-ASSIGNMENT.csv) has one row per student:
     student      nbgrader's student id
     status       "graded", "graded (...)" with a note, "refused: <file and reason>" or
                  "grading failed: <reason> (nbgrader's log: logs/...)"
+    numbers      the student's own numbers the answers were checked against, where the
+                 course gives each student numbers of their own ("L = 2.65 m; ..."),
+                 blank where everyone has the handout's
     score        points of the autograded cells, bonus cells not included
     max_score    what those autograded cells are worth: score / max_score is the
                  autograded part, and a perfect submission reads max_score / max_score
@@ -47,6 +50,7 @@ class Row:
     scores: dict = field(default_factory=dict)  # grade id -> points (None: by hand)
     why: dict = field(default_factory=dict)  # grade id -> the message for lost points
     seconds: float = 0.0
+    numbers: str = ""  # the student's own numbers (vdlab.variants), "" for the handout's
 
     @property
     def graded(self) -> bool:
@@ -61,7 +65,7 @@ def line(cells: list[GradeCell], row: Row) -> dict[str, str]:
     """One student's CSV row, by column."""
     auto = [c for c in cells if not c.manual]
     written = [c for c in cells if c.manual]
-    out = {"student": row.student, "status": row.status,
+    out = {"student": row.student, "status": row.status, "numbers": row.numbers,
            "max_score": _number(sum(c.points for c in auto if not c.bonus)),
            "bonus_max": _number(sum(c.points for c in auto if c.bonus)),
            "written_max": _number(sum(c.points for c in written))}
@@ -83,7 +87,7 @@ def line(cells: list[GradeCell], row: Row) -> dict[str, str]:
 
 
 def header(cells: list[GradeCell]) -> list[str]:
-    out = ["student", "status", *TOTALS]
+    out = ["student", "status", "numbers", *TOTALS]
     for c in cells:
         out += [c.grade_id, f"{c.grade_id}: why"]
     return out

@@ -129,13 +129,15 @@ register_answer(Answer(
     name="task4_period",
     question=f"Task 4: the period measured on your run with L = {_L_SHORT:g} m and "
              f"b = {TASK4['b'].default:g}",
-    values=(Value("T", "the period of the 0.5 m pendulum without friction", "s", 0.005, slips=(
+    values=(Value("T", f"the period of the {_L_SHORT:g} m pendulum without friction", "s", 0.005,
+                  slips=(
         (lambda T: _damped_small_angle_period(_L_SHORT, PARAMETERS["b"].default),
-         "is about the period with friction (b = 1 N·m·s/rad): set b to 0 as well."),
+         f"is about the period with friction (b = {PARAMETERS['b'].default:g} N·m·s/rad): set b "
+         "to 0 as well."),
         (lambda T: _exact_period(_L_LONG),
-         "is the 2 m pendulum's period: the question asks for L = 0.5 m."),
+         f"is the 2 m pendulum's period: the question asks for L = {_L_SHORT:g} m."),
         (lambda T: _exact_period(_L),
-         "is the period of Task 2's 3 m pendulum: did your run use the new L?"),
+         f"is the period of Task 2's {_L:g} m pendulum: did your run use the new L?"),
         (lambda T: 2 * math.pi * math.sqrt(_L_SHORT / _g),
          "is the small-angle formula 2π√(L/g); the question asks for the period measured on "
          "your run, which is a little longer at 30°."),

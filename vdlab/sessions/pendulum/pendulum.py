@@ -20,14 +20,18 @@ from vdlab.parameters import Parameter, ParameterTable
 __all__ = ["PARAMETERS", "TASK4", "pendulum_energy", "pendulum_eom", "pendulum_xy"]
 
 # The handout's Task 2 values, in the order of pendulum_eom's arguments, then the run's.
+# In a course that gives each student numbers of their own (vdlab.variants), L and b are
+# picked from their grids: from 2 to 4 m the pendulum still swings several times in the
+# 10 s run (the period 2.8-4.0 s), and with b up to 1.5 N m s/rad it stays lightly damped
+# (damping ratio below 0.1), so Task 2's plot and its small-angle question still hold.
 PARAMETERS = ParameterTable(
     "Pendulum (Session 1)",
     Parameter("g", 9.81, "m/s^2", "gravitational acceleration", minimum=0.0,
               slider=(1.0, 25.0, 0.01)),
     Parameter("L", 3.0, "m", "length of the rod", minimum=0.0, strict=True,
-              slider=(0.1, 5.0, 0.05)),
+              slider=(0.1, 5.0, 0.05), vary=(2.0, 4.0, 0.05)),
     Parameter("b", 1.0, "N*m*s/rad", "viscous friction coefficient at the pivot", minimum=0.0,
-              slider=(0.0, 20.0, 0.1)),
+              slider=(0.0, 20.0, 0.1), vary=(0.5, 1.5, 0.05)),
     Parameter("m", 1.0, "kg", "mass of the bob", minimum=0.0, strict=True,
               slider=(0.1, 5.0, 0.1)),
     Parameter("theta0", math.radians(30), "rad", "initial angle from the downward vertical",
@@ -39,8 +43,11 @@ PARAMETERS = ParameterTable(
 )
 
 # Task 4's case, "modify your program": the 0.5 m pendulum without friction, the rest as
-# in Task 2 (the handout's study; the notebook's exercise picks this one).
-TASK4 = PARAMETERS.with_defaults("Pendulum, Task 4's case (Session 1)", L=0.5, b=0.0)
+# in Task 2 (the handout's study; the notebook's exercise picks this one). A student of
+# their own gets a length from 0.5 to 0.9 m: a short pendulum, whose period (1.4-1.9 s)
+# is far from Task 2's, measured over several swings in 10 s.
+TASK4 = PARAMETERS.with_defaults("Pendulum, Task 4's case (Session 1)", L=0.5, b=0.0,
+                                 vary={"L": (0.5, 0.9, 0.01)})
 
 _check = PARAMETERS.check
 _check_eom = PARAMETERS.checker("g", "L", "b", "m")

@@ -33,6 +33,7 @@ def _run(table) -> dict:
     """The keyword arguments of a pendulum Program for a parameter table's values."""
     values = table.defaults()
     return {"eom": "pendulum_eom", "parameters": {p: values[p] for p in _EOM_INPUTS},
+            "handout": {p: table[p].handout for p in _EOM_INPUTS},
             "tspan": (0.0, values["t_end"]), "start": (values["theta0"], 0.0),
             "states": (ANGLE, ANGULAR_VELOCITY), "plotted": (0, 1)}
 
