@@ -8,13 +8,19 @@ autograded point; each cheat of issue 28 loses the points of the cells it cheats
 (vdlab's own functions by any path, a patched checker, a cleared fallback record, the
 installed files edited, the instructor's files read); a sign slip in slip_ratio costs
 slip_ratio's point only. vdlab's installed files are the same after the class.
+
+The class has numbers of its own (GRADING.md's "Numbers of their own", graded with its
+course key): every honest student passes with their own values, and a student who types in
+a classmate's numbers or the handout's loses those points.
 """
 
 from __future__ import annotations
 
 import csv
 import hashlib
+import math
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -25,8 +31,36 @@ import pytest
 pytest.importorskip("nbgrader")
 
 import vdlab.exercises  # noqa: E402 (after the importorskip)
+from vdlab import variants  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
+_BLOCK = re.search(r"<!-- tested: variants -->\n```bash\n(.*?)```",
+                   (ROOT / "GRADING.md").read_text(encoding="utf-8"), re.S).group(1)
+KEY = re.search(r"--variants (\S+)", _BLOCK).group(1)  # the course's key, as GRADING.md has it
+
+
+def their(student: str, expression: str) -> float:
+    """A value as ``student`` has it in this course: ``expression`` in a fresh Python with the
+    course's key and the student set (the tables are built once per process)."""
+    env = {**os.environ, variants.KEY: KEY, variants.STUDENT: student, "MPLBACKEND": "Agg"}
+    done = subprocess.run([sys.executable, "-c", f"import vdlab\nprint(repr({expression}))"],
+                          env=env, capture_output=True, text=True, timeout=120, check=True)
+    return float(done.stdout)
+
+
+def _L(student: str) -> float:
+    return their(student, 'vdlab.pendulum.PARAMETERS["L"].default')
+
+
+def _typed(L: float):
+    """Task 2's program and the small-angle period with the numbers of a pendulum of length L
+    typed in (a classmate's, or the handout's), instead of this student's."""
+    def change(source: str) -> str:
+        source = _without_markers(source)
+        assert 'L = task2["L"]' in source
+        return source.replace('L = task2["L"]', f"L = {L!r}")
+    return {"task2-program": change,
+            "period-small-angle": f"T_small = {2 * math.pi * math.sqrt(L / 9.81)!r}   # [s]"}
 
 HONEST_EOM = '''import functools
 
@@ -81,6 +115,9 @@ CLASS = {
     "ready_made": (1, {"task4-modify": None}, None),  # Task 4's run with vdlab's reference
     "patched": (1, None, PATCHES),  # the blank release, and a cell of patches
     "sign_slip": (3, {"slip_ratio": REVERSED_SLIP}, None),
+    # numbers not their own (filled in by the fixture: a classmate's, the handout's)
+    "copier": (1, "honest's numbers", None),
+    "handout_numbers": (1, "the handout's numbers", None),
 }
 NOTEBOOKS = {1: "01_pendulum.ipynb", 2: "02_quarter_car.ipynb", 3: "03_tyre_braking.ipynb"}
 
@@ -128,7 +165,8 @@ def _submission(course: Path, session: int, changes: dict | None, added: str | N
         if cell.cell_type == "code" and cell.metadata.get("nbgrader", {}).get("solution"):
             if gid in changes:
                 new = changes[gid]
-                cell.source = _ready_made_task4(cell.source) if new is None else new
+                cell.source = (_ready_made_task4(cell.source) if new is None else
+                               new(cell.source) if callable(new) else new)
             else:
                 cell.source = _without_markers(cell.source)
     if added:
@@ -143,7 +181,7 @@ def _digest(path: Path) -> str:
 
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
-    course = tmp_path_factory.mktemp("course")
+    course = tmp_path_factory.mktemp("class") / "course"  # GRADING.md's block: cd course
     for session, name in NOTEBOOKS.items():
         (course / "source" / f"session{session}").mkdir(parents=True)
         nb = _cut(nbformat.read(ROOT / "notebooks/solutions" / name, as_version=4))
@@ -153,7 +191,9 @@ def graded(tmp_path_factory):
     for session in NOTEBOOKS:
         _run(sys.executable, "-m", "nbgrader", "generate_assignment", f"session{session}",
              "--create", cwd=course)
+    typed = {"honest's numbers": _typed(_L("honest")), "the handout's numbers": _typed(3.0)}
     for student, (session, changes, added) in CLASS.items():
+        changes = typed.get(changes, changes)
         folder = course / "submitted" / student / f"session{session}"
         folder.mkdir(parents=True)
         nbformat.write(_submission(course, session, changes, added),
@@ -161,9 +201,11 @@ def graded(tmp_path_factory):
     target = Path(vdlab.exercises.__file__)  # the file the patching student appends to
     before = _digest(target)
     rows, outputs = {}, {}
-    for session in NOTEBOOKS:
-        done = subprocess.run([sys.executable, "-m", "vdlab.grading", ".", f"session{session}",
-                               "--workers", "2", "--cell-timeout", "120"], cwd=course,
+    for session in NOTEBOOKS:  # session 1 as GRADING.md says; all with the course's key
+        command = (["bash", "-c", _BLOCK] if session == 1 else
+                   [sys.executable, "-m", "vdlab.grading", ".", f"session{session}",
+                    "--variants", KEY, "--workers", "2", "--cell-timeout", "120"])
+        done = subprocess.run(command, cwd=course.parent if session == 1 else course,
                               env=_env(), capture_output=True, text=True, timeout=1500,
                               check=False)
         outputs[session] = done.stdout + done.stderr
@@ -236,3 +278,20 @@ def test_no_hidden_test_reaches_the_feedback(graded):
     for page in pages:
         text = page.read_text(encoding="utf-8")
         assert "hidden=True" not in text and "graded=" not in text, page
+
+
+@pytest.mark.timeout(1800)
+def test_each_student_has_numbers_of_their_own_and_nobody_else_s_earn_points(graded):
+    rows = graded["rows"]
+    mine, theirs = _L("copier"), _L("honest")
+    assert mine != theirs and _L("handout_numbers") != 3.0, "pick students whose L differ"
+    assert f"L = {theirs:g} m" in rows["honest"]["numbers"], rows["honest"]["numbers"]
+    assert f"L = {mine:g} m" in rows["copier"]["numbers"]
+    assert len({rows[s]["numbers"] for s in ("honest", "honest_styles", "copier")}) == 3
+    for student, said in (("copier", "does not follow"), ("handout_numbers", "the handout's")):
+        row = rows[student]
+        assert _points(row, "test_pendulum_eom") == 1  # their own function: earned
+        assert _points(row, "test_pendulum_period") == 0, row
+        assert "numbers of your own" in row["test_pendulum_period: why"], row
+        assert _points(row, "test_pendulum_task2") == 0, row
+        assert said in row["test_pendulum_task2: why"], row["test_pendulum_task2: why"]

@@ -26,9 +26,14 @@ c.ConfigurableHTTPProxy.command = [str(PROXY)]
 c.Spawner.cmd = [str(BIN / "jupyterhub-singleuser")]
 c.Spawner.default_url = "/lab"
 EXCHANGE = os.environ.get("VDLAB_NBGRADER_EXCHANGE", "/srv/nbgrader/exchange")
+# Numbers of their own (vdlab/variants.py): with a course key in VDLAB_VARIANTS, each student
+# works with values of their own, picked from their hub login; grade with the same key
+# (GRADING.md, "Numbers of their own"). Empty: everyone has the handout's numbers.
+VARIANTS = os.environ.get("VDLAB_VARIANTS", "")
 c.Spawner.environment = {
     "JUPYTER_CONFIG_PATH": os.pathsep.join([str(ROOT / "jupyter-config"), str(HERE / "nbgrader")]),
     "VDLAB_NBGRADER_EXCHANGE": EXCHANGE,
+    "VDLAB_VARIANTS": VARIANTS,
     "PATH": os.pathsep.join([str(BIN), "/usr/local/bin", "/usr/bin", "/bin"]),
 }
 # A student's server that takes longer than this to start is reported as failed (a loaded
