@@ -11,7 +11,9 @@ from nbformat.v4 import new_code_cell, new_notebook
 
 pytest.importorskip("nbgrader")
 
-from vdlab.grading import resources  # noqa: E402
+from nbgrader.preprocessors import Execute  # noqa: E402
+
+from vdlab.grading import one_student, resources  # noqa: E402
 from vdlab.grading.execute import GuardedExecute  # noqa: E402
 
 CATCHES_INTERRUPT = """import time
@@ -20,13 +22,23 @@ while True:
         time.sleep(0.05)
     except KeyboardInterrupt:
         pass"""
+CATCHES_EVERYTHING = """import time
+while True:
+    try:
+        time.sleep(0.05)
+    except BaseException:
+        pass"""
+IGNORES_SIGINT = """import signal, time
+signal.signal(signal.SIGINT, signal.SIG_IGN)
+while True:
+    time.sleep(0.05)"""
 
 
-def _run(*sources: str, **settings):
+def _run(*sources: str, executor=GuardedExecute, **settings):
     nb = new_notebook(cells=[new_code_cell(s) for s in sources],
                       metadata={"kernelspec": {"name": "python3", "language": "python",
                                                "display_name": "Python 3"}})
-    nb, _ = GuardedExecute(**settings).preprocess(nb, {"metadata": {"path": "."}})
+    nb, _ = executor(**settings).preprocess(nb, {"metadata": {"path": "."}})
     return nb.cells
 
 
@@ -34,13 +46,126 @@ def _text(cell) -> str:
     return "".join(o.get("text", "") for o in cell.outputs if o.output_type == "stream")
 
 
+def _pid(cell) -> int:
+    return int(_text(cell).split()[-1])
+
+
+def _descendants() -> set[int]:
+    """The PIDs of this process's children, grandchildren, ... (zombies included)."""
+    parent = {}
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                stat = open(f"/proc/{entry}/stat").read()  # noqa: SIM115
+            except OSError:
+                continue  # ended meanwhile
+            parent[int(entry)] = int(stat.rsplit(")", 1)[1].split()[1])
+    found, todo = set(), [os.getpid()]
+    while todo:
+        pid = todo.pop()
+        children = {p for p, pp in parent.items() if pp == pid}
+        found |= children
+        todo.extend(children)
+    return found
+
+
+def _error_of(cell):
+    errors = [o for o in cell.outputs if o.output_type == "error"]
+    assert len(errors) == 1, cell.outputs
+    return errors[0]
+
+
 @pytest.mark.timeout(300)
-@pytest.mark.xfail(strict=True, reason="not fixed: see vdlab/grading/execute.py's docstring")
-def test_a_loop_that_catches_the_interrupt_is_stopped_and_the_rest_runs_with_its_names():
-    # nbgrader's own Execute interrupts the loop, which goes on: every later cell then
-    # waits behind it and times out too
-    cells = _run("x = 41", CATCHES_INTERRUPT, "print(x + 1)", timeout=2)
+@pytest.mark.parametrize("holds", [CATCHES_INTERRUPT, CATCHES_EVERYTHING, IGNORES_SIGINT],
+                         ids=["except KeyboardInterrupt", "except BaseException",
+                              "SIGINT ignored"])
+def test_a_loop_that_catches_the_interrupt_is_stopped_and_the_rest_runs_with_its_names(holds):
+    # nbgrader's own Execute interrupts the loop, which goes on: nbclient then gives up on
+    # the whole notebook (CellTimeoutError: Timeout waiting for IOPub output)
+    cells = _run("x = 41", holds, "print(x + 1)", timeout=2)
     assert _text(cells[2]) == "42\n"
+    assert _error_of(cells[1]).ename == "CellTimeoutError"
+
+
+@pytest.mark.timeout(300)
+def test_the_stopped_cell_keeps_what_it_printed_and_says_why():
+    cells = _run("print('started', flush=True)\n" + CATCHES_INTERRUPT, "print('next')",
+                 timeout=2)
+    assert cells[0].outputs[0].text == "started\n"
+    error = _error_of(cells[0])
+    assert error.evalue.startswith("the cell was stopped at the per-cell time limit (it kept "
+                                   "running after the interrupt")
+    assert "fresh kernel ran the cells above again" in error.evalue
+    # what the student reads in the CSV and the feedback (one_student's words)
+    assert one_student.error_text(error) == error.evalue
+    assert _text(cells[1]) == "next\n"
+
+
+@pytest.mark.timeout(400)
+def test_two_such_cells_each_get_a_fresh_kernel_that_runs_every_cell_above_once():
+    # the second fresh kernel runs again what the first one defined (b, and items' 2nd
+    # append) as well as what the first kernel did; the held cells are not run again
+    cells = _run("import os\nitems = [1]\nprint(os.getpid())", CATCHES_INTERRUPT,
+                 "def b():\n    return len(items) + 1\nitems.append(2)\nprint(os.getpid())",
+                 CATCHES_EVERYTHING, "print(items, b(), os.getpid())", timeout=2)
+    assert _text(cells[4]).split()[:3] == ["[1,", "2]", "3"]
+    pids = [_pid(cells[0]), _pid(cells[2]), _pid(cells[4])]
+    assert len(set(pids)) == 3, pids  # three kernels: the first and two fresh ones
+    for held in (cells[1], cells[3]):
+        assert _error_of(held).evalue.startswith("the cell was stopped")
+
+
+@pytest.mark.timeout(400)
+def test_no_kernel_process_is_left_behind():
+    before = _descendants()
+    cells = _run("import os\nprint(os.getpid())", CATCHES_INTERRUPT,
+                 "import os\nprint(os.getpid())", timeout=2)
+    kernels = {_pid(cells[0]), _pid(cells[2])}
+    assert len(kernels) == 2
+    assert not kernels & _descendants()
+    assert _descendants() <= before
+    for pid in kernels:  # killed and waited for, not even a zombie
+        assert not os.path.exists(f"/proc/{pid}")
+
+
+@pytest.mark.timeout(400)
+def test_after_the_last_fresh_kernel_the_cells_left_are_marked_not_run():
+    before = _descendants()
+    cells = _run("x = 1", CATCHES_INTERRUPT, "x += 1", CATCHES_EVERYTHING, "print(x)",
+                 timeout=2, max_fresh_kernels=1)
+    assert "fresh kernel ran the cells above again" in _error_of(cells[1]).evalue
+    assert "the cells below were not run" in _error_of(cells[3]).evalue
+    error = _error_of(cells[4])
+    assert error.evalue.startswith("not run: 2 cells above kept running")
+    assert "cells 2, 4" in error.evalue and _text(cells[4]) == ""
+    assert _descendants() <= before
+
+
+@pytest.mark.timeout(400)
+def test_a_normal_notebook_runs_as_with_nbgrader_s_own_execute_in_one_kernel():
+    # nbgrader's Execute is the reference; a cell that lets the interrupt through (also one
+    # that finishes its except block within the grace) keeps its kernel and its names
+    sources = ["import os\nx = 41\nprint(os.getpid())",
+               "from IPython.display import display\n"
+               "display({'image/png': 'iVBORw0KGgo=', 'text/plain': 'fig'}, raw=True)\nx",
+               "undefined_name",
+               "import time\ntime.sleep(60)",
+               "try:\n    time.sleep(60)\nexcept KeyboardInterrupt:\n    print('caught')",
+               "print(x + 1, os.getpid())"]
+    guarded = _run(*sources, timeout=2)
+    reference = _run(*sources, timeout=2, executor=Execute)
+    assert _pid(guarded[0]) == _pid(guarded[5])  # one kernel, never replaced
+    assert _text(guarded[5]).split()[0] == "42"
+    assert [o.ename for o in guarded[3].outputs] == ["KeyboardInterrupt", "CellTimeoutError"]
+    for mine, theirs in zip(guarded, reference, strict=True):
+        assert _without_digits(mine.outputs) == _without_digits(theirs.outputs)
+        assert mine.execution_count == theirs.execution_count
+
+
+def _without_digits(outputs) -> list:
+    return [{k: v for k, v in o.items() if k != "text"} | (
+        {"text": "".join(c for c in o.text if not c.isdigit())} if "text" in o else {})
+        for o in outputs]
 
 
 @pytest.mark.timeout(300)
