@@ -21,7 +21,7 @@ import numpy as np
 
 from vdlab.exercises._provenance import calls_reference
 from vdlab.exercises._remote import Remote
-from vdlab.exercises._run import Budget, quietly, run_student
+from vdlab.exercises._run import Budget, quietly, read_only, run_student
 from vdlab.exercises._spec import Exercise
 from vdlab.exercises._table import table
 from vdlab.sandbox import student_code
@@ -52,8 +52,9 @@ def shape_note(ex: Exercise, func: Callable, seconds: float) -> str:
         return ""
     with quietly():
         try:  # run_student: an exit() or a swallowed time limit must not escape check()
-            out = student_code.run_student(func, *table(ex).samples[0], limit=seconds,
-                                           what=f"Your {ex.name}")
+            # a copy: a function that writes into z must not change the check's samples
+            out = student_code.run_student(func, *read_only(table(ex).samples[0]),
+                                           limit=seconds, what=f"Your {ex.name}")
         except Exception:  # it passed the check: only the shape of its result matters here
             return ""
     shape = np.shape(out) if isinstance(out, np.ndarray | list | tuple) else ()

@@ -78,11 +78,12 @@ def run_student(ex: Exercise, func: Callable, args: tuple, budget: Budget):
     """Call the student's function: (values, None), or (None, (kind, message))."""
     if budget.left() <= 0:
         return None, ("timeout", "")
+    copies = read_only(args)
     try:
         if isinstance(func, Remote):  # sealed grading: the call runs in the student's kernel
-            out = func.run(read_only(args), {}, budget.left(), budget.what)
+            out = func.run(copies, {}, budget.left(), budget.what)
         else:
-            out = student_code.run_student(func, *read_only(args), limit=budget.left(),
+            out = student_code.run_student(func, *copies, limit=budget.left(),
                                            what=budget.what)
     except student_code.StudentCodeError as error:  # exit(), an endless loop, ...
         problem = error.original
@@ -97,7 +98,17 @@ def run_student(ex: Exercise, func: Callable, args: tuple, budget: Budget):
             where = f"In the line `{line}`: " if line else ""
             return None, ("aliasing", where + aliasing_message(ex))
         return None, explain_error(ex, error, func)
+    if wrote_into(copies, args):  # (after z.setflags(write=True): the copy was writable again)
+        return None, ("aliasing", aliasing_message(ex) + " (The check gives it read-only "
+                      "arrays; making one writable again, with setflags, does not make the "
+                      "write harmless: the caller's array would change all the same.)")
     return as_values(ex, out)
+
+
+def wrote_into(copies: tuple, args: tuple) -> bool:
+    """True if the function changed one of the input arrays it was given."""
+    return any(isinstance(c, np.ndarray) and not np.array_equal(c, a, equal_nan=True)
+               for c, a in zip(copies, args, strict=True))
 
 
 def is_outer(error: StudentCodeTimeout) -> bool:
