@@ -48,7 +48,8 @@ def _stop_with_the_wheel_locked() -> tuple[float, float]:
 
 
 _LOCKED_START = ("are what you get when the wheel starts locked, omega0 = 0: the car "
-                 "rolls at 100 km/h, so its wheel rolls too, omega0 = Vx0 / R (in rad/s).")
+                 f"rolls at {_V0 * 3.6:g} km/h, so its wheel rolls too, omega0 = Vx0 / R (in "
+                 "rad/s).")
 
 _KMH_AS_MS = ("is what you get when the car starts at 100 m/s: the handout's 100 is in km/h, "
               "and the solver needs m/s (divide by 3.6).")

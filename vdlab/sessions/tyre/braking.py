@@ -43,12 +43,14 @@ _BRAKE = BRAKING.defaults()
 __all__ = ["ABS", "BrakingResult", "abs_torque", "brake_to_stop", "wheel_locks"]
 
 # ABS (brake="abs"): the slip controller's settings. The default target slip is the
-# tyre's own peak slip; the table's value is that of the handout's tyre in percent.
+# tyre's own peak slip, in percent: this student's tyre's (vdlab.variants), its handout
+# value the handout's tyre's.
 ABS = ParameterTable(
     "ABS slip controller (beyond the handout)",
     Parameter("abs_slip", peak_slip(_BRAKE["B"], _BRAKE["C"], slip="percent"), "-",
               "target slip ratio sx* (default: the tyre's peak slip, at most 1)",
-              minimum=0.01, maximum=1.0, slider=(0.01, 1.0, 0.01), symbol=r"s_x^*"),
+              minimum=0.01, maximum=1.0, slider=(0.01, 1.0, 0.01), symbol=r"s_x^*",
+              handout=peak_slip(BRAKING["B"].handout, BRAKING["C"].handout, slip="percent")),
     Parameter("abs_tau", 0.02, "s", "time in which the controller shrinks a slip error by 1/e",
               minimum=0.001, maximum=1.0, slider=(0.005, 0.2, 0.005), symbol=r"\tau"),
     Parameter("abs_speed", 5 / 3.6, "m/s", "speed below which ABS hands over to the plain brake",

@@ -4,7 +4,7 @@ Extension A, the friction pad's lock as an ode45 event::
 
     wheel_locks(t, z) -> (value, isterminal, direction)   # ω = z[2] falling through 0
 
-run with the student's own tyre model on the handout's T = -300 N·m until the wheel
+run with the student's own tyre model on Task 3.2's T (the handout's -300 N·m) until the wheel
 locks, then the locked wheel's skid to rest worked out by hand (a constant force, the
 Magic Formula at sx = 1): "friction_stop" (t_stop, x_stop), vdlab's
 brake_to_stop(brake="friction").
@@ -38,7 +38,7 @@ from vdlab.exercises._answers import Answer, Value, register_answer
 from vdlab.exercises._spec import Exercise, Mistake, Output, State, register
 from vdlab.ode.solver import solve
 from vdlab.sessions.tyre.braking import abs_torque, brake_to_stop, wheel_locks
-from vdlab.sessions.tyre.tyre import BRAKING, tyre_forces_eom
+from vdlab.sessions.tyre.tyre import BRAKING, magic_formula, tyre_forces_eom
 from vdlab.sessions.tyre.wheel import slip_scalar
 
 _P = BRAKING.defaults()
@@ -115,7 +115,7 @@ WHEEL_LOCKS = register(Exercise(
 
 @cache
 def friction_stop() -> tuple[float, float]:
-    """Extension A's pad on the handout's T = -300 N·m: (t_stop [s], x_stop [m])."""
+    """Extension A's pad on Task 3.2's T (the handout's -300 N·m): (t_stop [s], x_stop [m])."""
     run = brake_to_stop(brake="friction", accurate=True)
     return run.t_stop, run.x_stop
 
@@ -142,16 +142,18 @@ def _skid_at_D() -> tuple[float, float]:
     return run.t_lock + Vx / a, float(run.Z[k, 0]) + Vx**2 / (2 * a)
 
 
+_FX_LOCKED = abs(magic_formula(1.0, _P["B"], _P["C"], _P["D"]))  # [N] a locked wheel's skid
 _LOCK_ONLY = ("is when and where the wheel locks (your event): the pad then holds it, and "
               "the car skids on at a constant deceleration until it stops.")
 _TORQUE = ("is the handout's constant torque's stop, which turns the wheel backwards: the "
            "pad locks it instead.")
 _AT_D = ("is the skid at the tyre's peak force D: a locked wheel skids at sx = 1, where the "
-         "Magic Formula gives fx(1) ≈ 792 N, not D.")
+         f"Magic Formula gives fx(1) ≈ {_FX_LOCKED:.0f} N, not D.")
 
 register_answer(Answer(
     name="friction_stop",
-    question="Extension A (the pad's stop: T = -300 N·m, the wheel locked from your event on)",
+    question=(f"Extension A (the pad's stop: T = {_P['T']:g} N·m, the wheel locked from your "
+              "event on)"),
     values=(
         Value("t_stop", "the stopping time", "s", 0.005,
               slips=((lambda t: _friction_lock()[0], _LOCK_ONLY),
@@ -287,8 +289,8 @@ register_answer(Answer(
               "in percent: the distance down to 5 km/h)"),
     values=(Value("x_abs5", "the distance down to 5 km/h", "m", 0.005, slips=(
         (lambda x: abs_threshold_x(_B),
-         "is your ABS with the slip read as a ratio (B = 0.18): the question reads it in "
-         "percent, B·100 = 18 in tyre_forces_eom."),
+         f"is your ABS with the slip read as a ratio (B = {_B:g}): the question reads it in "
+         f"percent, B·100 = {B_PERCENT:g} in tyre_forces_eom."),
         (lambda x: _locked_to_walking(),
          "is the locked wheel's distance (the pad): your ABS should release the brake when "
          "the slip grows past s_on."),

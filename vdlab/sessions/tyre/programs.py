@@ -3,6 +3,8 @@
     check_program("tyre_task3_1", t1, Z1, fig1)   # Task 3.1: from rest, T = +500 N·m
     check_program("tyre_task3_2", t2, Z2, fig2)   # Task 3.2: from 100 km/h, T = -300 N·m
 
+(the handout's numbers; a student of a course that gives numbers of their own has theirs).
+
 Each is the student's own ode45 (or solve_ivp) call of Exercise B's tyre_forces_eom over
 the handout's tspan [0, 10] s, and one figure of the handout's three curves against t:
 the distance x, the speed Vx and the wheel speed ω, each labelled with its unit. ω may
@@ -42,6 +44,7 @@ def _run(table, **more) -> dict:
     """The keyword arguments of a tyre Program for a parameter table's values."""
     values = table.defaults()
     return {"eom": "tyre_forces_eom", "parameters": {p: values[p] for p in _EOM_INPUTS},
+            "handout": {p: table[p].handout for p in _EOM_INPUTS},
             "tspan": (0.0, values["t_end"]), "start": (0.0, values["V0"], values["V0"] / _R),
             "states": (DISTANCE, SPEED, WHEEL_SPEED), "plotted": (0, 1, 2), **more}
 
@@ -78,7 +81,8 @@ TASK32_PROGRAM = register_program(Program(
     points=2.0,
     notes={"T": _T_SIGN},
     slips=_sign_slip(BRAKING, "a brake torque is negative (it opposes the wheel's turning); "
-                              "with +300 N·m the torque drives the car and it never stops. "
-                              "The handout's text says 300 N·m; its code, rightly, -300."),
+                              f"with {-BRAKING['T'].default:+g} N·m the torque drives the car "
+                              "and it never stops. The handout's text says 300 N·m; its code, "
+                              "rightly, -300."),
     **_run(BRAKING, breakpoints=(_stop_time(BRAKING.defaults()) - 1e-6,)),
 ))

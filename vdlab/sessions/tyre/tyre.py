@@ -68,9 +68,13 @@ __all__ = [
     "tyre_forces_eom",
 ]
 
-# Task 3.1 (driving from rest): the same wheel and tyre.
+# Task 3.1 (driving from rest): the same wheel and tyre (a student's m and C too). A student
+# of their own drives with 350 to 650 N m: read as a ratio, more than the tyre's 740 to
+# 869 N can carry (T/R >= 1167 N), so the wheel still spins up; read in percent (G1), less
+# than its peak D, so there the wheel still rolls at a few % of slip.
 DRIVING = BRAKING.with_defaults(
-    "Wheel and quarter car, driving (Session 3, Task 3.1)", T=500.0, V0=0.0)
+    "Wheel and quarter car, driving (Session 3, Task 3.1)", T=500.0, V0=0.0,
+    vary={"T": (350.0, 650.0, 10.0)})
 _BRAKE = BRAKING.defaults()
 _DRIVE = DRIVING.defaults()
 

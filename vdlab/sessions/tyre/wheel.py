@@ -26,10 +26,23 @@ __all__ = ["ACCURATE", "BRAKING", "FORMULA", "SLIP_SCALE", "check_parameters", "
            "wheel_rhs"]
 
 # Task 3.2 (braking), in the order of tyre_forces_eom's arguments, then the run's.
+# In a course that gives each student numbers of their own (vdlab.variants), m, C and T
+# are picked from their grids (Task 3.1's drive torque from DRIVING's, in tyre.py); every
+# lesson of the session holds at each value and each combination:
+# - m from 250 to 320 kg (a car of 1000 to 1280 kg): the constant brake still stops car and
+#   wheel together within the handout's 10 s run, at V0 (m R + J/R) / |T| <= 9.2 s, so the
+#   handout's stop detection finds Vx < 0 in the run; the answers scale with m.
+# - C from 1.40 to 1.65 (measured tyres have about 1.6): read as a ratio the tyre still caps
+#   at D sin(C atan B) = 740 to 869 N, so Task 3.1's drive (T/R >= 1167 N) spins the wheel,
+#   Task 3.2's torque (|T|/R >= 1000 N) turns it backwards, and the pad (R |fx(1)| <= 261
+#   N m < |T|) locks it and then holds it. Read in percent the peak moves from 11.5 % to
+#   7.8 % slip, inside Extension B's 5 % to 15 % band: ABS still stops shorter than the
+#   locked wheel (32-42 m against 38-63 m), and G1's drive still rolls at a few % of slip.
+# - T from -400 to -300 N m: harder than the handout's only, so the stop stays within 10 s.
 BRAKING = ParameterTable(
     "Wheel and quarter car, braking (Session 3, Task 3.2)",
     Parameter("m", 300.0, "kg", "a quarter of the car's mass", minimum=1.0, maximum=1e4,
-              slider=(50.0, 1000.0, 10.0)),
+              slider=(50.0, 1000.0, 10.0), vary=(250.0, 320.0, 2.0)),
     Parameter("J", 1.0, "kg*m^2", "wheel's moment of inertia", minimum=1e-4, maximum=100.0,
               slider=(0.1, 5.0, 0.1)),
     Parameter("R", 0.3, "m", "rolling radius", minimum=0.05, maximum=2.0,
@@ -37,11 +50,11 @@ BRAKING = ParameterTable(
     Parameter("B", 0.18, "-", "Magic Formula stiffness factor", minimum=1e-3, maximum=100.0,
               slider=(0.01, 20.0, 0.01)),
     Parameter("C", 1.5, "-", "Magic Formula shape factor", minimum=0.1, maximum=1.95,
-              slider=(0.5, 1.95, 0.01)),
+              slider=(0.5, 1.95, 0.01), vary=(1.4, 1.65, 0.01)),
     Parameter("D", 3000.0, "N", "Magic Formula peak force", minimum=0.0, maximum=1e5,
               slider=(0.0, 6000.0, 50.0)),
     Parameter("T", -300.0, "N*m", "torque on the wheel: + drives, - brakes", minimum=-1e5,
-              maximum=1e5, slider=(-1500.0, 1500.0, 10.0)),
+              maximum=1e5, slider=(-1500.0, 1500.0, 10.0), vary=(-400.0, -300.0, 5.0)),
     Parameter("E", 0.0, "-", "Magic Formula curvature factor (0 in the handout)", minimum=-10.0,
               maximum=1.0, slider=(-2.0, 1.0, 0.05)),
     Parameter("V0", 100 / 3.6, "m/s", "speed at the start", minimum=0.0, maximum=150.0,
