@@ -17,6 +17,11 @@ message says what the student's code did:
 
 A time limit of code around this call (an explorer's around a check, say)
 still passes through as StudentCodeTimeout: its owner reports it.
+
+What the code may change for the whole process is put back afterwards: sys.stdout
+and sys.stderr (``sys.stdout = None`` would lose every later print) and the recursion
+limit; a child process it made with os.fork() ends there, instead of returning into
+the caller's code as a second copy of the notebook.
 """
 
 from __future__ import annotations
@@ -25,6 +30,7 @@ import contextlib
 import gc
 import inspect
 import linecache
+import os
 import re
 import signal
 import sys
@@ -57,7 +63,8 @@ def run_student(fn: Callable, *args, limit: float = TIME_LIMIT, what: str = "You
     StudentCodeError (an Exception) for anything that is not an ordinary Exception."""
     interrupted = _Interrupt()
     try:
-        with _no_kernel_exit(), interrupted.noted(), _collector_waits(), time_limit(limit, what):
+        with _left_as_found(), _no_kernel_exit(), interrupted.noted(), _collector_waits(), \
+                time_limit(limit, what):
             value = fn(*args, **kwargs)
             _checkpoint()  # a late time limit's exception arrives here, in the block
         return value
@@ -153,6 +160,21 @@ def student_line(error: BaseException) -> str | None:
         line = linecache.getline(filename, tb.tb_lineno or 0).strip()
         return (line if len(line) <= 100 else line[:99] + "…") or None
     return None
+
+
+@contextlib.contextmanager
+def _left_as_found() -> Iterator[None]:
+    """The process as the student's code found it (see the module's docstring)."""
+    pid = os.getpid()
+    out, err, depth = sys.stdout, sys.stderr, sys.getrecursionlimit()
+    try:
+        yield
+    finally:
+        if os.getpid() != pid:  # a child of os.fork(): it must not run the caller's code
+            os._exit(0)
+        sys.stdout, sys.stderr = out, err
+        if sys.getrecursionlimit() != depth:
+            sys.setrecursionlimit(depth)
 
 
 @contextlib.contextmanager

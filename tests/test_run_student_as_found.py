@@ -1,0 +1,55 @@
+"""run_student leaves the process as it found it (issue 31, item 2)."""
+
+from __future__ import annotations
+
+import os
+import sys
+
+import pytest
+
+from vdlab.sandbox.student_code import run_student
+
+
+@pytest.mark.timeout(60)
+def test_streams_and_the_recursion_limit_are_put_back(capsys):
+    depth = sys.getrecursionlimit()
+
+    def careless():
+        sys.stdout = None
+        sys.stderr = open(os.devnull, "w")  # noqa: SIM115 (the student's own stream)
+        sys.setrecursionlimit(50_000)
+        return 1
+
+    assert run_student(careless) == 1
+    print("still printed")
+    assert "still printed" in capsys.readouterr().out
+    assert sys.getrecursionlimit() == depth
+
+
+@pytest.mark.timeout(60)
+def test_streams_are_put_back_when_the_code_fails_too(capsys):
+    def fails():
+        sys.stdout = None
+        raise ValueError("no")
+
+    with pytest.raises(ValueError, match="no"):
+        run_student(fails)
+    print("still printed")
+    assert "still printed" in capsys.readouterr().out
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="no os.fork here")
+def test_a_forked_child_ends_instead_of_running_the_caller_s_code(tmp_path):
+    marker = tmp_path / "after"
+
+    def forks():
+        return os.fork()
+
+    child = run_student(forks)  # in the child this call never returns
+    with marker.open("a") as f:  # so only the parent writes a line here
+        f.write(f"{os.getpid()}\n")
+    assert child > 0
+    _, status = os.waitpid(child, 0)
+    assert os.waitstatus_to_exitcode(status) == 0
+    assert marker.read_text().split() == [str(os.getpid())]
