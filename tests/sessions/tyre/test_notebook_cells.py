@@ -22,6 +22,8 @@ import pytest  # noqa: E402
 import vdlab  # noqa: E402
 
 NOTEBOOK = Path(__file__).parents[3] / "notebooks" / "solutions" / "03_tyre_braking.ipynb"
+TASK31 = 'T = task31["T"]'  # Task 3.1's drive torque, read from its table
+TASK32 = 'T = task32["T"]'  # Task 3.2's brake torque, which the student may set to +300
 
 
 def cell(marker: str) -> str:
@@ -49,7 +51,7 @@ def test_task_3_1s_legend_hides_no_curve():
     plt.close("all")
     ns = namespace()
     exec(cell('tyre = use_or_reference("tyre_forces_eom", tyre_forces_eom)'), ns)
-    exec(cell("T = 500.0                       # drive torque [N m]"), ns)
+    exec(cell(TASK31), ns)
     ax = ns["axs"][1]
     fig = ax.figure
     fig.canvas.draw()
@@ -72,9 +74,9 @@ def test_task_3_2_with_a_positive_torque_says_the_car_never_stops():
     plt.close("all")
     ns = namespace()
     exec(cell('tyre = use_or_reference("tyre_forces_eom", tyre_forces_eom)'), ns)
-    exec(cell("T = 500.0                       # drive torque [N m]"), ns)
-    run = cell("T = -300.0                      # brake torque [N m]")
-    exec(run.replace("T = -300.0 ", "T = +300.0 "), ns)
+    exec(cell(TASK31), ns)
+    run = cell(TASK32)
+    exec(run.replace(TASK32, "T = +300.0"), ns)
     assert ns["T"] == 300.0 and np.all(ns["Z2"][:, 1] > 0)  # the premise: it never stops
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
@@ -91,8 +93,8 @@ def test_the_stop_cell_prints_nothing_before_its_check():
     plt.close("all")
     ns = namespace()
     exec(cell('tyre = use_or_reference("tyre_forces_eom", tyre_forces_eom)'), ns)
-    exec(cell("T = 500.0                       # drive torque [N m]"), ns)
-    exec(cell("T = -300.0                      # brake torque [N m]"), ns)
+    exec(cell(TASK31), ns)
+    exec(cell(TASK32), ns)
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
         exec(cell('stop = use_or_reference("handout_stop", handout_stop)'), ns)
