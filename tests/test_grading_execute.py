@@ -12,8 +12,9 @@ from nbformat.v4 import new_code_cell, new_notebook
 pytest.importorskip("nbgrader")
 
 from nbgrader.preprocessors import Execute  # noqa: E402
+from traitlets.config import Config  # noqa: E402
 
-from vdlab.grading import one_student, resources  # noqa: E402
+from vdlab.grading import one_student, resources, sealed  # noqa: E402
 from vdlab.grading.execute import GuardedExecute  # noqa: E402
 
 CATCHES_INTERRUPT = """import time
@@ -34,11 +35,11 @@ while True:
     time.sleep(0.05)"""
 
 
-def _run(*sources: str, executor=GuardedExecute, **settings):
+def _run(*sources: str, executor=GuardedExecute, path: str = ".", **settings):
     nb = new_notebook(cells=[new_code_cell(s) for s in sources],
                       metadata={"kernelspec": {"name": "python3", "language": "python",
                                                "display_name": "Python 3"}})
-    nb, _ = executor(**settings).preprocess(nb, {"metadata": {"path": "."}})
+    nb, _ = executor(**settings).preprocess(nb, {"metadata": {"path": path}})
     return nb.cells
 
 
@@ -160,6 +161,20 @@ def test_a_normal_notebook_runs_as_with_nbgrader_s_own_execute_in_one_kernel():
     for mine, theirs in zip(guarded, reference, strict=True):
         assert _without_digits(mine.outputs) == _without_digits(theirs.outputs)
         assert mine.execution_count == theirs.execution_count
+
+
+@pytest.mark.timeout(400)
+def test_in_sealed_grading_the_fresh_kernel_is_sealed_too(tmp_path):
+    config = Config()  # as one_student's: sealed.grading_kernel names the kernel spec
+    (tmp_path / "student").mkdir()
+    with sealed.grading_kernel(config, tmp_path / "course", []):
+        cells = _run("import os, vdlab\nx = 41\nprint(os.getpid())", CATCHES_INTERRUPT,
+                     "print(x + 1, os.getpid())\n"
+                     "vdlab.pendulum_eom(0, [0.1, 0], 9.81, 1.0, 0.0, 1.0)",
+                     config=config, timeout=5, path=str(tmp_path / "student"))
+    assert _text(cells[2]).split()[0] == "42"
+    assert _pid(cells[0]) != int(_text(cells[2]).split()[1])
+    assert "not available while grading" in _error_of(cells[2]).evalue
 
 
 def _without_digits(outputs) -> list:
