@@ -57,7 +57,7 @@ def compare(ex: Exercise, func, seconds: float) -> str | None:
     for k, args in enumerate(tab.samples):
         result, problem = run_student(ex, func, args, budget)
         if problem and problem[0] == "timeout":
-            return _timeout_message(k, count, seconds, budget)
+            return _timeout_message(k, count, seconds, budget) + _switched_off(problem[1])
         problems.append(problem)
         if result is not None:
             values[k] = result
@@ -182,6 +182,12 @@ def _timeout_message(done: int, count: int, seconds: float, budget: Budget) -> s
     return (f"Your function is too slow: in {seconds:g} s it finished only {done} of the "
             f"{count} calls the check needs (one call should take well under a millisecond). "
             "Is there a long loop in it?")
+
+
+def _switched_off(stopped: str) -> str:
+    """The time limit's words on how the code switched it off, if it did."""
+    start = stopped.find(" Your code had switched vdlab's time limit off")
+    return stopped[start:] if start >= 0 else ""
 
 
 def _order_message(ex: Exercise, tab: Table, student: np.ndarray) -> str | None:

@@ -9,6 +9,11 @@ cannot even start (RecursionError), so it must not be the one to set it again
 
 A timer someone else had set (pytest-timeout's, say) rings on time with its own
 handler, and is put back with the time it has left.
+
+The student's code can switch the signal off (signal.signal, signal.setitimer,
+signal.alarm, signal.pthread_sigmask): the watchdog's backstop stops it then, and
+``what_switched_it_off`` says how. At the end the handler, the timer and the
+signal mask are put back as they were before the first limit.
 """
 
 from __future__ import annotations
@@ -18,7 +23,7 @@ import signal
 import threading
 import time
 
-from vdlab.sandbox.timelimit import limits
+from vdlab.sandbox.timelimit import limits, watchdog
 
 __all__ = ["AGAIN", "ALARM", "usable"]
 
@@ -34,19 +39,27 @@ def usable() -> bool:
 class _Alarm:
     old_handler = None
     old_deadline = math.inf  # [time.perf_counter()] when the other timer would ring
+    was_blocked = False  # whether SIGALRM was blocked in this thread before the first limit
 
     def begin(self, limit: limits.Limit) -> None:
         if len(limits.open_limits()) == 1:  # the first limit: take the signal over
             self.old_handler = signal.signal(signal.SIGALRM, _on_alarm)
             delay, _interval = signal.getitimer(signal.ITIMER_REAL)
             self.old_deadline = time.perf_counter() + delay if delay > 0 else math.inf
+            self.was_blocked = signal.SIGALRM in signal.pthread_sigmask(signal.SIG_BLOCK, [])
+        watchdog.BACKSTOP.begin(limit, what_switched_it_off)
         self.schedule()
 
     def end(self, limit: limits.Limit) -> None:
+        watchdog.BACKSTOP.end(limit)
         if any(other.inside for other in limits.open_limits()):
+            signal.signal(signal.SIGALRM, _on_alarm)  # (the student's code may have changed it)
             self.schedule()
             return
         signal.setitimer(signal.ITIMER_REAL, 0)  # the last one: give the signal back
+        signal.signal(signal.SIGALRM, _on_alarm)  # (a ring held back by a block comes to us)
+        if not self.was_blocked:
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, [signal.SIGALRM])
         signal.signal(signal.SIGALRM, self.old_handler)
         if self.old_deadline < math.inf:
             signal.setitimer(signal.ITIMER_REAL,  # (theirs: one-shot, as they set it)
@@ -72,6 +85,35 @@ def ring_in(delay: float) -> None:
 
 
 ALARM = _Alarm()
+
+
+def what_switched_it_off() -> str:
+    """How the student's code stopped the timer signal from acting: its handler replaced,
+    the timer cancelled or set anew, or (neither) the signal blocked."""
+    handler = signal.getsignal(signal.SIGALRM)
+    if handler is signal.SIG_IGN:
+        return "it made Python ignore the timer's signal, with signal.signal(SIGALRM, SIG_IGN)"
+    if handler is not _on_alarm:
+        return "it replaced the timer's signal handler, with signal.signal(SIGALRM, ...)"
+    delay, interval = signal.getitimer(signal.ITIMER_REAL)
+    if delay == 0:
+        return "it cancelled the timer, with signal.setitimer or signal.alarm(0)"
+    if interval != AGAIN:
+        return "it set the timer anew, with signal.alarm or signal.setitimer"
+    if _blocked_in_main_thread():
+        return "it blocked the timer's signal, with signal.pthread_sigmask"
+    return ""  # the signal is on: the code was where it waits (an __exit__, a __del__)
+
+
+def _blocked_in_main_thread() -> bool:
+    """Whether the main thread blocks SIGALRM (Linux: its SigBlk mask in /proc)."""
+    tid = threading.main_thread().native_id
+    try:
+        with open(f"/proc/self/task/{tid}/status", encoding="ascii") as status:
+            mask = next(line for line in status if line.startswith("SigBlk:"))
+    except (OSError, StopIteration):
+        return False
+    return bool(int(mask.split()[1], 16) >> (signal.SIGALRM - 1) & 1)
 
 
 def _on_alarm(signum, frame) -> None:

@@ -38,14 +38,19 @@ class StudentCodeTimeout(BaseException):
     it. Attributes: ``what`` (the words for the code), ``limit`` and ``elapsed``
     [s], and ``limiter``, the time limit that raised it (``limiter.running`` is
     True while its ``with`` block still runs, e.g. an outer limit's, and
-    ``limiter.raised`` counts how often it had to raise).
+    ``limiter.raised`` counts how often it had to raise; ``limiter.switched_off`` says
+    how the code had switched the limit's signal off, if it did).
     """
 
     def __init__(self, what: str, limit: float, elapsed: float, *, limiter=None) -> None:
         self.what, self.limit, self.elapsed, self.limiter = what, limit, elapsed, limiter
         message = (f"{what} was stopped after {elapsed:.2f} s: it did not finish within "
                    f"its time limit of {limit:g} s.")
-        if elapsed > limit + LATE and not getattr(limiter, "raised", 0):  # (not swallowed)
+        switched_off = getattr(limiter, "switched_off", "")
+        if switched_off:
+            message += (f" Your code had switched vdlab's time limit off ({switched_off}); "
+                        "it was stopped all the same. Leave the signals to vdlab.")
+        elif elapsed > limit + LATE and not getattr(limiter, "raised", 0):  # (not swallowed)
             message += (" (It could only be stopped that late because it was inside a long "
                         "call that Python cannot interrupt, such as a large numpy "
                         "operation or a sleep.)")

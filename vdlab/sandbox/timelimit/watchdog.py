@@ -1,4 +1,5 @@
-"""The fallback in other threads and on Windows, where Python allows no signal handler.
+"""The fallback in other threads and on Windows, where Python allows no signal handler;
+and the backstop behind the timer signal in the main thread.
 
 A trace function is on from the start: it only looks at the clock on each call
 of a Python function (that doubles the cost of a solve that calls many small
@@ -7,6 +8,12 @@ deadline it makes the exception happen in that thread at its next check
 (PyThreadState_SetAsyncExc, as a signal would), and again while the hooks alone
 do not stop the code. A long call into C (``time.sleep``, a large numpy
 operation) ends before the code can be stopped.
+
+The backstop (BACKSTOP) watches the main thread's limits, which the timer signal
+stops: if the code has switched that off (its own SIGALRM handler, the timer
+cancelled or set anew, the signal blocked), nothing has stopped it GRACE s after
+its deadline, and the backstop kicks it as the watchdog does, saying what it did.
+It costs nothing while the code is in time: no trace function, a sleeping thread.
 """
 
 from __future__ import annotations
@@ -19,9 +26,10 @@ import time
 
 from vdlab.sandbox.timelimit import limits
 
-__all__ = ["WATCHDOG"]
+__all__ = ["BACKSTOP", "WATCHDOG"]
 
 REPEAT = 0.1  # [s] after the deadline, the watchdog looks again this often
+GRACE = 0.25  # [s] after a deadline the timer signal did not act on: the backstop kicks
 STUBBORN = 0.5  # [s] past the limit, the watchdog's kicks come whatever the hooks do
 
 
@@ -50,7 +58,8 @@ def _send(limit: limits.Limit) -> bool:
     if limit.pending and time.perf_counter() < limit.sent_at + STUBBORN:
         return False  # one is on its way (a new one would replace it), unless it was lost
     frame = sys._current_frames().get(limit.thread)
-    if frame is None or any(frame is other.entry for other in WATCHDOG.limits
+    watched = [*WATCHDOG.limits, *BACKSTOP.limits]
+    if frame is None or any(frame is other.entry for other in watched
                             if other.thread == limit.thread) \
             or not limits.interruptible(frame, limit) \
             or limits.is_library_code(frame.f_code.co_filename):
@@ -128,3 +137,57 @@ class _Watchdog:
 
 
 WATCHDOG = _Watchdog()
+
+
+class _Backstop:
+    """The second line behind the main thread's timer signal (see the module's docstring).
+
+    ``begin(limit, diagnose)``: ``diagnose()`` says, from the watchdog's thread, how the
+    code switched the signal off ("it replaced the SIGALRM handler ..."), or ''."""
+
+    def __init__(self) -> None:
+        self.changed = threading.Condition()
+        self.limits: dict[limits.Limit, object] = {}
+        self.thread: threading.Thread | None = None
+
+    def begin(self, limit: limits.Limit, diagnose) -> None:
+        limit.kick = type("StudentCodeTimeout", (_Kick,), {"limiter": limit})
+        limit.pending, limit.sent_at = False, 0.0
+        limit.backstop_at, limit.backstop_seen = limit.deadline + GRACE, 0
+        with self.changed:
+            self.limits[limit] = diagnose
+            if self.thread is None:
+                self.thread = threading.Thread(target=self._run, name="vdlab time limit backstop",
+                                               daemon=True)
+                self.thread.start()
+            self.changed.notify()
+
+    def end(self, limit: limits.Limit) -> None:
+        with self.changed:
+            self.limits.pop(limit, None)
+        give_up = time.perf_counter() + 1.0
+        while limit.pending and time.perf_counter() < give_up:
+            with contextlib.suppress(limit.kick):
+                while limit.pending and time.perf_counter() < give_up:
+                    pass
+
+    def _run(self) -> None:
+        with self.changed:
+            while True:
+                now = time.perf_counter()
+                for limit, diagnose in self.limits.items():
+                    if now < limit.backstop_at:
+                        continue
+                    # stopped by the signal since the last look (each stop counts in
+                    # ``raised``): the signal works; else the code switched it off
+                    if limit.raised == limit.backstop_seen:
+                        if not getattr(limit, "switched_off", ""):
+                            limit.switched_off = diagnose()
+                        _send(limit)
+                    limit.backstop_seen = limit.raised
+                    limit.backstop_at = now + REPEAT
+                wait = min((limit.backstop_at for limit in self.limits), default=now + 60) - now
+                self.changed.wait(max(wait, 0.001))
+
+
+BACKSTOP = _Backstop()
