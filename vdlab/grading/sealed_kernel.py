@@ -16,6 +16,10 @@ serves its first cell:
    course (``$VDLAB_SEALED_DENY``: its source notebooks, gradebook, other students'
    folders) or other processes; writing only in the student's folder and
    ``$VDLAB_SEALED_TMP``.
+
+The kernel also skips work no grade or feedback needs (``spare_work``): tracebacks are
+formatted without colours, each figure is drawn once, and the process ends without
+tearing its modules down.
 """
 
 # vdlab extra: grading
@@ -94,6 +98,29 @@ def seal_this_process(judge: str) -> None:
                            + ", ".join(alive))
 
 
+def _show_figures() -> None:
+    """matplotlib's inline backend shows (and closes) the cell's figures now: run before
+    pyplot's own post-execute hook, which would otherwise draw each one once more first."""
+    inline = sys.modules.get("matplotlib_inline.backend_inline")
+    if inline is not None:  # (it does nothing when no figure of the inline backend changed)
+        inline.flush_figures()
+
+
+def spare_work(shell) -> None:
+    """Skip the kernel's work that changes no output a grade or the feedback reads.
+
+    * Tracebacks without colours: IPython colours each traceback's source with pygments
+      (about 40 ms each, and a graded notebook has a dozen "not available while grading"
+      ones, each formatted twice); the words and lines are the same.
+    * Each figure drawn once: after a cell, pyplot draws every changed figure and then the
+      inline backend draws it again for its PNG. Registered now, before any cell's
+      ``%matplotlib inline`` registers those two hooks, ``_show_figures`` runs first, so
+      pyplot finds the figures already shown and closed.
+    """
+    shell.colors = "nocolor"
+    shell.events.register("post_execute", _show_figures)
+
+
 def main() -> None:
     from ipykernel.kernelapp import IPKernelApp
     from IPython.paths import get_ipython_dir
@@ -106,10 +133,16 @@ def main() -> None:
         raise
     app = IPKernelApp.instance()
     app.initialize(sys.argv[1:])
+    spare_work(app.shell)
     writable = [p for p in (os.environ.get(TMP), get_ipython_dir()) if p]
     seal.guard(deny=denied_folders(), writable=writable, inside=[os.getcwd()],
                connect=[judge])
     app.start()
+    # shut down: every reply is sent. Tearing down the modules of a 100 MB process (numpy,
+    # scipy, matplotlib) would cost almost a CPU-second and write nothing anyone reads.
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)
 
 
 if __name__ == "__main__":
