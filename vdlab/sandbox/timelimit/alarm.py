@@ -47,7 +47,7 @@ class _Alarm:
             delay, _interval = signal.getitimer(signal.ITIMER_REAL)
             self.old_deadline = time.perf_counter() + delay if delay > 0 else math.inf
             self.was_blocked = signal.SIGALRM in signal.pthread_sigmask(signal.SIG_BLOCK, [])
-        watchdog.BACKSTOP.begin(limit, what_switched_it_off)
+        watchdog.BACKSTOP.watch(limits.open_limits(), what_switched_it_off)
         self.schedule()
 
     def end(self, limit: limits.Limit) -> None:
@@ -57,8 +57,9 @@ class _Alarm:
             self.schedule()
             return
         signal.setitimer(signal.ITIMER_REAL, 0)  # the last one: give the signal back
-        signal.signal(signal.SIGALRM, _on_alarm)  # (a ring held back by a block comes to us)
-        if not self.was_blocked:
+        if not self.was_blocked and \
+                signal.SIGALRM in signal.pthread_sigmask(signal.SIG_BLOCK, []):
+            signal.signal(signal.SIGALRM, _on_alarm)  # (a ring held back comes to us)
             signal.pthread_sigmask(signal.SIG_UNBLOCK, [signal.SIGALRM])
         signal.signal(signal.SIGALRM, self.old_handler)
         if self.old_deadline < math.inf:

@@ -142,52 +142,54 @@ WATCHDOG = _Watchdog()
 class _Backstop:
     """The second line behind the main thread's timer signal (see the module's docstring).
 
-    ``begin(limit, diagnose)``: ``diagnose()`` says, from the watchdog's thread, how the
+    ``watch(open_limits, diagnose)`` once, from the main thread: its list of open limits
+    (which the thread reads every REPEAT s: nothing is registered per limit, so a limit
+    costs nothing more) and ``diagnose()``, which says from the backstop's thread how the
     code switched the signal off ("it replaced the SIGALRM handler ..."), or ''."""
 
     def __init__(self) -> None:
-        self.changed = threading.Condition()
-        self.limits: dict[limits.Limit, object] = {}
+        self.open: list[limits.Limit] = []
+        self.diagnose = None
         self.thread: threading.Thread | None = None
 
-    def begin(self, limit: limits.Limit, diagnose) -> None:
-        limit.kick = type("StudentCodeTimeout", (_Kick,), {"limiter": limit})
-        limit.pending, limit.sent_at = False, 0.0
-        limit.backstop_at, limit.backstop_seen = limit.deadline + GRACE, 0
-        with self.changed:
-            self.limits[limit] = diagnose
-            if self.thread is None:
-                self.thread = threading.Thread(target=self._run, name="vdlab time limit backstop",
-                                               daemon=True)
-                self.thread.start()
-            self.changed.notify()
+    def watch(self, open_limits: list[limits.Limit], diagnose) -> None:
+        if self.thread is None:
+            self.open, self.diagnose = open_limits, diagnose
+            self.thread = threading.Thread(target=self._run, name="vdlab time limit backstop",
+                                           daemon=True)
+            self.thread.start()
+
+    @property
+    def limits(self) -> list[limits.Limit]:
+        return list(self.open)
 
     def end(self, limit: limits.Limit) -> None:
-        with self.changed:
-            self.limits.pop(limit, None)
+        """A kick on its way when the block ends arrives here (as the watchdog's)."""
         give_up = time.perf_counter() + 1.0
-        while limit.pending and time.perf_counter() < give_up:
+        while getattr(limit, "pending", False) and time.perf_counter() < give_up:
             with contextlib.suppress(limit.kick):
                 while limit.pending and time.perf_counter() < give_up:
                     pass
 
     def _run(self) -> None:
-        with self.changed:
-            while True:
-                now = time.perf_counter()
-                for limit, diagnose in self.limits.items():
-                    if now < limit.backstop_at:
-                        continue
-                    # stopped by the signal since the last look (each stop counts in
-                    # ``raised``): the signal works; else the code switched it off
-                    if limit.raised == limit.backstop_seen:
-                        if not getattr(limit, "switched_off", ""):
-                            limit.switched_off = diagnose()
-                        _send(limit)
-                    limit.backstop_seen = limit.raised
-                    limit.backstop_at = now + REPEAT
-                wait = min((limit.backstop_at for limit in self.limits), default=now + 60) - now
-                self.changed.wait(max(wait, 0.001))
+        seen: dict[limits.Limit, int] = {}  # raised, at the last look past GRACE
+        while True:
+            time.sleep(REPEAT)
+            now = time.perf_counter()
+            late = [limit for limit in list(self.open)
+                    if limit.inside and now >= limit.deadline + GRACE]
+            for limit in late:
+                # stopped by the signal since the last look (each stop counts in
+                # ``raised``): the signal works; else the code switched it off
+                if limit in seen and limit.raised == seen[limit]:
+                    if not hasattr(limit, "kick"):
+                        limit.kick = type("StudentCodeTimeout", (_Kick,), {"limiter": limit})
+                        limit.pending, limit.sent_at = False, 0.0
+                    if not getattr(limit, "switched_off", ""):
+                        limit.switched_off = self.diagnose()
+                    _send(limit)
+                seen[limit] = limit.raised
+            seen = {limit: seen[limit] for limit in late}
 
 
 BACKSTOP = _Backstop()
