@@ -316,3 +316,61 @@ def test_vdlab_checks_each_student_at_the_ends_against_their_own_numbers(monkeyp
             assert values == pytest.approx(expected[answer]["right"], rel=1e-5), (who, answer)
     for name in GRIDS:
         assert set(_ends(name)) <= seen[name], (name, seen[name])
+
+
+_PROGRAMS = """
+import json
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+from vdlab import ode45
+from vdlab.exercises import check_program
+from vdlab.sessions.tyre.tyre import BRAKING
+
+def tyre_forces_eom(t, z, m, J, R, B, C, D, T):  # a student's, the handout's equations
+    Vx, omega = z[1], z[2]
+    wR = omega * R
+    if Vx == wR:
+        sx = 0.0
+    elif Vx * omega < 0:
+        sx = (Vx - wR) / abs(Vx)
+    else:
+        sx = (Vx - wR) / max(abs(Vx), abs(wR))
+    fx = -D * np.sin(C * np.arctan(B * sx))
+    return np.array([Vx, fx / m, T / J - (R / J) * fx])
+
+def program(numbers):
+    p = {**BRAKING.defaults(), **numbers}
+    t, Z = ode45(lambda t, z: tyre_forces_eom(t, z, *(p[k] for k in "m J R B C D T".split())),
+                 [0, 10], [0.0, p["V0"], p["V0"] / p["R"]])
+    fig, axs = plt.subplots(3, 1, sharex=True)
+    for k, label in enumerate(["x (m)", "Vx (m/s)", "omega (rad/s)"]):
+        axs[k].plot(t, Z[:, k])
+        axs[k].set_ylabel(label)
+    axs[2].set_xlabel("t (s)")
+    return check_program("tyre_task3_2", t, Z, fig)
+
+mine = program({})
+theirs = program({k: BRAKING[k].handout for k in "mCT"})
+print(json.dumps([mine.passed, mine.message, theirs.passed, theirs.message]))
+"""
+
+
+@pytest.mark.timeout(600)
+def test_task_3_2_s_program_with_the_handout_s_numbers_is_told_so(monkeypatch):
+    """A student of their own who runs Task 3.2's program with the handout's m, C and T is
+    told that these are the handout's numbers, not theirs; their own numbers pass."""
+    monkeypatch.setenv(variants.KEY, COURSE)
+    who = next(f"student{k}" for k in range(1000)
+               if variants.pick("T", GRIDS["T_brake"], f"student{k}") != HANDOUT["T_brake"]
+               and variants.pick("m", GRIDS["m"], f"student{k}") != HANDOUT["m"])
+    clean = {k: v for k, v in os.environ.items()
+             if k not in (variants.KEY, variants.STUDENT, variants.HUB_USER)}
+    env = {**clean, "MPLBACKEND": "Agg", variants.KEY: COURSE, variants.STUDENT: who}
+    done = subprocess.run([sys.executable, "-c", _PROGRAMS], capture_output=True, text=True,
+                          env=env, timeout=500, check=True)
+    mine_passed, mine, theirs_passed, theirs = json.loads(done.stdout)
+    assert mine_passed, mine
+    assert not theirs_passed and "the handout's numbers" in theirs and "not yours" in theirs, \
+        theirs
