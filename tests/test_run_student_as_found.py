@@ -53,3 +53,22 @@ def test_a_forked_child_ends_instead_of_running_the_caller_s_code(tmp_path):
     _, status = os.waitpid(child, 0)
     assert os.waitstatus_to_exitcode(status) == 0
     assert marker.read_text().split() == [str(os.getpid())]
+
+
+@pytest.mark.timeout(60)
+def test_what_the_code_prints_is_cut_with_a_note_of_the_rest(capsys):
+    from vdlab.sandbox.student_code import MAX_PRINT
+
+    def chatty():
+        for _ in range(1000):
+            print("x" * 999)  # 1 MB, with the newlines
+        print("late", file=sys.stderr)
+        return 2
+
+    assert run_student(chatty) == 2
+    out, err = capsys.readouterr()
+    assert out.startswith("x" * 999 + "\n")
+    shown = out.split("\n… ")[0]
+    assert len(shown) == MAX_PRINT
+    assert f"{1_000_000 - MAX_PRINT:,} more characters printed by the student's code" in out
+    assert err == "late\n"  # (under the limit: all of it, and no note)

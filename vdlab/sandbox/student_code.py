@@ -21,7 +21,9 @@ still passes through as StudentCodeTimeout: its owner reports it.
 What the code may change for the whole process is put back afterwards: sys.stdout
 and sys.stderr (``sys.stdout = None`` would lose every later print) and the recursion
 limit; a child process it made with os.fork() ends there, instead of returning into
-the caller's code as a second copy of the notebook.
+the caller's code as a second copy of the notebook. What it prints reaches the page
+up to MAX_PRINT characters per call, then a note of how much more was not shown (an
+explorer's equation of motion that prints is called thousands of times per frame).
 """
 
 from __future__ import annotations
@@ -43,6 +45,7 @@ __all__ = ["TIME_LIMIT", "StudentCodeError", "StudentCodeTimeout", "raised", "ru
            "student_line"]
 
 TIME_LIMIT = 2.0  # [s] the usual limit for one call
+MAX_PRINT = 10_000  # [characters] of what one call prints (each of stdout, stderr) shown
 
 
 class StudentCodeError(Exception):
@@ -63,8 +66,8 @@ def run_student(fn: Callable, *args, limit: float = TIME_LIMIT, what: str = "You
     StudentCodeError (an Exception) for anything that is not an ordinary Exception."""
     interrupted = _Interrupt()
     try:
-        with _left_as_found(), _no_kernel_exit(), interrupted.noted(), _collector_waits(), \
-                time_limit(limit, what):
+        with _left_as_found(), _capped_prints(), _no_kernel_exit(), interrupted.noted(), \
+                _collector_waits(), time_limit(limit, what):
             value = fn(*args, **kwargs)
             _checkpoint()  # a late time limit's exception arrives here, in the block
         return value
@@ -175,6 +178,43 @@ def _left_as_found() -> Iterator[None]:
         sys.stdout, sys.stderr = out, err
         if sys.getrecursionlimit() != depth:
             sys.setrecursionlimit(depth)
+
+
+class _Capped:
+    """A stream that passes on the first MAX_PRINT characters written to it and counts
+    the rest (everything else, as the stream it wraps)."""
+
+    def __init__(self, stream) -> None:
+        self.stream, self.room, self.hidden = stream, MAX_PRINT, 0
+
+    def write(self, text: str) -> int:
+        shown = text[:max(self.room, 0)]
+        self.room -= len(shown)
+        self.hidden += len(text) - len(shown)
+        if shown:
+            self.stream.write(shown)
+        return len(text)
+
+    def __getattr__(self, name: str):
+        return getattr(self.stream, name)
+
+
+@contextlib.contextmanager
+def _capped_prints() -> Iterator[None]:
+    """What the code prints, cut after MAX_PRINT characters with a note of the rest."""
+    streams = {name: getattr(sys, name) for name in ("stdout", "stderr")}
+    capped = {name: _Capped(s) for name, s in streams.items() if s is not None}
+    for name, stream in capped.items():
+        setattr(sys, name, stream)
+    try:
+        yield
+    finally:
+        for name, stream in capped.items():
+            setattr(sys, name, streams[name])
+            if stream.hidden:
+                streams[name].write(f"\n… {stream.hidden:,} more characters printed by the "
+                                    f"student's code not shown (vdlab shows {MAX_PRINT:,} "
+                                    "per call).\n")
 
 
 @contextlib.contextmanager
