@@ -7,7 +7,7 @@ from __future__ import annotations
 import os
 
 import pytest
-from nbformat.v4 import new_code_cell, new_notebook
+from nbformat.v4 import new_code_cell, new_notebook, new_output
 
 pytest.importorskip("nbgrader")
 
@@ -114,6 +114,21 @@ def test_two_such_cells_each_get_a_fresh_kernel_that_runs_every_cell_above_once(
     assert len(set(pids)) == 3, pids  # three kernels: the first and two fresh ones
     for held in (cells[1], cells[3]):
         assert _error_of(held).evalue.startswith("the cell was stopped")
+
+
+@pytest.mark.timeout(400)
+def test_a_cell_above_that_holds_the_fresh_kernel_is_left_out_of_the_next_one(tmp_path):
+    # the first cell ends on its first run; run again (its mark is there) it holds the kernel
+    mark = tmp_path / "ran-once"
+    first = (f"import os\nif os.path.exists({str(mark)!r}):\n"
+             + "\n".join("    " + line for line in CATCHES_INTERRUPT.splitlines())
+             + f"\nopen({str(mark)!r}, 'w').close()\nprint('first run')")
+    before = _descendants()
+    cells = _run(first, CATCHES_INTERRUPT, "y = 2", "print(y, 'after')", timeout=2)
+    assert cells[0].outputs == [new_output("stream", name="stdout", text="first run\n")]
+    assert "fresh kernel ran the cells above again" in _error_of(cells[1]).evalue
+    assert _text(cells[3]) == "2 after\n"
+    assert _descendants() <= before
 
 
 @pytest.mark.timeout(400)

@@ -78,10 +78,13 @@ class GuardedExecute(Execute):
     max_fresh_kernels = Integer(MAX_FRESH_KERNELS, help="fresh kernels one notebook may "
                                 "start, one per cell that held a kernel").tag(config=True)
 
-    def preprocess(self, nb, resources=None, km=None):
-        self.held: list[int] = []  # the cells (indices) that held a kernel, in order
-        self._kernel_kwargs: dict = {}
-        self._finished = False
+    held: tuple[int, ...] = ()  # the cells (indices) that held a kernel, in order
+    _kernel_kwargs: dict = {}  # what nbconvert started the first kernel with
+    _finished = False  # whether the running cell has ended (its kernel is idle again)
+
+    def preprocess(self, nb: NotebookNode, resources: dict | None = None,
+                   km=None) -> tuple[NotebookNode, dict]:
+        self.held = ()  # (per notebook)
         return super().preprocess(nb, resources, km)
 
     # -- a huge output -----------------------------------------------------------------
@@ -108,7 +111,8 @@ class GuardedExecute(Execute):
         return out
 
     # -- a cell that holds the kernel after its interrupt --------------------------------
-    def preprocess_cell(self, cell, resources, index):
+    def preprocess_cell(self, cell: NotebookNode, resources: dict,
+                        index: int) -> tuple[NotebookNode, dict]:
         if len(self.held) > self.max_fresh_kernels:  # no kernel left to run it in
             if cell.cell_type == "code" and cell.source.strip():
                 cell.outputs = [_error(NOT_RUN.format(
@@ -123,19 +127,21 @@ class GuardedExecute(Execute):
             cell.outputs.append(_error(STOPPED + (FRESH if fresh else NO_FRESH)))
             return cell, self.resources
 
-    async def async_start_new_kernel(self, **kwargs) -> None:
+    async def async_start_new_kernel(self, **kwargs: object) -> None:
         self._kernel_kwargs = kwargs  # (nbconvert's: the session's name) for a fresh one
         await super().async_start_new_kernel(**kwargs)
 
-    async def async_execute_cell(self, cell, cell_index, execution_count=None,
-                                 store_history=True):
+    async def async_execute_cell(self, cell: NotebookNode, cell_index: int,
+                                 execution_count: int | None = None,
+                                 store_history: bool = True) -> NotebookNode:
         self._finished = False
         return await super().async_execute_cell(cell, cell_index, execution_count,
                                                 store_history)
 
     execute_cell = run_sync(async_execute_cell)  # (nbclient's wraps its own, not this one)
 
-    def process_message(self, msg, cell, cell_index):
+    def process_message(self, msg: dict, cell: NotebookNode,
+                        cell_index: int) -> NotebookNode | None:
         try:
             return super().process_message(msg, cell, cell_index)
         except CellExecutionComplete:  # the kernel is idle again: the cell has ended
@@ -157,7 +163,7 @@ class GuardedExecute(Execute):
         """Kill the kernel that cell ``index`` holds; unless the limit is reached, start a
         fresh one and run the cells above again in it (a cell there that holds it too is
         treated the same way)."""
-        self.held.append(index)
+        self.held += (index,)
         while True:
             await self._async_kill_kernel()
             if len(self.held) > self.max_fresh_kernels:
@@ -168,7 +174,7 @@ class GuardedExecute(Execute):
             again = await self._async_run_again(index)
             if again is None:
                 return
-            self.held.append(again)  # it did not, this time, end in time
+            self.held += (again,)  # it did not, this time, end in time
 
     _replace_kernel = run_sync(_async_replace_kernel)
 
