@@ -72,3 +72,44 @@ def test_what_the_code_prints_is_cut_with_a_note_of_the_rest(capsys):
     assert len(shown) == MAX_PRINT
     assert f"{1_000_000 - MAX_PRINT:,} more characters printed by the student's code" in out
     assert err == "late\n"  # (under the limit: all of it, and no note)
+
+
+@pytest.mark.timeout(60)
+def test_a_thread_left_running_is_stopped_and_said():
+    import threading
+    import time
+
+    from vdlab.sandbox.student_code import StudentCodeError
+
+    ticks = []
+
+    def background():
+        while True:
+            ticks.append(1)
+            time.sleep(0.001)
+
+    def starts_a_thread():
+        threading.Thread(target=background, name="ticker", daemon=True).start()
+        return 3
+
+    with pytest.raises(StudentCodeError, match=r"started a thread \(ticker\).*vdlab stopped it"):
+        run_student(starts_a_thread)
+    assert not any(t.name == "ticker" and t.is_alive() for t in threading.enumerate())
+    count = len(ticks)
+    time.sleep(0.05)
+    assert len(ticks) == count
+
+
+@pytest.mark.timeout(60)
+def test_a_thread_that_ended_or_a_pool_the_code_shut_down_is_no_error():
+    import threading
+    from concurrent.futures import ThreadPoolExecutor
+
+    def joins():
+        worker = threading.Thread(target=lambda: None)
+        worker.start()
+        worker.join()
+        with ThreadPoolExecutor(2) as pool:
+            return sum(pool.map(abs, [-1, -2]))
+
+    assert run_student(joins) == 3

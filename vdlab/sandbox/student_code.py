@@ -21,7 +21,8 @@ still passes through as StudentCodeTimeout: its owner reports it.
 What the code may change for the whole process is put back afterwards: sys.stdout
 and sys.stderr (``sys.stdout = None`` would lose every later print) and the recursion
 limit; a child process it made with os.fork() ends there, instead of returning into
-the caller's code as a second copy of the notebook. What it prints reaches the page
+the caller's code as a second copy of the notebook; a thread it started and left
+running is stopped, and that is its error. What it prints reaches the page
 up to MAX_PRINT characters per call, then a note of how much more was not shown (an
 explorer's equation of motion that prints is called thousands of times per frame).
 """
@@ -39,7 +40,7 @@ import sys
 import threading
 from collections.abc import Callable, Iterator
 
-from vdlab.sandbox.timelimit import StudentCodeTimeout, is_library_code, time_limit
+from vdlab.sandbox.timelimit import StudentCodeTimeout, is_library_code, raise_in_thread, time_limit
 
 __all__ = ["TIME_LIMIT", "StudentCodeError", "StudentCodeTimeout", "raised", "run_student",
            "student_line"]
@@ -65,11 +66,13 @@ def run_student(fn: Callable, *args, limit: float = TIME_LIMIT, what: str = "You
     """``fn(*args, **kwargs)`` under a time limit of ``limit`` [s]: its value, or a
     StudentCodeError (an Exception) for anything that is not an ordinary Exception."""
     interrupted = _Interrupt()
+    before = {thread.ident for thread in threading.enumerate()}
     try:
         with _left_as_found(), _capped_prints(), _no_kernel_exit(), interrupted.noted(), \
                 _collector_waits(), time_limit(limit, what):
             value = fn(*args, **kwargs)
             _checkpoint()  # a late time limit's exception arrives here, in the block
+        _no_threads_left(before, what)
         return value
     except StudentCodeTimeout as error:
         if error.limiter is not None and error.limiter.running:
@@ -83,6 +86,51 @@ def run_student(fn: Callable, *args, limit: float = TIME_LIMIT, what: str = "You
         if isinstance(error, KeyboardInterrupt) and interrupted.pressed:
             raise  # the Interrupt button (or Ctrl-C): the user wants to stop
         raise StudentCodeError(_message(what, error), what, error) from None
+
+
+class _LeftRunning(BaseException):
+    """Raised in a thread the student's code started and left running: it ends it."""
+
+
+def _no_threads_left(before: set[int | None], what: str) -> None:
+    """Stop the threads of the student's own code that it started and left running, and
+    say so (a library's thread, a pool's worker, is left alone)."""
+    left = [thread for thread in threading.enumerate()
+            if thread.ident not in before and thread.is_alive() and _students(thread)]
+    if not left:
+        return
+    hook = threading.excepthook
+    threading.excepthook = _quiet_stop(hook)  # (no traceback for the stop on the page)
+    try:
+        for thread in left:
+            raise_in_thread(thread.ident, _LeftRunning)
+        for thread in left:
+            thread.join(1.0)
+    finally:
+        threading.excepthook = hook
+    running = [thread.name for thread in left if thread.is_alive()]
+    names = ", ".join(thread.name for thread in left)
+    still = (f" (it could not stop {', '.join(running)}: inside a long call such as a sleep, "
+             "it ends when that call returns)" if running else "")
+    raise StudentCodeError(
+        f"{what} started a thread ({names}) and returned while it was still running: vdlab "
+        f"stopped it{still}. A function should do its work and return its result; a thread "
+        "it leaves behind goes on running in the kernel, unseen.", what,
+        RuntimeError("a thread left running"))
+
+
+def _quiet_stop(hook: Callable) -> Callable:
+    def excepthook(args) -> None:
+        if args.exc_type is not _LeftRunning:
+            hook(args)
+    return excepthook
+
+
+def _students(thread: threading.Thread) -> bool:
+    """Whether the thread runs the student's code (its target, or its class's run)."""
+    run = getattr(thread, "_target", None) or type(thread).run
+    code = getattr(run, "__code__", None)
+    return code is not None and not is_library_code(code.co_filename)
 
 
 def _checkpoint() -> None:

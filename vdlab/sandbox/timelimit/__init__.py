@@ -30,8 +30,9 @@ import math
 
 from vdlab.sandbox.timelimit import alarm, watchdog
 from vdlab.sandbox.timelimit.limits import Limit, StudentCodeTimeout, is_library_code
+from vdlab.sandbox.timelimit.watchdog import raise_in_thread
 
-__all__ = ["StudentCodeTimeout", "is_library_code", "time_limit"]
+__all__ = ["StudentCodeTimeout", "is_library_code", "raise_in_thread", "time_limit"]
 
 
 def time_limit(seconds: float, what: str = "Your function") -> Limit:

@@ -26,7 +26,7 @@ import time
 
 from vdlab.sandbox.timelimit import limits
 
-__all__ = ["BACKSTOP", "WATCHDOG"]
+__all__ = ["BACKSTOP", "WATCHDOG", "raise_in_thread"]
 
 REPEAT = 0.1  # [s] after the deadline, the watchdog looks again this often
 GRACE = 0.25  # [s] after a deadline the timer signal did not act on: the backstop kicks
@@ -77,6 +77,12 @@ try:
 except AttributeError:  # pragma: no cover (not CPython: the hooks alone)
     def _set_async_exc(thread_id, exception) -> int:
         return 0
+
+
+def raise_in_thread(ident: int, exception: type[BaseException]) -> bool:
+    """Make ``exception`` happen in the thread ``ident`` at its next check (as a kick);
+    False if there is no such thread."""
+    return _set_async_exc(ctypes.c_ulong(ident), ctypes.py_object(exception)) == 1
 
 
 class _Watchdog:
