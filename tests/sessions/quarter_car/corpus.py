@@ -810,23 +810,26 @@ def _xs_end_2():
     return Z[-1, 0]
 
 
+KICK_TIMES = np.linspace(0, 10, 20001)  # the notebook's tspan_kick, every 0.5 ms
+
+
 def _kick_vdlab_ode45(eom, road, c=C1, breakpoints=True):
-    """The notebook's solution: ode45 from z0 = 0 with the road's breakpoints, the peak of
-    the acceleration after the step."""
+    """The notebook's solution: ode45 from z0 = 0 on tspan_kick with the road's breakpoints,
+    the peak of the acceleration after the step."""
     from vdlab import ode45
 
     rhs = lambda t, z: eom(t, z, G1, M1, K1, c, road)  # noqa: E731
     options = {"breakpoints": getattr(road, "breakpoints", None) or [2.0]} if breakpoints else {}
-    t, Z = ode45(rhs, [0, 10], [0, 0], **options)
+    t, Z = ode45(rhs, KICK_TIMES, [0, 0], **options)
     a = np.array([rhs(tk, zk)[1] for tk, zk in zip(t, Z, strict=True)])
     return a[t > 2].max(), _xs_end_2()
 
 
 def _kick_solve_ivp(eom, road):
     """In SciPy's words: solve_ivp with a step limit so the 10 ms ramp is seen, the
-    acceleration from the right-hand side at each sample."""
+    acceleration from the right-hand side at each sample of tspan_kick (t_eval)."""
     rhs = lambda t, z: eom(t, z, G1, M1, K1, C1, road)  # noqa: E731
-    sol = solve_ivp(rhs, [0, 10], [0, 0], max_step=0.001)
+    sol = solve_ivp(rhs, [0, 10], [0, 0], max_step=0.001, t_eval=KICK_TIMES)
     a = np.array([rhs(tk, zk)[1] for tk, zk in zip(sol.t, sol.y.T, strict=True)])
     return a[sol.t > 2].max(), _xs_end_2()
 
@@ -907,7 +910,7 @@ SWAP_WRONG = [
     (kick_road_blind, "is the peak on the sine road"),
     (kick_rise_100_ms, "rises over 0.1 s = 100 ms"),
     (kick_rise_1_ms, "rises over 1 ms"),
-    (kick_in_g, "is it in g?"),
+    (kick_in_g, "is in g: the answer is in m/s²"),
     (kick_at_end, "is where the one-mass body rests after the step"),
 ]
 
@@ -917,8 +920,8 @@ SWAP_WRONG = [
 # and plot, Task 2.3's swapped roads. The runs use the corpus's own right functions.
 # --------------------------------------------------------------------------------------
 
-G1, M1, K1, C1 = 9.8, 440.0, 22000.0, 2800.0   # Task 2.1, as the notebook types them
-G2, MU, MS, KT = 9.81, 40.0, 400.0, 190000.0  # Task 2.2 (K and c as in 2.1)
+# (G1, M1, K1, C1 and G2, MU, MS, KT as above: the tables' values, as the notebook reads
+# them; a student with numbers of their own runs these programs with theirs.)
 
 
 def _ode45(f, tspan=(0.0, 10.0), start=None, states=2, **options):

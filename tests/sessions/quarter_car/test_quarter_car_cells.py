@@ -83,10 +83,10 @@ def _shown_frequencies(values):
 # (the cell's marker, the names it is given blank and right, the numbers it must not show)
 ANSWER_CELLS = {
     "Question 2.2b's rest positions": (
-        "static_equilibrium_2mass(9.81, 40, 400, 22000, 190000)",
+        "if check_answer(\"rest_2mass\", xs_flat, xu_flat).passed:",
         ("xs_flat", "xu_flat"), _rest_2mass, lambda v: [f"{x:.4f}" for x in v]),
     "G1's natural frequencies": (
-        "vdlab.modes_2mass(40, 400, 22000, 190000, 2800)",
+        "vdlab.modes_2mass(mu, ms, K, kt, c)",
         ("natural_frequencies_2mass",), _frequencies, _shown_frequencies),
 }
 

@@ -10,6 +10,7 @@ motion, the step) and the handout's traps (argument order, the erratum in 2.11).
 
 from __future__ import annotations
 
+import math
 from functools import cache
 
 import numpy as np
@@ -167,7 +168,7 @@ QUARTER_1MASS_EOM = register(Exercise(
     seed=201,
     label="Exercise 2.1",
     variants=("quarter_1mass_eom_road",),
-    input_check=RoadInput((("the step road (0.15 m at t = 2 s)", _road_step),
+    input_check=RoadInput(((f"the step road ({_h:g} m at t = {_t_step:g} s)", _road_step),
                            ("a ramp road (y = 0.02·t m, ydot = 0.02 m/s)", _road_ramp))),
     name_hints=_HINTS,
 ))
@@ -330,7 +331,7 @@ QUARTER_2MASS_EOM = register(Exercise(
     seed=301,
     label="Exercise 2.2",
     variants=("quarter_2mass_eom_road",),
-    input_check=RoadInput((("the sine road (0.1 sin(πt) m)", _road_sine),
+    input_check=RoadInput(((f"the sine road ({_a:g} sin(πt) m)", _road_sine),
                            ("a ramp road (y = 0.02·t m, ydot = 0.02 m/s)", _road_ramp))),
     name_hints=_HINTS,
 ))
@@ -383,8 +384,17 @@ register_answer(Answer(
 # one-mass number is the body's peak acceleration after the step: the damper's kick c·ydot/m,
 # so it depends on c, on the road's ydot and on how fast the road rises (the body's position
 # at 10 s, checked before, was the rest position 0.15 - mg/K whatever c and ydot were).
+# With numbers of their own (K and c vary) the slips' values move, and some pairs meet
+# somewhere in the grids (the 100 ms ramp's peak and the answer in g are both about a tenth
+# of the right value; the peak without the damper swings with K): a value there is told
+# both slips (named_apart), never only the one that happens to come first.
 
 _KICK_RISE = 0.01  # [s] the notebook's step_road(rise_time=0.01)
+# The kick's run is sampled every 0.5 ms (the notebook's tspan_kick): the peak is read off
+# the samples, and ode45's own steps put only about 7 inside the 10 ms ramp, whose largest
+# missed the peak by up to 4.6 % over the grids of K and c (by 0.05 % with the handout's
+# numbers, by chance); every 0.5 ms it is within 0.04 % everywhere.
+KICK_SAMPLES = 20001
 
 
 def _step_ydot_zero(t: float) -> tuple[float, float]:
@@ -405,15 +415,17 @@ def _one_mass_rhs(road, *, c: float | None = None, drop_ydot: bool = False):
 def _run(rhs, states: int, breakpoints, tight: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """The handout's run from z0 = 0 over [0, t_end]. ``tight``: at tight tolerance, sampled
     every 10 ms and every 10 us across the step (the ramp's peak is 10 ms wide); else as a
-    student runs it, ``ode45(rhs, [0, t_end], z0, breakpoints=...)`` with ode45's defaults
-    (a slip is recognised at the value the student's own run gives for it)."""
+    student runs it, ``ode45(rhs, tspan, z0, breakpoints=...)`` with ode45's defaults (a slip
+    is recognised at the value the student's own run gives for it): the one-mass kick on the
+    notebook's tspan_kick (KICK_SAMPLES times), the two-mass run on [0, t_end]."""
     from vdlab.ode.solver import ode45  # the solver only for this answer: spec modules stay light
 
     t_end = (_one if states == 2 else _two)["t_end"]
     times = np.unique(np.concatenate([np.linspace(0.0, t_end, 1001),
                                       np.linspace(_t_step, _t_step + 0.05, 5001)]))
     if not tight:
-        return ode45(rhs, [0.0, t_end], np.zeros(states), breakpoints=breakpoints)
+        tspan = np.linspace(0.0, t_end, KICK_SAMPLES) if states == 2 else [0.0, t_end]
+        return ode45(rhs, tspan, np.zeros(states), breakpoints=breakpoints)
     return ode45(rhs, times, np.zeros(states), breakpoints=breakpoints, rtol=1e-10, atol=1e-12)
 
 
@@ -457,12 +469,35 @@ _KICK_SLIPS = (
      "is the peak on a road that rises over 1 ms: rise_time is in seconds, and the "
      f"question's road rises over 10 ms, rise_time={_KICK_RISE:g}."),
     (lambda a: _h - _one["m"] * _one["g"] / _one["K"],
-     "is where the one-mass body rests after the step, in m (0.15 m − mg/K, whatever c "
+     f"is where the one-mass body rests after the step, in m ({_h:g} m − mg/K, whatever c "
      "and the road's rise): the question asks for its peak acceleration after the step, in "
      "m/s²."),
     (lambda a: a / _one["g"],
-     "is it in g? The answer is in m/s² (the acceleration itself, not divided by g)."),
+     "is in g: the answer is in m/s² (the acceleration itself, not divided by g)."),
 )
+_KICK_RTOL = 0.01
+_STEPS_ONLY = ("read off ode45's own steps? Only about 7 of them fall inside the 10 ms ramp, "
+               "and their largest misses the peak: solve on tspan_kick (every 0.5 ms) and take "
+               "the largest of those samples.")
+
+
+def _near(a: float, b: float, rtol: float) -> bool:
+    """Whether one value can be within ``rtol`` of both a and b."""
+    return abs(a - b) <= rtol * (abs(a) + abs(b))
+
+
+def named_apart(slips: tuple, rtol: float) -> tuple:
+    """The slips, after one for each pair of them: a pair whose values meet for this
+    student's numbers (within the check's tolerance of each other) is told as both, since
+    the check cannot say which of the two the student made; elsewhere the pair's value is
+    NaN, which no answer is close to, and each slip is told on its own."""
+    pairs = tuple(
+        (lambda a, f=f, g=g: f(a) if _near(f(a), g(a), rtol) else math.nan,
+         "may be either of two slips, which give nearly the same value with your numbers. "
+         f"Either it {m} Or it {n}")
+        for i, (f, m) in enumerate(slips) for g, n in slips[i + 1:])
+    return (*pairs, *slips)
+
 
 register_answer(Answer(
     name="task2.3_swap",
@@ -470,8 +505,9 @@ register_answer(Answer(
              "the two-mass body on the sine road",
     values=(
         Value("a_peak_1", "the one-mass body's peak acceleration after the step, on "
-                          f"step_road(rise_time={_KICK_RISE:g}) from z0 = 0", "m/s^2", 0.01,
-              slips=_KICK_SLIPS),
+                          f"step_road(rise_time={_KICK_RISE:g}) from z0 = 0", "m/s^2",
+              _KICK_RTOL, slips=named_apart(_KICK_SLIPS, _KICK_RTOL),
+              near=(0.06, _STEPS_ONLY)),
         Value("xs_end_2", "the two-mass body's position at t = 10 s on the sine road", "m",
               0.005, slips=(
                   (lambda xs: _two_mass_at_end(_step_ydot_zero),

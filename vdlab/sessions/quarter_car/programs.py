@@ -53,12 +53,13 @@ UNSPRUNG_VELOCITY = Quantity("ẋu", "the wheel's velocity", "m/s", _SPEEDS,
 ROAD = Quantity("y", "the road height", "m", _LENGTHS,
                 names=("y", "road", "road height", "road profile", "road input", "ground"))
 
-_h, _t_step = ROADS["height"].default, ROADS["t_step"].default
+_a, _h, _t_step = (ROADS[p].default for p in ("amplitude", "height", "t_step"))
 _SINE = sine_road()
 
 
 def road_step(t):
-    """The notebook's road_step (y steps to 0.15 m after t = 2 s, ydot = 0), for any t.
+    """The notebook's road_step (y steps to the handout's 0.15 m after t = 2 s, ydot = 0),
+    for any t.
 
     The handout's swap: ydot = 0, so the reference run is the student's, without the
     warning vdlab's ideal step_road() gives.
@@ -75,15 +76,19 @@ def _step_height(t, z):
     return road_step(t)[0]
 
 
-SINE_WORDS = "the sine road, y = 0.1 sin(πt) m"
+SINE_WORDS = f"the sine road, y = {_a:g} sin(πt) m"
 STEP_WORDS = f"the step road, y = {_h:g} m after t = {_t_step:g} s"
 
 
 def _one_mass(road, how: str) -> dict:
+    """The keyword arguments of a one-mass Program on ``road``, with Task 2.1's parameters
+    (this student's, and the handout's where theirs are their own)."""
     values = PARAMETERS_1MASS.defaults()
     height = _sine_height if road is _SINE else _step_height
+    inputs = ("g", "m", "K", "c")
     return {"eom": "quarter_1mass_eom",
-            "parameters": {p: values[p] for p in ("g", "m", "K", "c")},
+            "parameters": {p: values[p] for p in inputs},
+            "handout": {p: PARAMETERS_1MASS[p].handout for p in inputs},
             "tspan": (0.0, values["t_end"]), "start": (0.0, 0.0),
             "states": (BODY, BODY_VELOCITY), "derived": (Derived(ROAD, height, how),),
             "plotted": (0, 2), "keywords": {"road": road},
@@ -91,19 +96,25 @@ def _one_mass(road, how: str) -> dict:
 
 
 def _two_masses(road, how: str) -> dict:
+    """The same for a two-mass Program, with Task 2.2's parameters."""
     values = PARAMETERS_2MASS.defaults()
     height = _sine_height if road is _SINE else _step_height
+    inputs = ("g", "mu", "ms", "K", "kt", "c")
     return {"eom": "quarter_2mass_eom",
-            "parameters": {p: values[p] for p in ("g", "mu", "ms", "K", "kt", "c")},
+            "parameters": {p: values[p] for p in inputs},
+            "handout": {p: PARAMETERS_2MASS[p].handout for p in inputs},
             "tspan": (0.0, values["t_end"]), "start": (0.0, 0.0, 0.0, 0.0),
             "states": (SPRUNG, SPRUNG_VELOCITY, UNSPRUNG, UNSPRUNG_VELOCITY),
             "derived": (Derived(ROAD, height, how),), "plotted": (0, 2, 4),
             "keywords": {"road": road}, "breakpoints": () if road is _SINE else (_t_step,)}
 
 
-_G = {"g": " The handout uses g = 9.8 m/s² in Task 2.1 and 9.81 m/s² in Task 2.2."}
-_MASS = {"m": " m is the quarter car's whole mass on the one spring, 440 kg.",
-         "ms": " ms is the body (400 kg), mu the wheel (40 kg): mind the order, mu first."}
+_ONE, _TWO = PARAMETERS_1MASS.defaults(), PARAMETERS_2MASS.defaults()
+_G = {"g": f" The handout uses g = {_ONE['g']:g} m/s² in Task 2.1 and {_TWO['g']:g} m/s² in "
+           "Task 2.2."}
+_MASS = {"m": f" m is the quarter car's whole mass on the one spring, {_ONE['m']:g} kg.",
+         "ms": f" ms is the body ({_TWO['ms']:g} kg), mu the wheel ({_TWO['mu']:g} kg): mind "
+               "the order, mu first."}
 
 TASK21_PROGRAM = register_program(Program(
     name="quarter_task21",
@@ -114,7 +125,7 @@ TASK21_PROGRAM = register_program(Program(
     points=2.0,
     keywords_words=SINE_WORDS,
     notes={**_G, **_MASS},
-    **_one_mass(_SINE, "y = 0.1 * np.sin(np.pi * t1)"),
+    **_one_mass(_SINE, f"y = {_a:g} * np.sin(np.pi * t1)"),
 ))
 
 TASK22_PROGRAM = register_program(Program(
@@ -126,7 +137,7 @@ TASK22_PROGRAM = register_program(Program(
     points=2.0,
     keywords_words=STEP_WORDS,
     notes={**_G, **_MASS},
-    **_two_masses(road_step, "y = np.where(t2 <= 2, 0.0, 0.15)"),
+    **_two_masses(road_step, f"y = np.where(t2 <= {_t_step:g}, 0.0, {_h:g})"),
 ))
 
 TASK23_STEP_PROGRAM = register_program(Program(

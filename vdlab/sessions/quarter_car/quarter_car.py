@@ -45,10 +45,27 @@ __all__ = [
 
 Road = Callable[[float], tuple]
 
+# Numbers of their own (vdlab.variants): in a course that gives each student theirs, K, c and
+# kt are picked from the grids below (K and c are one parameter in both tables, so Task 2.3
+# and the explorer run both models with the same suspension). Why the lessons hold over them:
+# * K 18-26 kN/m, c 2000-3600 N s/m: the one-mass damping ratio c/(2 sqrt(K m)) stays within
+#   0.30-0.64 and the two-mass body mode's within 0.25-0.63, so the body sinks to its rest
+#   (-mg/K, 0.17-0.24 m down) and overshoots after the step (40-80 mm) for everyone; K stays
+#   below m g / 0.15 m = 28.7 kN/m, so the one-mass body still rests below the stepped road.
+# * Task 2.3's kick: the peak on the 10 ms ramp (108-192 m/s^2, above 10 g) stays 10 times
+#   every slip's (the kick dropped, c = 0, the sine road, a 100 ms ramp, the answer in g) and
+#   a tenth of the 1 ms ramp's; where two slips meet for some K and c, the check names both.
+# * kt 150-190 kN/m (the handout's at the top): the tyre stays 6-10 times stiffer than the
+#   suspension, so on the 0.5 Hz sine road the wheel follows the road and the two models agree
+#   (the same total mass, m = ms + mu: why the masses are not varied); the wheel hop
+#   (9.3-11.5 Hz) stays better damped than the body bounce (1.0-1.3 Hz), as G1 says (kt above
+#   190 kN/m with K at 18 kN/m would turn that round), and on G4's road c = 2800 N s/m still
+#   gives the least tyre-load change of 1400, 2800 and 5600.
+# tests/sessions/quarter_car/test_variants.py checks these at every corner of the grids.
 _K = Parameter("K", 22000.0, "N/m", "suspension spring stiffness", minimum=0.0, strict=True,
-               slider=(2000.0, 80000.0, 500.0))
+               slider=(2000.0, 80000.0, 500.0), vary=(18000.0, 26000.0, 250.0))
 _c = Parameter("c", 2800.0, "N*s/m", "suspension damping coefficient", minimum=0.0,
-               slider=(0.0, 10000.0, 50.0))
+               slider=(0.0, 10000.0, 50.0), vary=(2000.0, 3600.0, 50.0))
 _t_end = Parameter("t_end", 10.0, "s", "length of the simulation", minimum=0.0, strict=True,
                    slider=(1.0, 30.0, 0.5), symbol=r"t_\mathrm{end}")
 
@@ -75,7 +92,8 @@ PARAMETERS_2MASS = ParameterTable(
               strict=True, slider=(100.0, 1000.0, 10.0), symbol="m_s"),
     _K,
     Parameter("kt", 190000.0, "N/m", "tyre vertical stiffness", minimum=0.0, strict=True,
-              slider=(50000.0, 500000.0, 5000.0), symbol="k_t"),
+              slider=(50000.0, 500000.0, 5000.0), symbol="k_t",
+              vary=(150000.0, 190000.0, 2500.0)),
     _c,
     _t_end,
 )
