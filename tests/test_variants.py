@@ -189,3 +189,10 @@ def test_a_program_run_with_the_handout_s_numbers_is_told_so():
     ok, message = program.judge(mine, program.describe(t, z, _figure(t, z)))
     assert not ok and "the handout's numbers (L = 3 m), not yours (L = 2.5 m)" in message
     plt.close("all")
+
+
+def test_a_parameter_two_cases_share_is_listed_once_under_both(course):
+    table = _table()
+    other = table.with_defaults("T, other", b=2.0)  # shares the student's L
+    shown = parameters.your_numbers(table, other)
+    assert [(title, p.name) for title, p in shown.rows] == [("T and T, other", "L")]

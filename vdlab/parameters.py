@@ -284,8 +284,14 @@ class YourNumbers:
 
     def __init__(self, tables: tuple[ParameterTable, ...]):
         self.student = variants.student()
-        self.rows = [(table.title, p) for table in tables for p in table.values()
-                     if p.vary is not None]
+        # a parameter two tables share (the same grid, the same value) is listed once,
+        # under both their titles
+        rows: dict[tuple, tuple[list[str], Parameter]] = {}
+        for table in tables:
+            for p in table.values():
+                if p.vary is not None:
+                    rows.setdefault((p.name, p.vary, p.default), ([], p))[0].append(table.title)
+        self.rows = [(" and ".join(titles), p) for titles, p in rows.values()]
 
     def _line(self, p: Parameter, value: float) -> str:
         unit = "" if p.display_unit == "-" else f" {p.display_unit}"
