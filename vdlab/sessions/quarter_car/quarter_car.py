@@ -61,7 +61,7 @@ Road = Callable[[float], tuple]
 #   (9.3-11.5 Hz) stays better damped than the body bounce (1.0-1.3 Hz), as G1 says (kt above
 #   190 kN/m with K at 18 kN/m would turn that round), and on G4's road c = 2800 N s/m still
 #   gives the least tyre-load change of 1400, 2800 and 5600.
-# tests/sessions/quarter_car/test_quarter_car_variants.py checks at every corner of the grids.
+# tests/sessions/quarter_car/test_quarter_car_variants.py checks them at every corner.
 _K = Parameter("K", 22000.0, "N/m", "suspension spring stiffness", minimum=0.0, strict=True,
                slider=(2000.0, 80000.0, 500.0), vary=(18000.0, 26000.0, 250.0))
 _c = Parameter("c", 2800.0, "N*s/m", "suspension damping coefficient", minimum=0.0,
