@@ -48,8 +48,9 @@ MAX_FRESH_KERNELS = 3  # kernels started after the first, one per cell that held
 TRUNCATED = "\n... [vdlab.grading: output truncated after {:,} characters] ...\n"
 # the words after "CellTimeoutError: " (one_student.error_text passes them on as they are)
 STOPPED = ("the cell was stopped at the per-cell time limit (it kept running after the "
-           "interrupt: a loop that catches KeyboardInterrupt, or every exception, never "
-           "ends).")
+           "interrupt: a bare 'except:', 'except BaseException' or 'except "
+           "KeyboardInterrupt' in a loop catches the interrupt, and a long computation in "
+           "compiled code does not look for it).")
 FRESH = " A fresh kernel ran the cells above again; the cells below were graded in it."
 NO_FRESH = " No fresh kernel is left for this notebook: the cells below were not run."
 NOT_RUN = ("not run: {count} cells above kept running after the interrupt at the per-cell "
