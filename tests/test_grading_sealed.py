@@ -193,7 +193,7 @@ def graded(tmp_path_factory):
              "--create", cwd=course)
     typed = {"honest's numbers": _typed(_L("honest")), "the handout's numbers": _typed(3.0)}
     for student, (session, changes, added) in CLASS.items():
-        changes = typed.get(changes, changes)
+        changes = typed[changes] if isinstance(changes, str) else changes
         folder = course / "submitted" / student / f"session{session}"
         folder.mkdir(parents=True)
         nbformat.write(_submission(course, session, changes, added),
