@@ -12,6 +12,7 @@ from matplotlib.figure import Figure
 
 from vdlab import _validate, sessions
 from vdlab.explore.engine import TIME_LIMIT, ExplorerBox, check_t_end
+from vdlab.explore.solving import checked_result, drawn_lines, explain, solve_what
 from vdlab.explore.spec import Model
 from vdlab.parameters import Parameter
 from vdlab.sandbox.student_code import StudentCodeError, run_student
@@ -109,23 +110,34 @@ def parameter_study(model: str | Model, t_end: float | None = None, **parameters
     name, listed, base = _values(model, t_end, parameters)
     p = model.parameters[name]
     keys = model.study
-    fig, axes = plt.subplots(1, len(keys), figsize=(5 * len(keys), 3.2), squeeze=False)
-    axes = axes[0]
+    if not keys:
+        raise ValueError(f"Model {model.name!r} has no study keys: parameter_study overlays "
+                         "the results its study names, one panel each, e.g. "
+                         "Model(..., study=('x',)) for a key its panels draw")
+    lines, what = drawn_lines(model, keys), solve_what(model)
+    results = []
     for value in listed:
+        values = {**base, name: value}
         try:  # (as in the explorer: a student's model may exit() or never end)
-            result = run_student(model.solve, {**base, name: value}, limit=TIME_LIMIT,
-                                 what=model.what)
+            result = run_student(model.solve, dict(values), limit=TIME_LIMIT, what=what)
+            results.append(checked_result(result, lines, what))
         except StudentCodeError as error:
-            plt.close(fig)
             raise StudentCodeError(f"{_shown(p, value)}: {error}", error.what,
                                    error.original) from None
-        for ax, key in zip(axes, keys, strict=True):
-            panel, line = model.panel_of(key)
+        except Exception as error:  # the model's own error, or checked_result's
+            raise StudentCodeError(f"{_shown(p, value)}: {explain(error, what, values)}",
+                                   what, error) from None
+    fig, axes = plt.subplots(1, len(keys), figsize=(5 * len(keys), 3.2), squeeze=False)
+    axes = axes[0]
+    for value, result in zip(listed, results, strict=True):
+        for ax, (_panel, line) in zip(axes, lines, strict=True):
+            if result[line.y] is None:  # not drawn for these values (checked_result)
+                continue
             # no colour of its own: the shared style's cycle, as every other vdlab figure
-            ax.plot(result[line.x], result[key], label=_shown(p, value))
-            ax.set_ylabel(f"{line.label}: {panel.ylabel}" if line.label else panel.ylabel)
-    for ax in axes:
-        ax.set_xlabel("t (s)")
+            ax.plot(result[line.x], result[line.y], label=_shown(p, value))
+    for ax, (panel, line) in zip(axes, lines, strict=True):
+        ax.set_ylabel(f"{line.label}: {panel.ylabel}" if line.label else panel.ylabel)
+        ax.set_xlabel(panel.xlabel)
         ax.grid(True)
     axes[0].legend(fontsize=8)
     fixed = ", ".join(_shown(model.parameters[k], v) for k, v in parameters.items()
