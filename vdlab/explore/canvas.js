@@ -27,28 +27,122 @@ function fillTable(table, rows) {
   }
 }
 
-// Each slider's handle (noUiSlider's, role="slider") named as its label shows it, with
-// the unit: "L (m)". Views come and go (a re-rendered output), so every new one is named.
-function nameHandles(model) {
+// The controls as a screen reader and a keyboard meet them (ipywidgets' DOM, reached by
+// the classes the kernel gives them: slider_class + "--" + a slider's name, slider_class +
+// "-choice" for a choice). Views come and go (a re-rendered output, a disabled control
+// drawn anew), so every change of them is dressed again; setting an attribute to the
+// value it has is skipped, so dressing twice changes nothing.
+function set(node, name, value) {
+  if (!node) return;
+  if (value === null) { if (node.hasAttribute(name)) node.removeAttribute(name); }
+  else if (node.getAttribute(name) !== value) node.setAttribute(name, value);
+}
+
+// A slider's value as spoken: rounded to its step, with its unit ("3.05 m", "190000 N/m",
+// "30°", "0.18" for a pure number). Digits without grouping: a screen reader says
+// "190000" as one number, "190 000" not always.
+const decimals = (step) => Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
+export function spokenValue(value, step, unit) {
+  let text = Number(value).toFixed(decimals(step));
+  if (Number(text) === 0) text = (0).toFixed(decimals(step));  // no "-0.00"
+  return !unit ? text : unit === "°" ? text + unit : text + " " + unit;
+}
+
+// Each slider's handle (noUiSlider's, role="slider"): named as its label shows it, with
+// the unit ("L (m): length of the rod"); its value rounded to the step, with the unit
+// (noUiSlider writes float noise and one decimal at every update: rewritten after it);
+// off (the model's disabled) out of the Tab order, with the reason as its description;
+// its editable readout named ("L value").
+const voiced = new WeakSet();  // the noUiSliders whose updates are rewritten
+function dressSliders(model) {
   const mine = model.get("slider_class");
-  for (const [name, , , label] of model.get("key_steps")) {
-    for (const handle of document.querySelectorAll(`.${mine}--${name} .noUi-handle`)) {
-      if (handle.getAttribute("aria-label") !== label) handle.setAttribute("aria-label", label);
+  for (const [name, , step, label, unit] of model.get("key_steps")) {
+    for (const box of document.querySelectorAll(`.${mine}--${name}`)) {
+      const target = box.querySelector(".noUi-target");
+      const handle = box.querySelector(".noUi-handle");
+      if (!handle) continue;
+      const off = !!target && target.hasAttribute("disabled");
+      const why = off ? (box.querySelector(".widget-label") || {}).title || "not used now" : null;
+      set(handle, "aria-label", label);
+      set(handle, "aria-disabled", off ? "true" : null);
+      set(handle, "tabindex", off ? "-1" : "0");
+      set(handle, "aria-description", why);
+      const readout = box.querySelector(".widget-readout");
+      set(readout, "role", "textbox");
+      set(readout, "aria-label", label.split(" (")[0] + " value");
+      set(readout, "aria-disabled", off ? "true" : null);
+      const api = target && target.noUiSlider;
+      const say = (value) => {
+        const number = String(Number(Number(value).toFixed(decimals(step))));
+        set(handle, "aria-valuenow", number);
+        set(handle, "aria-valuetext", spokenValue(value, step, unit));
+      };
+      if (!api) continue;
+      const [low, high] = [api.options.range.min, api.options.range.max].map(Number);
+      set(handle, "aria-valuemin", String(low));
+      set(handle, "aria-valuemax", String(high));
+      say(api.get(true));
+      if (!voiced.has(api)) {
+        voiced.add(api);
+        api.on("update.vdlab-say", (_values, h, unencoded) => say(unencoded[h]));
+      }
     }
   }
+}
+
+// Each choice (ipywidgets' ToggleButtons) as a radio group: named by its label, each
+// option a radio that says whether it is checked, one Tab stop (the checked one) and the
+// arrow keys to move the choice, as a radio group does; off with the reason as its
+// description.
+function dressChoices(model) {
+  const mine = model.get("slider_class");
+  for (const box of document.querySelectorAll(`.${mine}-choice`)) {
+    const buttons = [...box.querySelectorAll("button")];
+    if (!buttons.length) continue;
+    const group = buttons[0].parentElement, label = box.querySelector(".widget-label");
+    const name = label ? label.textContent.trim() : "";
+    const off = buttons.every((b) => b.disabled);
+    set(group, "role", "radiogroup");
+    set(group, "aria-label", name || "choice");
+    set(group, "aria-disabled", off ? "true" : null);
+    set(group, "aria-description", off && label && label.title !== name ? label.title : null);
+    const checked = buttons.find((b) => b.classList.contains("mod-active")) || buttons[0];
+    for (const b of buttons) {
+      set(b, "role", "radio");
+      set(b, "aria-checked", String(b.classList.contains("mod-active")));
+      set(b, "tabindex", b === checked ? "0" : "-1");
+    }
+  }
+}
+
+const dress = (model) => { dressSliders(model); dressChoices(model); };
+
+// The arrow keys in a radio group: the next (previous) option that applies is chosen.
+const ARROWS = { ArrowRight: 1, ArrowDown: 1, ArrowLeft: -1, ArrowUp: -1 };
+function arrowKey(event, mine) {
+  const b = event.target, box = b.closest && b.closest(`.${mine}-choice`);
+  if (!box || !(event.key in ARROWS) || b.getAttribute("role") !== "radio") return false;
+  const options = [...box.querySelectorAll("button")].filter((o) => !o.disabled);
+  const next = options[(options.indexOf(b) + ARROWS[event.key] + options.length) % options.length];
+  event.preventDefault();
+  if (next && next !== b) { next.focus(); next.click(); }
+  return true;
 }
 
 function render({ model, el }) {
   const summary = document.createElement("div");  // a line of results above the figure
   summary.className = "vdlab-live-summary widget-html-content";
   el.appendChild(summary);
-  // What a screen reader announces: the summary once the hand lets go of a slider (or a
-  // key moved it), not at every frame of a drag.
+  // What a screen reader announces (speak): the line above the figure once the values
+  // rest, politely; what stopped the figure (an error in a student's function), at once.
   const status = document.createElement("div");
   status.className = "vdlab-live-status";
   status.setAttribute("role", "status");
   status.setAttribute("aria-live", "polite");
-  el.appendChild(status);
+  const alarm = document.createElement("div");
+  alarm.className = "vdlab-live-status";
+  alarm.setAttribute("role", "alert");  // (aria-live assertive)
+  el.append(status, alarm);
   const canvas = document.createElement("canvas");
   canvas.className = "vdlab-live-canvas";
   canvas.dataset.frames = "0";
@@ -61,21 +155,24 @@ function render({ model, el }) {
   const table = document.createElement("table");
   details.append(opener, table);
   el.appendChild(details);
-  let announce = false;  // a slider's value was set (let go, a key): say the result
-  // A slider's view drawn anew adds elements and then gets its classes; a drag changes
-  // only texts (the readout) and this view's own summary and table: those need no
-  // naming (the page looked through the whole document for handles at every frame).
+  // A control's view drawn anew adds elements and then gets its classes; one turned off or
+  // on changes its "disabled" and its tooltip (a label's title); a choice made moves
+  // "mod-active". A drag changes only texts (the readout) and this view's own summary
+  // and table: those need no dressing (the page looked through the whole document for
+  // handles at every frame).
   const mine = model.get("slider_class");
+  const ours = `.${mine}, .${mine}-choice`;
   const names = (r) => r.type === "attributes"
-    ? String(r.target.getAttribute("class") || "").includes(mine)
+    ? String(r.target.getAttribute("class") || "").includes(mine) ||
+      !!(r.target.closest && r.target.closest(ours))
     : !el.contains(r.target) &&
       [...r.addedNodes].some((node) => node.nodeType === Node.ELEMENT_NODE);
   const naming = new MutationObserver((records) => {
-    if (records.some(names)) nameHandles(model);
+    if (records.some(names)) dress(model);
   });
   naming.observe(document.body, { childList: true, subtree: true, attributes: true,
-                                  attributeFilter: ["class"] });
-  nameHandles(model);
+                                  attributeFilter: ["class", "disabled", "title"] });
+  dress(model);
   const ctx = canvas.getContext("2d");
   let background = null, loading = false, queued = false, frames = 0, fresh = true;
 
@@ -179,7 +276,7 @@ function render({ model, el }) {
   function draw() {
     queued = false;
     if (fresh) {  // the synced frame changed
-      fresh = false;
+      fresh = false; syncs += 1;
       synced = { key: model.get("key"), gen: model.get("gen"), lines: model.get("lines"),
                  texts: model.get("texts"), summary: model.get("summary"),
                  xy: floats(view("points")) };
@@ -195,6 +292,7 @@ function render({ model, el }) {
     const same = frame === drawn.frame ||
       (frame.key && frame.key === drawn.frame.key && frame.gen === drawn.frame.gen);
     if (same && background === drawn.background && w === canvas.width && h === canvas.height) {
+      speak();  // (let go where the hand had been drawn already)
       return;
     }
     drawn.frame = frame; drawn.background = background;
@@ -209,9 +307,7 @@ function render({ model, el }) {
     for (const t of frame.texts) drawText(t);
     if (frame.summary !== shown) { shown = frame.summary; summary.innerHTML = shown; }
     if (!dragging()) describe();
-    if (announce && frame.key === handKey()) {
-      announce = false; status.textContent = (summary.textContent || "").trim();
-    }
+    speak();
     if (frame.key === handKey()) el.classList.remove("vdlab-live-lagging");  // caught up
     // for tests and benchmarks: frames drawn, the values shown, frames drawn from the
     // store (not the synced frame), and of those the frames that were sent ahead
@@ -246,6 +342,38 @@ function render({ model, el }) {
   // The picture in words, for the frame shown: the results and the values they are for
   // (the canvas' label), and the table of the curves' key values. While a hand drags they
   // wait: nobody reads them then, and the page rewrote both at every frame.
+  // Speaking (the status regions): once the values rest, SPEAK_AFTER after the last key
+  // press, the drag let go or the choice made, and the figure shows them (the frame for
+  // the hand's values; after a choice, a frame the kernel sent since), the line above the
+  // figure is said, once: ten quick key presses say one sentence, not ten. A kernel that
+  // has not answered SPEAK_WAIT later: what the figure shows is said.
+  const SPEAK_AFTER = 400, SPEAK_WAIT = 3000;  // [ms]
+  let speakFrom = null, syncs = 0, syncsBefore = null, speakTimer = null;
+  function later(ms) { clearTimeout(speakTimer); speakTimer = setTimeout(speak, ms); }
+  function toSpeak(choice) {
+    speakFrom = performance.now() + SPEAK_AFTER;
+    if (choice) syncsBefore = syncs;
+    later(SPEAK_AFTER);
+  }
+  function speak() {
+    if (speakFrom === null || dragging()) return;  // (the drag's end asks again)
+    const wait = speakFrom - performance.now();
+    if (wait > 0) { later(wait); return; }
+    const shown = drawn.frame.key === handKey() && (syncsBefore === null || syncs > syncsBefore);
+    if (!shown && wait > -SPEAK_WAIT) { later(SPEAK_WAIT + wait); return; }  // or a frame comes
+    speakFrom = null; syncsBefore = null; clearTimeout(speakTimer);
+    const words = (summary.textContent || "").trim();
+    const error = !!summary.querySelector(".vdlab-live-error");
+    (error ? alarm : status).textContent = words;
+    (error ? status : alarm).textContent = "";
+  }
+  // a choice made (a click, a key on its radio): say the result once its frame comes
+  function chosen(event) {
+    const box = event.target.closest && event.target.closest(`.${mine}-choice`);
+    if (!box) return;
+    if (event.type === "keydown") arrowKey(event, mine);  // (its click comes here too)
+    else if (event.target.closest("button")) toSpeak(true);
+  }
   let tableRows = null;
   function describe() {
     const rows = model.get("table") || [];
@@ -318,18 +446,19 @@ function render({ model, el }) {
     hooked.add(api);
     api.on("slide.vdlab", (values, handle) => { live[name] = Number(values[handle]); want(); });
     api.on("start.vdlab", () => { held = true; });
-    api.on("end.vdlab", () => { held = false; describe(); });  // the words catch up
+    api.on("end.vdlab", () => { held = false; describe(); toSpeak(false); });  // the words catch up
   }
   // a pointer over a slider is a hand about to take it: the frames ahead start then
   const reached = ["pointerover", "pointerdown", "mousedown", "touchstart", "focusin"];
   for (const type of reached) document.addEventListener(type, hook, true);
+  for (const type of ["click", "keydown"]) document.addEventListener(type, chosen, true);
   (async () => {
     const refs = model.get("controls") || {};
     for (const [name, ref] of Object.entries(refs)) {
       const m = await model.widget_manager.get_model(String(ref).replace("IPY_MODEL_", ""));
       sliders.set(name, m);
       // let go, a key, a typed value or Python: the slider's own value is the newest
-      m.on("change:value", () => { delete live[name]; announce = true; want(); });
+      m.on("change:value", () => { delete live[name]; toSpeak(false); want(); });
     }
     sent = Math.max(sent, model.get("answered"));
   })();
@@ -358,7 +487,8 @@ function render({ model, el }) {
   loadBackground();
   return () => {
     for (const type of reached) document.removeEventListener(type, hook, true);
-    clearTimeout(lagTimer);
+    for (const type of ["click", "keydown"]) document.removeEventListener(type, chosen, true);
+    clearTimeout(lagTimer); clearTimeout(speakTimer);
     naming.disconnect();
   };
 }

@@ -48,7 +48,10 @@ def _slider(p: Parameter, value: float) -> widgets.FloatSlider:
 def _choice(c: Choice, value: object) -> widgets.ToggleButtons:
     if value not in c.values:
         raise ValueError(f"{c.name} must be one of {list(c.values)}, got {c.name} = {value!r}")
+    # the tooltip is the label's title (ipywidgets' "null" without one), and the reason
+    # when the choice does not apply (_set_disabled): the page's radio group describes it
     return widgets.ToggleButtons(options=list(c.options), value=value, description=c.label,
+                                 tooltip=c.label,
                                  style={"button_width": "90px", "description_width": "50px"})
 
 
@@ -109,6 +112,8 @@ class Controls:
             control.disabled = name in off
             if name in self.sliders:
                 control.tooltip = off.get(name, self.model.parameters[name].meaning)
+            else:
+                control.tooltip = off.get(name, control.description)
 
     # -- buttons ----------------------------------------------------------
     def reset(self) -> None:

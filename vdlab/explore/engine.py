@@ -52,14 +52,14 @@ from vdlab.explore import _canvas
 from vdlab.explore.ahead import FramesAhead
 from vdlab.explore.controls import Controls
 from vdlab.explore.drawing import GHOST, Drawing, fit_limits, nice_limit
-from vdlab.explore.live import LivePage
+from vdlab.explore.live import LivePage, in_words
 from vdlab.explore.solving import Solving
 from vdlab.explore.spec import Model
 from vdlab.parameters import Parameter
 from vdlab.sandbox.student_code import TIME_LIMIT
 
 __all__ = ["GHOST", "ExplorerBox", "check_function", "explorer", "fit_limits",
-           "is_vdlab_reference", "nice_limit", "who_runs", "whose"]
+           "is_vdlab_reference", "nice_limit", "three_figures", "who_runs", "whose"]
 
 # A frame may take TIME_LIMIT (student_code's); then the figure says what was stopped (a
 # student's endless loop).
@@ -136,6 +136,19 @@ def who_runs(*functions: Callable | None) -> str:
     return text[0].upper() + text[1:] if text.startswith("your") else text
 
 
+def three_figures(value: float) -> str:
+    """A result as the explorers say it (the line above the figure, read aloud): three
+    significant figures and no exponent, "3.49", "0.0123", "12.0", "1230"."""
+    if not math.isfinite(value) or value == 0:
+        return f"{value:g}"
+    digits = 2 - math.floor(math.log10(abs(value)))
+    rounded = round(value, digits)
+    if abs(rounded) >= 10 ** (3 - digits):  # 9.996 rounds up to 10.0: one decimal fewer
+        digits -= 1
+        rounded = round(value, digits)
+    return f"{rounded:.{max(digits, 0)}f}"
+
+
 def _unwrapped(function: object) -> object:
     while isinstance(function, functools.partial):
         function = function.func
@@ -197,6 +210,9 @@ class Explorer(Controls, Solving, Drawing, LivePage):
         for name, slider in self.sliders.items():
             slider.add_class(self.canvas.slider_class)
             slider.add_class(f"{self.canvas.slider_class}--{name}")
+        for choice in self.choices.values():  # the page makes each a radio group
+            choice.add_class("vdlab-choice")
+            choice.add_class(f"{self.canvas.slider_class}-choice")
         self.canvas.on_msg(self._on_live)
         for control in self.controls.values():
             control.observe(self._on_change, names="value")
@@ -230,7 +246,7 @@ class Explorer(Controls, Solving, Drawing, LivePage):
         self.result, self.error, summary, off = self._solve(values)
         self.frames_ahead.solve_time = time.perf_counter() - start
         self._set_disabled(off)
-        self.redraw(moving, answered, summary)
+        self.redraw(moving, answered, in_words(summary, self.error))
 
     def close(self) -> None:
         """Close every widget of this explorer (the kernel then frees its figure)."""

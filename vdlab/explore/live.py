@@ -6,13 +6,23 @@ them), and what happens once the hand rests (SETTLE in vdlab.explore.engine).
 from __future__ import annotations
 
 import asyncio
+import html
 import time
 
 from matplotlib.lines import Line2D
 
 from vdlab.explore import _canvas
 
-__all__ = ["LivePage"]
+__all__ = ["LivePage", "in_words"]
+
+
+def in_words(summary: str, error: str | None) -> str:
+    """The line above the figure: the model's summary of the run, or what stopped it. The
+    page's script reads it aloud once a slider rests, an error (marked by its class)
+    assertively: the figure also draws the error, but pixels are not words."""
+    if error is None:
+        return summary
+    return f'<span class="vdlab-live-error">Cannot show these values: {html.escape(error)}</span>'
 
 
 class LivePage:
@@ -72,6 +82,7 @@ class LivePage:
         """The frame for other slider values, on the axes the page has; the figure shows
         the current result again afterwards."""
         result, error, summary, _off = self._solve(self._si(display))
+        summary = in_words(summary, error)
         shown = [(a, a.get_data() if isinstance(a, Line2D) else
                   (a.get_text(), a.get_position())) for a in _canvas.live_artists(self.fig)]
         limits = [(ax, ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes]

@@ -16,7 +16,14 @@ from collections.abc import Callable
 
 import numpy as np
 
-from vdlab.explore.engine import ExplorerBox, check_function, explorer, who_runs, whose
+from vdlab.explore.engine import (
+    ExplorerBox,
+    check_function,
+    explorer,
+    three_figures,
+    who_runs,
+    whose,
+)
 from vdlab.explore.solve import (
     InputPiece,
     exact_if_affine,
@@ -29,7 +36,7 @@ from vdlab.parameters import DISPLAY_UNITS, ParameterTable
 from vdlab.sessions.quarter_car import quarter_car as physics
 from vdlab.sessions.quarter_car import ride, roads
 
-__all__ = ["quarter_car", "quarter_car_model"]
+__all__ = ["quarter_car", "quarter_car_model", "settling_time"]
 
 ONE, TWO = physics.PARAMETERS_1MASS, physics.PARAMETERS_2MASS
 PARAMETERS = ParameterTable(
@@ -47,6 +54,8 @@ HANDOUT_ROAD = {1: "sine", 2: "step"}
 CALLS = {1: "quarter_1mass_eom(t, z, g, m, K, c)",
          2: "quarter_2mass_eom(t, z, g, mu, ms, K, kt, c)"}
 NAMES = {1: "quarter_1mass_eom", 2: "quarter_2mass_eom"}
+SETTLED = 0.02  # the body has settled once it stays this close to where it ends, as a
+                # fraction of its largest distance from there (the 2 % settling time)
 
 
 def road_pieces(road: roads.SineRoad | roads.StepRoad, t_end: float) -> list[InputPiece]:
@@ -112,6 +121,43 @@ def _exact(n: int, v: dict, road, times: np.ndarray) -> tuple[np.ndarray, np.nda
     return Z, Z @ A[1] + u @ B[1] + d[1]
 
 
+def settling_time(t: np.ndarray, x: np.ndarray, band: float = SETTLED) -> float | None:
+    """When x last leaves the band around its last value (``band`` times its largest
+    distance from that value), interpolated; None if that is in the run's last tenth, where
+    an x still swinging would end anywhere in its swing."""
+    away = np.abs(x - x[-1])
+    limit = band * away.max()
+    outside = np.flatnonzero(away > limit)
+    if not outside.size:
+        return float(t[0])
+    k = outside[-1]  # away[k] > limit >= away[k + 1] (the last sample is 0 away)
+    when = t[k] + (t[k + 1] - t[k]) * (away[k] - limit) / (away[k] - away[k + 1])
+    return float(when) if when <= t[0] + 0.9 * (t[-1] - t[0]) else None
+
+
+def _ride_words(v: dict, r: dict) -> str:
+    """The run's lesson in numbers: the peak body acceleration and suspension travel, and
+    on the step road when the body settles, on the sine road how far it swings at the end."""
+    t, acc = r["t"], r["acc"]
+    k = int(np.argmax(np.abs(acc)))
+    words = (f"peak body acceleration <b>{three_figures(abs(acc[k]))} m/s²</b> at "
+             f"{three_figures(t[k])} s, peak suspension travel "
+             f"<b>{three_figures(np.abs(r['travel']).max())} {TRAVEL_UNIT}</b>")
+    if r["road"] == "sine":
+        last = t >= t[-1] - 2 * np.pi / v["omega"]  # the last cycle of the road
+        swing = TRAVEL_FACTOR * (r["xs"][last].max() - r["xs"][last].min()) / 2
+        road = three_figures(TRAVEL_FACTOR * abs(v["amplitude"]))
+        return (words + f", the body swings ±<b>{three_figures(swing)} {TRAVEL_UNIT}</b> "
+                f"in the last road cycle (the road ±{road} {TRAVEL_UNIT})")
+    settled = settling_time(t, r["xs"])
+    if settled is None:
+        return words + f", the body has not settled by {three_figures(t[-1])} s"
+    if settled > v["t_step"]:
+        return words + (f", the body settles (2 %) <b>{three_figures(settled - v['t_step'])} s"
+                        "</b> after the step")
+    return words + f", the body settles (2 %) by <b>{three_figures(settled)} s</b>"
+
+
 def quarter_car_model(eom_1mass: Callable | None = None,
                       eom_2mass: Callable | None = None) -> Model:
     """The quarter car as a Model; the students' functions replace vdlab's, per model."""
@@ -123,7 +169,8 @@ def quarter_car_model(eom_1mass: Callable | None = None,
     def solve(v: dict) -> dict:
         n = v["masses"]
         eom = student[n]
-        road = _road(v, v["road"] if eom is None or _takes_road(eom) else HANDOUT_ROAD[n])
+        kind = v["road"] if eom is None or _takes_road(eom) else HANDOUT_ROAD[n]
+        road = _road(v, kind)
         times = _times(n, v, road)
         if eom is None:
             Z, acc = _exact(n, v, road, times)
@@ -147,7 +194,7 @@ def quarter_car_model(eom_1mass: Callable | None = None,
         y = road(times)[0]
         below = Z[:, 2] if n == 2 else y
         return {"t": times, "xs": Z[:, 0], "xu": Z[:, 2] if n == 2 else None, "y": y,
-                "acc": acc, "travel": TRAVEL_FACTOR * (Z[:, 0] - below)}
+                "acc": acc, "travel": TRAVEL_FACTOR * (Z[:, 0] - below), "road": kind}
 
     def disabled(v: dict) -> dict[str, str]:
         n = v["masses"]
@@ -163,7 +210,13 @@ def quarter_car_model(eom_1mass: Callable | None = None,
             off.update(dict.fromkeys(ROAD_CONTROLS, reason))
         return off
 
-    def summary(v: dict, _r: dict) -> str:
+    def summary(v: dict, r: dict) -> str:
+        """What the run shows (a screen reader says it once a slider rests), then whose
+        model it is."""
+        said = _ride_words(v, r) + "; " if r else ""  # (no result: the words alone)
+        return said + _whose_model(v)
+
+    def _whose_model(v: dict) -> str:
         n = v["masses"]
         eom = student[n]
         if eom is None:
