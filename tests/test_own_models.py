@@ -657,9 +657,31 @@ def test_the_course_models_still_study_and_explore():
             box.close()
 
 
+# explorer()'s own argument checks are vdlab/explore/engine.py's, another helper's file: the
+# change these ask for is in the closing note of issue 31.4's work; strict, so they fail
+# (XPASS) once it is made, and the marks come off.
+ENGINE = pytest.mark.xfail(strict=True, reason="explorer()'s checks are vdlab/explore/engine.py's")
+
+
 @pytest.mark.timeout(60)
-@pytest.mark.xfail(strict=True, reason="explorer() is vdlab/explore/engine.py's (its owner's "
-                   "change: a name or anything not a Model is named)")
-def test_explorer_of_a_name_says_what_to_give():
-    message, _made = outcome(lambda: explorer("pendulum"))
-    assert "'pendulum'" in message and "Model" in message and "vdlab.explore.pendulum()" in message
+@ENGINE
+def test_explorer_of_a_course_model_s_name_is_its_explorer():
+    """parameter_study takes "pendulum"; explorer("pendulum") gave an AttributeError."""
+    from vdlab import explore
+
+    message, made = outcome(lambda: explorer("pendulum"))
+    try:
+        assert message is None, message
+        assert made.explorer.model is explore.MODELS["pendulum"]
+    finally:
+        if isinstance(made, ExplorerBox):
+            made.close()
+
+
+@pytest.mark.timeout(60)
+@ENGINE
+@pytest.mark.parametrize("given", [spring, None, "no_such_model"],
+                         ids=["a function", "None", "an unknown name"])
+def test_explorer_of_no_model_names_what_it_takes(given):
+    message, _made = outcome(lambda: explorer(given))
+    assert message is not None and "Model" in message and repr(given)[:20] in message

@@ -205,8 +205,9 @@ def _still(ax) -> dict:
 def _frame_changes(ax, before: list, still: dict, what: str, setup: str) -> str | None:
     """What an update did to its axes that the page cannot show, in words (None: fine)."""
     now = ax.get_children()
-    added = [a for a in now if a not in before]
-    gone = [a for a in before if a not in now and a.get_animated()]
+    was, kept = set(before), set(now)
+    added = [a for a in now if a not in was]
+    gone = [a for a in before if a not in kept and a.get_animated()]
     if gone:
         return (f"{what} removed artists from its axes (ax.clear() or .remove()), which the "
                 f"page then cannot draw: make them once in {setup} with animated=True and "

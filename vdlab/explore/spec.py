@@ -164,7 +164,12 @@ class Model:
     parameters  the parameter table: values, units, ranges; ``t_end`` if it has one
     sliders     the table's parameters offered as sliders, in order
     solve       ``solve(values) -> dict of arrays``: values are SI, keyed by name
-                (every table parameter, every choice, ``t_end``)
+                (every table parameter, every choice, ``t_end``). Each key a Line
+                draws holds one line of real numbers, a value per value of its x
+                (a list, a 1-D array, a row or a column); NaN leaves a gap, None
+                draws nothing for these values (a one-mass model's wheel). Anything
+                else (a missing key, inf, complex, text, a 2-D array) is named in
+                a message with the function and the key (solving.checked_result)
     panels      what to draw
     choices     toggles and menus (e.g. one or two masses, the road)
     study       result keys ``parameter_study`` overlays, one panel each
@@ -177,6 +182,13 @@ class Model:
     Any of these functions may be a student's: the explorer runs each (and a custom
     panel's) through vdlab.sandbox.student_code.run_student, so an error, exit() or an endless
     loop in one shows a message naming it, and the next slider value is drawn as usual.
+    Each gets its own copy of the values (and of the result), so none changes what
+    another is given. A custom panel's update changes the artists its setup made with
+    animated=True (set_data, set_text): one that adds or removes artists, or changes one
+    made without animated=True, is named, as the page would not show it.
+
+    The fields are checked here, when the model is declared: a tuple field takes a
+    list, or one item on its own (``panels=Panel(...)``, ``study="x"``).
     """
 
     name: str
