@@ -147,6 +147,16 @@ def check(name: str, student_function: object, *, hidden: bool = False,
     (nbgrader's hidden tests, which students do not see). ``graded``: the grade cell's
     id, for sealed grading (the judge scores that cell with this verdict).
     """
+    if callable(name) and isinstance(student_function, str) and (
+            student_function in _spec.REGISTRY):  # check(pendulum_eom, "pendulum_eom")
+        return CheckResult(
+            str(student_function), False,
+            f'The two inputs of check are the wrong way round: write '
+            f'check("{student_function}", {student_function}).',
+        )
+    _check_name("check", "exercise", name, _spec.REGISTRY, "pendulum_eom", "pendulum_eom")
+    if not isinstance(hidden, bool | np.bool_):
+        raise TypeError(f"check's hidden must be True or False, got hidden = {hidden!r}")
     if _JUDGE is not None:  # sealed grading: the judge checks, from outside this kernel
         return _ask_judge({"check": name, "hidden": hidden, "graded": graded},
                           student_function)
@@ -171,7 +181,8 @@ def check(name: str, student_function: object, *, hidden: bool = False,
         )
     if message is None:
         count = len(_diagnose.table(ex).samples)
-        note = _own_work.shape_note(ex, student_function, TIME_LIMIT)
+        note = (_own_work.shape_note(ex, student_function, TIME_LIMIT)
+                + _table.precision_words(ex, student_function, TIME_LIMIT))
         return CheckResult(name, True, f"{name} matches the reference at {count} {ex.tested}"
                                        f"{ex.input_check.words(ex, student_function)}"
                                        f"{_table.upstream_words(ex, student_function)}. "
@@ -186,6 +197,7 @@ def check_answer(name: str, *values: object, graded: str | None = None) -> Check
     you check and never shown. ANSWERS lists the names. Never raises for your values.
     ``graded``: the grade cell's id, for sealed grading.
     """
+    _check_name("check_answer", "answer", name, _answers.REGISTRY, "pendulum_period", "T")
     if _JUDGE is not None:
         return _ask_judge({"answer": name, "values": [_remote.encode(v) for v in values],
                            "graded": graded})
@@ -280,6 +292,24 @@ def reference(name: str) -> Callable:
 # --------------------------------------------------------------------------------------
 # Helpers
 # --------------------------------------------------------------------------------------
+
+
+def _check_name(caller: str, kind: str, name: object, registry: object, example: str,
+                then: str) -> None:
+    """The first input of check/check_answer must be a name as text (a list of one name,
+    ['pendulum_period'], is not hashable and would end in Python's 'unhashable type')."""
+    if isinstance(name, str):
+        return
+    inner = name[0] if isinstance(name, list | tuple) and len(name) == 1 else None
+    called = getattr(name, "__name__", None)
+    if isinstance(inner, str) and inner in registry:
+        fix = f"write {caller}({inner!r}, ...) without the brackets"
+    elif callable(name) and called in registry:
+        fix = f"give the name in quotes first: {caller}({called!r}, {called})"
+    else:
+        fix = f"e.g. {caller}({example!r}, {then})"
+    what = "None" if name is None else f"{_run.kind_of(name)}, {_run.short(repr(name))}"
+    raise TypeError(f"{caller}'s first input is the {kind}'s name as text; got {what}: {fix}.")
 
 
 def _unknown(kind: str, name: object, names: tuple[str, ...]) -> str:
@@ -415,7 +445,18 @@ def _signature_problem(ex: Exercise, func: Callable) -> str | None:
     try:
         signature.bind(*ex.params)
     except TypeError:
-        theirs = ", ".join(signature.parameters)
+        parameters = signature.parameters.values()
+        by_name = [p.name for p in parameters if p.kind is p.KEYWORD_ONLY]
+        if by_name:
+            these = (f"inputs {', '.join(by_name)} come" if len(by_name) > 1
+                     else f"input {by_name[0]} comes")
+            return (f"Your {these} after a `*` in "
+                    f"{ex.name}{signature}, so {'they' if len(by_name) > 1 else 'it'} can "
+                    f"only be given by name; the solver "
+                    f"passes them by position, in the handout's order ({expected}). Remove "
+                    f"the `*`: def {ex.name}({expected}).")
+        stars = {inspect.Parameter.VAR_POSITIONAL: "*", inspect.Parameter.VAR_KEYWORD: "**"}
+        theirs = ", ".join(stars.get(p.kind, "") + p.name for p in parameters)
         count = len(signature.parameters)
         return (f"{ex.name} must take {len(ex.params)} inputs, in the handout's order: "
                 f"({expected}). Yours takes {count}: ({theirs}).")

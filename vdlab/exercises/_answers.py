@@ -10,8 +10,11 @@ before), or else whether it is too large or too small.
 
 from __future__ import annotations
 
+import array
+import decimal
 import math
-from collections.abc import Callable
+import numbers
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cache
 
@@ -112,18 +115,36 @@ def _number(value: object) -> tuple[float | None, str]:
         return None, f"is text ({short(repr(value))}), not a number: remove the quotes."
     if isinstance(value, bool):
         return None, f"is {value}, not a number."
-    array = np.asarray(value) if isinstance(value, list | tuple | np.ndarray) else None
-    if array is not None:
-        if array.size != 1 or array.dtype.kind not in "iuf":
-            return None, (f"is {kind_of(value)} of {array.size} entries, not one number: pick "
+    values = _as_array(value)
+    if values is not None:
+        if values.size != 1 or not (values.dtype.kind in "iuf" or _is_real(values.ravel()[0])):
+            return None, (f"is {kind_of(value)} of {values.size} entries, not one number: pick "
                           "the one you mean (the last sample is [-1]).")
-        value = array.ravel()[0]
-    if isinstance(value, int | float | np.integer | np.floating):
+        value = values.ravel()[0]
+    if isinstance(value, int | float | np.integer | np.floating) or _is_real(value):
         v = float(value)
         if not math.isfinite(v):
             return None, f"is {v}, not a finite number."
         return v, ""
     return None, f"is {kind_of(value)}, not a number."
+
+
+def _is_real(value: object) -> bool:
+    """A real number NumPy reads as a float: a Fraction or a Decimal too (not a bool)."""
+    return isinstance(value, numbers.Real | decimal.Decimal) and not isinstance(value, bool)
+
+
+def _as_array(value: object) -> np.ndarray | None:
+    """value as NumPy reads it, if it is a sequence or an array-like (a list, a deque, a
+    pandas Series, an array.array, a memoryview); None for anything else."""
+    if isinstance(value, str | bytes) or not (
+            isinstance(value, Sequence | np.ndarray | memoryview | array.array)
+            or hasattr(value, "__array__")):
+        return None
+    try:
+        return np.asarray(value)
+    except Exception:  # noqa: BLE001 - what NumPy cannot read is told as not a number
+        return None
 
 
 def _close(a: float, b: float, rtol: float) -> bool:

@@ -8,12 +8,15 @@ values as a flat float array or a (kind, message) pair for the student.
 
 from __future__ import annotations
 
+import array
 import contextlib
+import decimal
 import io
+import numbers
 import re
 import time
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -175,9 +178,11 @@ def as_values(ex: Exercise, out):
                                f"`{ex.returns}` without brackets. The code that uses "
                                f"{names[0]} computes with a number, and a list in its place "
                                "breaks it (numpy's 'inhomogeneous shape' error).")
+    if _numpy_takes(out):  # what ode45 takes too: a pandas Series, a deque, a Fraction, ...
+        out = _as_array(out)
     if isinstance(out, np.ndarray) and out.dtype.kind in "biuf":
         values = np.asarray(out, dtype=float)  # (a np.matrix becomes a plain array too)
-    elif isinstance(out, list | tuple | np.ndarray | int | float | np.number):
+    elif isinstance(out, list | tuple | np.ndarray | int | float | np.number) or _is_real(out):
         entries = _flatten(out)  # lists of lists, object arrays with `...` in them, ...
         labels = names if len(entries) == n else [f"entry {j + 1}" for j in range(len(entries))]
         for label, entry in zip(labels, entries, strict=True):
@@ -198,6 +203,31 @@ def as_values(ex: Exercise, out):
     return values.ravel(), None
 
 
+def _numpy_takes(out: object) -> bool:
+    """Numbers and sequences that NumPy reads as numbers, as ode45 does, beyond lists, tuples
+    and arrays: a pandas Series (an ``__array__``), an array.array, a deque, a memoryview,
+    a Fraction or a Decimal."""
+    if isinstance(out, list | tuple | np.ndarray | str | bytes):
+        return False
+    return (hasattr(out, "__array__") or isinstance(out, Sequence | memoryview | array.array)
+            or _is_real(out))
+
+
+def _as_array(out: object) -> object:
+    """out as NumPy reads it (entries it cannot read stay as they are, for the message)."""
+    try:
+        converted = np.asarray(out)
+    except Exception:  # noqa: BLE001 - whatever NumPy cannot read is told as a wrong type
+        return out
+    return converted if converted.dtype.kind in "biufc" or converted.ndim else out
+
+
+def _is_real(entry: object) -> bool:
+    """A real number of any kind: Python's, NumPy's, a Fraction or a Decimal."""
+    return isinstance(entry, numbers.Real | decimal.Decimal) and not isinstance(
+        entry, np.ndarray)
+
+
 def _entry_problem(ex: Exercise, label: str, entry):
     """What is wrong with one entry of the result, or None if it is a number."""
     if entry is Ellipsis:
@@ -211,7 +241,7 @@ def _entry_problem(ex: Exercise, label: str, entry):
     if isinstance(entry, complex | np.complexfloating) or (
             isinstance(entry, np.ndarray) and entry.dtype.kind == "c"):
         return ("complex", COMPLEX)
-    if isinstance(entry, bool | int | float | np.number):
+    if isinstance(entry, bool | int | float | np.number) or _is_real(entry):
         return None
     if isinstance(entry, np.ndarray) and entry.dtype.kind in "biuf":
         if entry.size == 1:

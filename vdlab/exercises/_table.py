@@ -54,11 +54,94 @@ def table(ex: Exercise) -> Table:
 
 
 def agree(a: np.ndarray, b: np.ndarray, scale, rtol: float = RTOL, atol: float = ATOL):
-    """Where a and b agree: both close, or both failed (NaN)."""
+    """Where a and b agree: both close, or both failed (NaN).
+
+    a is judged at its own precision (see ``own_precision``): a student's results
+    rounded to 4 decimals, or computed in float32, are right if they are the right
+    answer at that precision, not wrong in every term.
+    """
     bad_a, bad_b = np.isnan(a), np.isnan(b)
     with np.errstate(invalid="ignore"):
-        close = np.abs(a - b) <= rtol * np.abs(b) + atol * scale
+        allowed = rtol * np.abs(b) + atol * scale
+        if rtol == RTOL and atol == ATOL and np.ndim(a) == 2 and np.shape(a) == np.shape(b):
+            absolute, relative = _precision_tolerances(a, b)
+            allowed = allowed + absolute + relative * (np.abs(b) + scale)
+        close = np.abs(a - b) <= allowed
     return np.where(bad_a | bad_b, bad_a & bad_b, close)
+
+
+# --------------------------------------------------------------------------------------
+# A result's own precision: rounded to a few decimals, or float32
+# --------------------------------------------------------------------------------------
+
+DECIMALS = range(2, 9)  # rounding judged at its precision; 0 or 1 decimals is too coarse
+FLOAT32 = 2.0**-17  # float32 carries 2**-24; 128 of those leaves room for its arithmetic
+
+
+def _at_decimals(x: np.ndarray, d: int) -> bool:
+    """Every value is a number of d decimals (as round(x, d) or np.round(x, d) leave it)."""
+    return bool(np.all(np.abs(np.round(x, d) - x) <= 1e-12 * np.maximum(1.0, np.abs(x))))
+
+
+def own_precision(a: np.ndarray, b: np.ndarray) -> tuple[str, int] | None:
+    """The precision the values a come at, if coarser than b's: ("decimals", d) when every
+    one is rounded to d decimals (2 <= d <= 8, and some need all d), ("float32", 24) when
+    every one is a float32 and some are not whole numbers; None otherwise, or if the
+    values b (the reference) come at that precision too (then they are compared as
+    they are)."""
+    x, y = a[np.isfinite(a)], b[np.isfinite(b)]
+    if x.size == 0:
+        return None
+    exact = next((d for d in range(DECIMALS.stop) if _at_decimals(x, d)), None)
+    if exact is not None:
+        return ("decimals", exact) if exact in DECIMALS and not _at_decimals(y, exact) else None
+    if np.all(x.astype(np.float32).astype(float) == x) and not np.all(
+            y.astype(np.float32).astype(float) == y):
+        return "float32", 24
+    return None
+
+
+def _precision_tolerances(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per output (column): the absolute and relative tolerance its own precision adds."""
+    absolute, relative = np.zeros(a.shape[1]), np.zeros(a.shape[1])
+    for j in range(a.shape[1]):
+        found = own_precision(a[:, j], b[:, j])
+        if found == ("float32", 24):
+            relative[j] = FLOAT32
+        elif found is not None:  # rounding to d decimals moves a value by up to 0.5e-d
+            absolute[j] = 0.5 * 10.0 ** -found[1] * (1 + 1e-6)
+    return absolute, relative
+
+
+def precision_words(ex: Exercise, func, seconds: float = TIME_LIMIT) -> str:
+    """A pass's note when the results came rounded or in float32: they were judged at that
+    precision, and what it costs (ode45 computes with 16 digits)."""
+    tab = table(ex)
+    budget = Budget(seconds, f"Your {ex.name}")
+    rows = []
+    with quietly():
+        for args in tab.samples:
+            values, problem = run_student(ex, func, args, budget)
+            if problem:  # it passed: nothing to say about a call that fails now
+                return ""
+            rows.append(bad_as_nan(values))
+    student = np.array(rows)
+    notes = []
+    for j, output in enumerate(ex.outputs):
+        found = own_precision(student[:, j], tab.reference[:, j])
+        if found is None:
+            continue
+        if found[0] == "float32":
+            notes.append(f"{output.name} comes in float32 (about 7 digits), so it was checked "
+                         f"to a relative {FLOAT32:.1e} only")
+        else:
+            notes.append(f"{output.name} is rounded to {found[1]} decimals, so it was checked "
+                         f"to ±{0.5 * 10.0 ** -found[1]:g} only")
+    if not notes:
+        return ""
+    return (f" (Note: your {'; your '.join(notes)}. Return the values as computed, in "
+            "Python's floats (about 16 digits): the code that uses them, ode45 for one, "
+            "counts on those digits.)")
 
 
 def where(ex: Exercise, tab: Table, k: int) -> str:

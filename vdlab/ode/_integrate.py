@@ -33,7 +33,7 @@ from functools import lru_cache
 import numpy as np
 from scipy.integrate import LSODA
 
-from vdlab._validate import ALIASING_MESSAGE, show
+from vdlab._validate import ALIASING_MESSAGE, odeint_order, show
 from vdlab.ode import _dopri
 from vdlab.ode._events import EventSet, crossings
 from vdlab.ode._rhs import (
@@ -175,16 +175,21 @@ def _over_budget(run: _Run, t: float, step_size: float, steps_here: int,
 
 
 def _lsoda_loses(run: _Run, pace45: tuple, spent: int, covered: float, t: float,
-                 over: str | None) -> str | None:
+                 over: str | None, steps: int) -> str | None:
     """Why the piece should go back from LSODA to ode45, or None to stay.
 
     ``pace45`` = (calls, seconds, steps) of ode45 before the hand-over; LSODA
-    has made ``spent`` calls of fun over ``covered`` seconds since.
+    has made ``spent`` calls of fun and ``steps`` steps over ``covered`` seconds since.
     """
     calls45, seconds45, steps45 = pace45
-    if over is not None:  # LSODA would exceed max_steps: does ode45's pace fit?
-        needed = steps45 * abs(run.t_final - t) / max(seconds45, 1e-300)
-        if run.nsteps + needed <= run.opts["max_steps"]:
+    if over is not None:  # LSODA would exceed max_steps: would ode45 need fewer steps?
+        remaining = abs(run.t_final - t)
+        needed = steps45 * remaining / max(seconds45, 1e-300)
+        needed_lsoda = steps * remaining / max(covered, 1e-300)
+        # ode45's pace was measured over its first steps, the slowest (the first step is
+        # small): it may well fit where it seems not to. If its pace beats LSODA's, it
+        # finishes the piece and its own step count decides (kt = 3e8 on a 25 s run).
+        if run.nsteps + needed <= run.opts["max_steps"] or needed < needed_lsoda:
             return (f"LSODA would need more than max_steps = {run.opts['max_steps']} steps, "
                     f"ode45 about {needed:.3g} more")
         return None
@@ -365,13 +370,20 @@ class _Lsoda(_Stepper):
         # their interpolant (making one costs more than a step of a small system)
         self.ahead = None if requested is None else self.direction * requested
         self.denses: list[Callable] = []
+        self.failure = ""  # LSODA's reason, when a step failed
 
     def step(self) -> bool:
         """One step; False if LSODA failed."""
         s = self.solver
-        s.step()
+        with warnings.catch_warnings(record=True) as caught:  # its failure is ours to tell
+            warnings.simplefilter("always")
+            message = s.step()
         if s.status == "failed":
+            told = [str(w.message) for w in caught]
+            self.failure = message or (told[-1] if told else "no reason given")
             return False
+        for w in caught:  # a warning on a step that worked: pass it on
+            warnings.warn(w.message, w.category, stacklevel=2)
         self.t_old, self.t, self.y = float(s.t_old), float(s.t), s.y.tolist()
         self.ends.append(self.t)
         self.states.append(s.y)
@@ -477,13 +489,18 @@ def _piece(run: _Run, rhs: Callable, piece: tuple, is_last: bool, y: list, f: li
     finished = t_begin == t_bound
     while not finished:
         if not stepper.step():  # the step size collapsed, or LSODA failed
-            if not (may_switch and stepper.name == "ode45"):
+            if stepper.name == "LSODA" and pace45 is not None:
+                # a trial hand-over that failed (accelerate(T=50) from standstill): ode45,
+                # which was on its way, takes the piece back and finishes it
+                why, may_switch = f"LSODA failed ({stepper.failure})", False
+            elif not (may_switch and stepper.name == "ode45"):
                 _fail(run, rhs, stepper.t, stepper.y, stepper.h_try(), direction)
                 break
-            # a NaN raises here, naming t; otherwise the stiff solver takes over for good
-            _diagnose_failure(rhs, stepper.t, stepper.y, stepper.h_try(), direction,
-                              (stepper.rtol, stepper.atol), run.caller)
-            why, pace45 = "its step size collapsed", None
+            else:
+                # a NaN raises here, naming t; otherwise the stiff solver takes over for good
+                _diagnose_failure(rhs, stepper.t, stepper.y, stepper.h_try(), direction,
+                                  (stepper.rtol, stepper.atol), run.caller)
+                why, pace45 = "its step size collapsed", None
         else:
             steps = len(stepper.ends)
             over = _over_budget(run, stepper.t, abs(stepper.t - stepper.t_old), steps,
@@ -497,7 +514,8 @@ def _piece(run: _Run, rhs: Callable, piece: tuple, is_last: bool, y: list, f: li
             why = None
             if stepper.name == "LSODA" and pace45 is not None and (over or not finished):
                 why = _lsoda_loses(run, pace45, calls[0] - phase_calls,
-                                   abs(stepper.t - stepper.t_begin), stepper.t, over)
+                                   abs(stepper.t - stepper.t_begin), stepper.t, over,
+                                   len(stepper.ends))
                 may_switch = why is None  # after going back, ode45 finishes the piece
             elif stepper.name == "ode45" and may_switch and steps >= STIFF_AFTER and \
                     not finished and over is None:
@@ -538,14 +556,17 @@ def run(caller: str, fun: Callable, ts: np.ndarray, z0: np.ndarray, opts: dict,
     n = z0.size
     rhs = wrap_derivative(fun, n, caller)
     t0 = float(ts[0])
+    odeint = (f"{caller} calls fun(t, z), t first, like MATLAB; scipy's odeint calls f(z, t). "
+              "Your function looks written for odeint: swap its arguments, def f(t, z).")
+    if n == 1 and odeint_order(fun) is not None:
+        # one state's f(y, t) called as f(t, y) runs without an error (a number is a
+        # derivative of one state), on the wrong numbers: its names are all there is to see
+        raise TypeError(f"{odeint} (Its inputs are named {odeint_order(fun)}.)")
     try:
         f = check_first_call(rhs, t0, z0.tolist())
     except (TypeError, ValueError, IndexError) as exc:
         if ALIASING_MESSAGE not in str(exc) and written_for_odeint(fun, t0, z0):
-            raise TypeError(
-                f"{caller} calls fun(t, z), t first, like MATLAB; scipy's odeint calls f(z, t). "
-                f"Your function looks written for odeint: swap its arguments, def f(t, z). "
-                f"(The call fun({t0:g}, z0) failed with: {exc})") from exc
+            raise TypeError(f"{odeint} (The call fun({t0:g}, z0) failed with: {exc})") from exc
         raise
     r = _Run(caller, events, opts, float(ts[-1]), t_out=[ts[:1]], z_out=[z0[None, :]],
              t_events=[[] for _ in events.names], z_events=[[] for _ in events.names],

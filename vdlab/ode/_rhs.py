@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from decimal import Decimal
+from numbers import Real
 
 import numpy as np
 
@@ -106,6 +108,10 @@ def _as_derivative(out: object, t: float, n: int) -> np.ndarray:
     if out is None:
         raise TypeError(f"fun returned None {where}: does your function end with `return zdot`?")
     arr = as_array(out)
+    if arr.dtype == object and isinstance(out, list | tuple):
+        arr = _entries(out, arr)
+    if arr.dtype == object and all(isinstance(v, Real | Decimal) for v in arr.ravel()):
+        arr = arr.astype(float)  # Fractions or Decimals: numbers NumPy reads as floats
     if arr.dtype.kind == "c":
         raise TypeError(
             f"fun returned complex values {show(out)} {where}: the derivative must be real "
@@ -114,7 +120,9 @@ def _as_derivative(out: object, t: float, n: int) -> np.ndarray:
     if arr.dtype.kind not in "fiu":
         raise TypeError(f"fun must return {n} numbers, got {show(out)} {where}")
     if arr.shape != (n,):
-        if arr.size == n and arr.ndim == 2 and 1 in arr.shape:  # a MATLAB column (n, 1)
+        # a MATLAB column (n, 1), or one state's derivative as a number (MATLAB's
+        # @(t, z) -z returns a 1x1, not a list of one)
+        if arr.size == n and (arr.ndim == 0 or (arr.ndim == 2 and 1 in arr.shape)):
             arr = arr.reshape(n)
         else:
             raise ValueError(
@@ -122,6 +130,23 @@ def _as_derivative(out: object, t: float, n: int) -> np.ndarray:
                 f"derivative must have the same length as the state (got {show(out)})"
             )
     return arr.astype(float)
+
+
+def _entries(out: list | tuple, ragged: np.ndarray) -> np.ndarray:
+    """A list whose entries are numbers or NumPy arrays of one number each, as MATLAB's
+    [z(2); -z(1)] takes them (``[z[1], np.array([-z[0]])]``, the second computed from
+    an array such as ``z[0:1]``): one number per entry. Anything else, a nested list
+    ``[1.0, [2.0]]`` too (a list inside is a mistake of layout, not a number), comes
+    back as it was, for the caller's message."""
+    parts = []
+    for item in out:
+        if isinstance(item, list | tuple):
+            return ragged
+        part = as_array(item)
+        if part.size != 1 or not (part.dtype.kind in "fiuc" or isinstance(item, Real | Decimal)):
+            return ragged
+        parts.append(part.ravel()[0])
+    return np.array(parts)
 
 
 def check_first_call(rhs: Callable, t0: float, z0: list) -> list:

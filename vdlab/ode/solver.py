@@ -335,6 +335,10 @@ def _check_tolerance(name: str, value: object, n: int) -> float | np.ndarray:
     if type(value) is float and 0 < value < np.inf:  # the usual case, checked quickly
         return value
     arr = _validate.real_array(name, value, "tolerances")
+    if arr.ndim == 2 and arr.shape[1] == 1:  # a MATLAB column [1e-8; 1e-8]: [[1e-8], [1e-8]]
+        arr = arr.ravel()
+    if arr.ndim == 1 and arr.size == 1:  # [1e-8], MATLAB's 1x1: one tolerance for all states
+        arr = arr.reshape(())
     if arr.ndim > 1 or (arr.ndim == 1 and arr.size != n):
         raise ValueError(
             f"{name} must be a number or a list of {n} numbers (one per state), "

@@ -233,7 +233,35 @@ def body_acceleration(t, Z, eom: Callable) -> np.ndarray:
         raise TypeError(f"eom must be a function eom(t, z), got {eom!r}")
     _validate.time_first(eom, "eom")
     t, Z = trajectory(t, Z, (2, 4), "2 columns [x, xdot] or 4 [xs, xsdot, xu, xudot]")
-    return np.array([eom(ti, zi)[1] for ti, zi in zip(t, Z, strict=True)])
+    n = Z.shape[1]
+    labels = "x, xdot" if n == 2 else "xs, xsdot, xu, xudot"
+    out = []
+    for ti, zi in zip(t.tolist(), Z, strict=True):
+        z = zi.copy()
+        z.setflags(write=False)  # the eom gets its own read-only copy, as in ode45
+        try:
+            zdot = eom(ti, z)
+        except ValueError as error:
+            if "read-only" in str(error):
+                raise ValueError(_validate.ALIASING_MESSAGE) from None
+            raise
+        out.append(_body_entry(zdot, n, ti, labels))
+    return np.array(out)
+
+
+def _body_entry(zdot: object, n: int, t: float, labels: str) -> float:
+    """The second entry of eom's result, which must be one derivative per state (as ode45
+    takes it: a list, an array or a column); a number alone is not."""
+    wanted = (f"eom(t, z) must return the {n} derivatives of the state [{labels}], as for "
+              f"ode45 (body_acceleration reads the second, the body's acceleration)")
+    try:
+        arr = _validate.real_array("eom(t, z)", zdot, "numbers")
+    except TypeError:
+        raise TypeError(f"{wanted}; at t = {t!r} s it returned {_validate.show(zdot)}") from None
+    if arr.size == n and (arr.ndim == 1 or (arr.ndim == 2 and 1 in arr.shape)):
+        return float(arr.reshape(n)[1])
+    raise ValueError(f"{wanted}; at t = {t!r} s it returned {_validate.show(zdot)}, "
+                     f"{arr.size} number{'s' if arr.size != 1 else ''} of shape {arr.shape}")
 
 
 def suspension_travel_1mass(t, Z, road: Road = _SINE) -> np.ndarray:

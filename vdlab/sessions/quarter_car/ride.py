@@ -8,7 +8,9 @@ solve (body acceleration, suspension travel, tyre load).
 
 from __future__ import annotations
 
+import dis
 import math
+import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -42,9 +44,34 @@ class StateSpace:
     d: np.ndarray
 
     def __iter__(self):
+        names = _unpacked_into(sys._getframe(1))
+        if names is not None and names != 3:
+            raise ValueError(
+                f"A StateSpace has three parts, A, B and d (zdot = A z + B u + d, d the "
+                f"constant gravity term), and it was unpacked into {names} names: write "
+                f"`A, B, d = state_space_1mass(...)` (or ss = ..., then ss.A, ss.B, ss.d)."
+                + (" MATLAB's ss(A, B, C, D) also has an output equation y = C z + D u; "
+                   "this one has none: take the outputs you need from z (and zdot) yourself."
+                   if names == 4 else ""))
         yield self.A
         yield self.B
         yield self.d
+
+
+_UNPACK = dis.opmap["UNPACK_SEQUENCE"]
+
+
+def _unpacked_into(frame) -> int | None:
+    """How many names ``a, b, ... = thing`` unpacks into, read from the caller's bytecode
+    (CPython runs UNPACK_SEQUENCE n there), or None for any other use (list(ss), a loop).
+
+    Python's own error for ``A, B, C, D = ss`` is "not enough values to unpack" with no
+    word of which values there are; reading the count lets the message name them."""
+    try:
+        code, at = frame.f_code.co_code, frame.f_lasti
+        return code[at + 1] if code[at] == _UNPACK else None
+    except (AttributeError, IndexError):  # another Python: let the unpacking speak
+        return None
 
 
 class _ReadOnly(np.ndarray):
@@ -192,7 +219,11 @@ def _modes(A: np.ndarray, positions: list[int], f_undamped: np.ndarray,
         k = int(np.argmin(np.abs(values - a)))
         shape = vectors[positions, k]
         shape = shape / shape[np.argmax(np.abs(shape))]
-        zeta = -(a + b).real / (2 * omega_n) + 0.0  # + 0.0: no -0.0 when undamped
+        if parameters["c"] == 0:  # undamped: the roots are imaginary, their real part
+            a, b = complex(0.0, a.imag), complex(0.0, b.imag)  # is round-off (1e-17)
+        # a passive damper (c >= 0) cannot give negative damping: a negative zeta is
+        # round-off too, and would print as an unstable mode
+        zeta = max(-(a + b).real / (2 * omega_n), 0.0) + 0.0  # + 0.0: no -0.0
         rows.append((omega_n, zeta, abs(a.imag), shape, (a, b)))
     rows.sort(key=lambda row: -_body_share(row[3]))  # the body mode first
     order = np.argsort([-_body_share(s) for s in undamped_shapes], kind="stable")
@@ -273,37 +304,49 @@ def _frequencies(f) -> np.ndarray:
 _UNBOUNDED = complex(math.inf, 0.0)
 
 
-def _response(ss: StateSpace, f: np.ndarray) -> np.ndarray:
-    """States per metre of road, one row per frequency of f.ravel():
+def _response(ss: StateSpace, f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """States per metre of road, one row per frequency of f.ravel(), and where the
+    response is unbounded:
 
         (i omega I - A) z = B [1, i omega]
 
     Without damping, at a natural frequency the matrix is singular: the response is
     unbounded and that row is inf (complex(inf, 0)).
     """
-    omega = 2 * math.pi * f.reshape(-1)
     n = ss.A.shape[0]
-    lhs = 1j * omega[:, None, None] * np.eye(n) - np.asarray(ss.A)
-    rhs = (np.asarray(ss.B) @ np.stack([np.ones_like(omega), 1j * omega]).astype(complex)).T
-    try:
-        return np.linalg.solve(lhs, rhs[..., None])[..., 0]
-    except np.linalg.LinAlgError:  # an undamped resonance: solve frequency by frequency
-        z = np.full((omega.size, n), _UNBOUNDED)
-        for k in range(omega.size):
-            try:
-                z[k] = np.linalg.solve(lhs[k], rhs[k])
-            except np.linalg.LinAlgError:
-                pass
-        return z
+    with np.errstate(over="ignore", invalid="ignore"):  # f near 1e308: told by the caller
+        omega = 2 * math.pi * f.reshape(-1)
+        lhs = 1j * omega[:, None, None] * np.eye(n) - np.asarray(ss.A)
+        rhs = (np.asarray(ss.B) @ np.stack([np.ones_like(omega), 1j * omega]).astype(complex)).T
+        try:
+            return np.linalg.solve(lhs, rhs[..., None])[..., 0], np.zeros(omega.size, bool)
+        except np.linalg.LinAlgError:  # an undamped resonance: solve frequency by frequency
+            z = np.full((omega.size, n), _UNBOUNDED)
+            for k in range(omega.size):
+                try:
+                    z[k] = np.linalg.solve(lhs[k], rhs[k])
+                except np.linalg.LinAlgError:
+                    pass
+            return z, np.isinf(z).any(axis=1)
 
 
-def _unbounded_where(z: np.ndarray, *amplitudes: np.ndarray) -> list[np.ndarray]:
-    """inf in every amplitude at the frequencies where the response is unbounded."""
-    at = np.isinf(z).any(axis=1)
+def _amplitudes(f: np.ndarray, resonant: np.ndarray, parts: dict, **parameters: float
+                ) -> list[np.ndarray]:
+    """The amplitudes (f's shape), inf at the frequencies where the response is unbounded.
+
+    A value that is not finite anywhere else is an overflow (f = 1e308 Hz, where omega
+    = 2 pi f itself overflows): an error naming the frequency, not a silent nan.
+    """
     out = []
-    for a in amplitudes:
+    for name, a in parts.items():
         a = np.array(a, dtype=complex)  # a copy, and an array even for one frequency
-        a.reshape(-1)[at] = _UNBOUNDED  # inf - 1 and -omega^2 inf are no longer (inf, 0)
+        a.reshape(-1)[resonant] = _UNBOUNDED  # inf - 1 and -omega^2 inf are no longer (inf, 0)
+        lost = ~np.isfinite(a.reshape(-1)) & ~resonant
+        if lost.any():
+            at = float(f.reshape(-1)[lost][0])
+            raise _validate.too_extreme(
+                f"the frequency response's {name} could not be computed at f = {at!r} Hz",
+                f=at, **parameters)
         out.append(a)
     return out
 
@@ -320,11 +363,15 @@ def frequency_response_1mass(f, m: float, K: float, c: float) -> FrequencyRespon
     is unbounded: the amplitudes there are inf.
     """
     f = _frequencies(f)
-    z = _response(state_space_1mass(0.0, m, K, c), f)
+    z, resonant = _response(state_space_1mass(0.0, m, K, c), f)
     body = z[:, 0].reshape(f.shape)
-    omega = 2 * math.pi * f
-    with np.errstate(invalid="ignore"):  # inf times 0 at an undamped resonance: replaced
-        body, acc, travel = _unbounded_where(z, body, -(omega**2) * body, body - 1)
+    # -omega (omega x), not -omega**2 x: at f = 1e300 Hz omega**2 overflows, while the
+    # acceleration itself tends to i omega c / m, a finite number
+    with np.errstate(invalid="ignore", over="ignore"):  # inf times 0, overflows: replaced
+        omega = 2 * math.pi * f
+        body, acc, travel = _amplitudes(
+            f, resonant, {"body": body, "body_acc": -omega * (omega * body),
+                          "travel": body - 1}, m=m, K=K, c=c)
     return FrequencyResponse(f=f, body=body, body_acc=acc, travel=travel)
 
 
@@ -339,11 +386,13 @@ def frequency_response_2mass(f, mu: float, ms: float, K: float, kt: float,
     the two natural frequencies.
     """
     f = _frequencies(f)
-    z = _response(state_space_2mass(0.0, mu, ms, K, kt, c), f)
+    z, resonant = _response(state_space_2mass(0.0, mu, ms, K, kt, c), f)
     xs, xu = z[:, 0].reshape(f.shape), z[:, 2].reshape(f.shape)
-    omega = 2 * math.pi * f
-    with np.errstate(invalid="ignore"):
-        body, acc, travel, tyre = _unbounded_where(z, xs, -(omega**2) * xs, xs - xu, xu - 1)
+    with np.errstate(invalid="ignore", over="ignore"):
+        omega = 2 * math.pi * f
+        body, acc, travel, tyre = _amplitudes(
+            f, resonant, {"body": xs, "body_acc": -omega * (omega * xs), "travel": xs - xu,
+                          "tyre": xu - 1}, mu=mu, ms=ms, K=K, kt=kt, c=c)
     return FrequencyResponse(f=f, body=body, body_acc=acc, travel=travel, tyre=tyre)
 
 

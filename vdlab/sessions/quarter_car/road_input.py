@@ -23,18 +23,46 @@ from vdlab.exercises._words import describe
 __all__ = ["RoadInput", "takes_road"]
 
 
-def takes_road(func: Callable) -> bool:
+def _inputs(func: Callable) -> list[inspect.Parameter]:
     try:
-        return "road" in inspect.signature(func).parameters
+        return list(inspect.signature(func).parameters.values())
     except (TypeError, ValueError):
-        return False
+        return []
+
+
+def takes_road(func: Callable) -> bool:
+    """func has an input named road."""
+    return any(p.name == "road" and p.kind is not p.VAR_POSITIONAL for p in _inputs(func))
+
+
+def _road_input(ex: Exercise, func: Callable) -> bool:
+    """func takes road=...: an input named road, or, for Exercise 2.3's function (named
+    ..._road), **kwargs that reads it (``road = kw.get("road", ...)``). An Exercise 2.1
+    function with **kwargs has its road inside and is not run on other roads."""
+    return takes_road(func) or (getattr(func, "__name__", "") == f"{ex.name}_road" and any(
+        p.kind is p.VAR_KEYWORD for p in _inputs(func)))
+
+
+def _like_vdlab_road(road: Callable) -> Callable:
+    """The road as vdlab's roads are: a number for a time, arrays of its shape for an
+    array of times. A function right on vdlab's roads (``road(np.array([t]))``, then
+    ``y[0]``) is right on the check's roads too."""
+    def on_times(t):
+        if np.ndim(t) == 0:
+            return road(t)
+        times = np.asarray(t, dtype=float)
+        values = [road(float(ti)) for ti in times.ravel()]
+        y, ydot = (np.array([v[k] for v in values], dtype=float).reshape(times.shape)
+                   for k in (0, 1))
+        return y, ydot
+    return on_times
 
 
 def _shifted(road: Callable, dy: float, dydot: float) -> Callable:
     def moved(t):
         y, ydot = road(t)
         return y + dy, ydot + dydot
-    return moved
+    return _like_vdlab_road(moved)
 
 
 @dataclass(frozen=True)
@@ -47,7 +75,7 @@ class RoadInput(InputCheck):
     def signature_problem(self, ex: Exercise, func: Callable) -> str | None:
         """Exercise 2.3's function (named ..._road) without a road input."""
         name = getattr(func, "__name__", "")
-        if name != f"{ex.name}_road" or takes_road(func):
+        if name != f"{ex.name}_road" or _road_input(ex, func):
             return None
         return (f"Your {name} has no road input, so it cannot run on any road but the one "
                 f"written inside it. Exercise 2.3 makes the road an input: add `road=...` as "
@@ -55,17 +83,17 @@ class RoadInput(InputCheck):
                 "`y, ydot = road(t)` inside it.")
 
     def words(self, ex: Exercise, func: Callable) -> str:
-        if takes_road(func):
+        if _road_input(ex, func):
             return f" and on {len(self.roads) + 1} roads"
         return ""
 
     def problem(self, ex: Exercise, func: Callable, budget: Budget) -> str | None:
         """The function on other roads: does it use road(t), its y and its ydot?"""
-        if not takes_road(func):
+        if not _road_input(ex, func):
             return None
         samples = table(ex).samples
         for words, road in self.roads:
-            variants = {"road": road, "y": _shifted(road, 0.05, 0.0),
+            variants = {"road": _like_vdlab_road(road), "y": _shifted(road, 0.05, 0.0),
                         "ydot": _shifted(road, 0.0, 0.7)}
             results = {}
             for key, r in variants.items():

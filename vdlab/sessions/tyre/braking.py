@@ -249,7 +249,7 @@ def brake_to_stop(
     terminal event on Vx = 0 (and a lock by one on omega = 0), so ``t_stop`` is
     accurate to the solver's tolerance. ``accurate=True`` uses rtol = 1e-10,
     atol = 1e-12; ode45's options rtol, atol, max_step, first_step and refine can also be
-    given, in MATLAB's spelling too (RelTol=1e-8).
+    given, in MATLAB's spelling too (RelTol=1e-8), rtol and atol not with accurate=True.
     The result's ``torque`` is the brake torque at each output time.
 
     Near the stop the slip ratio becomes singular and the equations stiff;

@@ -208,8 +208,8 @@ def accelerate(
     The wheel starts rolling (omega0 = V0 / R); from standstill that is 0.
     ``slip`` and ``E`` as in :func:`magic_formula`. ode45's options rtol, atol,
     max_step, first_step and refine may be given, in MATLAB's spelling too
-    (RelTol=1e-8); ``accurate=True`` sets rtol = 1e-10, atol = 1e-12. Returns x, Vx and omega at
-    t_end and the whole trajectory.
+    (RelTol=1e-8); ``accurate=True`` sets rtol = 1e-10, atol = 1e-12 (so not with rtol or
+    atol). Returns x, Vx and omega at t_end and the whole trajectory.
     """
     T = _validate.finite("T", T)
     t_end = _validate.positive("t_end", t_end, "s")

@@ -207,6 +207,15 @@ def solver_options(accurate: bool, options: dict, caller: str) -> dict:
         raise TypeError(f"{caller} got the option {odeset_name(twice[0][0])} twice, as "
                         f"{' and '.join(twice[0])}: give it once")
     named = odeset(**options)  # MATLAB's names read as ode45 reads them
+    both = [name for name in options if odeset_name(name) in ACCURATE]
+    if accurate and both:  # which one would win is a guess: say so instead
+        given = ", ".join(f"{name}={options[name]!r}" for name in both)
+        sets = " and ".join(f"{k} = {v:g}" for k, v in ACCURATE.items())
+        raise TypeError(
+            f"{caller} got accurate=True and {given}: accurate=True sets {sets}, so the two "
+            f"contradict each other. Give one: accurate=True for the tight tolerances, or "
+            f"your own {' and '.join(both)} without accurate=True."
+        )
     return {**(ACCURATE if accurate else {}), **named}
 
 
