@@ -459,13 +459,15 @@ def ode45(
     Parameters
     ----------
     fun : the right-hand side, ``fun(t, z) -> dz/dt`` (a list or array of
-        numbers; a column (n, 1) is fine). ``z`` is read-only: build a new array.
+        numbers; a column (n, 1) is fine, and so is a number for one state).
+        ``z`` is read-only: build a new array.
     tspan : ``[t0, tf]`` — output at every solver step, refined — or
         ``[t0, t1, ..., tf]`` — output exactly at those times; decreasing
         times integrate backwards. [s]
     z0 : initial state, one number per state (never modified).
     options : a dict of options, e.g. from :func:`odeset` (MATLAB's 4th argument).
-    rtol, atol : relative and absolute error tolerances (MATLAB's RelTol, AbsTol).
+    rtol, atol : relative and absolute error tolerances (MATLAB's RelTol, AbsTol):
+        a number, or one per state (a list or a column).
     max_step : largest step allowed [s]; default a tenth of the span, as in MATLAB.
     first_step : first step to try [s] (InitialStep); default chosen automatically.
     refine : points per step for a two-element ``tspan`` (Refine), 1 to 1000.
@@ -527,7 +529,8 @@ def solve(
     A hand-over (except after a collapse) is tried, not trusted: once LSODA has spent
     as many calls of ``fun`` as ode45 had (at least 600), it must have covered
     more time per call than ode45 did, or ode45 takes the piece back and
-    finishes it. (An input with many kinks, such as a rough road, holds both
+    finishes it; so it does if LSODA fails, or would exceed ``max_steps`` at a
+    slower pace than ode45's. (An input with many kinks, such as a rough road, holds both
     solvers' steps down, and LSODA restarts worse at each kink.)
 
     ``stiff=True`` says the problem is known to be stiff: LSODA from the first

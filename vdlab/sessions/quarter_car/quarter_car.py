@@ -227,7 +227,9 @@ def body_acceleration(t, Z, eom: Callable) -> np.ndarray:
     ``eom`` is the same function that was given to ode45, e.g.
     ``lambda t, z: quarter_2mass_eom(t, z, g, mu, ms, K, kt, c)``. It includes
     gravity, so the body at rest reads 0 and a free fall reads -g. t may be any
-    vector (row, column, list); the answer has one value per time.
+    vector (row, column, list); the answer has one value per time. As in ode45,
+    eom gets each row of Z as a read-only copy and must return one derivative per
+    state (a list, an array or a column); anything else is an error naming it.
     """
     if not callable(eom):
         raise TypeError(f"eom must be a function eom(t, z), got {eom!r}")
