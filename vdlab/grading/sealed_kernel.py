@@ -32,10 +32,14 @@ import pkgutil
 import sys
 import traceback
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import vdlab
 from vdlab import exercises, sessions
 from vdlab.sandbox import seal
+
+if TYPE_CHECKING:
+    from IPython.core.interactiveshell import InteractiveShell
 
 JUDGE = "VDLAB_JUDGE"  # where the judge listens (a Unix socket)
 DENY = "VDLAB_SEALED_DENY"  # folders the student's code may not read (os.pathsep-separated)
@@ -106,7 +110,7 @@ def _show_figures() -> None:
         inline.flush_figures()
 
 
-def spare_work(shell) -> None:
+def spare_work(shell: InteractiveShell) -> None:
     """Skip the kernel's work that changes no output a grade or the feedback reads.
 
     * Tracebacks without colours: IPython colours each traceback's source with pygments
