@@ -216,8 +216,6 @@ def _contrast(a, b) -> float:
 
 
 @pytest.mark.timeout(60)
-@pytest.mark.xfail(strict=True, reason="the message's colour is vdlab/explore/drawing.py's "
-                   "MESSAGE_STYLE (C3, #D55E00: 3.87:1), not this helper's file: asked of the lead")
 def test_the_error_drawn_on_the_figure_is_at_least_4_5_to_1_on_its_box():
     e = explore.pendulum(_raises_beyond(3.2), L=3.5).explorer
     (text,) = [t for t in e.canvas.texts if t["s"].startswith("Cannot show these values")]

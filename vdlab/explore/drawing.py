@@ -21,8 +21,10 @@ from vdlab.explore.spec import Line, Model, Panel
 __all__ = ["GHOST", "MESSAGE_STYLE", "Drawing", "fit_limits", "nice_limit"]
 
 GHOST = {"color": "0.6", "alpha": 0.5, "lw": 1.0}
-MESSAGE_STYLE = {"ha": "center", "va": "center", "fontsize": 11, "color": "C3", "wrap": True,
-                 "bbox": {"fc": "white", "ec": "C3"}}
+# An error drawn on the figure: a dark vermilion at 5.5:1 on its white box (the palette's
+# #D55E00 is 3.87:1, under the 4.5:1 text needs); the words also go to the status line.
+MESSAGE_STYLE = {"ha": "center", "va": "center", "fontsize": 11, "color": "#B34700",
+                 "wrap": True, "bbox": {"fc": "white", "ec": "#B34700"}}
 
 
 # ----------------------------------------------------------------------------- limits
