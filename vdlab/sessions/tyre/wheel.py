@@ -40,7 +40,7 @@ __all__ = ["ACCURATE", "BRAKING", "FORMULA", "SLIP_SCALE", "check_parameters", "
 #   locked wheel (32-42 m against 37-68 m to 5 km/h), and G1's drive still rolls at a few %
 #   of slip.
 # - T from -400 to -300 N m: harder than the handout's only, so the stop stays within 10 s.
-# tests/sessions/tyre/test_variants.py checks each lesson at every corner of the grids.
+# tests/sessions/tyre/test_tyre_variants.py checks each lesson at every corner of the grids.
 BRAKING = ParameterTable(
     "Wheel and quarter car, braking (Session 3, Task 3.2)",
     Parameter("m", 300.0, "kg", "a quarter of the car's mass", minimum=1.0, maximum=1e4,
