@@ -23,7 +23,8 @@ gets one row per student (report.py describes its columns). ``--lms canvas`` or
 
 Time limits: a function a check calls stops after vdlab's TIME_LIMIT; any cell
 after ``--cell-timeout`` s (nbgrader interrupts it and grades the rest; a cell
-that ignores the interrupt is stopped by restarting the kernel); a whole
+that ignores the interrupt is stopped: its kernel killed, a fresh one runs the cells above
+again and grades the rest, vdlab.grading.execute); a whole
 submission after ``--submission-timeout`` s. A kernel that dies gives the status
 "grading failed: the kernel died in cell N", never a silent 0. For each failed
 student nbgrader's log is kept in COURSE/logs/STUDENT-ASSIGNMENT.log.

@@ -67,7 +67,7 @@ def error_text(output) -> str:
     """The checker's words from a test cell's error output."""
     if output.ename == "AssertionError" and output.evalue:
         return output.evalue
-    if output.ename == "CellTimeoutError" and output.evalue:  # the kernel was restarted
+    if output.ename == "CellTimeoutError" and output.evalue:  # its kernel replaced by a fresh one
         return output.evalue
     if output.ename in ("KeyboardInterrupt", "CellTimeoutError"):
         return "the cell was stopped at the per-cell time limit"
