@@ -58,7 +58,8 @@ collect_ignore = ["toy_session"]
 # The files that take minutes (browsers, servers, nbgrader), handed out first.
 HEAVY_MODULES = {"test_browser.py", "test_voila.py", "test_accessibility_pages.py",
                  "test_accessibility_figures.py", "test_animation_play.py", "test_hub.py",
-                 "test_grading_e2e.py", "test_grading_release.py", "test_variants_notebooks.py"}
+                 "test_grading_e2e.py", "test_grading_release.py", "test_variants_notebooks.py",
+                 "test_a11y_explorers_browser.py"}
 
 
 def _text(outputs) -> str:

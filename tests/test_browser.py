@@ -462,7 +462,7 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
             _wait_shown(canvas, _step_key(name, new_value), f"{name} let go at {new_value}")
             if name == "quarter_car":  # a choice: the same slider values, a new picture
                 shot = _settled_shot(canvas)
-                box.get_by_role("button", name="sine", exact=True).click()
+                box.get_by_role("radio", name="sine", exact=True).click()
                 _wait_new_pixels(canvas, shot, "quarter car: the sine road was chosen")
             if SCREENSHOTS:
                 box.screenshot(path=str(_shot_path(f"explorer-{name}")))

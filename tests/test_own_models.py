@@ -660,11 +660,9 @@ def test_the_course_models_still_study_and_explore():
 # explorer()'s own argument checks are vdlab/explore/engine.py's, another helper's file: the
 # change these ask for is in the closing note of issue 31.4's work; strict, so they fail
 # (XPASS) once it is made, and the marks come off.
-ENGINE = pytest.mark.xfail(strict=True, reason="explorer()'s checks are vdlab/explore/engine.py's")
 
 
 @pytest.mark.timeout(60)
-@ENGINE
 def test_explorer_of_a_course_model_s_name_is_its_explorer():
     """parameter_study takes "pendulum"; explorer("pendulum") gave an AttributeError."""
     from vdlab import explore
@@ -679,9 +677,22 @@ def test_explorer_of_a_course_model_s_name_is_its_explorer():
 
 
 @pytest.mark.timeout(60)
-@ENGINE
 @pytest.mark.parametrize("given", [spring, None, "no_such_model"],
                          ids=["a function", "None", "an unknown name"])
 def test_explorer_of_no_model_names_what_it_takes(given):
     message, _made = outcome(lambda: explorer(given))
     assert message is not None and "Model" in message and repr(given)[:20] in message
+
+
+@pytest.mark.timeout(60)
+def test_the_tyre_explorer_started_in_percent_with_an_eom_that_cannot_says_so():
+    """Issue 31: a student EOM without slip=, started with slip="percent", computed with the
+    ratio while the toggle showed "percent"."""
+    from vdlab.explore import tyre
+
+    def tyre_forces_eom(t, z, m, J, R, B, C, D, T):
+        return np.zeros(3)
+
+    with pytest.raises(ValueError, match=r"slip='percent' needs a tyre_forces_eom with a slip="):
+        tyre(tyre_forces_eom, slip="percent")
+    tyre(tyre_forces_eom, slip="ratio")  # the handout's: fine

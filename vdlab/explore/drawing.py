@@ -16,6 +16,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from vdlab.explore import _canvas
+from vdlab.explore.live import in_words
 from vdlab.explore.spec import Line, Model, Panel
 
 __all__ = ["GHOST", "MESSAGE_STYLE", "Drawing", "fit_limits", "nice_limit"]
@@ -121,8 +122,9 @@ class Drawing:
                summary: str | None = None) -> None:
         """Draw the current result again (pins, autoscale, reset): no new solve."""
         shown = self._show(self.result, self.error)
-        if shown != self.error:  # a custom panel could not draw the result
+        if shown != self.error:  # a custom panel could not draw the result: said in words too
             self.result, self.error = None, shown
+            summary = in_words("", shown)
         limits = tuple((ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes)
         state = (limits, tuple(self.fig.bbox.size))
         background = None

@@ -155,6 +155,18 @@ def _unwrapped(function: object) -> object:
     return function
 
 
+def check_model(model: object) -> Model:
+    """explorer()'s model: a Model, or a course model's name as parameter_study takes it."""
+    from vdlab.explore.study import MODELS  # (vdlab.explore.study imports this module)
+
+    if isinstance(model, str) and model in MODELS:
+        return MODELS[model]
+    if not isinstance(model, Model):
+        raise TypeError(f"explorer takes a vdlab.explore.Model (or the name of one of the "
+                        f"course's, {sorted(MODELS)}), got model = {_validate.show(model)}")
+    return model
+
+
 def check_t_end(model: Model, t_end: object) -> float:
     if "t_end" in model.parameters:
         return model.parameters["t_end"].check(t_end)
@@ -356,6 +368,7 @@ def explorer(model: Model, *, scale: float = 1.0, t_end: float | None = None,
     and the slider's range) or set parameters that have no slider. ``scale``
     > 1 makes the figure and the controls larger for a projector.
     """
+    model = check_model(model)
     scale = check_scale(scale)
     choices = {c.name: c for c in model.choices}
     unknown = set(values) - set(model.parameters) - set(choices)

@@ -85,16 +85,19 @@ def _series(result: Mapping, key: str, line: Line, panel: Panel, what: str) -> n
     value = result[key]
     if value is None:
         return None
-    said = f"{what} returned {key!r} = {show(value)}"
+
+    def said() -> str:  # (only when it raises: show() of a long array costs milliseconds)
+        return f"{what} returned {key!r} = {show(value)}"
+
     if isinstance(value, str | bytes):
-        raise TypeError(f"{said}, text: a curve needs an array of numbers")
+        raise TypeError(f"{said()}, text: a curve needs an array of numbers")
     if isinstance(value, Iterator):
         raise TypeError(f"{what} returned {key!r} as a generator or iterator: a curve needs "
                         f"an array of numbers (np.array(list(...)))")
     try:
         arr = np.array(value)
     except (ValueError, TypeError):  # ragged, [1, [2, 3]]
-        raise TypeError(f"{said}, which is not one array of numbers") from None
+        raise TypeError(f"{said()}, which is not one array of numbers") from None
     kind = arr.dtype.kind
     if arr.ndim and kind in "cbUSO":
         wrong = {"c": "complex numbers", "b": "True/False", "U": "text", "S": "text",
@@ -111,9 +114,9 @@ def _series(result: Mapping, key: str, line: Line, panel: Panel, what: str) -> n
             raise TypeError(f"{what} returned {wrong} in {key!r} (at index {i}: {show(v)}): "
                             f"a curve draws real numbers{fix}")
     if kind not in "fiuO" or (kind == "O" and arr.ndim == 0):
-        raise TypeError(f"{said}: a curve needs an array of numbers")
+        raise TypeError(f"{said()}: a curve needs an array of numbers")
     if arr.ndim == 0:
-        raise ValueError(f"{said}, one number, not an array with a value at each time "
+        raise ValueError(f"{said()}, one number, not an array with a value at each time "
                          f"(np.full_like(t, {value!r}) repeats it)")
     if arr.ndim == 2 and 1 in arr.shape:  # a MATLAB row or column
         arr = arr.reshape(-1)

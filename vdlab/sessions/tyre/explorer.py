@@ -233,6 +233,13 @@ def tyre(eom: Callable | None = None, *, scale: float = 1.0, t_end: float | None
     ``t_end`` by default is long enough for every brake's stop at the starting values
     (run_length), the pad's near its lock limit too.
     """
+    if eom is not None and values.get("slip") == "percent" and not _takes_slip(eom):
+        # (its toggle would show "percent" while the function computes with the ratio)
+        raise ValueError(
+            "slip='percent' needs a tyre_forces_eom with a slip= input: yours has none, so it "
+            "computes with the slip ratio. Start with slip='ratio' (the handout's), or add "
+            "`slip='ratio'` to your function's inputs and feed the Magic Formula 100*sx when "
+            "slip == 'percent'.")
     if t_end is None:
         start = {**P.defaults(), **{k: v for k, v in values.items() if k in P}}
         t_end = run_length({k: P[k].check(start[k]) for k in P})
