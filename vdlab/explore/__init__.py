@@ -26,9 +26,9 @@ time limit; ``drawing``: the figure; ``live``: the page's link, frames),
 browser draws. The models themselves live in their sessions' folders.
 """
 
-from vdlab.explore.engine import ExplorerBox, explorer
+from vdlab.explore.engine import ExplorerBox
 from vdlab.explore.spec import Choice, Line, Model, Panel
-from vdlab.explore.study import EXPLORERS, MODELS, parameter_study
+from vdlab.explore.study import EXPLORERS, MODELS, explorer, parameter_study
 
 __all__ = ["EXPLORERS", "MODELS", "Choice", "ExplorerBox", "Line", "Model", "Panel",
            "explorer", "parameter_study", *EXPLORERS]

@@ -155,15 +155,13 @@ def _unwrapped(function: object) -> object:
     return function
 
 
-def check_model(model: object) -> Model:
-    """explorer()'s model: a Model, or a course model's name as parameter_study takes it."""
-    from vdlab.explore.study import MODELS  # (vdlab.explore.study imports this module)
-
-    if isinstance(model, str) and model in MODELS:
-        return MODELS[model]
+def check_model(model: object, names: list[str] | None = None) -> Model:
+    """explorer()'s model: a Model (vdlab.explore.explorer also takes the ``names`` of the
+    course's models, as parameter_study does: vdlab.explore.study resolves them)."""
     if not isinstance(model, Model):
-        raise TypeError(f"explorer takes a vdlab.explore.Model (or the name of one of the "
-                        f"course's, {sorted(MODELS)}), got model = {_validate.show(model)}")
+        also = f" (or the name of one of the course's, {names})" if names else ""
+        raise TypeError(f"explorer takes a vdlab.explore.Model{also}, got model = "
+                        f"{_validate.show(model)}")
     return model
 
 

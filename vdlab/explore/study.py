@@ -11,13 +11,14 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from vdlab import _validate, sessions
+from vdlab.explore import engine
 from vdlab.explore.engine import TIME_LIMIT, ExplorerBox, check_t_end
 from vdlab.explore.solving import checked_result, drawn_lines, explain, solve_what
 from vdlab.explore.spec import Model
 from vdlab.parameters import Parameter
 from vdlab.sandbox.student_code import StudentCodeError, run_student
 
-__all__ = ["EXPLORERS", "MODELS", "parameter_study"]
+__all__ = ["EXPLORERS", "MODELS", "explorer", "parameter_study"]
 
 
 def _course_models() -> tuple[dict[str, Model], dict[str, Callable[..., ExplorerBox]]]:
@@ -42,6 +43,14 @@ _MODELS, _EXPLORERS = _course_models()
 # (vdlab.explore.<name>).
 MODELS: Mapping[str, Model] = MappingProxyType(_MODELS)
 EXPLORERS: Mapping[str, Callable[..., ExplorerBox]] = MappingProxyType(_EXPLORERS)
+
+
+def explorer(model: Model | str, **options: object) -> ExplorerBox:
+    """vdlab.explore.explorer: a live explorer of ``model``, a Model or the name of one of
+    the course's (as parameter_study takes it); ``options`` as engine.explorer's."""
+    if isinstance(model, str) and model in MODELS:
+        model = MODELS[model]
+    return engine.explorer(engine.check_model(model, sorted(MODELS)), **options)
 
 
 def _model(model: str | Model) -> Model:
