@@ -297,6 +297,18 @@ def _wait_changed(read, before, timeout_s: float, what: str):
         time.sleep(0.1)
 
 
+def _wait_still(read, timeout_s: float, quiet_s: float = 1.0):
+    """``read()`` once it has not changed for ``quiet_s`` s (or at ``timeout_s``)."""
+    deadline = time.monotonic() + timeout_s
+    value, since = read(), time.monotonic()
+    while time.monotonic() < deadline and time.monotonic() - since < quiet_s:
+        time.sleep(0.1)
+        now = read()
+        if now != value:
+            value, since = now, time.monotonic()
+    return value
+
+
 # ------------------------------------------------------------------------------ tests
 WIDGET_PLUGINS = ["@jupyter-widgets/jupyterlab-manager:plugin", "anywidget:plugin"]
 
@@ -420,6 +432,8 @@ def test_every_explorer_follows_a_key_press_and_a_drag(page, lab):
             # and a key press is then drawn from one of them, with no message
             _wait_changed(functools.partial(_count, canvas, "received"), 0, FRAME_S,
                           f"{name}: frames sent ahead")
+            # all of them: on a busy machine the frame of the next value may come last
+            _wait_still(functools.partial(_count, canvas, "received"), FRAME_S)
             for _ in range(3):
                 page.keyboard.press("ArrowRight")
             new_value = _wait_changed(readout.inner_text, value, 3.0, f"{name}'s readout")
