@@ -410,11 +410,11 @@ def test_a_student_at_a_corner_is_checked_against_their_own_numbers(numbers):
 def test_the_kick_s_slips_are_told_apart_where_they_meet():
     """Where two of Task 2.3's slips give nearly the same value (they cross somewhere in the
     grids), the message names both: here with made-up slips at 15.0 and 15.1 m/s^2."""
-    from vdlab.sessions.quarter_car import exercises
+    from vdlab.sessions.quarter_car import swapped_roads
 
     slips = ((lambda a: 15.0, "is slip one."), (lambda a: 15.1, "is slip two."),
              (lambda a: 30.0, "is slip three."))
-    told = exercises.named_apart(slips, 0.01)
+    told = swapped_roads.named_apart(slips, 0.01)
     values = [f(150.0) for f, _m in told]
     meeting = [m for (f, m), v in zip(told, values, strict=True) if not math.isnan(v)]
     assert meeting[0].startswith("may be either of two slips") and "slip one" in meeting[0] \
