@@ -157,6 +157,11 @@ class Parameter:
     def from_display(self, value: float) -> float:
         return value / DISPLAY_UNITS[self.display][1] if self.display else value
 
+    def shown(self, value: float) -> str:
+        """A value as people read it, with its unit: '2.1 m', '30 °', '1.5' (no unit)."""
+        unit = self.display_unit
+        return f"{self.to_display(value):g}" + ("" if unit == "-" else f" {unit}")
+
     def label(self) -> str:
         """'L (m)', 'θ0 (°)': a slider's or an axis's label."""
         unit = self.display_unit
@@ -293,18 +298,14 @@ class YourNumbers:
                     rows.setdefault((p.name, p.vary, p.default), ([], p))[0].append(table.title)
         self.rows = [(" and ".join(titles), p) for titles, p in rows.values()]
 
-    def _line(self, p: Parameter, value: float) -> str:
-        unit = "" if p.display_unit == "-" else f" {p.display_unit}"
-        return f"{p.to_display(value):g}{unit}"
-
     def __str__(self) -> str:
         if self.student is None:
             return ("Everyone works with the handout's numbers here (this course gives no "
                     "student numbers of their own).")
         lines = [f"Your numbers, {self.student} (the handout's in brackets): the checks and "
                  "the grader check your answers against these."]
-        lines += [f"  {title}: {p.name} = {self._line(p, p.default)}  "
-                  f"({self._line(p, p.handout)})" for title, p in self.rows]
+        lines += [f"  {title}: {p.name} = {p.shown(p.default)}  "
+                  f"({p.shown(p.handout)})" for title, p in self.rows]
         return "\n".join(lines)
 
     __repr__ = __str__
@@ -315,8 +316,8 @@ class YourNumbers:
         lines = [f"**Your numbers, {self.student}.** The checks and the grader check your "
                  "answers against these, not the handout's (which the text quotes).", "",
                  "| case | parameter | your value | handout value |", "|---|---|---|---|"]
-        lines += [f"| {title} | ${p.symbol or p.name}$ | **{self._line(p, p.default)}** | "
-                  f"{self._line(p, p.handout)} |" for title, p in self.rows]
+        lines += [f"| {title} | ${p.symbol or p.name}$ | **{p.shown(p.default)}** | "
+                  f"{p.shown(p.handout)} |" for title, p in self.rows]
         return "\n".join(lines)
 
 

@@ -104,9 +104,7 @@ def numbers(notebooks: list[str]) -> str:
         if key.startswith(modules):
             for p in table.values():
                 if p.vary is not None:
-                    unit = "" if p.display_unit == "-" else f" {p.display_unit}"
-                    seen.setdefault(f"{p.name} = {p.to_display(p.default):g}{unit}",
-                                    table.title)
+                    seen.setdefault(f"{p.name} = {p.shown(p.default)}", table.title)
     return "; ".join(f"{text} ({title})" for text, title in seen.items())
 
 
